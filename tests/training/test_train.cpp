@@ -126,5 +126,41 @@ TEST(Train, CommandLineWithManifestAndStreaming) {
   EXPECT_THROW(run_cli({"train", manifest.string(), "--out", "y.h5", "--rank", "3", "--energy", "0.9"}), CLI::ParseError);
 }
 
+TEST(Train, QuasiSteadyMapAloneAndStartUpInTheEnvelope) {
+  const Campaign& c = campaign();
+  TrainOptions o;
+  o.skip_start_seconds = 0.5;  // left out of the fit, kept in the envelope
+  o.cross_validation = false;
+  o.write_report = false;
+  o.dynamics = RemainderDynamics::none;
+  const fs::path model_path = c.dir / "map_only.h5";
+  train(c.datasets, model_path, o);
+  const rom::Model m = rom::read_model(model_path);
+  for (const rom::CarModel& car : m.cars) {
+    EXPECT_EQ(car.A.norm(), 0.0);
+    EXPECT_EQ(car.B.norm(), 0.0);
+  }
+  // The synthetic runs start at X/L = -6 (car 1 seeing car 2 behind it, car 2 seeing car 1 ahead); the
+  // first 0.5 s (one car length at the 10 m/s closing speed) are not fitted but are in the envelope.
+  EXPECT_NEAR(m.cars[0].envelope.min[base::kXOverL], -6.0, 0.05);
+  EXPECT_NEAR(m.cars[1].envelope.max[base::kXOverL], 6.0, 0.05);
+  // With no remainder a step is the quasi-steady map itself, whatever the motion.
+  base::CarFeatures f;
+  f.has_partner = true;
+  f.x_over_L = -0.5;
+  f.lateral_gap = 1.0;
+  f.apparent_yaw = 0.45;
+  f.apparent_speed = 22.0;
+  f.own_lateral_velocity = 0.8;
+  rom::RomState state = m.make_state(0);
+  for (int k = 0; k < 3; ++k) {
+    const base::AeroCoefficients step = m.step(0, f, state);
+    const base::AeroCoefficients map = m.quasi_steady_coefficients(0, f);
+    EXPECT_EQ(step.side, map.side);
+    EXPECT_EQ(step.yaw, map.yaw);
+  }
+  EXPECT_NE(m.settings.find("dynamics: none"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace overtake::training

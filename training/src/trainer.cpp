@@ -25,6 +25,9 @@ struct CarRun {
   Eigen::MatrixXd coefficients;  // [n_steps, 6]
   std::vector<std::int64_t> snapshot_steps;  // 1-based rows of the trimmed series
   std::int64_t snapshot_offset = 0;           // snapshots left out at the start (reader index = k + offset)
+  // The start-up rows left out of the fit; they still count in the training envelope, since every
+  // scenario of the campaign starts there and a runtime run of it should not be flagged for that.
+  Eigen::MatrixXd startup_features;
 };
 
 struct Run {
@@ -54,6 +57,7 @@ std::vector<Run> read_runs(const std::vector<std::filesystem::path>& paths, doub
       CarRun cr;
       const Eigen::MatrixXd f = r.reader->features(c), co = r.reader->coefficients(c);
       cr.features = f.bottomRows(f.rows() - skip);
+      cr.startup_features = f.topRows(skip);
       cr.coefficients = co.bottomRows(co.rows() - skip);
       for (std::int64_t step : r.reader->snapshot_steps(c)) {
         if (step <= skip) {
@@ -211,6 +215,13 @@ CarFit fit_car(const std::vector<Run>& runs, const std::vector<std::size_t>& whi
       m.envelope.include(std::span<const double>(row.data(), static_cast<std::size_t>(row.size())));
     }
   }
+  for (std::size_t r : which) {
+    const Eigen::MatrixXd& s = runs[r].cars[car].startup_features;
+    for (Eigen::Index k = 0; k < s.rows(); ++k) {
+      const Eigen::RowVectorXd row = s.row(k);
+      m.envelope.include(std::span<const double>(row.data(), static_cast<std::size_t>(row.size())));
+    }
+  }
   m.coefficient_map = fit_map(in, C, o.fit);
   std::vector<rom::QuasiSteadyInputs> snap_in;
   for (Eigen::Index j = 0; j < fields.columns(); ++j) {
@@ -223,6 +234,12 @@ CarFit fit_car(const std::vector<Run>& runs, const std::vector<std::size_t>& whi
   m.surface_amplitude_map = fit_map(snap_in, surface_a.transpose(), amplitude_fit);
 
   // 4. DMDc of the remainder r = C - Q(f), pairs within each run only.
+  if (o.dynamics == RemainderDynamics::none) {
+    m.A = Eigen::MatrixXd::Zero(6, 6);
+    m.B = Eigen::MatrixXd::Zero(6, static_cast<Eigen::Index>(rom::kControlInputs));
+    m.eigenvalues = Eigen::VectorXcd::Zero(6);
+    return out;
+  }
   Eigen::Index pairs = 0;
   for (std::size_t r : which) pairs += runs[r].cars[car].features.rows() - 1;
   Eigen::MatrixXd X(6, pairs), Y(6, pairs), U(static_cast<Eigen::Index>(rom::kControlInputs), pairs);
@@ -334,10 +351,12 @@ std::string settings_yaml(const TrainOptions& o, const std::vector<Run>& runs) {
     << "  reference_speed: " << o.reference_speed << "\n"
     << "  quasi_steady: {huber_scale: " << o.fit.huber_scale << ", regularization: " << o.fit.regularization
     << ", max_iterations: " << o.fit.max_iterations << ", max_samples: " << o.fit.max_samples << "}\n"
-    << "  dmdc: {state: coefficient remainder (6), inputs: [own_lateral_velocity/apparent_speed, partner_lateral_velocity/apparent_speed],"
-    << " unstable: " << (o.eigenvalues.policy == UnstablePolicy::remove ? "remove" : "project_inside_unit_circle")
-    << ", projected_modulus: " << o.eigenvalues.projected_modulus << "}\n"
-    << "  datasets:\n";
+    << "  dynamics: " << (o.dynamics == RemainderDynamics::none ? "none" : "dmdc") << "\n";
+  if (o.dynamics == RemainderDynamics::dmdc)
+    y << "  dmdc: {state: coefficient remainder (6), inputs: [own_lateral_velocity/apparent_speed, partner_lateral_velocity/apparent_speed],"
+      << " unstable: " << (o.eigenvalues.policy == UnstablePolicy::remove ? "remove" : "project_inside_unit_circle")
+      << ", projected_modulus: " << o.eigenvalues.projected_modulus << "}\n";
+  y << "  datasets:\n";
   for (const Run& r : runs) y << "    - " << r.path.string() << "\n";
   return y.str();
 }
@@ -410,7 +429,11 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
   }
   base::write_png(energy, dir / "pod_energy.png");
   md << "\n![POD energy decay](pod_energy.png)\n\n## DMDc of the remainder\n\n";
+  if (o.dynamics == RemainderDynamics::none)
+    md << "None (`--dynamics none`): the quasi-steady map alone gives the coefficients; the cars' own motion enters "
+          "through the apparent yaw angle it reads.\n";
   for (const rom::CarModel& m : final_model.model.cars) {
+    if (o.dynamics == RemainderDynamics::none) break;
     double largest = 0.0;
     for (Eigen::Index i = 0; i < m.eigenvalues.size(); ++i) largest = std::max(largest, std::abs(m.eigenvalues(i)));
     md << "- " << m.name << ": largest |lambda| = " << fixed(largest, 5) << ", unstable eigenvalues handled: "

@@ -24,6 +24,13 @@
 
 namespace overtake::training {
 
+/// What carries the unsteady remainder r = C - Q(f) of the coefficients.
+enum class RemainderDynamics {
+  dmdc,  ///< a DMD with control driven by the cars' lateral velocities (r_{k+1} = A r_k + B u_k)
+  none,  ///< no remainder: the quasi-steady map alone (A = B = 0), the cars' own motion entering
+         ///< only through the apparent yaw angle the map reads
+};
+
 struct TrainOptions {
   Truncation truncation = EnergyFraction{0.999};  ///< POD truncation (fields and surface pressure)
   double memory_budget_gib = 0.0;  ///< > 0: stream the field SVD within this budget [GiB]; 0: in memory
@@ -36,6 +43,7 @@ struct TrainOptions {
   double skip_start_seconds = 0.2;
   QuasiSteadyFitOptions fit;
   EigenvalueCheck eigenvalues;
+  RemainderDynamics dynamics = RemainderDynamics::dmdc;
   base::ProgressStyle progress = base::ProgressStyle::none;
   bool write_report = true;
 };
