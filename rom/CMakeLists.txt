@@ -3,4 +3,5 @@ overtake_module(rom
   SOURCES
     src/model.cpp
     src/model_file.cpp
+    src/remainder_library.cpp
   DEPENDS base)

@@ -1,5 +1,8 @@
 #include "overtake/base/conventions.hpp"
 
+#include <cmath>
+#include <numbers>
+
 #include "overtake/base/error.hpp"
 
 namespace overtake::base {
@@ -19,6 +22,12 @@ AeroLoads from_coefficients(const AeroCoefficients& c, double q, double area, do
   l.force = Eigen::Vector3d(-c.drag * qa, c.side * qa, c.lift * qa);
   l.moment = Eigen::Vector3d(c.roll * qal, c.pitch * qal, c.yaw * qal);
   return l;
+}
+
+double load_ramp(double t) {
+  if (t >= kLoadRampSeconds) return 1.0;
+  if (t <= 0.0) return 0.0;
+  return 0.5 * (1.0 - std::cos(std::numbers::pi * t / kLoadRampSeconds));
 }
 
 }  // namespace overtake::base

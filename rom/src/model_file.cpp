@@ -1,5 +1,6 @@
 #include "overtake/rom/model_file.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <system_error>
 
@@ -45,6 +46,56 @@ Eigen::VectorXd read_vector(const h5::Group& g, const std::string& name, Eigen::
 void write_vector(h5::Group& g, const std::string& name, const Eigen::VectorXd& v, const std::string& units = "") {
   const std::vector<double> data = to_vector(v);
   g.write(name, std::span<const double>(data), units);
+}
+
+void write_library(h5::Group& car, const RemainderLibrary& l) {
+  h5::Group g = car.create_group("library");
+  g.set_attribute("x0", l.x0);
+  g.set_attribute("dx", l.dx);
+  g.set_attribute("points", static_cast<std::int64_t>(l.points));
+  g.set_attribute("gap_scale", l.gap_scale);
+  g.set_attribute("yaw_scale", l.yaw_scale);
+  g.set_attribute("nugget", l.nugget);
+  g.set_attribute("reach", l.reach);
+  g.set_attribute("cutoff_hz", l.cutoff_hz);
+  g.set_attribute("form", std::string("rom/include/overtake/rom/remainder_library.hpp: inverse-distance blend over (gap, apparent yaw) at X/L"));
+  g.write_strings("runs", l.runs);
+  g.write("gap", l.gap, "m");
+  g.write("yaw", l.yaw, "rad");
+  g.write("covered", l.covered);
+  g.write("values", l.values);
+  g.set_attribute("rows", std::string("6 per run: C_D, C_S, C_L, C_Mx, C_My, C_Mz remainders"), "values");
+}
+
+RemainderLibrary read_library(const h5::Group& car) {
+  const h5::Group g = car.group("library");
+  RemainderLibrary l;
+  l.x0 = g.attribute_double("x0");
+  l.dx = g.attribute_double("dx");
+  l.points = static_cast<Eigen::Index>(g.attribute_int("points"));
+  l.gap_scale = g.attribute_double("gap_scale");
+  l.yaw_scale = g.attribute_double("yaw_scale");
+  l.nugget = g.attribute_double("nugget");
+  l.reach = g.attribute_double("reach");
+  l.cutoff_hz = g.attribute_double("cutoff_hz");
+  l.runs = g.read_strings("runs");
+  auto positive = [&](double v, const char* name) {
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw base::FileError(g.file(), "'" + g.path() + "' attribute '" + name + "' must be > 0 (corrupt model file?)");
+  };
+  positive(l.dx, "dx");
+  positive(l.gap_scale, "gap_scale");
+  positive(l.yaw_scale, "yaw_scale");
+  positive(l.nugget, "nugget");
+  positive(l.reach, "reach");
+  if (l.points < 2 || l.runs.empty())
+    throw base::FileError(g.file(), "'" + g.path() + "' needs at least 2 points and 1 run (corrupt model file?)");
+  const auto n = static_cast<Eigen::Index>(l.runs.size());
+  l.gap = read_checked(g, "gap", n, l.points);
+  l.yaw = read_checked(g, "yaw", n, l.points);
+  l.covered = read_checked(g, "covered", n, l.points);
+  l.values = read_checked(g, "values", 6 * n, l.points);
+  return l;
 }
 
 }  // namespace
@@ -113,6 +164,7 @@ void write_model(const Model& model, const std::filesystem::path& path) {
     g.write("envelope_max", std::span<const double>(hi));
     g.set_attribute("columns", feature_names, "envelope_min");
     g.set_attribute("columns", feature_names, "envelope_max");
+    if (!m.library.empty()) write_library(g, m.library);
   }
   }
   file.commit();
@@ -194,6 +246,7 @@ Model read_model(const std::filesystem::path& path) {
       m.envelope.min[i] = lo(static_cast<Eigen::Index>(i));
       m.envelope.max[i] = hi(static_cast<Eigen::Index>(i));
     }
+    if (version >= 2 && g.exists("library")) m.library = read_library(g);
     model.cars.push_back(std::move(m));
   }
   return model;

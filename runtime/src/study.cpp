@@ -191,7 +191,12 @@ void RomStudy::step() {
   for (std::size_t i = 0; i < cars_.size(); ++i) {
     Car& c = cars_[i];
     if (c.model) {
-      c.model->set_aero_loads(c.loads);
+      // The loads reach the vehicles through the full-order model's start-up ramp, so that both start alike.
+      const double ramp = base::load_ramp(static_cast<double>(step_) * dt_);
+      base::AeroLoads applied = c.loads;
+      applied.force *= ramp;
+      applied.moment *= ramp;
+      c.model->set_aero_loads(applied);
       c.model->advance(dt_);
       // A diverged vehicle state (NaN) would crash outputs() (the kinematic tables index by the
       // wheel travel): stop the study with the car and the time instead.

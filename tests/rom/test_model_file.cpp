@@ -114,7 +114,18 @@ TEST(ModelFile, ADmdcOfLowerRankThanItsOperatorLoads) {
 }
 
 TEST(ModelFile, StepAllocatesNothing) {
-  const Model m = example_model();
+  Model m = example_model();
+  // With a remainder library of two runs over X/L -6..2 as well.
+  RemainderLibrary& l = m.cars[1].library;
+  l.x0 = -6.0;
+  l.dx = 0.01;
+  l.points = 801;
+  l.runs = {"a", "b"};
+  l.gap = Eigen::MatrixXd::Constant(2, l.points, 1.0);
+  l.gap.row(1).setConstant(1.5);
+  l.yaw = Eigen::MatrixXd::Constant(2, l.points, 0.4);
+  l.covered = Eigen::MatrixXd::Ones(2, l.points);
+  l.values = Eigen::MatrixXd::Random(12, l.points);
   RomState s = m.make_state(1);
   base::CarFeatures f;
   f.has_partner = true;

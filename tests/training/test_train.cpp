@@ -132,7 +132,7 @@ TEST(Train, QuasiSteadyMapAloneAndStartUpInTheEnvelope) {
   o.skip_start_seconds = 0.5;  // left out of the fit, kept in the envelope
   o.cross_validation = false;
   o.write_report = false;
-  o.dynamics = RemainderDynamics::none;
+  o.remainder = RemainderModel::none;
   const fs::path model_path = c.dir / "map_only.h5";
   train(c.datasets, model_path, o);
   const rom::Model m = rom::read_model(model_path);
@@ -159,7 +159,7 @@ TEST(Train, QuasiSteadyMapAloneAndStartUpInTheEnvelope) {
     EXPECT_EQ(step.side, map.side);
     EXPECT_EQ(step.yaw, map.yaw);
   }
-  EXPECT_NE(m.settings.find("dynamics: none"), std::string::npos);
+  EXPECT_NE(m.settings.find("remainder: none"), std::string::npos);
 }
 
 }  // namespace

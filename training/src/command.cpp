@@ -33,13 +33,15 @@ base::Command add_train_command(CLI::App& parent) {
   cmd->add_option("--skip-start", *skip, "Leave out the first SECONDS of every run (the full-order start-up)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  auto dynamics = std::make_shared<RemainderDynamics>(RemainderDynamics::dmdc);
-  const std::map<std::string, RemainderDynamics> dynamics_names{{"dmdc", RemainderDynamics::dmdc}, {"none", RemainderDynamics::none}};
-  cmd->add_option("--dynamics", *dynamics,
-                  "Unsteady remainder beyond the quasi-steady map: dmdc (DMD with control, driven by the cars' lateral "
-                  "velocities) or none (the map alone; the cars' motion enters through the apparent yaw angle)")
-      ->transform(CLI::CheckedTransformer(dynamics_names, CLI::ignore_case))
-      ->default_str("dmdc");
+  auto remainder = std::make_shared<RemainderModel>(RemainderModel::library);
+  const std::map<std::string, RemainderModel> remainder_names{
+      {"library", RemainderModel::library}, {"dmdc", RemainderModel::dmdc}, {"none", RemainderModel::none}};
+  cmd->add_option("--remainder", *remainder,
+                  "What carries the loads the quasi-steady map leaves: library (the training runs' remainders over X/L, "
+                  "blended at the current gap and apparent yaw), dmdc (DMD with control driven by the cars' lateral "
+                  "velocities) or none (the map alone)")
+      ->transform(CLI::CheckedTransformer(remainder_names, CLI::ignore_case))
+      ->default_str("library");
   base::add_progress_option(*cmd, *progress);
   return {cmd, [=]() -> int {
             try {
@@ -50,7 +52,7 @@ base::Command add_train_command(CLI::App& parent) {
               o.cross_validation = !*no_cv;
               o.skip_start_seconds = *skip;
               o.progress = *progress;
-              o.dynamics = *dynamics;
+              o.remainder = *remainder;
               const TrainResult res = train(base::expand_dataset_inputs(*inputs), *out, o);
               std::printf("overtake train: model %s (%zu cars, %zu datasets) in %.1f s\n", res.model_path.string().c_str(),
                           res.model.cars.size(), res.model.sources.size(), res.seconds);

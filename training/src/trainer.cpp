@@ -6,11 +6,13 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <sstream>
 
 #include "overtake/base/error.hpp"
 #include "overtake/base/plot.hpp"
+#include "overtake/base/signal.hpp"
 #include "overtake/base/snapshots.hpp"
 #include "overtake/rom/model_file.hpp"
 
@@ -175,6 +177,96 @@ Eigen::MatrixXd fit_map(const std::vector<rom::QuasiSteadyInputs>& in, const Eig
   return map;
 }
 
+// The remainder library (rom/remainder_library.hpp) of one car slot from the runs `which`: each
+// run's remainder C - Q(f), low-passed, resampled over X/L with the run's own gap and apparent yaw.
+// Forced-motion runs are left out (their remainder holds the response to a motion no other scenario
+// has), and so are runs without a partner or whose X/L does not move monotonically.
+rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vector<std::size_t>& which, std::size_t car,
+                                    const Eigen::MatrixXd& map, const LibraryOptions& o, std::vector<std::string>& warnings) {
+  struct Series {
+    std::string scenario;
+    std::vector<double> x, gap, yaw;
+    std::array<std::vector<double>, 6> r;
+  };
+  std::vector<Series> kept;
+  for (std::size_t ri : which) {
+    const Run& run = runs[ri];
+    const CarRun& cr = run.cars[car];
+    const Eigen::Index n = cr.features.rows();
+    if (run.reader->run().coupling == "forced" || n < 2) continue;
+    if (cr.features.col(base::kHasPartner).minCoeff() < 0.5) continue;
+    Series s;
+    s.scenario = run.scenario;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      s.x.push_back(cr.features(k, base::kXOverL));
+      s.gap.push_back(cr.features(k, base::kLateralGap));
+      s.yaw.push_back(cr.features(k, base::kApparentYaw));
+    }
+    const bool rising = s.x.back() > s.x.front();
+    bool monotone = std::abs(s.x.back() - s.x.front()) > 0.1;
+    for (Eigen::Index k = 1; k < n && monotone; ++k) {
+      const double d = s.x[static_cast<std::size_t>(k)] - s.x[static_cast<std::size_t>(k - 1)];
+      monotone = rising ? d > 0.0 : d < 0.0;
+    }
+    if (!monotone) {
+      warnings.push_back("car '" + run.reader->cars()[car].name + "': run '" + run.scenario +
+                         "' left out of the remainder library: its X/L does not move monotonically");
+      continue;
+    }
+    for (std::size_t c = 0; c < 6; ++c) {
+      const Eigen::RowVectorXd p = map.row(static_cast<Eigen::Index>(c));
+      std::vector<double> r(static_cast<std::size_t>(n));
+      for (Eigen::Index k = 0; k < n; ++k) {
+        const Eigen::RowVectorXd row = cr.features.row(k);
+        const rom::QuasiSteadyInputs in =
+            rom::quasi_steady_inputs(std::span<const double>(row.data(), static_cast<std::size_t>(row.size())));
+        r[static_cast<std::size_t>(k)] = cr.coefficients(k, static_cast<Eigen::Index>(c)) - rom::quasi_steady(p.data(), in);
+      }
+      s.r[c] = base::lowpass(r, run.reader->run().time_step, o.cutoff_hz);
+    }
+    if (!rising) {
+      std::reverse(s.x.begin(), s.x.end());
+      std::reverse(s.gap.begin(), s.gap.end());
+      std::reverse(s.yaw.begin(), s.yaw.end());
+      for (auto& r : s.r) std::reverse(r.begin(), r.end());
+    }
+    kept.push_back(std::move(s));
+  }
+  rom::RemainderLibrary l;
+  if (kept.empty()) return l;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Series& s : kept) {
+    lo = std::min(lo, s.x.front());
+    hi = std::max(hi, s.x.back());
+  }
+  l.dx = o.dx;
+  l.x0 = std::floor(lo / o.dx) * o.dx;
+  l.points = static_cast<Eigen::Index>(std::ceil((hi - l.x0) / o.dx)) + 1;
+  l.gap_scale = o.gap_scale;
+  l.yaw_scale = o.yaw_scale;
+  l.nugget = o.nugget;
+  l.reach = o.reach;
+  l.cutoff_hz = o.cutoff_hz;
+  const auto nr = static_cast<Eigen::Index>(kept.size());
+  l.gap = Eigen::MatrixXd::Zero(nr, l.points);
+  l.yaw = Eigen::MatrixXd::Zero(nr, l.points);
+  l.covered = Eigen::MatrixXd::Zero(nr, l.points);
+  l.values = Eigen::MatrixXd::Zero(6 * nr, l.points);
+  for (Eigen::Index i = 0; i < nr; ++i) {
+    const Series& s = kept[static_cast<std::size_t>(i)];
+    l.runs.push_back(s.scenario);
+    for (Eigen::Index k = 0; k < l.points; ++k) {
+      const double x = l.x0 + static_cast<double>(k) * l.dx;
+      if (x < s.x.front() || x > s.x.back()) continue;
+      l.covered(i, k) = 1.0;
+      l.gap(i, k) = base::interpolate(s.x, s.gap, x);
+      l.yaw(i, k) = base::interpolate(s.x, s.yaw, x);
+      for (Eigen::Index c = 0; c < 6; ++c) l.values(6 * i + c, k) = base::interpolate(s.x, s.r[static_cast<std::size_t>(c)], x);
+    }
+  }
+  return l;
+}
+
 CarFit fit_car(const std::vector<Run>& runs, const std::vector<std::size_t>& which, std::size_t car, const TrainOptions& o,
                double pressure_scale) {
   CarFit out;
@@ -233,8 +325,15 @@ CarFit fit_car(const std::vector<Run>& runs, const std::vector<std::size_t>& whi
   m.field_amplitude_map = fit_map(snap_in, field_a.transpose(), amplitude_fit);
   m.surface_amplitude_map = fit_map(snap_in, surface_a.transpose(), amplitude_fit);
 
-  // 4. DMDc of the remainder r = C - Q(f), pairs within each run only.
-  if (o.dynamics == RemainderDynamics::none) {
+  // 4. The remainder r = C - Q(f): a library of the runs' remainders, a DMDc, or nothing.
+  if (o.remainder == RemainderModel::library) {
+    m.library = build_library(runs, which, car, m.coefficient_map, o.library, out.warnings);
+    m.A = Eigen::MatrixXd::Zero(6, 6);
+    m.B = Eigen::MatrixXd::Zero(6, static_cast<Eigen::Index>(rom::kControlInputs));
+    m.eigenvalues = Eigen::VectorXcd::Zero(6);
+    return out;
+  }
+  if (o.remainder == RemainderModel::none) {
     m.A = Eigen::MatrixXd::Zero(6, 6);
     m.B = Eigen::MatrixXd::Zero(6, static_cast<Eigen::Index>(rom::kControlInputs));
     m.eigenvalues = Eigen::VectorXcd::Zero(6);
@@ -338,6 +437,15 @@ RunError evaluate(const rom::Model& model, std::size_t car, const std::vector<Ru
 
 // --- 6. Model, report ------------------------------------------------------------------------
 
+const char* remainder_name(RemainderModel r) {
+  switch (r) {
+    case RemainderModel::library: return "library";
+    case RemainderModel::dmdc: return "dmdc";
+    case RemainderModel::none: return "none";
+  }
+  return "?";
+}
+
 std::string settings_yaml(const TrainOptions& o, const std::vector<Run>& runs) {
   std::ostringstream y;
   y << "training:\n";
@@ -351,8 +459,12 @@ std::string settings_yaml(const TrainOptions& o, const std::vector<Run>& runs) {
     << "  reference_speed: " << o.reference_speed << "\n"
     << "  quasi_steady: {huber_scale: " << o.fit.huber_scale << ", regularization: " << o.fit.regularization
     << ", max_iterations: " << o.fit.max_iterations << ", max_samples: " << o.fit.max_samples << "}\n"
-    << "  dynamics: " << (o.dynamics == RemainderDynamics::none ? "none" : "dmdc") << "\n";
-  if (o.dynamics == RemainderDynamics::dmdc)
+    << "  remainder: " << remainder_name(o.remainder) << "\n";
+  if (o.remainder == RemainderModel::library)
+    y << "  library: {dx: " << o.library.dx << ", gap_scale: " << o.library.gap_scale << ", yaw_scale: " << o.library.yaw_scale
+      << ", nugget: " << o.library.nugget << ", reach: " << o.library.reach << ", cutoff_hz: " << o.library.cutoff_hz
+      << ", forced_runs: map only}\n";
+  if (o.remainder == RemainderModel::dmdc)
     y << "  dmdc: {state: coefficient remainder (6), inputs: [own_lateral_velocity/apparent_speed, partner_lateral_velocity/apparent_speed],"
       << " unstable: " << (o.eigenvalues.policy == UnstablePolicy::remove ? "remove" : "project_inside_unit_circle")
       << ", projected_modulus: " << o.eigenvalues.projected_modulus << "}\n";
@@ -428,12 +540,17 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
        << " | " << m.surface_dofs << " | " << m.surface_amplitude_map.rows() << " | " << fixed(m.surface_energy, 6) << " |\n";
   }
   base::write_png(energy, dir / "pod_energy.png");
-  md << "\n![POD energy decay](pod_energy.png)\n\n## DMDc of the remainder\n\n";
-  if (o.dynamics == RemainderDynamics::none)
-    md << "None (`--dynamics none`): the quasi-steady map alone gives the coefficients; the cars' own motion enters "
+  md << "\n![POD energy decay](pod_energy.png)\n\n## Remainder beyond the map\n\n";
+  if (o.remainder == RemainderModel::none)
+    md << "None (`--remainder none`): the quasi-steady map alone gives the coefficients; the cars' own motion enters "
           "through the apparent yaw angle it reads.\n";
+  if (o.remainder == RemainderModel::library)
+    for (const rom::CarModel& m : final_model.model.cars)
+      md << "- " << m.name << ": remainder library of " << m.library.runs.size() << " runs over X/L " << fixed(m.library.x0, 2)
+         << " to " << fixed(m.library.x0 + static_cast<double>(m.library.points - 1) * m.library.dx, 2) << " (" << m.library.points
+         << " points), low-passed at " << fixed(m.library.cutoff_hz, 1) << " Hz; forced-motion runs teach the map only\n";
   for (const rom::CarModel& m : final_model.model.cars) {
-    if (o.dynamics == RemainderDynamics::none) break;
+    if (o.remainder != RemainderModel::dmdc) break;
     double largest = 0.0;
     for (Eigen::Index i = 0; i < m.eigenvalues.size(); ++i) largest = std::max(largest, std::abs(m.eigenvalues(i)));
     md << "- " << m.name << ": largest |lambda| = " << fixed(largest, 5) << ", unstable eigenvalues handled: "

@@ -33,10 +33,8 @@ namespace {
 
 constexpr int kStations = 128;
 constexpr int kMaxSubsteps = 16;
-// The bodies appear impulsively in the stream at t = 0, and the first flow steps carry loads
-// of 1e5 N. The vehicles get the loads through a half-cosine ramp over this time, so that the
-// start-up transient does not kick them (X/L moves by 0.4 in it: the reference run starts at -6).
-constexpr double kStartupRamp = 0.2;  // [s]
+// The vehicles get the loads through base::load_ramp (the impulsive start-up; conventions.hpp).
+constexpr double kStartupRamp = base::kLoadRampSeconds;  // [s]
 
 // Stations equally spaced in arc length along the outline, counter-clockwise from the foremost point.
 Eigen::MatrixXd stations_of(const cfd::Outline& o) {
@@ -333,7 +331,7 @@ CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& contr
       Car& c = cars[i];
       if (c.model) {
         const double t0n = static_cast<double>(n) * dt;
-        const double ramp = t0n >= kStartupRamp ? 1.0 : 0.5 * (1.0 - std::cos(std::numbers::pi * t0n / kStartupRamp));
+        const double ramp = base::load_ramp(t0n);
         base::AeroLoads applied = c.loads;
         applied.force *= ramp;
         applied.moment *= ramp;

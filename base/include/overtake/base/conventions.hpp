@@ -41,4 +41,12 @@ struct AeroCoefficients {
 AeroCoefficients to_coefficients(const AeroLoads& loads, double dynamic_pressure, double area, double wheelbase);
 AeroLoads from_coefficients(const AeroCoefficients& c, double dynamic_pressure, double area, double wheelbase);
 
+/// The start of every coupled run: the full-order bodies appear impulsively in the stream at t = 0
+/// (the first flow steps carry loads of 1e5 N), so the vehicles get the aerodynamic loads through a
+/// half-cosine ramp over kLoadRampSeconds. The ROM runtime applies the same ramp, so that the two
+/// start their vehicles alike (X/L moves by 0.4 in it in the reference study, which starts at -6).
+inline constexpr double kLoadRampSeconds = 0.2;
+/// The ramp's factor at time t [s] of the run: 0 at t = 0, 1 from kLoadRampSeconds on.
+double load_ramp(double t);
+
 }  // namespace overtake::base

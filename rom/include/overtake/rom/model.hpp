@@ -1,11 +1,13 @@
 // The reduced-order aerodynamic model of a campaign: per car, a quasi-steady coefficient map of the
-// inputs (quasi_steady.hpp) plus a linear unsteady remainder identified by DMD with control
-// (Proctor, Brunton & Kutz 2016, SIAM J. Appl. Dyn. Syst. 15(1)):
+// inputs (quasi_steady.hpp), plus either the training runs' remainders blended at the current state
+// (remainder_library.hpp) or a linear unsteady remainder identified by DMD with control (Proctor,
+// Brunton & Kutz 2016, SIAM J. Appl. Dyn. Syst. 15(1)), or neither:
 //
-//   C_k     = Q(f_k) + r_k                 force/moment coefficients at exchange step k
+//   C_k     = Q(f_k) + L(f_k) + r_k        force/moment coefficients at exchange step k
 //   r_{k+1} = A r_k + B u_k                u_k = [v_y,own / V_app, v_y,partner / V_app] (own motion)
 //   a_k     = Q_a(f_k)                     POD amplitudes of the flow and surface-pressure fields
 //
+// (L = 0 without a library, A = B = 0 without a DMDc.)
 // A's eigenvalues lie inside the unit circle (the trainer projects unstable ones), so the
 // remainder cannot blow up a run. Model::step allocates nothing: the state carries its buffers.
 #pragma once
@@ -22,6 +24,7 @@
 #include "overtake/base/relative_state.hpp"
 #include "overtake/base/snapshots.hpp"
 #include "overtake/rom/quasi_steady.hpp"
+#include "overtake/rom/remainder_library.hpp"
 
 namespace overtake::rom {
 
@@ -59,6 +62,8 @@ struct CarModel {
   Eigen::MatrixXd B;
   Eigen::VectorXcd eigenvalues;
   int unstable_eigenvalues_projected = 0;
+  /// The training runs' remainders over X/L (empty: none).
+  RemainderLibrary library;
   /// POD sizes and singular values (the modes themselves are in the companion file).
   std::int64_t field_dofs = 0;
   std::int64_t surface_dofs = 0;

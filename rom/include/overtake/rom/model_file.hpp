@@ -18,7 +18,7 @@ namespace overtake::rom {
 
 /// Schema name and the newest version this build reads.
 inline constexpr const char* kModelSchema = "overtake.rom";
-inline constexpr int kModelSchemaVersion = 1;
+inline constexpr int kModelSchemaVersion = 2;  ///< 2: the optional remainder library (v1 files read as before)
 inline constexpr const char* kModesSchema = "overtake.rom.modes";
 inline constexpr int kModesSchemaVersion = 1;
 /// The largest model file the runtime accepts [bytes] (issue #6: at most 20 MB).

@@ -24,11 +24,22 @@
 
 namespace overtake::training {
 
-/// What carries the unsteady remainder r = C - Q(f) of the coefficients.
-enum class RemainderDynamics {
-  dmdc,  ///< a DMD with control driven by the cars' lateral velocities (r_{k+1} = A r_k + B u_k)
-  none,  ///< no remainder: the quasi-steady map alone (A = B = 0), the cars' own motion entering
-         ///< only through the apparent yaw angle the map reads
+/// What carries the remainder r = C - Q(f) that the quasi-steady map leaves.
+enum class RemainderModel {
+  library,  ///< the training runs' remainders over X/L, blended at the current gap and apparent yaw
+            ///< (rom/remainder_library.hpp); forced-motion runs teach the map only
+  dmdc,     ///< a DMD with control driven by the cars' lateral velocities (r_{k+1} = A r_k + B u_k)
+  none,     ///< no remainder: the quasi-steady map alone
+};
+
+/// The remainder library's settings (rom::RemainderLibrary holds what they mean).
+struct LibraryOptions {
+  double dx = 0.01;          ///< X/L spacing of the tables [-] (5 cm for a 5 m car)
+  double gap_scale = 0.5;    ///< [m]: the campaign's spacing step
+  double yaw_scale = 0.15;   ///< [rad]: about the apparent-yaw step of 4 m/s of crosswind at 20 m/s
+  double nugget = 0.05;
+  double reach = 1.0;
+  double cutoff_hz = 5.0;    ///< zero-phase low-pass of the remainders before tabulation [Hz]
 };
 
 struct TrainOptions {
@@ -43,7 +54,8 @@ struct TrainOptions {
   double skip_start_seconds = 0.2;
   QuasiSteadyFitOptions fit;
   EigenvalueCheck eigenvalues;
-  RemainderDynamics dynamics = RemainderDynamics::dmdc;
+  RemainderModel remainder = RemainderModel::library;
+  LibraryOptions library;
   base::ProgressStyle progress = base::ProgressStyle::none;
   bool write_report = true;
 };

@@ -1,0 +1,126 @@
+// The remainder library (rom/remainder_library.hpp): near-exact on a training run, a blend between
+// runs, fading far from them, nothing outside its X/L range; in the model file and its step.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <unistd.h>
+
+#include "overtake/base/error.hpp"
+#include "overtake/rom/model_file.hpp"
+#include "overtake/rom/remainder_library.hpp"
+
+namespace overtake::rom {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Two runs at gaps 0.5 and 1.5 m, the same apparent yaw 0.3 rad, over X/L -1..1 (21 points);
+// run i's remainder of coefficient c is (i + 1) (c + 1) everywhere, run 1 covers X/L >= 0 only.
+RemainderLibrary two_runs() {
+  RemainderLibrary l;
+  l.x0 = -1.0;
+  l.dx = 0.1;
+  l.points = 21;
+  l.runs = {"near", "far"};
+  l.gap = Eigen::MatrixXd(2, l.points);
+  l.gap.row(0).setConstant(0.5);
+  l.gap.row(1).setConstant(1.5);
+  l.yaw = Eigen::MatrixXd::Constant(2, l.points, 0.3);
+  l.covered = Eigen::MatrixXd::Ones(2, l.points);
+  l.covered.row(1).head(10).setZero();
+  l.values = Eigen::MatrixXd(12, l.points);
+  for (int i = 0; i < 2; ++i)
+    for (int c = 0; c < 6; ++c) l.values.row(6 * i + c).setConstant((i + 1.0) * (c + 1.0));
+  return l;
+}
+
+std::array<double, 6> at(const RemainderLibrary& l, double x, double gap, double yaw) {
+  std::array<double, 6> c{};
+  l.add_to(x, gap, yaw, c);
+  return c;
+}
+
+TEST(RemainderLibrary, ExactOnARunBlendedBetweenFadingAway) {
+  const RemainderLibrary l = two_runs();
+  // On run 0 (where both runs cover X/L): w0 / (w0 + w1) = (1 / e^2) / (1 / e^2 + 1 / (4 + e^2)) > 0.999.
+  const auto on0 = at(l, 0.5, 0.5, 0.3);
+  EXPECT_NEAR(on0[1], 2.0, 2.0 * 1.5e-3);
+  EXPECT_GT(on0[1], 2.0);  // pulled slightly toward run 1's 4.0
+  // Midway both weigh the same: the mean 1.5 (c + 1), faded by exp(-1 / 2) (d_min = 1 scaled step).
+  const auto mid = at(l, 0.5, 1.0, 0.3);
+  for (int c = 0; c < 6; ++c) EXPECT_NEAR(mid[static_cast<std::size_t>(c)], 1.5 * (c + 1.0) * std::exp(-0.5), 1e-12);
+  // Where run 1 has not passed, run 0 alone answers.
+  EXPECT_NEAR(at(l, -0.5, 1.5, 0.3)[0], 1.0 * std::exp(-4.0 / 2.0), 1e-12);  // d = 2 scaled steps from run 0
+  // Far in apparent yaw (the crosswind from the other side, d = 6 scaled steps): nothing left.
+  EXPECT_LT(std::abs(at(l, 0.5, 0.5, -0.6)[5]), 1e-6);
+  // Outside the X/L grid, or NaN: nothing added.
+  for (double x : {-1.5, 1.2, std::nan("")}) EXPECT_EQ(at(l, x, 0.5, 0.3)[0], 0.0);
+  // Linear in X/L between grid points.
+  RemainderLibrary ramp = two_runs();
+  for (Eigen::Index k = 0; k < ramp.points; ++k) ramp.values(0, k) = static_cast<double>(k);
+  ramp.covered.row(1).setZero();
+  EXPECT_NEAR(at(ramp, -1.0 + 0.1 * 3.25, 0.5, 0.3)[0], 3.25, 1e-12);
+}
+
+TEST(RemainderLibrary, InTheModelFileAndItsStep) {
+  const fs::path dir = fs::temp_directory_path() / ("overtake_test_library_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  Model m;
+  m.time_step = 0.001;
+  CarModel car;
+  car.name = "car1";
+  car.coefficient_map = Eigen::MatrixXd::Zero(6, static_cast<Eigen::Index>(kQuasiSteadyParameters));
+  for (Eigen::Index i = 0; i < 6; ++i)
+    for (std::size_t j = 0; j < kBumps; ++j) {
+      const auto b = static_cast<Eigen::Index>(kIsolatedParameters + j * kBumpParameters);
+      car.coefficient_map(i, b + kDecayLength) = 2.0;
+      car.coefficient_map(i, b + kWidth) = 0.5;
+    }
+  car.field_amplitude_map = car.coefficient_map.topRows(1);
+  car.surface_amplitude_map = car.coefficient_map.topRows(1);
+  car.A = Eigen::MatrixXd::Zero(6, 6);
+  car.B = Eigen::MatrixXd::Zero(6, 2);
+  car.eigenvalues = Eigen::VectorXcd::Zero(6);
+  car.field_singular_values = Eigen::VectorXd::Ones(1);
+  car.surface_singular_values = Eigen::VectorXd::Ones(1);
+  car.library = two_runs();
+  m.cars.push_back(car);
+  const fs::path path = dir / "library.h5";
+  write_model(m, path);
+  const Model back = read_model(path);
+  const RemainderLibrary& l = back.cars[0].library;
+  ASSERT_EQ(l.runs, car.library.runs);
+  EXPECT_EQ(l.points, 21);
+  EXPECT_EQ(l.values, car.library.values);
+  EXPECT_EQ(l.covered, car.library.covered);
+
+  // The step adds the library to the (zero) map for a car with a partner (that it allocates nothing
+  // is ModelFile.StepAllocatesNothing's).
+  base::CarFeatures f;
+  f.has_partner = true;
+  f.x_over_L = 0.5;
+  f.lateral_gap = 0.5;
+  f.apparent_yaw = 0.3;
+  f.apparent_speed = 25.0;
+  RomState s = back.make_state(0);
+  const base::AeroCoefficients c = back.step(0, f, s);
+  EXPECT_NEAR(c.side, 2.0, 3e-3);
+  f.has_partner = false;
+  EXPECT_EQ(back.step(0, f, s).side, 0.0);
+
+  // A library whose tables disagree with its run list is a corrupt file, named as such.
+  Model bad = m;
+  bad.cars[0].library.values = Eigen::MatrixXd::Zero(6, 21);
+  const fs::path damaged = dir / "damaged.h5";
+  write_model(bad, damaged);
+  try {
+    (void)read_model(damaged);
+    FAIL() << "no error";
+  } catch (const base::FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("/cars/car0/library/values"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace overtake::rom
