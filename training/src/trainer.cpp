@@ -27,9 +27,12 @@ struct CarRun {
   Eigen::MatrixXd coefficients;  // [n_steps, 6]
   std::vector<std::int64_t> snapshot_steps;  // 1-based rows of the trimmed series
   std::int64_t snapshot_offset = 0;           // snapshots left out at the start (reader index = k + offset)
-  // The start-up rows left out of the fit; they still count in the training envelope, since every
-  // scenario of the campaign starts there and a runtime run of it should not be flagged for that.
+  // The start-up rows left out of the map's fit. They still count in the training envelope, since
+  // every scenario of the campaign starts there and a runtime run of it should not be flagged for
+  // that, and they are in the remainder library: the vehicles of the full-order runs felt the
+  // start-up transient (through the load ramp), and a ROM run from the same start should too.
   Eigen::MatrixXd startup_features;
+  Eigen::MatrixXd startup_coefficients;
 };
 
 struct Run {
@@ -60,6 +63,7 @@ std::vector<Run> read_runs(const std::vector<std::filesystem::path>& paths, doub
       const Eigen::MatrixXd f = r.reader->features(c), co = r.reader->coefficients(c);
       cr.features = f.bottomRows(f.rows() - skip);
       cr.startup_features = f.topRows(skip);
+      cr.startup_coefficients = co.topRows(skip);
       cr.coefficients = co.bottomRows(co.rows() - skip);
       for (std::int64_t step : r.reader->snapshot_steps(c)) {
         if (step <= skip) {
@@ -178,7 +182,8 @@ Eigen::MatrixXd fit_map(const std::vector<rom::QuasiSteadyInputs>& in, const Eig
 }
 
 // The remainder library (rom/remainder_library.hpp) of one car slot from the runs `which`: each
-// run's remainder C - Q(f), low-passed, resampled over X/L with the run's own gap and apparent yaw.
+// run's remainder C - Q(f) (start-up included), low-passed, resampled over X/L with the run's own
+// gap and apparent yaw.
 // Forced-motion runs are left out (their remainder holds the response to a motion no other scenario
 // has), and so are runs without a partner or whose X/L does not move monotonically.
 rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vector<std::size_t>& which, std::size_t car,
@@ -192,15 +197,18 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
   for (std::size_t ri : which) {
     const Run& run = runs[ri];
     const CarRun& cr = run.cars[car];
-    const Eigen::Index n = cr.features.rows();
+    const Eigen::Index n0 = cr.startup_features.rows(), n = n0 + cr.features.rows();
+    Eigen::MatrixXd features(n, cr.features.cols()), coefficients(n, cr.coefficients.cols());
+    features << cr.startup_features, cr.features;
+    coefficients << cr.startup_coefficients, cr.coefficients;
     if (run.reader->run().coupling == "forced" || n < 2) continue;
-    if (cr.features.col(base::kHasPartner).minCoeff() < 0.5) continue;
+    if (features.col(base::kHasPartner).minCoeff() < 0.5) continue;
     Series s;
     s.scenario = run.scenario;
     for (Eigen::Index k = 0; k < n; ++k) {
-      s.x.push_back(cr.features(k, base::kXOverL));
-      s.gap.push_back(cr.features(k, base::kLateralGap));
-      s.yaw.push_back(cr.features(k, base::kApparentYaw));
+      s.x.push_back(features(k, base::kXOverL));
+      s.gap.push_back(features(k, base::kLateralGap));
+      s.yaw.push_back(features(k, base::kApparentYaw));
     }
     const bool rising = s.x.back() > s.x.front();
     bool monotone = std::abs(s.x.back() - s.x.front()) > 0.1;
@@ -217,10 +225,10 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
       const Eigen::RowVectorXd p = map.row(static_cast<Eigen::Index>(c));
       std::vector<double> r(static_cast<std::size_t>(n));
       for (Eigen::Index k = 0; k < n; ++k) {
-        const Eigen::RowVectorXd row = cr.features.row(k);
+        const Eigen::RowVectorXd row = features.row(k);
         const rom::QuasiSteadyInputs in =
             rom::quasi_steady_inputs(std::span<const double>(row.data(), static_cast<std::size_t>(row.size())));
-        r[static_cast<std::size_t>(k)] = cr.coefficients(k, static_cast<Eigen::Index>(c)) - rom::quasi_steady(p.data(), in);
+        r[static_cast<std::size_t>(k)] = coefficients(k, static_cast<Eigen::Index>(c)) - rom::quasi_steady(p.data(), in);
       }
       s.r[c] = base::lowpass(r, run.reader->run().time_step, o.cutoff_hz);
     }

@@ -39,7 +39,7 @@ struct LibraryOptions {
   double yaw_scale = 0.15;   ///< [rad]: about the apparent-yaw step of 4 m/s of crosswind at 20 m/s
   double nugget = 0.05;
   double reach = 1.0;
-  double cutoff_hz = 5.0;    ///< zero-phase low-pass of the remainders before tabulation [Hz]
+  double cutoff_hz = 10.0;   ///< zero-phase low-pass of the remainders before tabulation [Hz]
 };
 
 struct TrainOptions {
