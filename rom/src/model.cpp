@@ -1,6 +1,7 @@
 #include "overtake/rom/model.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "overtake/base/error.hpp"
@@ -90,7 +91,13 @@ base::AeroCoefficients Model::step(std::size_t car, const base::CarFeatures& f, 
     const auto ii = static_cast<Eigen::Index>(i);
     c[i] = row_eval(m.coefficient_map, ii) + (ii < state.remainder.size() ? state.remainder(ii) : 0.0);
   }
-  if (f.has_partner) m.library.add_to(in.x_over_L, in.lateral_gap, in.apparent_yaw, c);
+  if (f.has_partner && !m.library.empty()) {
+    if (std::isnan(state.start_gap)) {
+      state.start_gap = f.lateral_gap;
+      state.start_yaw = f.apparent_yaw;
+    }
+    m.library.add_to(in.x_over_L, state.start_gap, state.start_yaw, c);
+  }
   for (Eigen::Index i = 0; i < state.field_amplitudes.size(); ++i) state.field_amplitudes(i) = row_eval(m.field_amplitude_map, i);
   for (Eigen::Index i = 0; i < state.surface_amplitudes.size(); ++i)
     state.surface_amplitudes(i) = row_eval(m.surface_amplitude_map, i);

@@ -58,10 +58,14 @@ void write_library(h5::Group& car, const RemainderLibrary& l) {
   g.set_attribute("nugget", l.nugget);
   g.set_attribute("reach", l.reach);
   g.set_attribute("cutoff_hz", l.cutoff_hz);
-  g.set_attribute("form", std::string("rom/include/overtake/rom/remainder_library.hpp: inverse-distance blend over (gap, apparent yaw) at X/L"));
+  g.set_attribute("form", std::string("rom/include/overtake/rom/remainder_library.hpp: inverse-distance blend over the runs' start (gap, apparent yaw) at X/L"));
   g.write_strings("runs", l.runs);
-  g.write("gap", l.gap, "m");
-  g.write("yaw", l.yaw, "rad");
+  write_vector(g, "gap0", l.gap0, "m");
+  write_vector(g, "yaw0", l.yaw0, "rad");
+  if (l.reach_scores.size() > 0) {
+    g.write("reach_scores", l.reach_scores);
+    g.set_attribute("columns", std::vector<std::string>{"reach", "leave_one_run_out_error"}, "reach_scores");
+  }
   g.write("covered", l.covered);
   g.write("values", l.values);
   g.set_attribute("rows", std::string("6 per run: C_D, C_S, C_L, C_Mx, C_My, C_Mz remainders"), "values");
@@ -87,12 +91,16 @@ RemainderLibrary read_library(const h5::Group& car) {
   positive(l.gap_scale, "gap_scale");
   positive(l.yaw_scale, "yaw_scale");
   positive(l.nugget, "nugget");
-  positive(l.reach, "reach");
+  if (!(l.reach >= 0.0) || !std::isfinite(l.reach))
+    throw base::FileError(g.file(), "'" + g.path() + "' attribute 'reach' must be >= 0 (corrupt model file?)");
   if (l.points < 2 || l.runs.empty())
     throw base::FileError(g.file(), "'" + g.path() + "' needs at least 2 points and 1 run (corrupt model file?)");
   const auto n = static_cast<Eigen::Index>(l.runs.size());
-  l.gap = read_checked(g, "gap", n, l.points);
-  l.yaw = read_checked(g, "yaw", n, l.points);
+  l.gap0 = read_vector(g, "gap0", n);
+  l.yaw0 = read_vector(g, "yaw0", n);
+  if (!l.gap0.allFinite() || !l.yaw0.allFinite())
+    throw base::FileError(g.file(), "'" + g.path() + "/gap0' or 'yaw0' holds non-finite values (corrupt model file?)");
+  if (g.exists("reach_scores")) l.reach_scores = read_checked(g, "reach_scores", -1, 2);
   l.covered = read_checked(g, "covered", n, l.points);
   l.values = read_checked(g, "values", 6 * n, l.points);
   return l;

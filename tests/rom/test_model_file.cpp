@@ -121,9 +121,8 @@ TEST(ModelFile, StepAllocatesNothing) {
   l.dx = 0.01;
   l.points = 801;
   l.runs = {"a", "b"};
-  l.gap = Eigen::MatrixXd::Constant(2, l.points, 1.0);
-  l.gap.row(1).setConstant(1.5);
-  l.yaw = Eigen::MatrixXd::Constant(2, l.points, 0.4);
+  l.gap0 = Eigen::Vector2d(1.0, 1.5);
+  l.yaw0 = Eigen::Vector2d(0.4, 0.4);
   l.covered = Eigen::MatrixXd::Ones(2, l.points);
   l.values = Eigen::MatrixXd::Random(12, l.points);
   RomState s = m.make_state(1);

@@ -14,18 +14,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Two runs at gaps 0.5 and 1.5 m, the same apparent yaw 0.3 rad, over X/L -1..1 (21 points);
-// run i's remainder of coefficient c is (i + 1) (c + 1) everywhere, run 1 covers X/L >= 0 only.
+// Two runs started at gaps 0.5 and 1.5 m and the same apparent yaw 0.3 rad, over X/L -1..1 (21
+// points); run i's remainder of coefficient c is (i + 1) (c + 1) everywhere, run 1 covers X/L >= 0 only.
 RemainderLibrary two_runs() {
   RemainderLibrary l;
   l.x0 = -1.0;
   l.dx = 0.1;
   l.points = 21;
   l.runs = {"near", "far"};
-  l.gap = Eigen::MatrixXd(2, l.points);
-  l.gap.row(0).setConstant(0.5);
-  l.gap.row(1).setConstant(1.5);
-  l.yaw = Eigen::MatrixXd::Constant(2, l.points, 0.3);
+  l.gap0 = Eigen::Vector2d(0.5, 1.5);
+  l.yaw0 = Eigen::Vector2d(0.3, 0.3);
   l.covered = Eigen::MatrixXd::Ones(2, l.points);
   l.covered.row(1).head(10).setZero();
   l.values = Eigen::MatrixXd(12, l.points);
@@ -60,6 +58,11 @@ TEST(RemainderLibrary, ExactOnARunBlendedBetweenFadingAway) {
   for (Eigen::Index k = 0; k < ramp.points; ++k) ramp.values(0, k) = static_cast<double>(k);
   ramp.covered.row(1).setZero();
   EXPECT_NEAR(at(ramp, -1.0 + 0.1 * 3.25, 0.5, 0.3)[0], 3.25, 1e-12);
+  // Reach 0: the training scenarios themselves, nothing between them.
+  RemainderLibrary own = two_runs();
+  own.reach = 0.0;
+  EXPECT_GT(at(own, 0.5, 1.5, 0.3)[0], 1.99);
+  EXPECT_EQ(at(own, 0.5, 1.0, 0.3)[0], 0.0);
 }
 
 TEST(RemainderLibrary, InTheModelFileAndItsStep) {
@@ -94,8 +97,8 @@ TEST(RemainderLibrary, InTheModelFileAndItsStep) {
   EXPECT_EQ(l.values, car.library.values);
   EXPECT_EQ(l.covered, car.library.covered);
 
-  // The step adds the library to the (zero) map for a car with a partner (that it allocates nothing
-  // is ModelFile.StepAllocatesNothing's).
+  // The step adds the library to the (zero) map for a car with a partner, keyed on the state of the
+  // study's first step (that it allocates nothing is ModelFile.StepAllocatesNothing's).
   base::CarFeatures f;
   f.has_partner = true;
   f.x_over_L = 0.5;
@@ -105,6 +108,8 @@ TEST(RemainderLibrary, InTheModelFileAndItsStep) {
   RomState s = back.make_state(0);
   const base::AeroCoefficients c = back.step(0, f, s);
   EXPECT_NEAR(c.side, 2.0, 3e-3);
+  f.lateral_gap = 1.5;  // the cars drift apart: the key stays the start
+  EXPECT_EQ(back.step(0, f, s).side, c.side);
   f.has_partner = false;
   EXPECT_EQ(back.step(0, f, s).side, 0.0);
 

@@ -182,34 +182,34 @@ Eigen::MatrixXd fit_map(const std::vector<rom::QuasiSteadyInputs>& in, const Eig
 }
 
 // The remainder library (rom/remainder_library.hpp) of one car slot from the runs `which`: each
-// run's remainder C - Q(f) (start-up included), low-passed, resampled over X/L with the run's own
-// gap and apparent yaw.
-// Forced-motion runs are left out (their remainder holds the response to a motion no other scenario
-// has), and so are runs without a partner or whose X/L does not move monotonically.
+// run's remainder C - Q(f) (start-up included), low-passed, resampled over X/L, keyed on the run's
+// start. Forced-motion runs are left out (their remainder holds the response to a motion no other
+// scenario has), and so are runs without a partner or whose X/L does not move monotonically. The
+// reach is chosen by leave-one-run-out among o.reach and the candidates below.
 rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vector<std::size_t>& which, std::size_t car,
                                     const Eigen::MatrixXd& map, const LibraryOptions& o, std::vector<std::string>& warnings) {
   struct Series {
     std::string scenario;
-    std::vector<double> x, gap, yaw;
-    std::array<std::vector<double>, 6> r;
+    double dt = 0.0;
+    std::vector<double> x;
+    Eigen::MatrixXd features, coefficients;  // rows in time order
+    std::array<std::vector<double>, 6> r;    // remainders, in increasing X/L
   };
   std::vector<Series> kept;
   for (std::size_t ri : which) {
     const Run& run = runs[ri];
     const CarRun& cr = run.cars[car];
     const Eigen::Index n0 = cr.startup_features.rows(), n = n0 + cr.features.rows();
-    Eigen::MatrixXd features(n, cr.features.cols()), coefficients(n, cr.coefficients.cols());
-    features << cr.startup_features, cr.features;
-    coefficients << cr.startup_coefficients, cr.coefficients;
-    if (run.reader->run().coupling == "forced" || n < 2) continue;
-    if (features.col(base::kHasPartner).minCoeff() < 0.5) continue;
     Series s;
+    s.features.resize(n, cr.features.cols());
+    s.coefficients.resize(n, cr.coefficients.cols());
+    s.features << cr.startup_features, cr.features;
+    s.coefficients << cr.startup_coefficients, cr.coefficients;
+    if (run.reader->run().coupling == "forced" || n < 2) continue;
+    if (s.features.col(base::kHasPartner).minCoeff() < 0.5) continue;
     s.scenario = run.scenario;
-    for (Eigen::Index k = 0; k < n; ++k) {
-      s.x.push_back(features(k, base::kXOverL));
-      s.gap.push_back(features(k, base::kLateralGap));
-      s.yaw.push_back(features(k, base::kApparentYaw));
-    }
+    s.dt = run.reader->run().time_step;
+    for (Eigen::Index k = 0; k < n; ++k) s.x.push_back(s.features(k, base::kXOverL));
     const bool rising = s.x.back() > s.x.front();
     bool monotone = std::abs(s.x.back() - s.x.front()) > 0.1;
     for (Eigen::Index k = 1; k < n && monotone; ++k) {
@@ -225,19 +225,15 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
       const Eigen::RowVectorXd p = map.row(static_cast<Eigen::Index>(c));
       std::vector<double> r(static_cast<std::size_t>(n));
       for (Eigen::Index k = 0; k < n; ++k) {
-        const Eigen::RowVectorXd row = features.row(k);
+        const Eigen::RowVectorXd row = s.features.row(k);
         const rom::QuasiSteadyInputs in =
             rom::quasi_steady_inputs(std::span<const double>(row.data(), static_cast<std::size_t>(row.size())));
-        r[static_cast<std::size_t>(k)] = coefficients(k, static_cast<Eigen::Index>(c)) - rom::quasi_steady(p.data(), in);
+        r[static_cast<std::size_t>(k)] = s.coefficients(k, static_cast<Eigen::Index>(c)) - rom::quasi_steady(p.data(), in);
       }
-      s.r[c] = base::lowpass(r, run.reader->run().time_step, o.cutoff_hz);
+      s.r[c] = base::lowpass(r, s.dt, o.cutoff_hz);
+      if (!rising) std::reverse(s.r[c].begin(), s.r[c].end());
     }
-    if (!rising) {
-      std::reverse(s.x.begin(), s.x.end());
-      std::reverse(s.gap.begin(), s.gap.end());
-      std::reverse(s.yaw.begin(), s.yaw.end());
-      for (auto& r : s.r) std::reverse(r.begin(), r.end());
-    }
+    if (!rising) std::reverse(s.x.begin(), s.x.end());
     kept.push_back(std::move(s));
   }
   rom::RemainderLibrary l;
@@ -253,23 +249,83 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
   l.gap_scale = o.gap_scale;
   l.yaw_scale = o.yaw_scale;
   l.nugget = o.nugget;
-  l.reach = o.reach;
+  l.reach = o.reach >= 0.0 ? o.reach : 0.0;
   l.cutoff_hz = o.cutoff_hz;
   const auto nr = static_cast<Eigen::Index>(kept.size());
-  l.gap = Eigen::MatrixXd::Zero(nr, l.points);
-  l.yaw = Eigen::MatrixXd::Zero(nr, l.points);
+  l.gap0.resize(nr);
+  l.yaw0.resize(nr);
   l.covered = Eigen::MatrixXd::Zero(nr, l.points);
   l.values = Eigen::MatrixXd::Zero(6 * nr, l.points);
   for (Eigen::Index i = 0; i < nr; ++i) {
     const Series& s = kept[static_cast<std::size_t>(i)];
     l.runs.push_back(s.scenario);
+    l.gap0(i) = s.features(0, base::kLateralGap);
+    l.yaw0(i) = s.features(0, base::kApparentYaw);
     for (Eigen::Index k = 0; k < l.points; ++k) {
       const double x = l.x0 + static_cast<double>(k) * l.dx;
       if (x < s.x.front() || x > s.x.back()) continue;
       l.covered(i, k) = 1.0;
-      l.gap(i, k) = base::interpolate(s.x, s.gap, x);
-      l.yaw(i, k) = base::interpolate(s.x, s.yaw, x);
       for (Eigen::Index c = 0; c < 6; ++c) l.values(6 * i + c, k) = base::interpolate(s.x, s.r[static_cast<std::size_t>(c)], x);
+    }
+  }
+  if (nr < 2 || o.reach >= 0.0) return l;
+
+  // Leave one run out: how well do its neighbours' remainders, at each reach, predict its loads
+  // (the map plus the blend, along its own features)? Scored as the verification scores: RMS over
+  // the range of C_D, C_S and C_Mz for -2 <= X/L <= 2 after a 3 Hz low-pass, mean over the runs.
+  const std::array<double, 6> candidates{0.0, 0.25, 0.5, 1.0, 2.0, 4.0};
+  l.reach_scores.resize(static_cast<Eigen::Index>(candidates.size()), 2);
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t ci = 0; ci < candidates.size(); ++ci) {
+    double total = 0.0;
+    int scored = 0;
+    for (Eigen::Index i = 0; i < nr; ++i) {
+      const Series& s = kept[static_cast<std::size_t>(i)];
+      rom::RemainderLibrary without = l;
+      without.covered.row(i).setZero();
+      without.reach = candidates[ci];
+      const Eigen::Index n = s.features.rows();
+      std::array<std::vector<double>, 3> pred, truth;
+      for (Eigen::Index k = 0; k < n; ++k) {
+        const Eigen::RowVectorXd row = s.features.row(k);
+        const rom::QuasiSteadyInputs in =
+            rom::quasi_steady_inputs(std::span<const double>(row.data(), static_cast<std::size_t>(row.size())));
+        std::array<double, 6> c{};
+        for (Eigen::Index j = 0; j < 6; ++j) {
+          const Eigen::RowVectorXd p = map.row(j);
+          c[static_cast<std::size_t>(j)] = rom::quasi_steady(p.data(), in);
+        }
+        without.add_to(in.x_over_L, l.gap0(i), l.yaw0(i), c);
+        const std::array<Eigen::Index, 3> cols{0, 1, 5};
+        for (std::size_t q = 0; q < 3; ++q) {
+          pred[q].push_back(c[static_cast<std::size_t>(cols[q])]);
+          truth[q].push_back(s.coefficients(k, cols[q]));
+        }
+      }
+      for (std::size_t q = 0; q < 3; ++q) {
+        const std::vector<double> a = base::lowpass(pred[q], s.dt, 3.0), b = base::lowpass(truth[q], s.dt, 3.0);
+        double sq = 0.0, bmin = std::numeric_limits<double>::infinity(), bmax = -bmin;
+        int m = 0;
+        for (Eigen::Index k = 0; k < n; ++k) {
+          if (std::abs(s.features(k, base::kXOverL)) > 2.0) continue;
+          const auto kk = static_cast<std::size_t>(k);
+          sq += (a[kk] - b[kk]) * (a[kk] - b[kk]);
+          bmin = std::min(bmin, b[kk]);
+          bmax = std::max(bmax, b[kk]);
+          ++m;
+        }
+        if (m > 1 && bmax > bmin) {
+          total += std::sqrt(sq / m) / (bmax - bmin);
+          ++scored;
+        }
+      }
+    }
+    const double score = scored > 0 ? total / scored : std::numeric_limits<double>::infinity();
+    l.reach_scores(static_cast<Eigen::Index>(ci), 0) = candidates[ci];
+    l.reach_scores(static_cast<Eigen::Index>(ci), 1) = score;
+    if (score < best - 1e-12) {
+      best = score;
+      l.reach = candidates[ci];
     }
   }
   return l;
@@ -470,7 +526,8 @@ std::string settings_yaml(const TrainOptions& o, const std::vector<Run>& runs) {
     << "  remainder: " << remainder_name(o.remainder) << "\n";
   if (o.remainder == RemainderModel::library)
     y << "  library: {dx: " << o.library.dx << ", gap_scale: " << o.library.gap_scale << ", yaw_scale: " << o.library.yaw_scale
-      << ", nugget: " << o.library.nugget << ", reach: " << o.library.reach << ", cutoff_hz: " << o.library.cutoff_hz
+      << ", nugget: " << o.library.nugget << ", reach: "
+      << (o.library.reach >= 0.0 ? std::to_string(o.library.reach) : std::string("leave-one-run-out")) << ", cutoff_hz: " << o.library.cutoff_hz
       << ", forced_runs: map only}\n";
   if (o.remainder == RemainderModel::dmdc)
     y << "  dmdc: {state: coefficient remainder (6), inputs: [own_lateral_velocity/apparent_speed, partner_lateral_velocity/apparent_speed],"
@@ -556,7 +613,22 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
     for (const rom::CarModel& m : final_model.model.cars)
       md << "- " << m.name << ": remainder library of " << m.library.runs.size() << " runs over X/L " << fixed(m.library.x0, 2)
          << " to " << fixed(m.library.x0 + static_cast<double>(m.library.points - 1) * m.library.dx, 2) << " (" << m.library.points
-         << " points), low-passed at " << fixed(m.library.cutoff_hz, 1) << " Hz; forced-motion runs teach the map only\n";
+         << " points), low-passed at " << fixed(m.library.cutoff_hz, 1) << " Hz; forced-motion runs teach the map only; reach R = "
+         << fixed(m.library.reach, 2) << "\n";
+  if (o.remainder == RemainderModel::library) {
+    md << "\nLeave-one-run-out choice of the reach (mean RMS error / range of C_D, C_S, C_Mz over -2 <= X/L <= 2 after a 3 Hz "
+          "low-pass, each run predicted from the others; R = 0: the training scenarios only, the map alone elsewhere):\n\n| car |";
+    const rom::CarModel& first = final_model.model.cars.front();
+    for (Eigen::Index i = 0; i < first.library.reach_scores.rows(); ++i) md << " R = " << fixed(first.library.reach_scores(i, 0), 2) << " |";
+    md << "\n|---|";
+    for (Eigen::Index i = 0; i < first.library.reach_scores.rows(); ++i) md << "---|";
+    md << "\n";
+    for (const rom::CarModel& m : final_model.model.cars) {
+      md << "| " << m.name << " |";
+      for (Eigen::Index i = 0; i < m.library.reach_scores.rows(); ++i) md << " " << fixed(m.library.reach_scores(i, 1), 4) << " |";
+      md << "\n";
+    }
+  }
   for (const rom::CarModel& m : final_model.model.cars) {
     if (o.remainder != RemainderModel::dmdc) break;
     double largest = 0.0;

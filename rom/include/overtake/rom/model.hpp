@@ -89,6 +89,10 @@ struct RomState {
   Eigen::VectorXd input;      ///< u_k [kControlInputs]
   Eigen::VectorXd field_amplitudes;    ///< a_k of the flow field POD
   Eigen::VectorXd surface_amplitudes;  ///< a_k of the surface-pressure POD
+  /// The study's start (lateral gap [m], apparent yaw [rad] at its first step with a partner): the
+  /// remainder library's key. NaN until then.
+  double start_gap = std::numeric_limits<double>::quiet_NaN();
+  double start_yaw = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct Model {

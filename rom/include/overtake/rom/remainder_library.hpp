@@ -4,19 +4,21 @@
 //
 // Why: the interaction loads of two cars passing in a crosswind carry features the smooth map cannot
 // make (a wake vortex meeting car 2 at X/L = -1.3, a second side-force dip), and they move with the
-// lateral gap and the apparent yaw angle in a way no low-order formula captures. The full-order
-// runs hold them; a library interpolates them. At X/L = x, for every run i that covers x:
+// scenario in a way no low-order formula captures. The full-order runs hold them; the library
+// interpolates them over the scenarios, a parametric ROM in the sense of Amsallem & Farhat (2008)
+// with the run's start (lateral gap g0, apparent yaw beta0 of each car) as its parameters. At X/L = x,
+// for every run i that passed x:
 //
-//   d_i^2 = ((g - g_i(x)) / s_g)^2 + ((beta - beta_i(x)) / s_beta)^2          (scaled distance)
+//   d_i^2 = ((g0 - g0_i) / s_g)^2 + ((beta0 - beta0_i) / s_beta)^2           (scaled distance)
 //   w_i   = 1 / (d_i^2 + e^2)                                                (inverse distance)
 //   r(x)  = exp(-d_min^2 / (2 R^2)) * sum_i w_i r_i(x) / sum_i w_i
 //
-// with g_i(x), beta_i(x) run i's own lateral gap and apparent yaw at x, s_g and s_beta the spacing
-// of the campaign (one step between runs is d = 1), e a small nugget (the blend is near-exact on a
-// training run, smooth between runs) and R the reach: far from every run the remainder fades to
-// zero and the map alone remains. Inverse-distance (Shepard) weights interpolate the runs
-// themselves; between them they blend, which is only as good as the runs' features are coherent
-// over the parameters (measured: docs/rom.md, leave-one-out). Car pairs only (has_partner).
+// with s_g and s_beta the campaign's spacing (one step between runs is d = 1), e a small nugget and
+// R the reach: far from every run the remainder fades and the map alone remains; R = 0 keeps the
+// library to the training scenarios themselves. Keyed on the start, not on the current state, so
+// that a rerun of a training scenario finds its own run at d = 0 however its motion differs. The
+// trainer picks R by leave-one-run-out (how far the runs' features carry over to their
+// neighbours); measured: docs/rom.md. Car pairs only (has_partner).
 #pragma once
 
 #include <Eigen/Core>
@@ -34,17 +36,21 @@ struct RemainderLibrary {
   double gap_scale = 0.5;   ///< s_g [m]
   double yaw_scale = 0.15;  ///< s_beta [rad]
   double nugget = 0.05;     ///< e [-]
-  double reach = 1.0;       ///< R [-]
+  double reach = 1.0;       ///< R [-] (0: the training scenarios only)
   double cutoff_hz = 5.0;   ///< low-pass of the remainders before they were tabulated [Hz]
-  std::vector<std::string> runs;  ///< scenario of each row block
-  Eigen::MatrixXd gap;       ///< [runs, points] g_i(x) [m]
-  Eigen::MatrixXd yaw;       ///< [runs, points] beta_i(x) [rad]
+  std::vector<std::string> runs;  ///< scenario of each run
+  Eigen::VectorXd gap0;      ///< [runs] g0_i: the run's lateral gap at its first step [m]
+  Eigen::VectorXd yaw0;      ///< [runs] beta0_i: its apparent yaw at its first step [rad]
   Eigen::MatrixXd covered;   ///< [runs, points] 1 where run i passed x, else 0
   Eigen::MatrixXd values;    ///< [6 runs, points]: row 6 i + c is coefficient c of run i
+  /// Leave-one-run-out score of each reach tried by the trainer: [candidates, 2] (R, mean RMS error
+  /// over the range of C_D, C_S and C_Mz for -2 <= X/L <= 2 after a 3 Hz low-pass); may be empty.
+  Eigen::MatrixXd reach_scores;
 
   bool empty() const { return runs.empty(); }
-  /// Adds the blended remainder at (x_over_L, gap, apparent_yaw) to c[0..5]. Allocates nothing.
-  void add_to(double x_over_L, double lateral_gap, double apparent_yaw, std::array<double, 6>& c) const;
+  /// Adds the blended remainder at X/L for a study that started at (gap0, yaw0) to c[0..5].
+  /// Allocates nothing.
+  void add_to(double x_over_L, double gap0, double yaw0, std::array<double, 6>& c) const;
 };
 
 }  // namespace overtake::rom

@@ -38,7 +38,7 @@ struct LibraryOptions {
   double gap_scale = 0.5;    ///< [m]: the campaign's spacing step
   double yaw_scale = 0.15;   ///< [rad]: about the apparent-yaw step of 4 m/s of crosswind at 20 m/s
   double nugget = 0.05;
-  double reach = 1.0;
+  double reach = -1.0;       ///< R [-]; < 0: chosen by leave-one-run-out among 0, 0.25, 0.5, 1, 2, 4
   double cutoff_hz = 10.0;   ///< zero-phase low-pass of the remainders before tabulation [Hz]
 };
 
