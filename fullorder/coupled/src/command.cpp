@@ -65,7 +65,17 @@ base::Command add_fom_command(CLI::App& parent) {
                 }
                 if (status == "complete") {
                   std::printf("%s: nothing to resume, the run is complete\ndataset: %s\n", sc.name.c_str(), dataset.c_str());
-                  if (!compare->empty()) print_comparison(dataset, *compare);
+                  if (!compare->empty()) {
+                    print_comparison(dataset, *compare);
+                    if (sc.output.plots) {
+                      std::vector<double> y0;
+                      for (const auto& car : sc.overtaking.cars) y0.push_back(car.y);
+                      write_run_plots(sc.name, base::to_string(sc.overtaking.coupling), sc.cfd.grid, plot_series(dataset, y0), *compare,
+                                      sc.output.directory);
+                      std::printf("plots (with %s overlaid): %s, %s\n", compare->c_str(), (sc.output.directory / "forces_vs_XL.png").c_str(),
+                                  (sc.output.directory / "motion.png").c_str());
+                    }
+                  }
                   return 0;
                 }
               }

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
+#include "overtake/base/conventions.hpp"
 #include "overtake/base/error.hpp"
+#include "overtake/base/plot.hpp"
 #include "overtake/base/signal.hpp"
 #include "overtake/base/snapshots.hpp"
 
@@ -35,6 +38,53 @@ std::vector<CarSeries> read_car_series(const std::filesystem::path& dataset, con
     out.push_back(std::move(s));
   }
   return out;
+}
+
+std::vector<CarSeries> plot_series(const std::filesystem::path& dataset, const std::vector<double>& initial_y) {
+  std::vector<CarSeries> out;
+  for (const CarSeries& s : read_car_series(dataset, initial_y)) {
+    CarSeries v;
+    v.car = s.car;
+    for (std::size_t k = 0; k < s.t.size(); ++k) {
+      if (s.t[k] < base::kLoadRampSeconds) continue;
+      v.t.push_back(s.t[k]);
+      v.xl.push_back(s.xl[k]);
+      v.drag.push_back(s.drag[k]);
+      v.side.push_back(s.side[k]);
+      v.yaw_moment.push_back(s.yaw_moment[k]);
+      v.yaw.push_back(s.yaw[k] * 180.0 / std::numbers::pi);
+      v.lateral.push_back(s.lateral[k]);
+    }
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+void write_run_plots(const std::string& name, const std::string& coupling, const std::string& grid, const std::vector<CarSeries>& own,
+                     const std::filesystem::path& compare, const std::filesystem::path& out) {
+  base::Figure forces;
+  forces.title = name + ": aerodynamic loads (" + coupling + ", " + grid + " grid)";
+  base::Panel& pd = forces.add_panel("X/L [-]", "drag [N]");
+  base::Panel& ps = forces.add_panel("X/L [-]", "side force Fy [N]");
+  base::Panel& pm = forces.add_panel("X/L [-]", "yaw moment Mz [N m]");
+  base::Figure motion;
+  motion.title = name + ": motion";
+  base::Panel& py = motion.add_panel("t [s]", "yaw angle [deg]");
+  base::Panel& pl = motion.add_panel("t [s]", "lateral displacement [m]");
+  auto add = [&](const CarSeries& c, const std::string& label, bool dashed) {
+    pd.add_line(label, c.xl, c.drag, dashed);
+    ps.add_line(label, c.xl, c.side, dashed);
+    pm.add_line(label, c.xl, c.yaw_moment, dashed);
+    py.add_line(label, c.t, c.yaw, dashed);
+    pl.add_line(label, c.t, c.lateral, dashed);
+  };
+  for (const CarSeries& c : own) add(c, c.car, false);
+  if (!compare.empty()) {
+    const std::string other = base::SnapshotReader(compare).run().coupling;
+    for (const CarSeries& c : plot_series(compare)) add(c, c.car + " (" + other + ", " + compare.filename().string() + ")", true);
+  }
+  base::write_png(forces, out / "forces_vs_XL.png");
+  base::write_png(motion, out / "motion.png");
 }
 
 std::vector<CarDifference> compare_runs(const std::filesystem::path& a, const std::filesystem::path& b, const CompareOptions& o) {

@@ -479,46 +479,9 @@ CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& contr
   if (!summary.diverged && !summary.interrupted) folder.remove();
 
   if (sc.output.plots && !cars.front().t.empty()) {
-    base::Figure forces;
-    forces.title = sc.name + ": aerodynamic loads (" + base::to_string(ot.coupling) + ", " + sc.cfd.grid + " grid)";
-    base::Panel& pd = forces.add_panel("X/L [-]", "drag [N]");
-    base::Panel& ps = forces.add_panel("X/L [-]", "side force Fy [N]");
-    base::Panel& pm = forces.add_panel("X/L [-]", "yaw moment Mz [N m]");
-    base::Figure motion;
-    motion.title = sc.name + ": motion";
-    base::Panel& py = motion.add_panel("t [s]", "yaw angle [deg]");
-    base::Panel& pl = motion.add_panel("t [s]", "lateral displacement [m]");
-    for (const Car& c : cars) {
-      pd.add_line(c.options->name, c.xl, c.drag);
-      ps.add_line(c.options->name, c.xl, c.side);
-      pm.add_line(c.options->name, c.xl, c.yaw_moment);
-      py.add_line(c.options->name, c.t, c.yaw);
-      pl.add_line(c.options->name, c.t, c.lateral);
-    }
-    if (!control.compare.empty()) {
-      const std::string other = base::SnapshotReader(control.compare).run().coupling;
-      for (const CarSeries& s : read_car_series(control.compare)) {
-        CarSeries v;  // after the start-up, as this run's lines
-        for (std::size_t k = 0; k < s.t.size(); ++k) {
-          if (s.t[k] < kStartupRamp) continue;
-          v.t.push_back(s.t[k]);
-          v.xl.push_back(s.xl[k]);
-          v.drag.push_back(s.drag[k]);
-          v.side.push_back(s.side[k]);
-          v.yaw_moment.push_back(s.yaw_moment[k]);
-          v.yaw.push_back(s.yaw[k] * 180.0 / std::numbers::pi);  // degrees, as this run's line
-          v.lateral.push_back(s.lateral[k]);
-        }
-        const std::string label = s.car + " (" + other + ", " + control.compare.filename().string() + ")";
-        pd.add_line(label, v.xl, v.drag, true);
-        ps.add_line(label, v.xl, v.side, true);
-        pm.add_line(label, v.xl, v.yaw_moment, true);
-        py.add_line(label, v.t, v.yaw, true);
-        pl.add_line(label, v.t, v.lateral, true);
-      }
-    }
-    base::write_png(forces, out / "forces_vs_XL.png");
-    base::write_png(motion, out / "motion.png");
+    std::vector<CarSeries> own;
+    for (const Car& c : cars) own.push_back({c.options->name, c.t, c.xl, c.drag, c.side, c.yaw_moment, c.yaw, c.lateral});
+    write_run_plots(sc.name, base::to_string(ot.coupling), sc.cfd.grid, own, control.compare, out);
   }
   return summary;
 }

@@ -36,6 +36,16 @@ struct CarSeries {
 /// from the car's first recorded step when `initial_y` is empty.
 std::vector<CarSeries> read_car_series(const std::filesystem::path& dataset, const std::vector<double>& initial_y = {});
 
+/// The series of `dataset` as a run's plots show them: from the end of the start-up load ramp
+/// (base::kLoadRampSeconds) on, yaw in degrees, lateral displacement from `initial_y`.
+std::vector<CarSeries> plot_series(const std::filesystem::path& dataset, const std::vector<double>& initial_y = {});
+
+/// forces_vs_XL.png (drag, side force, yaw moment of every car against X/L) and motion.png (yaw
+/// angle and lateral displacement against time) into `out`, for the series `own` (as plot_series
+/// gives them) of run `name`; with `compare` (a dataset; may be empty) overlaid dashed.
+void write_run_plots(const std::string& name, const std::string& coupling, const std::string& grid, const std::vector<CarSeries>& own,
+                     const std::filesystem::path& compare, const std::filesystem::path& out);
+
 /// Steps 1-3: `a` is this run, `b` the other; cars matched by name (a car missing in `b` is an
 /// InputError naming the file).
 std::vector<CarDifference> compare_runs(const std::filesystem::path& a, const std::filesystem::path& b, const CompareOptions& options = {});
