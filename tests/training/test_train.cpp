@@ -162,5 +162,44 @@ TEST(Train, QuasiSteadyMapAloneAndStartUpInTheEnvelope) {
   EXPECT_NE(m.settings.find("remainder: none"), std::string::npos);
 }
 
+TEST(Train, RowsAfterTheCarsTouchAreLeftOut) {
+  const Campaign& c = campaign();
+  // A run whose cars overlap across (spacing -0.3 m): they touch once car 2 is within a car length.
+  SyntheticDatasetOptions so;
+  so.scenario = "touching";
+  so.crosswind_speed = 10.0;
+  so.lateral_spacing = -0.3;
+  so.time_step = 0.02;
+  so.snapshot_every_steps = 4;
+  so.nx = 16;
+  so.ny = 8;
+  so.n_stations = 24;
+  so.seed = 11;
+  so.coupling = "two-way";  // as a coupled run's, so that the remainder library takes it
+  std::vector<fs::path> datasets = c.datasets;
+  datasets.push_back(c.dir / "touching.h5");
+  make_synthetic_dataset(so, datasets.back());
+  TrainOptions o;
+  o.skip_start_seconds = 0.0;
+  o.cross_validation = false;
+  o.write_report = false;
+  const TrainResult r = train(datasets, c.dir / "touching_model.h5", o);
+  bool named = false;
+  for (const std::string& w : r.warnings) named = named || (w.find("'touching'") != std::string::npos && w.find("touch at t") != std::string::npos);
+  EXPECT_TRUE(named) << "no warning names the run whose cars touch";
+  // The touching run's rows stop before car 2 comes within a car length of car 1 (X/L = -1):
+  // the library's coverage of that run ends there.
+  const rom::Model m = rom::read_model(c.dir / "touching_model.h5");
+  const rom::RemainderLibrary& l = m.cars[0].library;
+  const auto it = std::find(l.runs.begin(), l.runs.end(), "touching");
+  ASSERT_NE(it, l.runs.end());
+  const auto i = static_cast<Eigen::Index>(it - l.runs.begin());
+  double last = -1e9;
+  for (Eigen::Index k = 0; k < l.points; ++k)
+    if (l.covered(i, k) > 0.5) last = l.x0 + static_cast<double>(k) * l.dx;
+  EXPECT_LT(last, -1.0 + 1e-9);
+  EXPECT_GT(last, -1.5);
+}
+
 }  // namespace
 }  // namespace overtake::training

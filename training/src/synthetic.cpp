@@ -76,7 +76,7 @@ SyntheticTruth make_synthetic_dataset(const SyntheticDatasetOptions& o, const st
 
   base::SnapshotRunInfo run;
   run.scenario = o.scenario;
-  run.coupling = "forced";
+  run.coupling = o.coupling;
   run.grid = "synthetic";
   run.grid_description = std::to_string(o.nx) + " x " + std::to_string(o.ny) + " box cells (closed forms, no grid)";
   run.time_step = o.time_step;

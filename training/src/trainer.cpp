@@ -43,7 +43,23 @@ struct Run {
   std::vector<double> time;
 };
 
-std::vector<Run> read_runs(const std::vector<std::filesystem::path>& paths, double skip_start_seconds) {
+// The first step at which two cars touch: footprints overlapping across (lateral gap <= 0) within
+// a car length of each other (|X/L| < 1). The full-order solver has no contact model, so nothing
+// after it is aerodynamics; the rows from it on are left out. n_steps when they never touch.
+std::int64_t first_contact(const base::SnapshotReader& r, std::int64_t n_steps) {
+  std::int64_t first = n_steps;
+  for (std::size_t c = 0; c < r.cars().size(); ++c) {
+    const Eigen::MatrixXd f = r.features(c);
+    for (Eigen::Index k = 0; k < std::min<Eigen::Index>(f.rows(), first); ++k)
+      if (f(k, base::kHasPartner) > 0.5 && f(k, base::kLateralGap) <= 0.0 && std::abs(f(k, base::kXOverL)) < 1.0) {
+        first = std::min<std::int64_t>(first, k);
+        break;
+      }
+  }
+  return first;
+}
+
+std::vector<Run> read_runs(const std::vector<std::filesystem::path>& paths, double skip_start_seconds, std::vector<std::string>& warnings) {
   std::vector<Run> runs;
   for (const auto& p : paths) {
     Run r;
@@ -51,6 +67,14 @@ std::vector<Run> read_runs(const std::vector<std::filesystem::path>& paths, doub
     r.reader = std::make_unique<base::SnapshotReader>(p);
     r.scenario = r.reader->run().scenario;
     r.time = r.reader->time();
+    const auto all_steps = static_cast<std::int64_t>(r.time.size());
+    const std::int64_t keep = first_contact(*r.reader, all_steps);
+    if (keep < all_steps) {
+      warnings.push_back("run '" + r.scenario + "' (" + p.string() + "): the cars touch at t = " +
+                         std::to_string(r.time[static_cast<std::size_t>(keep)]) + " s; its " + std::to_string(all_steps - keep) +
+                         " steps from there on are left out (the full-order solver has no contact model)");
+      r.time.resize(static_cast<std::size_t>(keep));
+    }
     // Leave out the start-up: the rows with t <= skip_start_seconds and their snapshots.
     std::int64_t skip = 0;
     while (skip < static_cast<std::int64_t>(r.time.size()) && r.time[static_cast<std::size_t>(skip)] <= skip_start_seconds + 1e-12) ++skip;
@@ -61,11 +85,12 @@ std::vector<Run> read_runs(const std::vector<std::filesystem::path>& paths, doub
     for (std::size_t c = 0; c < r.reader->cars().size(); ++c) {
       CarRun cr;
       const Eigen::MatrixXd f = r.reader->features(c), co = r.reader->coefficients(c);
-      cr.features = f.bottomRows(f.rows() - skip);
+      cr.features = f.middleRows(skip, keep - skip);
       cr.startup_features = f.topRows(skip);
       cr.startup_coefficients = co.topRows(skip);
-      cr.coefficients = co.bottomRows(co.rows() - skip);
+      cr.coefficients = co.middleRows(skip, keep - skip);
       for (std::int64_t step : r.reader->snapshot_steps(c)) {
+        if (step > keep) break;
         if (step <= skip) {
           ++cr.snapshot_offset;
           continue;
@@ -679,7 +704,8 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
   if (datasets.empty()) throw base::InputError("", "datasets", "no dataset given");
   if (o.cross_validation && datasets.size() < 2)
     throw base::InputError(datasets.front().string(), "datasets", "cross-validation needs at least 2 datasets (or --no-cross-validation)");
-  std::vector<Run> runs = read_runs(datasets, o.skip_start_seconds);
+  std::vector<std::string> read_warnings;
+  std::vector<Run> runs = read_runs(datasets, o.skip_start_seconds, read_warnings);
   const double pressure_scale = 1.0 / (runs.front().reader->run().density * o.reference_speed);
   const std::size_t n_cars = runs.front().cars.size();
 
@@ -713,7 +739,8 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
     const auto bytes = std::filesystem::file_size(r.path);
     final_model.model.sources.push_back({std::filesystem::absolute(r.path).string(), r.scenario, rom::fnv1a64_file(r.path), bytes});
   }
-  result.warnings = final_model.warnings;
+  result.warnings = read_warnings;
+  result.warnings.insert(result.warnings.end(), final_model.warnings.begin(), final_model.warnings.end());
   rom::write_model(final_model.model, model_path);
   rom::write_modes(final_model.modes, result.modes_path, final_model.model.settings);
   result.model = final_model.model;

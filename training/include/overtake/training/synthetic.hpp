@@ -37,6 +37,9 @@ struct SyntheticDatasetOptions {
   double coefficient_noise = 0.0;  ///< std of white noise added to every coefficient
   double field_noise = 0.0;        ///< std of white noise added to u, v [m/s] and p / q
   std::uint32_t seed = 1;
+  /// The coupling mode the dataset records. The motion is prescribed either way; "forced" (the
+  /// default) says so, and the trainer keeps such runs out of its remainder library.
+  std::string coupling = "forced";
 };
 
 /// The closed forms a dataset was made from.
