@@ -1,6 +1,6 @@
-// bench_runtime: the ROM runtime on a model trained from synthetic datasets at the 1 ms exchange
-// step (the default model is not shipped yet, issue #7; the cost per step does not depend on the
-// model's coefficients). Counters (issue #7 targets):
+// bench_runtime: the ROM runtime on the shipped default model (data/rom/default.h5: quasi-steady
+// maps and the remainder library of its training campaign), or, when that file is absent, on a
+// model trained here from synthetic datasets at the 1 ms exchange step. Counters (issue #7 targets):
 //   realtime_factor  one 10 s two-car study at 1 ms steps, simulated / wall time of the steps (>= 100)
 //   scenarios_per_s  a sweep of five-second two-car scenarios on 2 threads, construction included
 //                    (>= 16.7, i.e. 1000 scenarios in 60 s)
@@ -30,6 +30,12 @@ fs::path bench_dir() { return fs::temp_directory_path() / ("overtake_bench_runti
 const rom::Model& model() {
   static const rom::Model m = [] {
     fs::create_directories(bench_dir());
+    const fs::path shipped = fs::path(OVERTAKE_SOURCE_DIR) / "data/rom/default.h5";
+    if (fs::exists(shipped)) {
+      std::fprintf(stderr, "bench_runtime: model %s\n", shipped.c_str());
+      return runtime::load_model(shipped);
+    }
+    std::fprintf(stderr, "bench_runtime: %s absent, a model trained on synthetic datasets\n", shipped.c_str());
     std::vector<fs::path> datasets;
     int i = 0;
     for (const auto& [wind, spacing] : {std::pair{6.0, 0.8}, std::pair{14.0, 1.4}}) {
