@@ -98,9 +98,11 @@ base::AeroCoefficients Model::step(std::size_t car, const base::CarFeatures& f, 
     }
     m.library.add_to(in.x_over_L, state.start_gap, state.start_yaw, c);
   }
-  for (Eigen::Index i = 0; i < state.field_amplitudes.size(); ++i) state.field_amplitudes(i) = row_eval(m.field_amplitude_map, i);
-  for (Eigen::Index i = 0; i < state.surface_amplitudes.size(); ++i)
-    state.surface_amplitudes(i) = row_eval(m.surface_amplitude_map, i);
+  if (state.amplitudes) {
+    for (Eigen::Index i = 0; i < state.field_amplitudes.size(); ++i) state.field_amplitudes(i) = row_eval(m.field_amplitude_map, i);
+    for (Eigen::Index i = 0; i < state.surface_amplitudes.size(); ++i)
+      state.surface_amplitudes(i) = row_eval(m.surface_amplitude_map, i);
+  }
   // Advance the unsteady remainder: r_{k+1} = A r_k + B u_k.
   if (m.A.size() > 0) {
     const auto u = control_inputs(f);

@@ -133,6 +133,7 @@ RomStudy::RomStudy(const base::Scenario& scenario, const rom::Model& model, cons
     Car& c = cars_[i];
     c.options = &scenario_.overtaking.cars[i];
     c.rom = model_.make_state(i);
+    c.rom.amplitudes = false;  // the study needs the loads only
     moved_[i].body = c.options->body;
     seen_[i].body = c.options->body;
     if (simulate) {

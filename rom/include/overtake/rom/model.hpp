@@ -89,6 +89,9 @@ struct RomState {
   Eigen::VectorXd input;      ///< u_k [kControlInputs]
   Eigen::VectorXd field_amplitudes;    ///< a_k of the flow field POD
   Eigen::VectorXd surface_amplitudes;  ///< a_k of the surface-pressure POD
+  /// Evaluate the POD amplitude maps every step (for a field or surface-pressure reconstruction).
+  /// A study that needs the loads alone turns this off: the maps cost 70 % of a step.
+  bool amplitudes = true;
   /// The study's start (lateral gap [m], apparent yaw [rad] at its first step with a partner): the
   /// remainder library's key. NaN until then.
   double start_gap = std::numeric_limits<double>::quiet_NaN();
