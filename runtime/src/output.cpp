@@ -149,11 +149,14 @@ RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, co
     base::Panel& pr = motion.add_panel("t [s]", "yaw rate [deg/s]");
     base::Panel& pl = motion.add_panel("t [s]", "lateral displacement [m]");
     const std::size_t xl_col = cols - 3;
+    // As the full-order run's plots, from the end of the start-up load ramp on (unless that is all there is).
+    const double from = study.series_row(rows - 1)[0] > 2.0 * base::kLoadRampSeconds ? base::kLoadRampSeconds : 0.0;
     for (std::size_t i = 0; i < study.car_count(); ++i) {
       const std::size_t c0 = study.car_column(i);
       std::vector<double> t, xl, drag, side, mz, yaw, rate, lat;
       for (long n = 0; n < rows; ++n) {
         const double* r = study.series_row(n);
+        if (r[0] < from) continue;
         t.push_back(r[0]);
         xl.push_back(r[xl_col]);
         drag.push_back(-r[c0 + 9]);
