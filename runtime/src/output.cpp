@@ -19,9 +19,8 @@ rom::Model load_model(const fs::path& path, const std::string& option) {
   if (!fs::exists(path, ec)) {
     std::string message = "the ROM file '" + path.string() + "' does not exist";
     if (path.lexically_normal() == fs::path(kDefaultModelPath).lexically_normal() || path.filename() == "default.h5")
-      message += ". The default model (" + std::string(kDefaultModelPath) +
-                 ") is not shipped yet: it needs a full-order campaign (issue #7). Train one with `overtake campaign` and "
-                 "`overtake train`, and pass it with --rom FILE";
+      message += ". The default model ships in the repository as " + std::string(kDefaultModelPath) +
+                 " (data/README.md): run from the repository root, or pass its path (or another model) with --rom FILE";
     throw base::InputError(path.string(), option, message);
   }
   try {

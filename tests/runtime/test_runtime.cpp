@@ -195,7 +195,7 @@ TEST(Runtime, LeavingTheEnvelopeIsFlagged) {
 }
 
 TEST(Runtime, ClearErrors) {
-  // Missing file; the default path says the default model is not shipped yet.
+  // Missing file; a missing default model says where the shipped one lies.
   try {
     (void)load_model(work_dir() / "nope.h5");
     FAIL();
@@ -203,10 +203,10 @@ TEST(Runtime, ClearErrors) {
     EXPECT_NE(std::string(e.what()).find("nope.h5"), std::string::npos) << e.what();
   }
   try {
-    (void)load_model(kDefaultModelPath);
+    (void)load_model(work_dir() / kDefaultModelPath);  // as from a working directory other than the repository's
     FAIL();
   } catch (const base::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("issue #7"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("repository root"), std::string::npos) << e.what();
   }
   // Corrupt file.
   const fs::path corrupt = work_dir() / "corrupt.h5";
@@ -250,10 +250,10 @@ TEST(Runtime, CommandLine) {
   fs::create_directories(dir);
   std::ofstream(dir / "scenario.yaml") << scenario_yaml(10.0, "two-way", 2, 0.5);
   std::string out;
-  // No default model: a clear message and exit status 2.
+  // Run outside the repository root, the default model is not found: a clear message and exit status 2.
   EXPECT_EQ(run_cli("run scenario.yaml", dir, &out), 2) << out;
   EXPECT_NE(out.find("data/rom/default.h5"), std::string::npos) << out;
-  EXPECT_NE(out.find("not shipped yet"), std::string::npos) << out;
+  EXPECT_NE(out.find("repository root"), std::string::npos) << out;
   // With a model: files and the summary.
   EXPECT_EQ(run_cli("run scenario.yaml --rom '" + model_path().string() + "' --out res", dir, &out), 0) << out;
   EXPECT_NE(out.find("peak yaw rate"), std::string::npos) << out;

@@ -13,11 +13,12 @@ namespace overtake::runtime {
 
 inline constexpr const char* kRunSchema = "overtake.runtime";
 inline constexpr int kRunSchemaVersion = 1;
-/// Where `overtake run` and `overtake sweep` look for the model when --rom is not given.
+/// Where `overtake run` and `overtake sweep` look for the model when --rom is not given (relative
+/// to the working directory: the repository root).
 inline constexpr const char* kDefaultModelPath = "data/rom/default.h5";
 
-/// Reads a model file; throws base::InputError naming the file (and, for the default path, that
-/// the default model is not shipped yet: issue #7) when it is missing, and naming what is wrong
+/// Reads a model file; throws base::InputError naming the file (and, for the default path, where
+/// the shipped default model lies) when it is missing, and naming what is wrong
 /// when it is corrupt, truncated or of another schema.
 rom::Model load_model(const std::filesystem::path& path, const std::string& option = "--rom");
 
