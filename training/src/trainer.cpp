@@ -218,6 +218,7 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
     double dt = 0.0;
     std::vector<double> x;
     Eigen::MatrixXd features, coefficients;  // rows in time order
+    Eigen::MatrixXd q;                       // the map Q(f) along the features [n, 6], time order
     std::array<std::vector<double>, 6> r;    // remainders, in increasing X/L
   };
   std::vector<Series> kept;
@@ -246,15 +247,19 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
                          "' left out of the remainder library: its X/L does not move monotonically");
       continue;
     }
-    for (std::size_t c = 0; c < 6; ++c) {
-      const Eigen::RowVectorXd p = map.row(static_cast<Eigen::Index>(c));
-      std::vector<double> r(static_cast<std::size_t>(n));
-      for (Eigen::Index k = 0; k < n; ++k) {
-        const Eigen::RowVectorXd row = s.features.row(k);
-        const rom::QuasiSteadyInputs in =
-            rom::quasi_steady_inputs(std::span<const double>(row.data(), static_cast<std::size_t>(row.size())));
-        r[static_cast<std::size_t>(k)] = s.coefficients(k, static_cast<Eigen::Index>(c)) - rom::quasi_steady(p.data(), in);
+    s.q.resize(n, 6);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const Eigen::RowVectorXd row = s.features.row(k);
+      const rom::QuasiSteadyInputs in = rom::quasi_steady_inputs(std::span<const double>(row.data(), static_cast<std::size_t>(row.size())));
+      for (Eigen::Index c = 0; c < 6; ++c) {
+        const Eigen::RowVectorXd p = map.row(c);
+        s.q(k, c) = rom::quasi_steady(p.data(), in);
       }
+    }
+    for (std::size_t c = 0; c < 6; ++c) {
+      const auto cc = static_cast<Eigen::Index>(c);
+      std::vector<double> r(static_cast<std::size_t>(n));
+      for (Eigen::Index k = 0; k < n; ++k) r[static_cast<std::size_t>(k)] = s.coefficients(k, cc) - s.q(k, cc);
       s.r[c] = base::lowpass(r, s.dt, o.cutoff_hz);
       if (!rising) std::reverse(s.r[c].begin(), s.r[c].end());
     }
@@ -299,6 +304,13 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
   // (the map plus the blend, along its own features)? Scored as the verification scores: RMS over
   // the range of C_D, C_S and C_Mz for -2 <= X/L <= 2 after a 3 Hz low-pass, mean over the runs.
   const std::array<double, 6> candidates{0.0, 0.25, 0.5, 1.0, 2.0, 4.0};
+  const std::array<Eigen::Index, 3> cols{0, 1, 5};  // C_D, C_S, C_Mz
+  std::vector<std::array<std::vector<double>, 3>> truth(kept.size());  // the runs' filtered coefficients
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    for (std::size_t q = 0; q < 3; ++q) {
+      const Eigen::VectorXd col = kept[i].coefficients.col(cols[q]);
+      truth[i][q] = base::lowpass(std::vector<double>(col.data(), col.data() + col.size()), kept[i].dt, 3.0);
+    }
   l.reach_scores.resize(static_cast<Eigen::Index>(candidates.size()), 2);
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t ci = 0; ci < candidates.size(); ++ci) {
@@ -310,25 +322,16 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
       without.covered.row(i).setZero();
       without.reach = candidates[ci];
       const Eigen::Index n = s.features.rows();
-      std::array<std::vector<double>, 3> pred, truth;
+      std::array<std::vector<double>, 3> pred;
       for (Eigen::Index k = 0; k < n; ++k) {
-        const Eigen::RowVectorXd row = s.features.row(k);
-        const rom::QuasiSteadyInputs in =
-            rom::quasi_steady_inputs(std::span<const double>(row.data(), static_cast<std::size_t>(row.size())));
         std::array<double, 6> c{};
-        for (Eigen::Index j = 0; j < 6; ++j) {
-          const Eigen::RowVectorXd p = map.row(j);
-          c[static_cast<std::size_t>(j)] = rom::quasi_steady(p.data(), in);
-        }
-        without.add_to(in.x_over_L, l.gap0(i), l.yaw0(i), c);
-        const std::array<Eigen::Index, 3> cols{0, 1, 5};
-        for (std::size_t q = 0; q < 3; ++q) {
-          pred[q].push_back(c[static_cast<std::size_t>(cols[q])]);
-          truth[q].push_back(s.coefficients(k, cols[q]));
-        }
+        for (Eigen::Index j = 0; j < 6; ++j) c[static_cast<std::size_t>(j)] = s.q(k, j);
+        without.add_to(s.features(k, base::kXOverL), l.gap0(i), l.yaw0(i), c);
+        for (std::size_t q = 0; q < 3; ++q) pred[q].push_back(c[static_cast<std::size_t>(cols[q])]);
       }
       for (std::size_t q = 0; q < 3; ++q) {
-        const std::vector<double> a = base::lowpass(pred[q], s.dt, 3.0), b = base::lowpass(truth[q], s.dt, 3.0);
+        const std::vector<double> a = base::lowpass(pred[q], s.dt, 3.0);
+        const std::vector<double>& b = truth[static_cast<std::size_t>(i)][q];
         double sq = 0.0, bmin = std::numeric_limits<double>::infinity(), bmax = -bmin;
         int m = 0;
         for (Eigen::Index k = 0; k < n; ++k) {
