@@ -31,6 +31,7 @@ void read_time(Section& root, TimeOptions& time) {
   Section s = root.child("time");
   s.optional("step", time.step, Range{0.0, 1.0, false, true});
   s.required("duration", time.duration, Range{0.0, 1.0e5, false, true});
+  s.optional("min_flow_substeps", time.min_flow_substeps, Range::closed(1, 16));
   s.finish();
   if (time.step > time.duration) s.fail("step", "the time step is longer than the duration");
 }
@@ -43,6 +44,9 @@ void read_cfd(Section& root, CfdOptions& cfd) {
                                     {{"rng_k_epsilon", TurbulenceModel::rng_k_epsilon}, {"laminar", TurbulenceModel::laminar}});
   s->optional("inflow_turbulence_intensity", cfd.inflow_turbulence_intensity, Range::closed(0.0, 0.5));
   s->optional("inflow_length_scale", cfd.inflow_length_scale, Range{0.0, 1000.0, false, true});
+  s->optional_enum<InterfaceKernel>("interface_kernel", cfd.interface_kernel,
+                                    {{"linear", InterfaceKernel::linear}, {"smooth", InterfaceKernel::smooth}});
+  s->optional("interface_width_cells", cfd.interface_width_cells, Range::closed(0.5, 4.0));
   s->finish();
 }
 

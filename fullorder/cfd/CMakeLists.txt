@@ -12,6 +12,7 @@ overtake_module(cfd
     src/outline.cpp
     src/pressure_corrector.cpp
     src/pressure_solver.cpp
+    src/scenario_flow.cpp
     src/single_body.cpp
     src/surface.cpp
     src/turbulence.cpp

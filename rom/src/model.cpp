@@ -58,6 +58,7 @@ RomState Model::make_state(std::size_t car) const {
   s.input = Eigen::VectorXd::Zero(m.B.cols());
   s.field_amplitudes = Eigen::VectorXd::Zero(m.field_amplitude_map.rows());
   s.surface_amplitudes = Eigen::VectorXd::Zero(m.surface_amplitude_map.rows());
+  s.dynamic_remainder = m.A.size() > 0 && !(m.A.isZero(0.0) && m.B.isZero(0.0));
   return s;
 }
 
@@ -104,7 +105,7 @@ base::AeroCoefficients Model::step(std::size_t car, const base::CarFeatures& f, 
       state.surface_amplitudes(i) = row_eval(m.surface_amplitude_map, i);
   }
   // Advance the unsteady remainder: r_{k+1} = A r_k + B u_k.
-  if (m.A.size() > 0) {
+  if (state.dynamic_remainder && m.A.size() > 0) {
     const auto u = control_inputs(f);
     for (Eigen::Index i = 0; i < state.input.size(); ++i) state.input(i) = u[static_cast<std::size_t>(i)];
     state.next.noalias() = m.A * state.remainder;

@@ -84,3 +84,49 @@ TEST(Coupled, OneWayRecordsTheVehiclesMotionWhileTheFlowSeesStraightPaths) {
   EXPECT_DOUBLE_EQ(f(last, base::kOwnLateralVelocity), 0.0);
   EXPECT_DOUBLE_EQ(f(last, base::kOwnYaw), 0.0);
 }
+
+TEST(Coupled, ContactBetweenTheCarsIsReportedWithItsTime) {
+  // Side by side 0.1 m apart, car 2 forced to sway 0.3 m toward car 1: the footprints overlap once
+  // its sway passes -0.1 m (sin(2 pi 2.5 t) = -1/3 at t = 0.2216 s), and the run says when.
+  const fs::path out = fs::temp_directory_path() / ("overtake_test_coupled_" + std::to_string(::getpid())) / "contact";
+  const base::Scenario sc = base::load_scenario(
+      kScenario, {{"cfd.grid", YAML::Node("coarse"), "test"},
+                  {"time.duration", YAML::Node(0.3), "test"},
+                  {"time.step", YAML::Node(0.004), "test"},
+                  {"coupling", YAML::Node("forced"), "test"},
+                  {"cars[0].forced.sway_amplitude", YAML::Node(0.0), "test"},
+                  {"cars[1].x_over_L", YAML::Node(0.0), "test"},
+                  {"cars[1].gap", YAML::Node(0.1), "test"},
+                  {"cars[1].forced.sway_amplitude", YAML::Node(0.3), "test"},
+                  {"cars[1].forced.sway_frequency", YAML::Node(2.5), "test"},
+                  {"output.snapshot_every_steps", YAML::Node(25), "test"},
+                  {"output.directory", YAML::Node(out.string()), "test"}});
+  const coupled::CoupledSummary r = coupled::run_coupled(sc, {base::ProgressStyle::none, 1});
+  ASSERT_FALSE(r.diverged) << r.message;
+  ASSERT_FALSE(std::isnan(r.contact_time));
+  EXPECT_NEAR(r.contact_time, 0.2216, 0.0041);  // within one exchange step
+  EXPECT_EQ(r.contact_cars, "car1 and car2");
+  EXPECT_LT(r.min_clearance, 0.0);
+  // Without the sway toward car 1 they never touch.
+  const base::Scenario apart = base::load_scenario(
+      kScenario, {{"cfd.grid", YAML::Node("coarse"), "test"},
+                  {"time.duration", YAML::Node(0.05), "test"},
+                  {"time.step", YAML::Node(0.004), "test"},
+                  {"cars[1].x_over_L", YAML::Node(0.0), "test"},
+                  {"cars[1].gap", YAML::Node(0.1), "test"},
+                  {"coupling", YAML::Node("uncoupled"), "test"},
+                  {"output.directory", YAML::Node((out / "apart").string()), "test"}});
+  EXPECT_TRUE(std::isnan(coupled::run_coupled(apart, {base::ProgressStyle::none, 1}).contact_time));
+}
+
+TEST(Coupled, MinimumFlowSubstepsRefineTheFlowStepAtTheSameExchangeStep) {
+  // The coarse grid at a 4 ms exchange needs about 3 flow steps per exchange by its Courant
+  // number; asking for at least 5 gives 5 or more in every exchange step.
+  base::Scenario sc = coarse("substeps", "two-way", 0.04);
+  sc.time.min_flow_substeps = 5;
+  const coupled::CoupledSummary r = coupled::run_coupled(sc, {base::ProgressStyle::none, 1});
+  ASSERT_FALSE(r.diverged) << r.message;
+  EXPECT_GE(r.mean_substeps, 5.0);
+  const coupled::CoupledSummary plain = coupled::run_coupled(coarse("substeps_plain", "two-way", 0.04), {base::ProgressStyle::none, 1});
+  EXPECT_LT(plain.mean_substeps, r.mean_substeps);
+}

@@ -22,6 +22,8 @@ FlowSolver::FlowSolver(Grid grid, FlowOptions options) : s_(std::make_unique<Sta
   s.nx = static_cast<int>(s.grid.nx());
   s.ny = static_cast<int>(s.grid.ny());
   OVERTAKE_CHECK(s.nx >= 4 && s.ny >= 4, "the grid needs at least 4 x 4 cells");
+  if (!(options.interface_width >= 0.5 && options.interface_width <= 4.0))
+    throw std::invalid_argument("interface width " + std::to_string(options.interface_width) + " cells: expected 0.5 to 4");
   s.build_boundaries();
   s.ax.build(s.grid.x, s.periodic_x);
   s.ay.build(s.grid.y, s.periodic_y);

@@ -4,7 +4,9 @@
 // velocity face x_f, with d the signed distance to the body outline (negative inside) and
 // Delta = sqrt(cell area) the local cell size,
 //   alpha = clamp(1/2 - d / Delta, 0, 1)
-// (the area fraction that a straight wall cuts from a cell), and the predicted velocity is
+// (the area fraction that a straight wall cuts from a cell; FlowOptions::interface_kernel and
+// interface_width choose a wider band and a smooth step s^2 (3 - 2 s) of the same
+// s = clamp(1/2 - d / (w Delta), 0, 1) instead), and the predicted velocity is
 // blended toward the body's rigid-body velocity u_b = V + omega x r at that point:
 //   u** = u* + alpha (u_b - u*),        f = alpha (u_b - u*) / (beta dt)
 // Because alpha varies continuously with the body's position, a face that a moving body uncovers
@@ -32,6 +34,11 @@ double Body::signed_distance(const Eigen::Vector2d& q) const {
 
 namespace {
 
+double solid_fraction(double d, double delta, InterfaceKernel kernel, double width) {
+  const double s = std::clamp(0.5 - d / (width * delta), 0.0, 1.0);
+  return kernel == InterfaceKernel::smooth ? s * s * (3.0 - 2.0 * s) : s;
+}
+
 bool same_pose(const BodyState& a, const BodyState& b) {
   return a.position == b.position && a.yaw == b.yaw && a.velocity == b.velocity && a.yaw_rate == b.yaw_rate &&
          a.acceleration == b.acceleration && a.yaw_acceleration == b.yaw_acceleration;
@@ -47,7 +54,7 @@ void FlowSolver::State::move_bodies() {
     const BodyState& s = b.state;
     const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
     const double reach = b.outline.radius();
-    const double margin = 2.0 * std::max(ax.size(0), ay.size(0));
+    const double margin = (1.0 + options.interface_width) * std::max(ax.size(0), ay.size(0));
     const auto i_lo = static_cast<int>(grid.x.locate(s.position.x() - reach - margin));
     const auto i_hi = static_cast<int>(grid.x.locate(s.position.x() + reach + margin));
     const auto j_lo = static_cast<int>(grid.y.locate(s.position.y() - reach - margin));
@@ -57,7 +64,7 @@ void FlowSolver::State::move_bodies() {
       const Eigen::Vector2d r = x - s.position;
       const Eigen::Vector2d local(c * r.x() + sn * r.y(), -sn * r.x() + c * r.y());
       const double d = b.signed_distance(local);
-      const double alpha = std::clamp(0.5 - d / delta, 0.0, 1.0);
+      const double alpha = solid_fraction(d, delta, options.interface_kernel, options.interface_width);
       if (alpha <= 0.0) return;
       const Eigen::Vector2d vel = s.velocity + s.yaw_rate * Eigen::Vector2d(-r.y(), r.x());
       const Eigen::Vector2d acc = s.acceleration + s.yaw_acceleration * Eigen::Vector2d(-r.y(), r.x()) - s.yaw_rate * s.yaw_rate * r;

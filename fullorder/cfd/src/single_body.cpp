@@ -1,4 +1,5 @@
 #include "overtake/cfd/single_body.hpp"
+#include "overtake/cfd/scenario_flow.hpp"
 
 #include <csignal>
 #include <chrono>
@@ -108,15 +109,8 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
   Grid grid = single_body_grid(b, sc.cfd.grid, sc.time.duration);
   summary.cells = grid.cells();
 
-  FlowOptions fo;
-  fo.density = sc.air.density;
-  fo.viscosity = sc.air.kinematic_viscosity;
-  fo.dt = sc.time.step;
+  FlowOptions fo = scenario_flow_options(sc, control.threads);
   fo.freestream = b.stream_speed * Eigen::Vector2d(std::cos(b.stream_direction_rad), std::sin(b.stream_direction_rad));
-  fo.threads = control.threads;
-  fo.turbulence = sc.cfd.turbulence == base::TurbulenceModel::laminar ? Turbulence::laminar : Turbulence::rng_k_epsilon;
-  fo.inflow_turbulence_intensity = sc.cfd.inflow_turbulence_intensity;
-  fo.inflow_length_scale = sc.cfd.inflow_length_scale;
   std::unique_ptr<FlowSolver> solver;
   try {
     solver = std::make_unique<FlowSolver>(std::move(grid), fo);

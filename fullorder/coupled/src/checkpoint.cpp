@@ -1,5 +1,7 @@
 #include "checkpoint.hpp"
 
+#include <cmath>
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -96,6 +98,10 @@ void write_checkpoint(const std::filesystem::path& path, const CoupledCheckpoint
   f.set_attribute("courant", c.courant);
   f.set_attribute("total_substeps", static_cast<std::int64_t>(c.total_substeps));
   f.set_attribute("min_clearance", c.min_clearance);
+  if (!std::isnan(c.contact_time)) {
+    f.set_attribute("contact_time", c.contact_time);
+    f.set_attribute("contact_cars", c.contact_cars);
+  }
   f.set_attribute("snapshots", static_cast<std::int64_t>(c.snapshots));
   {
     h5::Group flow = f.create_group("flow");
@@ -145,6 +151,10 @@ CoupledCheckpoint read_checkpoint(const std::filesystem::path& path, const std::
   c.courant = f.attribute_double("courant");
   c.total_substeps = static_cast<long>(f.attribute_int("total_substeps"));
   c.min_clearance = f.attribute_double("min_clearance");
+  if (f.has_attribute("contact_time")) {  // absent: no contact before this checkpoint
+    c.contact_time = f.attribute_double("contact_time");
+    c.contact_cars = f.attribute_string("contact_cars");
+  }
   c.snapshots = f.attribute_int("snapshots");
   const h5::Group flow = f.group("flow");
   c.flow.time = flow.attribute_double("time");

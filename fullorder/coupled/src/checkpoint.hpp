@@ -14,6 +14,7 @@
 
 #include <array>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -45,6 +46,8 @@ struct CoupledCheckpoint {
   double courant = 0.0;            ///< of the last flow step
   long total_substeps = 0;
   double min_clearance = 0.0;      ///< [m]
+  double contact_time = std::numeric_limits<double>::quiet_NaN();  ///< first contact [s]; NaN: none yet
+  std::string contact_cars;
   std::int64_t snapshots = 0;      ///< flow snapshots in the dataset so far (its rows: `step`)
   cfd::FlowCheckpoint flow;
   std::vector<CarCheckpoint> cars;

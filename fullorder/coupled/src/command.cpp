@@ -1,6 +1,8 @@
 #include "overtake/coupled/command.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <vector>
 #include <memory>
 
 #include "overtake/base/snapshots.hpp"
@@ -13,9 +15,13 @@ namespace overtake::coupled {
 
 namespace {
 
-void print_comparison(const std::filesystem::path& dataset, const std::filesystem::path& other) {
-  const CompareOptions co;
-  std::printf("against %s (%.0f Hz low-pass, %.0f <= X/L <= %.0f; RMS difference / this run's peak-to-peak):\n", other.c_str(), co.lowpass_hz,
+void print_comparison(const std::filesystem::path& dataset, const std::filesystem::path& other, const std::vector<double>& window) {
+  CompareOptions co;
+  if (window.size() == 2) {
+    co.window_min = window[0];
+    co.window_max = window[1];
+  }
+  std::printf("against %s (%.0f Hz low-pass, %.2g <= X/L <= %.2g; RMS difference / this run's peak-to-peak):\n", other.c_str(), co.lowpass_hz,
               co.window_min, co.window_max);
   for (const CarDifference& d : compare_runs(dataset, other, co))
     std::printf("  %-8s drag %6.2f %%  side force %6.2f %%  yaw moment %6.2f %%\n", d.car.c_str(), 100 * d.rms[0], 100 * d.rms[1], 100 * d.rms[2]);
@@ -46,8 +52,16 @@ base::Command add_fom_command(CLI::App& parent) {
                   "An earlier result of the same cars (e.g. the uncoupled run, or the run at twice the exchange step): overlaid "
                   "in the plots, and their force differences printed")
       ->check(CLI::ExistingFile);
+  auto window = std::make_shared<std::vector<double>>();
+  cmd->add_option("--compare-window", *window, "X/L range of the --compare differences: MIN MAX (default -2 2)")
+      ->expected(2)
+      ->needs("--compare")
+      ->check(CLI::Number);
   base::add_progress_option(*cmd, *progress);
-  return {cmd, [file, common, threads, progress, resume, stop_after, compare]() -> int {
+  return {cmd, [file, common, threads, progress, resume, stop_after, compare, window]() -> int {
+            if (window->size() == 2 && !((*window)[0] < (*window)[1]))
+              throw base::InputError("--compare-window", "MIN MAX", "expected MIN < MAX, got " + std::to_string((*window)[0]) + " " +
+                                                                     std::to_string((*window)[1]));
             const base::Scenario sc = base::load_scenario(*file, base::to_overrides(*common));
             if (sc.kind == base::ScenarioKind::vehicle_only)
               throw base::InputError(*file, "kind", "overtake fom runs 'overtaking' or 'single_body' scenarios; use overtake vehicle");
@@ -66,7 +80,7 @@ base::Command add_fom_command(CLI::App& parent) {
                 if (status == "complete") {
                   std::printf("%s: nothing to resume, the run is complete\ndataset: %s\n", sc.name.c_str(), dataset.c_str());
                   if (!compare->empty()) {
-                    print_comparison(dataset, *compare);
+                    print_comparison(dataset, *compare, *window);
                     if (sc.output.plots) {
                       std::vector<double> y0;
                       for (const auto& car : sc.overtaking.cars) y0.push_back(car.y);
@@ -92,6 +106,9 @@ base::Command add_fom_command(CLI::App& parent) {
                           r.realtime_factor);
               std::printf("flow steps per exchange %.2f; minimum lateral clearance %.3f m\ndataset: %s\n", r.mean_substeps, r.min_clearance,
                           r.dataset.c_str());
+              if (!std::isnan(r.contact_time))
+                std::printf("cars %s touch at t = %.3f s: the steps after it are not aerodynamics (no contact model)\n",
+                            r.contact_cars.c_str(), r.contact_time);
               if (r.diverged) {
                 std::fprintf(stderr, "overtake fom: diverged: %s\n", r.message.c_str());
                 return base::to_int(base::ExitCode::diverged);
@@ -100,7 +117,7 @@ base::Command add_fom_command(CLI::App& parent) {
                 std::fprintf(stderr, "overtake fom: %s\n", r.message.c_str());
                 return base::to_int(base::ExitCode::interrupted);
               }
-              if (!compare->empty()) print_comparison(r.dataset, *compare);
+              if (!compare->empty()) print_comparison(r.dataset, *compare, *window);
               return 0;
             }
             const cfd::SingleBodySummary r = cfd::run_single_body(sc, {*progress, *threads});

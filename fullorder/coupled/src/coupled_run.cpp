@@ -22,6 +22,7 @@
 #include "overtake/cfd/flow_solver.hpp"
 #include "overtake/cfd/grid_presets.hpp"
 #include "overtake/cfd/outline.hpp"
+#include "overtake/cfd/scenario_flow.hpp"
 #include "overtake/vehicle/io/run_io.hpp"
 #include "overtake/vehicle/io/spec_io.hpp"
 #include "overtake/vehicle/vehicle.hpp"
@@ -150,15 +151,8 @@ CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& contr
   const base::CrosswindField wind(ot.wind);
 
   // Flow solver in the grid frame: air at rest in the ground frame plus the crosswind.
-  cfd::FlowOptions fo;
-  fo.density = sc.air.density;
-  fo.viscosity = sc.air.kinematic_viscosity;
-  fo.dt = dt;
-  fo.threads = control.threads;
+  cfd::FlowOptions fo = cfd::scenario_flow_options(sc, control.threads);
   fo.freestream = wind.velocity(0.0, 0.0, 0.0) - Eigen::Vector2d(frame_speed, 0.0);
-  fo.turbulence = sc.cfd.turbulence == base::TurbulenceModel::laminar ? cfd::Turbulence::laminar : cfd::Turbulence::rng_k_epsilon;
-  fo.inflow_turbulence_intensity = sc.cfd.inflow_turbulence_intensity;
-  fo.inflow_length_scale = sc.cfd.inflow_length_scale;
   cfd::FlowSolver flow(cfd::overtaking_grid(ot, sc.cfd.grid, sc.time.duration, frame_speed), fo);
   {
     double vmax = 0.0;
@@ -285,7 +279,7 @@ CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& contr
   base::ProgressBar bar("fom " + sc.name, n_steps, control.progress);
   const auto t0 = std::chrono::steady_clock::now();
   double courant = 0.0;
-  int substeps = 4;  // the impulsive start
+  int substeps = std::max(4, sc.time.min_flow_substeps);  // the impulsive start
   long total_substeps = 0;
   // Everything the loop carries from one step to the next, at the end of exchange step `step`.
   long last_checkpoint = first_step;
@@ -299,6 +293,8 @@ CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& contr
     ck.courant = courant;
     ck.total_substeps = total_substeps;
     ck.min_clearance = summary.min_clearance;
+    ck.contact_time = summary.contact_time;
+    ck.contact_cars = summary.contact_cars;
     ck.snapshots = step / sc.output.snapshot_every_steps;
     ck.flow = flow.checkpoint();
     for (const Car& c : cars) ck.cars.push_back(checkpoint_of(c));
@@ -312,6 +308,8 @@ CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& contr
     courant = resumed->courant;
     total_substeps = resumed->total_substeps;
     summary.min_clearance = resumed->min_clearance;
+    summary.contact_time = resumed->contact_time;
+    summary.contact_cars = resumed->contact_cars;
     summary.steps = first_step;
     summary.resumed_from = first_step;
     resumed.reset();  // the flow arrays are copied into the solver
@@ -366,7 +364,7 @@ CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& contr
       for (int sub = 0; sub < substeps; ++sub) courant = flow.step().max_courant;
       if (courant > 0.8 && substeps < kMaxSubsteps) {
         substeps = std::min(kMaxSubsteps, static_cast<int>(std::ceil(substeps * courant / 0.6)));
-      } else if (substeps > 1 && courant * substeps / (substeps - 1) < 0.7) {
+      } else if (substeps > std::max(1, sc.time.min_flow_substeps) && courant * substeps / (substeps - 1) < 0.7) {
         --substeps;  // one sub-step fewer keeps the Courant number below 0.7
       }
       total_substeps += substeps;
@@ -420,6 +418,17 @@ CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& contr
       c.lateral.push_back(c.moved.y - c.options->y);
     }
     if (moved.size() >= 2) summary.min_clearance = std::min(summary.min_clearance, base::lateral_gap(moved[0], moved[1]));
+    // Contact: the first step at which two cars' footprints overlap, said once on stderr.
+    for (std::size_t i = 0; i < moved.size() && std::isnan(summary.contact_time); ++i)
+      for (std::size_t j = i + 1; j < moved.size(); ++j)
+        if (base::footprints_overlap(moved[i], moved[j])) {
+          summary.contact_time = t1;
+          summary.contact_cars = cars[i].options->name + " and " + cars[j].options->name;
+          std::fprintf(stderr, "\n%s: cars %s touch at t = %.3f s (X/L = %.2f); the solver has no contact model: from here on the "
+                               "bodies overlap and the flow is not aerodynamics\n",
+                       sc.name.c_str(), summary.contact_cars.c_str(), t1, base::x_over_L(moved[i], moved[j], L));
+          break;
+        }
     writer.append_step(t1, rows);
     // Snapshots on the car-fixed boxes.
     if ((n + 1) % sc.output.snapshot_every_steps == 0) {

@@ -34,16 +34,22 @@ struct AirOptions {
 struct TimeOptions {
   double step = 1.0e-3;   ///< time step of the coupled exchange [s] (reference study: 1 ms)
   double duration = 0.0;  ///< simulated time [s]; required in every scenario
+  /// Flow steps per exchange step at least (coupled runs; more when the Courant number asks):
+  /// a finer flow step at the same exchange step, to tell the exchange lag from the flow's time error.
+  int min_flow_substeps = 1;
 };
 
 /// Full-order CFD settings (the CFD module maps the preset names to grids).
 enum class TurbulenceModel { rng_k_epsilon, laminar };
+enum class InterfaceKernel { linear, smooth };  ///< solid-fraction profile across an immersed surface (docs/cfd.md)
 struct CfdOptions {
   int dimension = 2;                 ///< 2 (plan view at mid-height) or 3
   std::string grid = "default";      ///< preset: "coarse", "medium", "default" or "fine"
   TurbulenceModel turbulence = TurbulenceModel::rng_k_epsilon;
   double inflow_turbulence_intensity = 0.01;  ///< [-] of the inflow speed
   double inflow_length_scale = 0.5;           ///< [m] turbulent length scale at the inflow
+  InterfaceKernel interface_kernel = InterfaceKernel::linear;
+  double interface_width_cells = 1.0;         ///< band of the solid fraction across a surface [cells]
 };
 
 /// Lane geometry, for the clearance to the lane edges. y positions in the ground frame [m].

@@ -92,6 +92,9 @@ struct RomState {
   /// Evaluate the POD amplitude maps every step (for a field or surface-pressure reconstruction).
   /// A study that needs the loads alone turns this off: the maps cost 70 % of a step.
   bool amplitudes = true;
+  /// Whether the DMDc remainder moves: false when its A and B are zero (a model whose remainder
+  /// is the library or none), whose remainder then stays zero and is not stepped.
+  bool dynamic_remainder = true;
   /// The study's start (lateral gap [m], apparent yaw [rad] at its first step with a partner): the
   /// remainder library's key. NaN until then.
   double start_gap = std::numeric_limits<double>::quiet_NaN();

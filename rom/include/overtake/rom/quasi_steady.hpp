@@ -22,6 +22,9 @@ inline constexpr std::size_t kBumpParameters = 7;
 inline constexpr std::size_t kBumps = 2;
 inline constexpr std::size_t kQuasiSteadyParameters = kIsolatedParameters + kBumps * kBumpParameters;  // 18
 
+/// z^2 beyond which a bump's Gaussian factor is negligible (exp(-40.5) = 2.6e-18).
+inline constexpr double kNegligibleBumpZ2 = 81.0;
+
 /// Offsets inside one bump's parameter block.
 enum BumpParameter : std::size_t { kAmplitude = 0, kAmplitudeBeta, kDecayLength, kCentre, kCentreGap, kWidth, kWidthGap };
 
@@ -49,10 +52,14 @@ T quasi_steady(const T* p, const QuasiSteadyInputs& in) {
   const double g = in.lateral_gap > 0.0 ? in.lateral_gap : 0.0;
   for (std::size_t j = 0; j < kBumps; ++j) {
     const T* b = p + kIsolatedParameters + j * kBumpParameters;
-    const T amplitude = (b[kAmplitude] + b[kAmplitudeBeta] * beta) * exp(-g / b[kDecayLength]);
     const T centre = b[kCentre] + b[kCentreGap] * g;
     const T width = b[kWidth] + b[kWidthGap] * g;
     const T z = (in.x_over_L - centre) / width;
+    // Beyond 9 widths from its centre a bump's factor exp(-z^2 / 2) is below 3e-18: left out (and
+    // its two exponentials with it), in the fit and the runtime alike. A study spends most of its
+    // steps there, so the map costs about a fifth of the full evaluation then.
+    if (z * z > kNegligibleBumpZ2) continue;
+    const T amplitude = (b[kAmplitude] + b[kAmplitudeBeta] * beta) * exp(-g / b[kDecayLength]);
     y += amplitude * exp(-0.5 * z * z);
   }
   return y;

@@ -39,6 +39,13 @@ enum class ConvectionScheme {
 };
 
 /// Turbulence closure.
+/// Profile of the solid fraction across the immersed surface, over a band of `interface_width`
+/// cells centred on the outline (d the signed distance, s = clamp(1/2 - d / (w Delta), 0, 1)):
+enum class InterfaceKernel {
+  linear,  ///< alpha = s: a straight wall's area fraction in a cell when w = 1; its slope jumps at the band's edges
+  smooth,  ///< alpha = s^2 (3 - 2 s): the same mean wall position, a continuous slope (a face entering the band starts smoothly)
+};
+
 enum class Turbulence {
   laminar,        ///< no model (validation at low Reynolds number)
   rng_k_epsilon,  ///< RNG k-epsilon (Yakhot & Orszag 1986; Yakhot et al. 1992) with scalable wall functions
@@ -65,6 +72,8 @@ struct FlowOptions {
   /// it leaves, and slip where the freestream is parallel to it.
   std::optional<std::array<BoundaryKind, 4>> boundaries;
   double max_courant = 1.5;          ///< a step above this stops the run (DivergenceError)
+  InterfaceKernel interface_kernel = InterfaceKernel::linear;
+  double interface_width = 1.0;      ///< width of the solid-fraction band, in local cell sizes (0.5 to 4)
   bool second_order_time = true;     ///< BDF2 (else backward Euler, for tests)
   bool project_predictor = true;     ///< project the predicted velocity before the outer corrector
   int threads = 0;                   ///< OpenMP threads; 0 = the OpenMP default

@@ -22,6 +22,7 @@
 #pragma once
 
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include "overtake/base/progress.hpp"
@@ -50,6 +51,11 @@ struct CoupledSummary {
   double realtime_factor = 0.0;       ///< simulated time over wall time
   double min_clearance = 0.0;         ///< minimum lateral gap between cars[0] and cars[1] [m]
   double mean_substeps = 0.0;         ///< flow steps per exchange step, on average
+  /// First exchange time at which two cars' footprints overlap [s] (NaN: never). The solver has no
+  /// contact model: the run goes on (the bodies pass through each other), and nothing after this
+  /// time is aerodynamics (overtake train leaves those steps out).
+  double contact_time = std::numeric_limits<double>::quiet_NaN();
+  std::string contact_cars;           ///< the two cars' names, "a and b"
   bool diverged = false;
   bool interrupted = false;
   long resumed_from = 0;              ///< exchange step of the checkpoint the run resumed from (0: none)
