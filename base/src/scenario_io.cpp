@@ -340,8 +340,26 @@ Scenario parse_scenario(YamlDocument document, const std::vector<Override>& over
       break;
   }
   root.finish();
-  sc.effective_yaml = to_yaml_text(root.effective());
+  sc.effective_yaml = to_yaml_text(without_later_defaults(root.effective()));
   return sc;
+}
+
+// The keys added later and the value every earlier build used. A non-default value is kept, and
+// so tells the runs apart.
+YAML::Node without_later_defaults(const YAML::Node& effective) {
+  struct Later {
+    const char* section;
+    const char* key;
+    const char* value;  // as the effective configuration writes it
+  };
+  static constexpr Later kLater[] = {
+      {"time", "min_flow_substeps", "1"}, {"cfd", "interface_kernel", "linear"}, {"cfd", "interface_width_cells", "1"}};
+  YAML::Node n = YAML::Clone(effective);
+  for (const Later& l : kLater) {
+    YAML::Node section = n[l.section];
+    if (section && section.IsMap() && section[l.key] && section[l.key].IsScalar() && section[l.key].Scalar() == l.value) section.remove(l.key);
+  }
+  return n;
 }
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& display_name,

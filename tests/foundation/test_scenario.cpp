@@ -69,6 +69,24 @@ TEST(Scenario, EffectiveConfigurationHoldsDefaults) {
   EXPECT_DOUBLE_EQ(sc.vehicle_only.loads[0].value, 1000.0);
 }
 
+TEST(Scenario, KeysAddedLaterAreLeftOutOfTheConfigurationAtTheirOldDefault) {
+  // So that datasets and checkpoints written before a key existed still record the same scenario
+  // (verify, resume); a non-default value is recorded.
+  const fs::path file = kData / "scenarios/paper_overtaking.yaml";
+  const Scenario plain = load_scenario(file);
+  EXPECT_EQ(plain.effective_yaml.find("min_flow_substeps"), std::string::npos) << plain.effective_yaml;
+  EXPECT_EQ(plain.effective_yaml.find("interface_kernel"), std::string::npos);
+  EXPECT_EQ(plain.effective_yaml.find("interface_width_cells"), std::string::npos);
+  EXPECT_NE(plain.effective_yaml.find("turbulence: rng_k_epsilon"), std::string::npos);  // other defaults stay
+  const Scenario set = load_scenario(file, {{"time.min_flow_substeps", YAML::Node(2), "test"},
+                                            {"cfd.interface_kernel", YAML::Node("smooth"), "test"},
+                                            {"cfd.interface_width_cells", YAML::Node(1.5), "test"}});
+  EXPECT_NE(set.effective_yaml.find("min_flow_substeps: 2"), std::string::npos) << set.effective_yaml;
+  EXPECT_NE(set.effective_yaml.find("interface_kernel: smooth"), std::string::npos);
+  EXPECT_NE(set.effective_yaml.find("interface_width_cells: 1.5"), std::string::npos);
+  EXPECT_EQ(set.time.min_flow_substeps, 2);
+}
+
 TEST(Scenario, OverridesTakePrecedenceAndAreChecked) {
   const fs::path file = kData / "scenarios/paper_overtaking.yaml";
   const Scenario sc = load_scenario(file, {{"time.duration", YAML::Node(1.5), "test"},

@@ -163,6 +163,28 @@ TEST(Verify, EndToEndOnShortCoarseRuns) {
     EXPECT_NE(r.failures.front().find("car1 side force RMS error"), std::string::npos) << r.failures.front();
   }
   {
+    // --fom-replica: the full-order model against itself. An identical rerun differs by nothing;
+    // another scenario's run (wind 12 against 8 m/s) by much, and the difference names the key.
+    SCOPED_TRACE("AFullOrderReplicaIsScoredLikeTheRom");
+    const Fixture& f = fixture();
+    const rom::Model model = rom::read_model(f.model);
+    const base::Scenario sc = scenario(8.0, "w8");
+    const base::SnapshotReader fom(f.datasets[0]), other(f.datasets[1]);
+    verify::VerifyResult r = verify_against(sc, f.datasets[0], model, window());
+    const verify::History fh = verify::fom_history(fom, sc);
+    verify::score_replica(fh, fh, sc.time.step, 5.0, window(), r);
+    ASSERT_TRUE(r.replica_available);
+    for (const verify::CarScore& c : r.cars) {
+      EXPECT_EQ(c.replica_drag.rms, 0.0);
+      EXPECT_EQ(c.replica_side.rms, 0.0);
+      EXPECT_EQ(c.replica_yaw_moment.rms, 0.0);
+    }
+    EXPECT_EQ(verify::scenario_difference(fom, sc), "");
+    verify::score_replica(fh, verify::fom_history(other, sc), sc.time.step, 5.0, window(), r);
+    for (const verify::CarScore& c : r.cars) EXPECT_GT(c.replica_side.rms, 0.01) << c.name;
+    EXPECT_NE(verify::scenario_difference(other, sc).find("speed"), std::string::npos) << verify::scenario_difference(other, sc);
+  }
+  {
     SCOPED_TRACE("AFullOrderResultOfAnotherScenarioIsRefused");
     const Fixture& f = fixture();
     const base::SnapshotReader fom(f.datasets[0]);  // wind 8 m/s

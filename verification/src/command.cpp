@@ -1,5 +1,6 @@
 #include "overtake/verify/command.hpp"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -42,7 +43,7 @@ std::vector<double> in_view(const std::vector<double>& xl, std::vector<double> y
 }
 
 void plots(const History& fom, const History& rom, const std::optional<History>& qs, const fs::path& dir, const std::string& name,
-           double dt, const VerifyOptions& o) {
+           double dt, const VerifyOptions& o, const std::optional<History>& replica = std::nullopt) {
   for (std::size_t i = 0; i < fom.cars.size(); ++i) {
     const CarHistory &f = fom.cars[i], &m = rom.cars[i];
     base::Figure fig;
@@ -58,6 +59,9 @@ void plots(const History& fom, const History& rom, const std::optional<History>&
       p.add_line("full order", f.xl, in_view(f.xl, base::lowpass(f.*ch.member, dt, o.lowpass_hz), o));
       p.add_line("ROM", m.xl, in_view(m.xl, base::lowpass(m.*ch.member, dt, o.lowpass_hz), o));
       if (qs) p.add_line("quasi-steady", qs->cars[i].xl, in_view(qs->cars[i].xl, base::lowpass(qs->cars[i].*ch.member, dt, o.lowpass_hz), o), true);
+      if (replica)
+        p.add_line("full-order replica", replica->cars[i].xl,
+                   in_view(replica->cars[i].xl, base::lowpass(replica->cars[i].*ch.member, dt, o.lowpass_hz), o), true);
     }
     base::write_png(fig, dir / ("forces_" + f.name + ".png"));
   }
@@ -155,6 +159,20 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
               " | " + fmt("%.3f", r.coupling[i][c].size_ratio) + " | " + fmt("%.3f", r.coupling[i][c].correlation) + " |\n";
     md += "\nRequired: the same sign (correlation > 0) and the size within " + fmt("%.0f %%", 100 * o.thresholds.coupling_effect) + ".\n\n";
   }
+  if (r.replica_available) {
+    md += "## The full-order model against itself\n\nA replica of the full-order run (" + r.replica_file + "), whose scenario differs by " +
+          r.replica_difference + ", scored against it as the ROM is: how closely the full-order model reproduces itself under a "
+          "perturbation that should not matter. ROM errors near these are as small as this flow allows.\n\n"
+          "| car | load | replica RMS difference | ROM RMS error | replica peak position [X/L] |\n|---|---|---|---|---|\n";
+    for (const CarScore& c : r.cars) {
+      const std::array<std::pair<const char*, std::pair<const ForceScore*, const ForceScore*>>, 3> rows = {
+          {{"drag", {&c.replica_drag, &c.drag}}, {"side force", {&c.replica_side, &c.side}}, {"yaw moment", {&c.replica_yaw_moment, &c.yaw_moment}}}};
+      for (const auto& [what, p] : rows)
+        md += "| " + c.name + " | " + what + " | " + fmt("%.1f %%", 100 * p.first->rms) + " | " + fmt("%.1f %%", 100 * p.second->rms) + " | " +
+              fmt("%+.3f", p.first->peak_position) + " |\n";
+    }
+    md += "\n";
+  }
   if (!r.baseline_available) md += "No quasi-steady baseline: a car has no calibrated single-car curve on this grid.\n\n";
   if (!r.passed()) {
     md += "## Beyond the thresholds\n\n";
@@ -172,6 +190,9 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
     if (r.baseline_available)
       js += ", \"quasi_steady\": {\"drag\": " + json_force(c.qs_drag) + ", \"side\": " + json_force(c.qs_side) + ", \"yaw_moment\": " +
             json_force(c.qs_yaw_moment) + "}";
+    if (r.replica_available)
+      js += ", \"full_order_replica\": {\"drag\": " + json_force(c.replica_drag) + ", \"side\": " + json_force(c.replica_side) +
+            ", \"yaw_moment\": " + json_force(c.replica_yaw_moment) + "}";
     js += ", \"peak_yaw_error\": " + fmt("%.6g", c.peak_yaw_error) + ", \"peak_lateral_error\": " + fmt("%.6g", c.peak_lateral_error) + "}" +
           (i + 1 < r.cars.size() ? ",\n" : "\n");
   }
@@ -183,7 +204,7 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
 
 Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const fs::path& fom_file, const fs::path& out, const VerifyOptions& o,
                    base::ProgressStyle progress, const std::optional<base::Scenario>& uncoupled = std::nullopt,
-                   const fs::path& uncoupled_file = {}) {
+                   const fs::path& uncoupled_file = {}, const fs::path& replica_file = {}) {
   fs::create_directories(out);
   fs::path fom_path = fom_file;
   if (fom_path.empty()) {
@@ -218,6 +239,21 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const fs::
   const runtime::StudySummary summary = study.summary();
   oc.result.inside_envelope = !summary.envelope.left();
   oc.result.envelope_notes = summary.envelope.describe();
+  std::optional<History> qh;
+  if (!replica_file.empty()) {
+    // The full-order model against itself: a rerun with a perturbation that should not matter.
+    const base::SnapshotReader rep(replica_file);
+    if (rep.run().status != "complete") throw base::InputError(replica_file.string(), "status", "the replica run is '" + rep.run().status + "'");
+    if (rep.run().grid != fom.run().grid)
+      throw base::InputError(replica_file.string(), "grid", "the replica is on the '" + rep.run().grid + "' grid, the full-order run on '" + fom.run().grid + "'");
+    if (rep.cars().size() != fom.cars().size() || rep.steps() != fom.steps() || rep.run().time_step != fom.run().time_step)
+      throw base::InputError(replica_file.string(), "/cars", "the replica must have the full-order run's cars, time step and number of steps");
+    qh = fom_history(rep, sc);
+    score_replica(fh, *qh, sc.time.step, sc.overtaking.cars.front().body.length, o, oc.result);
+    oc.result.replica_file = replica_file.string();
+    oc.result.replica_difference = scenario_difference(rep, sc);
+    if (oc.result.replica_difference.empty()) oc.result.replica_difference = "nothing (an identical rerun)";
+  }
   if (uncoupled) {
     // The reference study's central result: the difference between coupled and uncoupled forces.
     const base::SnapshotReader ufom(uncoupled_file);
@@ -252,7 +288,7 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const fs::
     }
     base::write_png(fig, out / "coupling_effect.png");
   }
-  plots(fh, rh, qs, out, sc.name, sc.time.step, o);
+  plots(fh, rh, qs, out, sc.name, sc.time.step, o, qh);
   write_reports(oc.result, out, o);
   oc.report = out / "verify_report.md";
   return oc;
@@ -265,6 +301,10 @@ void print(const Outcome& oc) {
     std::printf("  %-6s RMS error drag %5.1f %%  side %5.1f %%  yaw moment %5.1f %%  | quasi-steady %5.1f / %5.1f / %5.1f %%  | peak yaw %+5.1f %%  lateral %+5.1f %%\n",
                 c.name.c_str(), 100 * c.drag.rms, 100 * c.side.rms, 100 * c.yaw_moment.rms, 100 * c.qs_drag.rms, 100 * c.qs_side.rms,
                 100 * c.qs_yaw_moment.rms, 100 * c.peak_yaw_error, 100 * c.peak_lateral_error);
+  if (r.replica_available)
+    for (const CarScore& c : r.cars)
+      std::printf("  %-6s full-order replica (%s): drag %5.1f %%  side %5.1f %%  yaw moment %5.1f %%\n", c.name.c_str(), r.replica_difference.c_str(),
+                  100 * c.replica_drag.rms, 100 * c.replica_side.rms, 100 * c.replica_yaw_moment.rms);
   for (const std::string& f : r.failures) std::printf("  beyond threshold: %s\n", f.c_str());
   std::printf("  report: %s\n", oc.report.c_str());
 }
@@ -289,6 +329,11 @@ base::Command add_verify_command(CLI::App& parent) {
   cmd->add_option("--uncoupled-fom", *uncoupled,
                   "Full-order result of the same scenario run uncoupled: also score the ROM's coupling effect (two-way minus uncoupled)")
       ->check(CLI::ExistingFile);
+  auto replica = std::make_shared<std::string>();
+  cmd->add_option("--fom-replica", *replica,
+                  "A second full-order result of the scenario with a perturbation that should not matter (e.g. rerun with "
+                  "--set cars[1].gap=1.001): scored against the full-order run like the ROM, the floor of what any ROM can match")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--campaign", *campaign, "A campaign file of held-out scenarios to verify, with one summary table")->check(CLI::ExistingFile);
   cmd->add_option("--fom-dir", *fom_dir, "With --campaign: the folder `overtake campaign` wrote the full-order runs into (else they are rerun)");
   cmd->add_option("--report", *out, "Report folder (default out/verify/<scenario or campaign name>)");
@@ -306,8 +351,9 @@ base::Command add_verify_command(CLI::App& parent) {
   base::add_common_overrides(*cmd, *common);
   base::add_progress_option(*cmd, *progress);
   cmd->footer("Exit status: 0 when every score is within its threshold, 5 when one is not, 2 on bad input (e.g. a full-order result of another scenario).");
-  return {cmd, [file, rom, fom, fom_dir, campaign, uncoupled, out, common, options, progress]() -> int {
+  return {cmd, [file, rom, fom, fom_dir, campaign, uncoupled, replica, out, common, options, progress]() -> int {
             if (file->empty() == campaign->empty()) throw base::InputError("command line", "scenario", "give either a scenario file or --campaign FILE");
+            if (!campaign->empty() && !replica->empty()) throw base::InputError("command line", "--fom-replica", "verifies one scenario, not a --campaign");
             const rom::Model model = runtime::load_model(*rom);
             if (!campaign->empty()) {
               const base::Study st = base::load_study(*campaign, base::to_overrides(*common));
@@ -343,7 +389,7 @@ base::Command add_verify_command(CLI::App& parent) {
               ov.push_back({"coupling", YAML::Node("uncoupled"), "--uncoupled-fom"});
               unc = base::load_scenario(*file, ov);
             }
-            const Outcome oc = verify_one(sc, model, *fom, dir, *options, *progress, unc, *uncoupled);
+            const Outcome oc = verify_one(sc, model, *fom, dir, *options, *progress, unc, *uncoupled, *replica);
             print(oc);
             return oc.result.passed() ? 0 : base::to_int(base::ExitCode::check_failed);
           }};

@@ -8,6 +8,7 @@
 
 #include "overtake/base/calibration.hpp"
 #include "overtake/base/error.hpp"
+#include "overtake/base/scenario_io.hpp"
 #include "overtake/base/signal.hpp"
 #include "overtake/coupled/compare.hpp"
 
@@ -18,7 +19,7 @@ namespace {
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
 YAML::Node comparable(const std::string& yaml_text) {
-  YAML::Node n = YAML::Load(yaml_text);
+  YAML::Node n = base::without_later_defaults(YAML::Load(yaml_text));
   for (const char* key : {"output", "name", "description"})
     if (n[key]) n.remove(key);
   return n;
@@ -88,14 +89,11 @@ History rom_history(const runtime::RomStudy& s) {
   return h;
 }
 
-void check_same_scenario(const base::SnapshotReader& r, const base::Scenario& sc) {
-  if (r.run().grid != sc.cfd.grid)
-    throw base::InputError(r.path().string(), "grid", "the full-order result is on the '" + r.run().grid + "' grid, the scenario asks for '" +
-                                                          sc.cfd.grid + "'");
+std::string scenario_difference(const base::SnapshotReader& r, const base::Scenario& sc) {
+  if (r.run().grid != sc.cfd.grid) return "grid '" + r.run().grid + "' against '" + sc.cfd.grid + "'";
   if (r.run().configuration.empty()) throw base::InputError(r.path().string(), "/configuration", "the dataset records no scenario to compare");
   const std::string a = YAML::Dump(comparable(r.run().configuration)), b = YAML::Dump(comparable(sc.effective_yaml));
-  if (a == b) return;
-  // Name the first differing line for the message.
+  if (a == b) return "";
   std::size_t pos = 0;
   while (pos < a.size() && pos < b.size() && a[pos] == b[pos]) ++pos;
   const std::size_t line_a = a.rfind('\n', pos == 0 ? 0 : pos - 1), line_b = b.rfind('\n', pos == 0 ? 0 : pos - 1);
@@ -103,9 +101,32 @@ void check_same_scenario(const base::SnapshotReader& r, const base::Scenario& sc
     start = start == std::string::npos ? 0 : start + 1;
     return s.substr(start, s.find('\n', start) - start);
   };
+  std::string d = "'";  // built by append: GCC 12 warns (-Wrestrict, falsely) on "'" + std::string&&
+  d.append(line_at(a, line_a)).append("' against '").append(line_at(b, line_b)).append("'");
+  return d;
+}
+
+void score_replica(const History& fom, const History& replica, double dt, double L, const VerifyOptions& o, VerifyResult& r) {
+  OVERTAKE_CHECK(replica.cars.size() == fom.cars.size() && r.cars.size() == fom.cars.size(), "a replica of the same cars, after score()");
+  for (std::size_t i = 0; i < fom.cars.size(); ++i) {
+    const CarHistory &f = fom.cars[i], &q = replica.cars[i];
+    CarScore& c = r.cars[i];
+    c.replica_drag = score_force(f.xl, f.drag, q.xl, q.drag, dt, fom.closing_speed, L, o);
+    c.replica_side = score_force(f.xl, f.side, q.xl, q.side, dt, fom.closing_speed, L, o);
+    c.replica_yaw_moment = score_force(f.xl, f.yaw_moment, q.xl, q.yaw_moment, dt, fom.closing_speed, L, o);
+  }
+  r.replica_available = true;
+}
+
+void check_same_scenario(const base::SnapshotReader& r, const base::Scenario& sc) {
+  if (r.run().grid != sc.cfd.grid)
+    throw base::InputError(r.path().string(), "grid", "the full-order result is on the '" + r.run().grid + "' grid, the scenario asks for '" +
+                                                          sc.cfd.grid + "'");
+  const std::string d = scenario_difference(r, sc);
+  if (d.empty()) return;
   throw base::InputError(r.path().string(), "/configuration",
-                         "the full-order result is of another scenario: it has '" + line_at(a, line_a) + "' where " + sc.source_file.string() +
-                             " has '" + line_at(b, line_b) + "' (output, name and description are not compared)");
+                         "the full-order result is of another scenario: it has " + d + " in " + sc.source_file.string() +
+                             " (output, name and description are not compared)");
 }
 
 std::optional<History> quasi_steady_history(const base::SnapshotReader& r, const base::Scenario& sc) {

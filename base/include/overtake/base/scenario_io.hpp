@@ -25,6 +25,11 @@ struct Override {
 
 /// Loads and checks a scenario file; throws InputError naming the file and key on bad input.
 Scenario load_scenario(const std::filesystem::path& path, const std::vector<Override>& overrides = {});
+
+/// A scenario's effective configuration without the keys added after datasets were first written
+/// while they hold the value every earlier build used (e.g. time.min_flow_substeps: 1): what
+/// Scenario::effective_yaml records, and how a dataset's recorded configuration is compared.
+YAML::Node without_later_defaults(const YAML::Node& effective);
 /// Same, from YAML text (tests) reported as `display_name`, relative paths against `directory`.
 Scenario parse_scenario(const std::string& yaml_text, const std::string& display_name,
                         const std::filesystem::path& directory, const std::vector<Override>& overrides = {});

@@ -79,6 +79,9 @@ struct CarScore {
   double peak_lateral_error = 0.0;  ///< relative
   double fom_peak_yaw_deg = 0.0, rom_peak_yaw_deg = 0.0;
   double fom_peak_lateral = 0.0, rom_peak_lateral = 0.0;  ///< [m]
+  /// With a full-order replica (score_replica): the replica scored against the full-order run
+  /// like the ROM, the full-order model's own reproducibility.
+  ForceScore replica_drag, replica_side, replica_yaw_moment;
 };
 /// The coupling effect of one force channel: delta = (two-way - uncoupled), low-passed, over the
 /// window; the ROM's delta against the full order's.
@@ -99,6 +102,9 @@ struct VerifyResult {
   bool baseline_available = false;
   /// With an uncoupled full-order run: per car, drag / side force / yaw moment coupling effects.
   std::vector<std::array<CouplingEffect, 3>> coupling;
+  /// With a full-order replica: its file and how its scenario differs from the verified one.
+  bool replica_available = false;
+  std::string replica_file, replica_difference;
   std::vector<std::string> failures;            ///< one line per score beyond its threshold
   bool passed() const { return failures.empty(); }
 };
@@ -112,6 +118,14 @@ History rom_history(const runtime::RomStudy& study);
 /// Refuses (InputError naming the dataset) one whose scenario or grid is not `scenario`'s: the
 /// effective configurations are compared without their `output` sections.
 void check_same_scenario(const base::SnapshotReader& dataset, const base::Scenario& scenario);
+/// How the dataset's scenario differs from `scenario` ("" when it does not): the first differing
+/// line of the two configurations without their `output` sections, or the grid.
+std::string scenario_difference(const base::SnapshotReader& dataset, const base::Scenario& scenario);
+/// A full-order replica (the same scenario rerun with a perturbation too small to matter, e.g. a
+/// 1 mm change of the initial gap) scored against the full-order run as the ROM is: fills each
+/// car's replica_* scores and replica_available. Informational (no threshold): an RMS error of the
+/// ROM near the replica's is as close as the full-order model reproduces itself.
+void score_replica(const History& fom, const History& replica, double dt, double L, const VerifyOptions& options, VerifyResult& result);
 
 /// The quasi-steady baseline along the full-order run (step 2); nullopt when a car has no
 /// calibrated curve on the dataset's grid.
