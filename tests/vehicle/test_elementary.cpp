@@ -1,5 +1,5 @@
-// numerics::atan, numerics::sin_cos and numerics::exp against the C library over their whole range: the model's
-// right-hand side uses them in place of std::atan, std::sin, std::cos and std::exp, so they must agree to
+// numerics::atan and numerics::sin_cos against the C library over their whole range: the model's
+// right-hand side uses them in place of std::atan, std::sin and std::cos, so they must agree to
 // rounding (at most one unit in the last place).
 #include <gtest/gtest.h>
 
@@ -56,14 +56,4 @@ TEST(Elementary, SinCosWithinOneUlpOfTheLibrary) {
   }
   EXPECT_LE(worst, 1.0);
   std::printf("numerics::sin_cos: max %.2f ulp\n", worst);
-}
-
-TEST(Elementary, ExpWithinOneUlpOfTheLibrary) {
-  double worst = 0.0;
-  for (double x = -1.0; x <= 1.0; x += 1e-6) worst = std::max(worst, ulps(numerics::exp(x), std::exp(x)));  // the series below 0.5
-  EXPECT_LE(worst, 1.0);
-  std::printf("numerics::exp: max %.2f ulp\n", worst);
-  EXPECT_EQ(numerics::exp(0.0), 1.0);
-  EXPECT_EQ(numerics::exp(-std::numeric_limits<double>::infinity()), 0.0);
-  EXPECT_TRUE(std::isnan(numerics::exp(std::numeric_limits<double>::quiet_NaN())));
 }

@@ -173,7 +173,7 @@ MagicFormula::MagicFormula(MagicFormulaCoefficients c, TireSide mounted_on, doub
 
 double MagicFormula::slip_stiffness(double Fz) const {
   const double dfz = (Fz - Fz0_) * k_.inv_Fz0;
-  return Fz * (k_.Kx0 + k_.Kx1 * dfz) * numerics::exp(c_.PKX3 * dfz);
+  return Fz * (k_.Kx0 + k_.Kx1 * dfz) * std::exp(c_.PKX3 * dfz);
 }
 
 double MagicFormula::cornering_stiffness(double gamma, double Fz) const {
@@ -210,7 +210,7 @@ double MagicFormula::lateral_peak(double gamma, double Fz) const {
   p.mu = (k_.mux0 + k_.mux1 * dfz) * (1.0 - c_.PDX3 * gx * gx);
   p.D = p.mu * Fz;
   const double Ex = std::min(1.0, (k_.Ex0 + k_.Ex1 * dfz + k_.Ex2 * dfz * dfz) * (1.0 - c_.PEX4 * sgn(kx)));
-  p.K = Fz * (k_.Kx0 + k_.Kx1 * dfz) * numerics::exp(c_.PKX3 * dfz);
+  p.K = Fz * (k_.Kx0 + k_.Kx1 * dfz) * std::exp(c_.PKX3 * dfz);
   p.B = p.D != 0.0 ? p.K / (p.C * p.D) : 0.0;
   p.SV = Fz * (k_.SVx0 + k_.SVx1 * dfz);
   p.F = mf(p.B, p.C, p.D, Ex, kx) + p.SV;
@@ -297,7 +297,7 @@ double MagicFormula::lateral_relaxation_length(double Fz) const {
 
 double MagicFormula::longitudinal_relaxation_length(double Fz) const {
   const double dfz = (Fz - Fz0_) * k_.inv_Fz0;
-  const double s = Fz * (k_.sigma_kappa0 + k_.sigma_kappa1 * dfz) * numerics::exp(-c_.PTX3 * dfz);
+  const double s = Fz * (k_.sigma_kappa0 + k_.sigma_kappa1 * dfz) * std::exp(-c_.PTX3 * dfz);
   return std::max(0.01, s);
 }
 

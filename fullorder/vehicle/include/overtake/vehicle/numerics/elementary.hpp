@@ -88,21 +88,4 @@ inline double sin(double x) { return std::abs(x) <= 0.5 ? sin_series(x, x * x) :
 /// cos(x) [rad] with the series of sin_cos for |x| <= 0.5, std::cos beyond.
 inline double cos(double x) { return std::abs(x) <= 0.5 ? cos_series(x * x) : std::cos(x); }
 
-/// e^x. For |x| <= 0.5 (the Magic Formula's load exponents PKX3 dfz and PTX3 dfz at any load
-/// within twice the nominal) the Taylor series to x^16 by Horner's rule: next term below 2e-20
-/// relative, the library's value to an ulp (tested), about 20 instructions against about 50 for
-/// the library's call. Beyond 0.5, std::exp.
-inline double exp(double x) {
-  if (!(std::abs(x) <= 0.5)) return std::exp(x);
-  double r = 1.0 / 20922789888000.0;  // 1 / 16!
-  constexpr double kInverseFactorials[16] = {1.0 / 1307674368000.0, 1.0 / 87178291200.0, 1.0 / 6227020800.0,
-                                             1.0 / 479001600.0,     1.0 / 39916800.0,    1.0 / 3628800.0,
-                                             1.0 / 362880.0,        1.0 / 40320.0,       1.0 / 5040.0,
-                                             1.0 / 720.0,           1.0 / 120.0,         1.0 / 24.0,
-                                             1.0 / 6.0,             0.5,                 1.0,
-                                             1.0};
-  for (const double c : kInverseFactorials) r = r * x + c;
-  return r;
-}
-
 }  // namespace overtake::vehicle::numerics
