@@ -25,6 +25,14 @@ YAML::Node comparable(const std::string& yaml_text) {
   return n;
 }
 
+// Drag, side force and yaw moment of `other` scored against the full-order car `fom` (score_force).
+void score_loads(const CarHistory& fom, const CarHistory& other, double closing_speed, double dt, double L, const VerifyOptions& o,
+                 ForceScore& drag, ForceScore& side, ForceScore& yaw_moment) {
+  drag = score_force(fom.xl, fom.drag, other.xl, other.drag, dt, closing_speed, L, o);
+  side = score_force(fom.xl, fom.side, other.xl, other.side, dt, closing_speed, L, o);
+  yaw_moment = score_force(fom.xl, fom.yaw_moment, other.xl, other.yaw_moment, dt, closing_speed, L, o);
+}
+
 double max_abs(const std::vector<double>& v) {
   double m = 0.0;
   for (double x : v) m = std::max(m, std::fabs(x));
@@ -109,11 +117,8 @@ std::string scenario_difference(const base::SnapshotReader& r, const base::Scena
 void score_replica(const History& fom, const History& replica, double dt, double L, const VerifyOptions& o, VerifyResult& r) {
   OVERTAKE_CHECK(replica.cars.size() == fom.cars.size() && r.cars.size() == fom.cars.size(), "a replica of the same cars, after score()");
   for (std::size_t i = 0; i < fom.cars.size(); ++i) {
-    const CarHistory &f = fom.cars[i], &q = replica.cars[i];
     CarScore& c = r.cars[i];
-    c.replica_drag = score_force(f.xl, f.drag, q.xl, q.drag, dt, fom.closing_speed, L, o);
-    c.replica_side = score_force(f.xl, f.side, q.xl, q.side, dt, fom.closing_speed, L, o);
-    c.replica_yaw_moment = score_force(f.xl, f.yaw_moment, q.xl, q.yaw_moment, dt, fom.closing_speed, L, o);
+    score_loads(fom.cars[i], replica.cars[i], fom.closing_speed, dt, L, o, c.replica_drag, c.replica_side, c.replica_yaw_moment);
   }
   r.replica_available = true;
 }
@@ -199,14 +204,10 @@ VerifyResult score(const History& fom, const History& rom, const std::optional<H
     const CarHistory &f = fom.cars[i], &m = rom.cars.at(i);
     CarScore c;
     c.name = f.name;
-    c.drag = score_force(f.xl, f.drag, m.xl, m.drag, dt, fom.closing_speed, L, o);
-    c.side = score_force(f.xl, f.side, m.xl, m.side, dt, fom.closing_speed, L, o);
-    c.yaw_moment = score_force(f.xl, f.yaw_moment, m.xl, m.yaw_moment, dt, fom.closing_speed, L, o);
+    score_loads(f, m, fom.closing_speed, dt, L, o, c.drag, c.side, c.yaw_moment);
     if (baseline) {
       const CarHistory& q = baseline->cars.at(i);
-      c.qs_drag = score_force(f.xl, f.drag, q.xl, q.drag, dt, fom.closing_speed, L, o);
-      c.qs_side = score_force(f.xl, f.side, q.xl, q.side, dt, fom.closing_speed, L, o);
-      c.qs_yaw_moment = score_force(f.xl, f.yaw_moment, q.xl, q.yaw_moment, dt, fom.closing_speed, L, o);
+      score_loads(f, q, fom.closing_speed, dt, L, o, c.qs_drag, c.qs_side, c.qs_yaw_moment);
     }
     c.fom_peak_yaw_deg = max_abs(f.yaw) * kDeg;
     c.rom_peak_yaw_deg = max_abs(m.yaw) * kDeg;
