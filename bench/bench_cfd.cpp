@@ -1,14 +1,19 @@
 // bench_cfd: cell updates per second (cells x time steps / wall seconds) of the 2D solver.
-//   Cylinder/<cells per D>: laminar Re = 100 cylinder on the single_body grid preset.
+//   Cylinder/<cells per D>/<threads>: laminar Re = 100 cylinder on the single_body grid preset.
+//   CarGrid/<preset>/<threads>: the reference overtaking scenario's grid (0 coarse, 1 medium,
+//     2 default), RNG k-epsilon, both sedans moving through it at their speeds relative to the
+//     grid frame (the bodies re-placed every step, as in a coupled run), 1 ms flow steps.
 // Run: build/bench/bin/bench_cfd --benchmark_min_time=5 [--benchmark_format=json]
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
 #include "overtake/base/scenario_io.hpp"
+#include "overtake/base/wind.hpp"
 #include "overtake/cfd/flow_solver.hpp"
 #include "overtake/cfd/grid_presets.hpp"
 #include "overtake/cfd/outline.hpp"
+#include "overtake/cfd/scenario_flow.hpp"
 
 using namespace overtake;
 
@@ -38,7 +43,48 @@ void Cylinder(benchmark::State& state) {
   state.counters["cell_updates_per_s"] = benchmark::Counter(cells * static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 
+void CarGrid(benchmark::State& state) {
+  const char* presets[] = {"coarse", "medium", "default"};
+  const std::string preset = presets[state.range(0)];
+  const base::Scenario sc = base::load_scenario(std::filesystem::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/paper_overtaking.yaml");
+  const base::OvertakingOptions& ot = sc.overtaking;
+  double frame_speed = 0.0;
+  for (const auto& c : ot.cars) frame_speed += c.speed / static_cast<double>(ot.cars.size());
+  base::Scenario grid_sc = sc;
+  grid_sc.cfd.grid = preset;
+  cfd::FlowOptions o = cfd::scenario_flow_options(grid_sc, static_cast<int>(state.range(1)));
+  o.freestream = base::CrosswindField(ot.wind).velocity(0.0, 0.0, 0.0) - Eigen::Vector2d(frame_speed, 0.0);
+  cfd::FlowSolver s(cfd::overtaking_grid(ot, preset, sc.time.duration, frame_speed), o);
+  const double L = ot.cars.front().body.length;
+  std::vector<cfd::BodyState> bodies;
+  for (const auto& c : ot.cars) {
+    cfd::BodyState b;
+    b.position = Eigen::Vector2d(c.x_over_L * L, c.y);
+    b.velocity = Eigen::Vector2d(c.speed - frame_speed, 0.0);
+    s.add_body(cfd::Outline::load(c.body.outline_file), b);
+    bodies.push_back(b);
+  }
+  s.initialize_uniform(o.freestream);
+  auto advance = [&] {
+    for (std::size_t k = 0; k < bodies.size(); ++k) {
+      bodies[k].position += o.dt * bodies[k].velocity;
+      s.set_body_state(k, bodies[k]);
+    }
+    s.step();
+  };
+  for (int k = 0; k < 20; ++k) advance();  // past the impulsive start
+  long steps = 0;
+  for (auto _ : state) {
+    advance();
+    ++steps;
+  }
+  const double cells = static_cast<double>(s.grid().cells());
+  state.counters["cells"] = cells;
+  state.counters["cell_updates_per_s"] = benchmark::Counter(cells * static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+
 }  // namespace
 
+BENCHMARK(CarGrid)->Args({1, 1})->Args({2, 1})->Args({2, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Cylinder)->Args({16, 1})->Args({32, 1})->Args({32, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -45,7 +45,7 @@ void read_cfd(Section& root, CfdOptions& cfd) {
   s->optional("inflow_turbulence_intensity", cfd.inflow_turbulence_intensity, Range::closed(0.0, 0.5));
   s->optional("inflow_length_scale", cfd.inflow_length_scale, Range{0.0, 1000.0, false, true});
   s->optional_enum<InterfaceKernel>("interface_kernel", cfd.interface_kernel,
-                                    {{"linear", InterfaceKernel::linear}, {"smooth", InterfaceKernel::smooth}});
+                                    {{"linear", InterfaceKernel::linear}, {"smooth", InterfaceKernel::smooth}, {"area", InterfaceKernel::area}});
   s->optional("interface_width_cells", cfd.interface_width_cells, Range::closed(0.5, 4.0));
   s->finish();
 }

@@ -35,30 +35,6 @@ void PaddedAxis::build(const Axis& axis, bool periodic) {
   for (std::size_t c = 0; c < centres.size(); ++c) centres[c] = 0.5 * (faces[c] + faces[c + 1]);
 }
 
-double interpolate_face(ConvectionScheme scheme, double phi_u, double phi_c, double phi_d, double x_u, double x_c,
-                        double x_d, double x_f) {
-  const double w = (x_f - x_c) / (x_d - x_c);
-  double psi = 1.0;
-  switch (scheme) {
-    case ConvectionScheme::central: psi = 1.0; break;
-    case ConvectionScheme::upwind: psi = 0.0; break;
-    case ConvectionScheme::limited_linear:
-    case ConvectionScheme::van_leer: {
-      const double downwind = (phi_d - phi_c) / (x_d - x_c);
-      const double upwind = (phi_c - phi_u) / (x_c - x_u);
-      if (std::fabs(downwind) < 1e-300) {
-        psi = 0.0;
-        break;
-      }
-      const double r = upwind / downwind;
-      psi = scheme == ConvectionScheme::limited_linear ? std::max(0.0, std::min(2.0 * r, 1.0))
-                                                       : (r + std::fabs(r)) / (1.0 + std::fabs(r));
-      break;
-    }
-  }
-  return phi_c + psi * w * (phi_d - phi_c);
-}
-
 void FlowSolver::State::build_boundaries() {
   if (options.boundaries) {
     bc = *options.boundaries;

@@ -199,7 +199,7 @@ bool FlowSolver::inside_body(const Eigen::Vector2d& x) const {
     const Eigen::Vector2d r = x - b.state.position;
     if (r.norm() > b.outline.radius()) continue;
     const double c = std::cos(b.state.yaw), sn = std::sin(b.state.yaw);
-    if (b.signed_distance(Eigen::Vector2d(c * r.x() + sn * r.y(), -sn * r.x() + c * r.y())) < 0.0) return true;
+    if (b.signed_distance(Eigen::Vector2d(c * r.x() + sn * r.y(), -sn * r.x() + c * r.y()), 0.0) < 0.0) return true;
   }
   return false;
 }
@@ -226,8 +226,9 @@ void FlowSolver::cell_fields(std::vector<double>& uc, std::vector<double>& vc, s
         const Eigen::Vector2d r = Eigen::Vector2d(s.ax.centre(i), s.ay.centre(j)) - b.state.position;
         if (r.norm() > b.outline.radius() + 2 * std::max(s.ax.size(i), s.ay.size(j))) continue;
         const Eigen::Vector2d local(c * r.x() + sn * r.y(), -sn * r.x() + c * r.y());
-        const double d = b.signed_distance(local);
-        const double alpha = std::clamp(0.5 - d / std::sqrt(s.ax.size(i) * s.ay.size(j)), 0.0, 1.0);
+        const double delta = std::sqrt(s.ax.size(i) * s.ay.size(j));
+        const double d = b.signed_distance(local, 0.5 * delta);
+        const double alpha = std::clamp(0.5 - d / delta, 0.0, 1.0);
         auto& a = solid[static_cast<std::size_t>(j * s.nx + i)];
         a = std::max(a, alpha);
       }

@@ -4,6 +4,9 @@
 #include <cholmod.h>
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "overtake/cfd/flow_solver.hpp"
@@ -59,7 +62,12 @@ struct Body {
   bool placed = false;
   BodyState placed_state;
   BodyLoads loads;
-  double signed_distance(const Eigen::Vector2d& body_point) const;
+  /// Signed distance from a point in the body's frame to its outline (negative inside): exact to
+  /// the raster's bilinear error where it is below `cutoff`; where it is not, any value >= cutoff
+  /// (the distance to the outline's bounding box, for points beyond the raster). Callers that only
+  /// ask "is this point within the band / the wall layer?" pass that band as the cutoff and skip
+  /// the exact outline search, which made up a third of a coupled run's time.
+  double signed_distance(const Eigen::Vector2d& body_point, double cutoff = std::numeric_limits<double>::infinity()) const;
 };
 
 /// RAII wrapper of CHOLMOD: factor once, solve many times without allocating.
@@ -158,7 +166,30 @@ struct FlowSolver::State {
 /// Face interpolation of the advected quantity for the convection schemes (nonuniform grids):
 /// phi_f = phi_C + psi(r) (phi_D - phi_C) (x_f - x_C) / (x_D - x_C), with r the ratio of the
 /// upwind to the downwind gradient.
-double interpolate_face(ConvectionScheme scheme, double phi_u, double phi_c, double phi_d, double x_u, double x_c,
-                        double x_d, double x_f);
+/// Inline: it is called four times per face per transported quantity (15 % of a coupled run
+/// when it was out of line).
+inline double interpolate_face(ConvectionScheme scheme, double phi_u, double phi_c, double phi_d, double x_u, double x_c,
+                               double x_d, double x_f) {
+  const double w = (x_f - x_c) / (x_d - x_c);
+  double psi = 1.0;
+  switch (scheme) {
+    case ConvectionScheme::central: psi = 1.0; break;
+    case ConvectionScheme::upwind: psi = 0.0; break;
+    case ConvectionScheme::limited_linear:
+    case ConvectionScheme::van_leer: {
+      const double downwind = (phi_d - phi_c) / (x_d - x_c);
+      const double upwind = (phi_c - phi_u) / (x_c - x_u);
+      if (std::fabs(downwind) < 1e-300) {
+        psi = 0.0;
+        break;
+      }
+      const double r = upwind / downwind;
+      psi = scheme == ConvectionScheme::limited_linear ? std::max(0.0, std::min(2.0 * r, 1.0))
+                                                       : (r + std::fabs(r)) / (1.0 + std::fabs(r));
+      break;
+    }
+  }
+  return phi_c + psi * w * (phi_d - phi_c);
+}
 
 }  // namespace overtake::cfd

@@ -4,14 +4,19 @@
 // velocity face x_f, with d the signed distance to the body outline (negative inside) and
 // Delta = sqrt(cell area) the local cell size,
 //   alpha = clamp(1/2 - d / Delta, 0, 1)
-// (the area fraction that a straight wall cuts from a cell; FlowOptions::interface_kernel and
-// interface_width choose a wider band and a smooth step s^2 (3 - 2 s) of the same
-// s = clamp(1/2 - d / (w Delta), 0, 1) instead), and the predicted velocity is
+// (the area fraction that a straight wall parallel to a grid line cuts from a square cell;
+// FlowOptions::interface_kernel and interface_width choose a wider band and a smooth step
+// s^2 (3 - 2 s) of the same s = clamp(1/2 - d / (w Delta), 0, 1), or `area`: the exact fraction
+// that a straight wall of any direction cuts from the face's dx x dy control volume, with the
+// wall's normal from the distance raster, area_fraction below), and the predicted velocity is
 // blended toward the body's rigid-body velocity u_b = V + omega x r at that point:
 //   u** = u* + alpha (u_b - u*),        f = alpha (u_b - u*) / (beta dt)
 // Because alpha varies continuously with the body's position, a face that a moving body uncovers
-// changes gradually from solid to fluid: no force spikes (the "freshly cleared cell" problem of
-// sharp-interface methods, Seo & Mittal 2011, does not arise).
+// changes gradually from solid to fluid, as long as it takes a few steps to cross the band: the
+// relaxation toward u_b is a fraction alpha per step, so at small dt a face snaps to u_b as soon
+// as it enters the band and the "freshly cleared cell" impulses of sharp-interface methods
+// (Seo & Mittal 2011) come back: the drag noise of a moving body grows as dt falls (docs/cfd.md,
+// the Galilean check).
 // Load on body k (Uhlmann 2005, eq. 19), per metre of depth in 2D:
 //   F = -rho sum(f V_f) + rho sum(alpha V_f a_b),   M = -rho sum(r x f V_f) + rho sum(alpha V_f r x a_b)
 // the second terms being the rate of change of the momentum of the fluid carried inside the body.
@@ -23,9 +28,16 @@
 
 namespace overtake::cfd {
 
-double Body::signed_distance(const Eigen::Vector2d& q) const {
+double Body::signed_distance(const Eigen::Vector2d& q, double cutoff) const {
   const double fx = (q.x() - raster_x0) / raster_h, fy = (q.y() - raster_y0) / raster_h;
-  if (fx < 0.0 || fy < 0.0 || fx >= raster_nx - 1 || fy >= raster_ny - 1) return outline.signed_distance(q);
+  if (fx < 0.0 || fy < 0.0 || fx >= raster_nx - 1 || fy >= raster_ny - 1) {
+    // Beyond the raster, hence outside the outline's bounding box (by the raster's margin): the
+    // distance to that box is a lower bound of the distance to the outline.
+    const Eigen::Vector2d lo = outline.lower(), hi = outline.upper();
+    const double bx = std::max({lo.x() - q.x(), 0.0, q.x() - hi.x()}), by = std::max({lo.y() - q.y(), 0.0, q.y() - hi.y()});
+    const double bound = std::sqrt(bx * bx + by * by);
+    return bound >= cutoff ? bound : outline.signed_distance(q);
+  }
   const int i = static_cast<int>(fx), j = static_cast<int>(fy);
   const double tx = fx - i, ty = fy - j;
   const auto at = [&](int a, int b) { return raster[static_cast<std::size_t>(b * raster_nx + a)]; };
@@ -59,12 +71,31 @@ void FlowSolver::State::move_bodies() {
     const auto i_hi = static_cast<int>(grid.x.locate(s.position.x() + reach + margin));
     const auto j_lo = static_cast<int>(grid.y.locate(s.position.y() - reach - margin));
     const auto j_hi = static_cast<int>(grid.y.locate(s.position.y() + reach + margin));
-    auto add = [&](std::vector<ForcedFace>& list, const PaddedField& field, int i, int j, const Eigen::Vector2d& x, double volume,
-                   double delta, int component) {
+    const double hr = b.raster_h;
+    auto add = [&](std::vector<ForcedFace>& list, const PaddedField& field, int i, int j, const Eigen::Vector2d& x, double dx_cv,
+                   double dy_cv, int component) {
       const Eigen::Vector2d r = x - s.position;
       const Eigen::Vector2d local(c * r.x() + sn * r.y(), -sn * r.x() + c * r.y());
-      const double d = b.signed_distance(local);
-      const double alpha = solid_fraction(d, delta, options.interface_kernel, options.interface_width);
+      const double volume = dx_cv * dy_cv, delta = std::sqrt(volume);
+      double alpha = 0.0;
+      if (options.interface_kernel == InterfaceKernel::area) {
+        const double band = 0.5 * std::hypot(dx_cv, dy_cv);  // alpha is 0 or 1 beyond |d| = band
+        const double d = b.signed_distance(local, band);
+        if (d >= band) return;
+        if (d <= -band) {
+          alpha = 1.0;
+        } else {
+          const double gx = b.signed_distance(local + Eigen::Vector2d(hr, 0)) - b.signed_distance(local - Eigen::Vector2d(hr, 0));
+          const double gy = b.signed_distance(local + Eigen::Vector2d(0, hr)) - b.signed_distance(local - Eigen::Vector2d(0, hr));
+          const double gn = std::hypot(gx, gy);
+          const double n_x = gn > 0 ? (c * gx - sn * gy) / gn : 1.0, n_y = gn > 0 ? (sn * gx + c * gy) / gn : 0.0;
+          alpha = wall_area_fraction(d, std::fabs(n_x) * dx_cv, std::fabs(n_y) * dy_cv);
+        }
+      } else {
+        // alpha = 0 from d = w delta / 2 on: beyond that the exact distance does not matter.
+        const double d = b.signed_distance(local, 0.5 * options.interface_width * delta);
+        alpha = solid_fraction(d, delta, options.interface_kernel, options.interface_width);
+      }
       if (alpha <= 0.0) return;
       const Eigen::Vector2d vel = s.velocity + s.yaw_rate * Eigen::Vector2d(-r.y(), r.x());
       const Eigen::Vector2d acc = s.acceleration + s.yaw_acceleration * Eigen::Vector2d(-r.y(), r.x()) - s.yaw_rate * s.yaw_rate * r;
@@ -73,12 +104,12 @@ void FlowSolver::State::move_bodies() {
     for (int j = j_lo; j <= j_hi; ++j)
       for (int i = std::max(i_lo, 1); i <= std::min(i_hi + 1, nx - 1); ++i) {
         const double dxu = ax.centre(i) - ax.centre(i - 1), dy = ay.size(j);
-        add(b.u_faces, u, i, j, Eigen::Vector2d(ax.face(i), ay.centre(j)), dxu * dy, std::sqrt(dxu * dy), 0);
+        add(b.u_faces, u, i, j, Eigen::Vector2d(ax.face(i), ay.centre(j)), dxu, dy, 0);
       }
     for (int j = std::max(j_lo, 1); j <= std::min(j_hi + 1, ny - 1); ++j)
       for (int i = i_lo; i <= i_hi; ++i) {
         const double dyv = ay.centre(j) - ay.centre(j - 1), dx = ax.size(i);
-        add(b.v_faces, v, i, j, Eigen::Vector2d(ax.centre(i), ay.face(j)), dx * dyv, std::sqrt(dx * dyv), 1);
+        add(b.v_faces, v, i, j, Eigen::Vector2d(ax.centre(i), ay.face(j)), dx, dyv, 1);
       }
     b.placed = true;
     b.placed_state = b.state;

@@ -1,5 +1,6 @@
 #include "overtake/cfd/outline.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -120,6 +121,19 @@ double Outline::signed_distance(const Eigen::Vector2d& p) const {
   }
   const double d = std::sqrt(best);
   return contains(p) ? -d : d;
+}
+
+double wall_area_fraction(double d, double a, double b) {
+  if (a > b) std::swap(a, b);
+  const double s = -d;  // depth of the centre inside the body
+  const double half = 0.5 * (a + b);
+  if (s <= -half) return 0.0;
+  if (s >= half) return 1.0;
+  if (a <= 1e-12 * b) return std::clamp(0.5 + s / b, 0.0, 1.0);
+  const double inner = 0.5 * (b - a);
+  if (s <= -inner) return (half + s) * (half + s) / (2.0 * a * b);
+  if (s >= inner) return 1.0 - (half - s) * (half - s) / (2.0 * a * b);
+  return 0.5 + s / b;
 }
 
 }  // namespace overtake::cfd

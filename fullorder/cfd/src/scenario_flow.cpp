@@ -11,7 +11,11 @@ FlowOptions scenario_flow_options(const base::Scenario& sc, int threads) {
   fo.turbulence = sc.cfd.turbulence == base::TurbulenceModel::laminar ? Turbulence::laminar : Turbulence::rng_k_epsilon;
   fo.inflow_turbulence_intensity = sc.cfd.inflow_turbulence_intensity;
   fo.inflow_length_scale = sc.cfd.inflow_length_scale;
-  fo.interface_kernel = sc.cfd.interface_kernel == base::InterfaceKernel::smooth ? InterfaceKernel::smooth : InterfaceKernel::linear;
+  switch (sc.cfd.interface_kernel) {
+    case base::InterfaceKernel::linear: fo.interface_kernel = InterfaceKernel::linear; break;
+    case base::InterfaceKernel::smooth: fo.interface_kernel = InterfaceKernel::smooth; break;
+    case base::InterfaceKernel::area: fo.interface_kernel = InterfaceKernel::area; break;
+  }
   fo.interface_width = sc.cfd.interface_width_cells;
   return fo;
 }

@@ -55,23 +55,33 @@ void summarize(const Series& s, double L, double U, SingleBodySummary& out) {
   out.mean_lift = cl;
   out.rms_lift = std::sqrt(var / static_cast<double>(n));
   const std::vector<double> up = up_crossings(s);
+  const double dt = s.t[1] - s.t[0];
+  // High-pass of the drag: subtract a centred moving average. With shedding, over half a
+  // shedding period (the 2f drag oscillation and below pass into the average, so what is left is
+  // above twice the shedding frequency); without, over the time the body takes to travel one
+  // reference length (slow transients out, the cell-crossing frequency U/h kept).
+  double window = 0.0;
   if (up.size() >= 3 && out.rms_lift > 1e-3) {
     const double f = static_cast<double>(up.size() - 1) / (up.back() - up.front());
     out.strouhal = f * L / U;
-    // High-pass of the drag above twice the shedding frequency: subtract a centred moving average
-    // over half a shedding period (which passes the 2f drag oscillation's neighbourhood and below).
-    const double dt = s.t[1] - s.t[0];
-    const auto half = static_cast<std::size_t>(std::max(1.0, std::round(0.25 / f / dt)));
-    double hp = 0.0;
-    std::size_t count = 0;
-    for (std::size_t k = start + half; k + half < s.t.size(); ++k) {
-      double avg = 0.0;
-      for (std::size_t m = k - half; m <= k + half; ++m) avg += s.cd[m];
-      avg /= static_cast<double>(2 * half + 1);
-      hp += (s.cd[k] - avg) * (s.cd[k] - avg);
-      ++count;
-    }
-    if (count > 0 && cd != 0.0) out.drag_highpass_rms = std::sqrt(hp / static_cast<double>(count)) / std::fabs(cd);
+    window = 0.5 / f;
+  } else if (U > 0.0) {
+    window = L / U;
+  }
+  if (window <= 0.0) return;
+  const auto half = static_cast<std::size_t>(std::max(1.0, std::round(0.5 * window / dt)));
+  double hp = 0.0;
+  std::size_t count = 0;
+  for (std::size_t k = start + half; k + half < s.t.size(); ++k) {
+    double avg = 0.0;
+    for (std::size_t m = k - half; m <= k + half; ++m) avg += s.cd[m];
+    avg /= static_cast<double>(2 * half + 1);
+    hp += (s.cd[k] - avg) * (s.cd[k] - avg);
+    ++count;
+  }
+  if (count > 0 && cd != 0.0) {
+    out.drag_highpass_rms = std::sqrt(hp / static_cast<double>(count)) / std::fabs(cd);
+    out.highpass_window = static_cast<double>(2 * half + 1) * dt;
   }
 }
 
@@ -238,6 +248,8 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
   forces.set_attribute("mean_drag_coefficient", summary.mean_drag);
   forces.set_attribute("rms_lift_coefficient", summary.rms_lift);
   forces.set_attribute("strouhal", summary.strouhal);
+  forces.set_attribute("drag_highpass_rms", summary.drag_highpass_rms);
+  forces.set_attribute("drag_highpass_window_s", summary.highpass_window);
   forces.set_attribute("wall_seconds", summary.wall_seconds);
   forces.set_attribute("pressure_factorization_seconds", s.factorization_seconds());
   forces.set_attribute("pressure_solve_seconds", s.pressure_solve_seconds());

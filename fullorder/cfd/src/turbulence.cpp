@@ -52,16 +52,23 @@ void FlowSolver::State::update_wall_cells() {
       for (int i = i_lo; i <= i_hi; ++i) {
         const Eigen::Vector2d r = Eigen::Vector2d(ax.centre(i), ay.centre(j)) - s.position;
         const Eigen::Vector2d local(c * r.x() + sn * r.y(), -sn * r.x() + c * r.y());
-        const double d = b.signed_distance(local);
+        // The distance is used only below the cell size (the wall-function layer, and d <= 0 inside):
+        // farther away any value beyond it will do, and the normal is not needed (left zero).
+        const double layer = std::sqrt(ax.size(i) * ay.size(j));
+        const double d = b.signed_distance(local, layer);
         const auto idx = static_cast<std::size_t>(j * nx + i);
         if (d >= wall_distance[idx]) continue;
         wall_distance[idx] = d;
+        wall_velocity[idx] = s.velocity + s.yaw_rate * Eigen::Vector2d(-r.y(), r.x());
+        if (d >= layer) {
+          wall_normal[idx] = Eigen::Vector2d::Zero();
+          continue;
+        }
         const Eigen::Vector2d g_local((b.signed_distance(local + Eigen::Vector2d(h, 0)) - b.signed_distance(local - Eigen::Vector2d(h, 0))) / (2 * h),
                                       (b.signed_distance(local + Eigen::Vector2d(0, h)) - b.signed_distance(local - Eigen::Vector2d(0, h))) / (2 * h));
         Eigen::Vector2d g(c * g_local.x() - sn * g_local.y(), sn * g_local.x() + c * g_local.y());
         const double gn = g.norm();
         wall_normal[idx] = gn > 0 ? Eigen::Vector2d(g / gn) : Eigen::Vector2d::Zero();
-        wall_velocity[idx] = s.velocity + s.yaw_rate * Eigen::Vector2d(-r.y(), r.x());
       }
   }
 }

@@ -122,8 +122,8 @@ base::Command add_fom_command(CLI::App& parent) {
             }
             const cfd::SingleBodySummary r = cfd::run_single_body(sc, {*progress, *threads});
             std::printf("%s: %ld steps on %zu cells in %.1f s\n", sc.name.c_str(), r.steps, r.cells, r.wall_seconds);
-            std::printf("mean Cd %.4f  rms Cl %.4f  Strouhal %.4f  drag high-pass rms %.3g %% of mean\n", r.mean_drag, r.rms_lift,
-                        r.strouhal, 100.0 * r.drag_highpass_rms);
+            std::printf("mean Cd %.4f  rms Cl %.4f  Strouhal %.4f  drag high-pass rms %.3g %% of mean (moving average over %.3g s removed)\n",
+                        r.mean_drag, r.rms_lift, r.strouhal, 100.0 * r.drag_highpass_rms, r.highpass_window);
             std::printf("forces: %s\n", r.forces_file.c_str());
             if (r.diverged) {
               std::fprintf(stderr, "overtake fom: diverged: %s (forces up to there are in %s)\n", r.message.c_str(), r.forces_file.c_str());

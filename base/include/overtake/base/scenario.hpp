@@ -41,7 +41,7 @@ struct TimeOptions {
 
 /// Full-order CFD settings (the CFD module maps the preset names to grids).
 enum class TurbulenceModel { rng_k_epsilon, laminar };
-enum class InterfaceKernel { linear, smooth };  ///< solid-fraction profile across an immersed surface (docs/cfd.md)
+enum class InterfaceKernel { linear, smooth, area };  ///< solid-fraction profile across an immersed surface (docs/cfd.md)
 struct CfdOptions {
   int dimension = 2;                 ///< 2 (plan view at mid-height) or 3
   std::string grid = "default";      ///< preset: "coarse", "medium", "default" or "fine"

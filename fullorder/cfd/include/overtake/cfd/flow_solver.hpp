@@ -44,6 +44,7 @@ enum class ConvectionScheme {
 enum class InterfaceKernel {
   linear,  ///< alpha = s: a straight wall's area fraction in a cell when w = 1; its slope jumps at the band's edges
   smooth,  ///< alpha = s^2 (3 - 2 s): the same mean wall position, a continuous slope (a face entering the band starts smoothly)
+  area,    ///< the area that a straight wall (the local tangent) cuts from the face's control volume, for any wall direction; interface_width unused
 };
 
 enum class Turbulence {

@@ -33,4 +33,11 @@ class Outline {
   Eigen::Vector2d lower_ = Eigen::Vector2d::Zero(), upper_ = Eigen::Vector2d::Zero();
 };
 
+/// The fraction of a dx x dy rectangle that lies on the body's side of a straight wall at signed
+/// distance d from the rectangle's centre (d < 0: the centre is inside), the wall's unit normal n
+/// pointing out of the body, given a = |n_x| dx and b = |n_y| dy. n.r over the rectangle is the sum
+/// of two uniform variables of widths a and b, so this is their trapezoidal distribution's CDF at
+/// -d: exact for any wall direction and position, and 1/2 - d/b when a = 0.
+double wall_area_fraction(double d, double a, double b);
+
 }  // namespace overtake::cfd

@@ -27,7 +27,10 @@ struct SingleBodySummary {
   double mean_lift = 0.0;
   double rms_lift = 0.0;       ///< rms of C_l about its mean, second half
   double strouhal = 0.0;       ///< f L / U from lift up-crossings, second half (0 if none)
-  double drag_highpass_rms = 0.0;  ///< rms of C_d above twice the shedding frequency, over its mean
+  /// rms of C_d minus its centred moving average over `highpass_window`, over its mean: above
+  /// twice the shedding frequency when the body sheds, else above U / L (second half of the run)
+  double drag_highpass_rms = 0.0;
+  double highpass_window = 0.0;    ///< [s]; 0 when neither shedding nor a speed defines one
   long steps = 0;
   std::size_t cells = 0;
   double wall_seconds = 0.0;
