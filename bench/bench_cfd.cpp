@@ -2,7 +2,9 @@
 //   Cylinder/<cells per D>/<threads>: laminar Re = 100 cylinder on the single_body grid preset.
 //   CarGrid/<preset>/<threads>: the reference overtaking scenario's grid (0 coarse, 1 medium,
 //     2 default), RNG k-epsilon, both sedans moving through it at their speeds relative to the
-//     grid frame (the bodies re-placed every step, as in a coupled run), 1 ms flow steps.
+//     grid frame (the bodies re-placed every step, as in a coupled run), flow steps of 1 ms on the
+//     coarse and medium grids and 0.5 ms on the default one (a coupled run there sub-cycles the
+//     1 ms exchange into 2-3 flow steps for the Courant number).
 // Run: build/bench/bin/bench_cfd --benchmark_min_time=5 [--benchmark_format=json]
 #include <benchmark/benchmark.h>
 
@@ -53,6 +55,7 @@ void CarGrid(benchmark::State& state) {
   base::Scenario grid_sc = sc;
   grid_sc.cfd.grid = preset;
   cfd::FlowOptions o = cfd::scenario_flow_options(grid_sc, static_cast<int>(state.range(1)));
+  if (preset == "default") o.dt = 0.5 * sc.time.step;
   o.freestream = base::CrosswindField(ot.wind).velocity(0.0, 0.0, 0.0) - Eigen::Vector2d(frame_speed, 0.0);
   cfd::FlowSolver s(cfd::overtaking_grid(ot, preset, sc.time.duration, frame_speed), o);
   const double L = ot.cars.front().body.length;
