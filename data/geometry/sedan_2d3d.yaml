@@ -48,3 +48,17 @@ grids:
       - {yaw_deg: 20.0000, drag: 0.581245, side: 0.284015, yaw_moment: 0.117800}
       - {yaw_deg: 25.0001, drag: 0.582097, side: 0.454126, yaw_moment: 0.163839}
       - {yaw_deg: 30.0000, drag: 0.557197, side: 0.576879, yaw_moment: 0.192611}
+  default:
+    drag_height: 0.302428
+    side_height: 0.213379
+    yaw_moment_height: 0.213379
+    yaw_moment_lever: 1.027288
+    drag_rms: 0.2100
+    side_rms: 0.0059
+    yaw_moment_rms: 0.0036
+    curve:
+      - {yaw_deg: -9.9999, drag: 0.359918, side: -0.349982, yaw_moment: -0.105011}
+      - {yaw_deg: 0.0000, drag: 0.187154, side: -0.003602, yaw_moment: -0.000660}
+      - {yaw_deg: 9.9999, drag: 0.359956, side: 0.349974, yaw_moment: 0.104980}
+      - {yaw_deg: 20.0000, drag: 0.503074, side: 0.574483, yaw_moment: 0.189264}
+      - {yaw_deg: 30.0000, drag: 0.494766, side: 0.788101, yaw_moment: 0.249075}

@@ -137,7 +137,7 @@ TEST(Calibration, FileRoundTripsAndAMissingGridIsAClearError) {
 TEST(Calibration, TheShippedSedanIsCalibratedOnTheCampaignGrids) {
   const base::BodyDimensions body = base::load_body_dimensions(fs::path(OVERTAKE_SOURCE_DIR) / "data/vehicles/sedan.yaml");
   ASSERT_FALSE(body.calibration_file.empty());
-  for (const char* grid : {"coarse", "medium"}) {  // the test and training campaigns
+  for (const char* grid : {"coarse", "medium", "default"}) {  // tests, training campaigns, the reference grid
     const base::TwoDToThreeD f = base::factors_for(body, grid);
     EXPECT_TRUE(f.calibrated) << grid;
     // A 2D section over-predicts the 3D loads per metre: the heights are below the car's 1.45 m.
