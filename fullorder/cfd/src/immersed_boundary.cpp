@@ -8,7 +8,7 @@
 // FlowOptions::interface_kernel and interface_width choose a wider band and a smooth step
 // s^2 (3 - 2 s) of the same s = clamp(1/2 - d / (w Delta), 0, 1), or `area`: the exact fraction
 // that a straight wall of any direction cuts from the face's dx x dy control volume, with the
-// wall's normal from the distance raster, area_fraction below), and the predicted velocity is
+// wall's normal from the distance raster: wall_area_fraction, outline.hpp), and the predicted velocity is
 // blended toward the body's rigid-body velocity u_b = V + omega x r at that point:
 //   u** = u* + alpha (u_b - u*),        f = alpha (u_b - u*) / (beta dt)
 // Because alpha varies continuously with the body's position, a face that a moving body uncovers
