@@ -50,8 +50,7 @@ void CarGrid(benchmark::State& state) {
   const std::string preset = presets[state.range(0)];
   const base::Scenario sc = base::load_scenario(std::filesystem::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/paper_overtaking.yaml");
   const base::OvertakingOptions& ot = sc.overtaking;
-  double frame_speed = 0.0;
-  for (const auto& c : ot.cars) frame_speed += c.speed / static_cast<double>(ot.cars.size());
+  const double frame_speed = cfd::overtaking_frame_speed(ot);
   base::Scenario grid_sc = sc;
   grid_sc.cfd.grid = preset;
   cfd::FlowOptions o = cfd::scenario_flow_options(grid_sc, static_cast<int>(state.range(1)));

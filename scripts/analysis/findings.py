@@ -21,7 +21,7 @@ dt = 0.001
 for pre in sys.argv[1:]:
     print("==", pre)
     for car in ("car1", "car2"):
-        f = load(f"{pre}_{car}_features.txt", 11); l = load(f"{pre}_{car}_loads.txt", 6); st = load(f"{pre}_{car}_state.txt", 11)
+        l = load(f"{pre}_{car}_loads.txt", 6); st = load(f"{pre}_{car}_state.txt", 11)
         xl = [r[0] for r in load(f"{pre}_car1_features.txt", 11)]  # car 2 relative to car 1
         drag = butter([-r[0] for r in l], dt, 3.0); side = butter([r[1] for r in l], dt, 3.0); mz = butter([r[5] for r in l], dt, 3.0)
         win = [k for k in range(len(xl)) if -2.0 <= xl[k] <= 2.0]

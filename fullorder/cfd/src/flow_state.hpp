@@ -68,6 +68,9 @@ struct Body {
   /// ask "is this point within the band / the wall layer?" pass that band as the cutoff and skip
   /// the exact outline search, which made up a third of a coupled run's time.
   double signed_distance(const Eigen::Vector2d& body_point, double cutoff = std::numeric_limits<double>::infinity()) const;
+  /// Central-difference gradient of signed_distance over the raster spacing (body frame, not
+  /// normalized): the outward normal direction near the outline.
+  Eigen::Vector2d distance_gradient(const Eigen::Vector2d& body_point) const;
 };
 
 /// RAII wrapper of CHOLMOD: factor once, solve many times without allocating.

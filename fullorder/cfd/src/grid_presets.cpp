@@ -67,4 +67,10 @@ Grid overtaking_grid(const base::OvertakingOptions& ot, const std::string& prese
   return make_grid_2d(Axis::stretched(sx), Axis::stretched(sy));
 }
 
+double overtaking_frame_speed(const base::OvertakingOptions& ot) {
+  double frame_speed = 0.0;
+  for (const auto& c : ot.cars) frame_speed += c.speed / static_cast<double>(ot.cars.size());
+  return frame_speed;
+}
+
 }  // namespace overtake::cfd

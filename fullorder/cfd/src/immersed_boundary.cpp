@@ -44,6 +44,12 @@ double Body::signed_distance(const Eigen::Vector2d& q, double cutoff) const {
   return (1 - tx) * (1 - ty) * at(i, j) + tx * (1 - ty) * at(i + 1, j) + (1 - tx) * ty * at(i, j + 1) + tx * ty * at(i + 1, j + 1);
 }
 
+Eigen::Vector2d Body::distance_gradient(const Eigen::Vector2d& q) const {
+  const double h = raster_h;
+  return Eigen::Vector2d((signed_distance(q + Eigen::Vector2d(h, 0)) - signed_distance(q - Eigen::Vector2d(h, 0))) / (2 * h),
+                         (signed_distance(q + Eigen::Vector2d(0, h)) - signed_distance(q - Eigen::Vector2d(0, h))) / (2 * h));
+}
+
 namespace {
 
 double solid_fraction(double d, double delta, InterfaceKernel kernel, double width) {
@@ -71,7 +77,6 @@ void FlowSolver::State::move_bodies() {
     const auto i_hi = static_cast<int>(grid.x.locate(s.position.x() + reach + margin));
     const auto j_lo = static_cast<int>(grid.y.locate(s.position.y() - reach - margin));
     const auto j_hi = static_cast<int>(grid.y.locate(s.position.y() + reach + margin));
-    const double hr = b.raster_h;
     auto add = [&](std::vector<ForcedFace>& list, const PaddedField& field, int i, int j, const Eigen::Vector2d& x, double dx_cv,
                    double dy_cv, int component) {
       const Eigen::Vector2d r = x - s.position;
@@ -85,10 +90,9 @@ void FlowSolver::State::move_bodies() {
         if (d <= -band) {
           alpha = 1.0;
         } else {
-          const double gx = b.signed_distance(local + Eigen::Vector2d(hr, 0)) - b.signed_distance(local - Eigen::Vector2d(hr, 0));
-          const double gy = b.signed_distance(local + Eigen::Vector2d(0, hr)) - b.signed_distance(local - Eigen::Vector2d(0, hr));
-          const double gn = std::hypot(gx, gy);
-          const double n_x = gn > 0 ? (c * gx - sn * gy) / gn : 1.0, n_y = gn > 0 ? (sn * gx + c * gy) / gn : 0.0;
+          const Eigen::Vector2d g = b.distance_gradient(local);
+          const double gn = g.norm();
+          const double n_x = gn > 0 ? (c * g.x() - sn * g.y()) / gn : 1.0, n_y = gn > 0 ? (sn * g.x() + c * g.y()) / gn : 0.0;
           alpha = wall_area_fraction(d, std::fabs(n_x) * dx_cv, std::fabs(n_y) * dy_cv);
         }
       } else {

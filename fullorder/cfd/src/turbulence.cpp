@@ -47,7 +47,6 @@ void FlowSolver::State::update_wall_cells() {
     const double reach = b.outline.radius() + 3.0 * std::max(grid.x.min_size(), grid.y.min_size());
     const auto i_lo = static_cast<int>(grid.x.locate(s.position.x() - reach)), i_hi = static_cast<int>(grid.x.locate(s.position.x() + reach));
     const auto j_lo = static_cast<int>(grid.y.locate(s.position.y() - reach)), j_hi = static_cast<int>(grid.y.locate(s.position.y() + reach));
-    const double h = b.raster_h;
     for (int j = j_lo; j <= j_hi; ++j)
       for (int i = i_lo; i <= i_hi; ++i) {
         const Eigen::Vector2d r = Eigen::Vector2d(ax.centre(i), ay.centre(j)) - s.position;
@@ -64,8 +63,7 @@ void FlowSolver::State::update_wall_cells() {
           wall_normal[idx] = Eigen::Vector2d::Zero();
           continue;
         }
-        const Eigen::Vector2d g_local((b.signed_distance(local + Eigen::Vector2d(h, 0)) - b.signed_distance(local - Eigen::Vector2d(h, 0))) / (2 * h),
-                                      (b.signed_distance(local + Eigen::Vector2d(0, h)) - b.signed_distance(local - Eigen::Vector2d(0, h))) / (2 * h));
+        const Eigen::Vector2d g_local = b.distance_gradient(local);
         Eigen::Vector2d g(c * g_local.x() - sn * g_local.y(), sn * g_local.x() + c * g_local.y());
         const double gn = g.norm();
         wall_normal[idx] = gn > 0 ? Eigen::Vector2d(g / gn) : Eigen::Vector2d::Zero();

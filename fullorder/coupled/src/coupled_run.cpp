@@ -146,8 +146,7 @@ CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& contr
   const double dt = sc.time.step;
   const long n_steps = std::lround(sc.time.duration / dt);
   const double L = ot.cars.front().body.length;
-  double frame_speed = 0.0;
-  for (const auto& c : ot.cars) frame_speed += c.speed / static_cast<double>(ot.cars.size());
+  const double frame_speed = cfd::overtaking_frame_speed(ot);
   const base::CrosswindField wind(ot.wind);
 
   // Flow solver in the grid frame: air at rest in the ground frame plus the crosswind.

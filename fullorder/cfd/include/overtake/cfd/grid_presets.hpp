@@ -27,6 +27,9 @@ Grid single_body_grid(const base::SingleBodyOptions& body, const std::string& pr
 /// Cell size near the cars' paths of an overtaking preset [m]: coarse 0.2, medium 0.1 (the training campaigns' grid), default 0.05, fine 0.033.
 double overtaking_cell_size(const std::string& preset);
 
+/// The speed of an overtaking scenario's grid frame along ground x: the cars' mean speed [m/s].
+double overtaking_frame_speed(const base::OvertakingOptions& ot);
+
 /// The 2D grid of an overtaking scenario, in the grid frame that moves with `frame_speed` along
 /// ground x (coincident with the ground frame at t = 0). The uniform fine zone covers every car's
 /// straight path over the run (one car length ahead and behind, its width plus 1.5 m either
