@@ -45,8 +45,11 @@ void read_cfd(Section& root, CfdOptions& cfd) {
   s->optional("inflow_turbulence_intensity", cfd.inflow_turbulence_intensity, Range::closed(0.0, 0.5));
   s->optional("inflow_length_scale", cfd.inflow_length_scale, Range{0.0, 1000.0, false, true});
   s->optional_enum<InterfaceKernel>("interface_kernel", cfd.interface_kernel,
-                                    {{"linear", InterfaceKernel::linear}, {"smooth", InterfaceKernel::smooth}, {"area", InterfaceKernel::area}});
+                                    {{"linear", InterfaceKernel::linear}, {"smooth", InterfaceKernel::smooth}, {"area", InterfaceKernel::area},
+                                     {"markers", InterfaceKernel::markers}});
   s->optional("interface_width_cells", cfd.interface_width_cells, Range::closed(0.5, 4.0));
+  s->optional("marker_retraction_cells", cfd.marker_retraction_cells, Range::closed(0.0, 1.0));
+  s->optional("marker_passes", cfd.marker_passes, Range::closed(1, 10));
   s->finish();
 }
 
@@ -353,7 +356,8 @@ YAML::Node without_later_defaults(const YAML::Node& effective) {
     const char* value;  // as the effective configuration writes it
   };
   static constexpr Later kLater[] = {
-      {"time", "min_flow_substeps", "1"}, {"cfd", "interface_kernel", "linear"}, {"cfd", "interface_width_cells", "1"}};
+      {"time", "min_flow_substeps", "1"}, {"cfd", "interface_kernel", "linear"}, {"cfd", "interface_width_cells", "1"},
+      {"cfd", "marker_retraction_cells", "0.3"}, {"cfd", "marker_passes", "3"}};
   YAML::Node n = YAML::Clone(effective);
   for (const Later& l : kLater) {
     YAML::Node section = n[l.section];

@@ -1,6 +1,6 @@
 // Checkpoint and restore of the flow solver: a solver rebuilt from scratch and given the
 // checkpoint continues bit for bit as the original (moving and fixed bodies, k-epsilon, a
-// time-step change that restarts BDF2).
+// time-step change that restarts BDF2), with the solid-fraction and the marker forcing.
 #include <gtest/gtest.h>
 
 #include "overtake/cfd/flow_solver.hpp"
@@ -9,8 +9,9 @@ using namespace overtake::cfd;
 
 namespace {
 
-FlowSolver make_solver(int cells_x = 40) {
+FlowSolver make_solver(int cells_x = 40, InterfaceKernel kernel = InterfaceKernel::linear) {
   FlowOptions o;
+  o.interface_kernel = kernel;
   o.density = 1.2;
   o.viscosity = 1e-3;
   o.dt = 0.02;
@@ -48,23 +49,26 @@ void advance(FlowSolver& s, int from, int to, std::vector<double>& history) {
 }  // namespace
 
 TEST(FlowCheckpoint, RestoredSolverContinuesBitForBit) {
-  std::vector<double> straight;
-  FlowSolver a = make_solver();
-  advance(a, 0, 24, straight);
+  for (const InterfaceKernel kernel : {InterfaceKernel::linear, InterfaceKernel::markers}) {
+    std::vector<double> straight;
+    FlowSolver a = make_solver(40, kernel);
+    advance(a, 0, 24, straight);
 
-  for (const int stop : {1, 12, 13}) {  // after the first step, just before and just after the time-step change
-    std::vector<double> first, resumed;
-    FlowSolver b = make_solver();
-    advance(b, 0, stop, first);
-    const FlowCheckpoint c = b.checkpoint();
-    FlowSolver fresh = make_solver();
-    fresh.restore(c);
-    EXPECT_EQ(fresh.steps(), stop);
-    advance(fresh, stop, 24, resumed);
-    ASSERT_EQ(resumed.size(), straight.size() - 6 * static_cast<std::size_t>(stop));
-    // Loads from the stop on, then the final fields: every value identical.
-    for (std::size_t k = 0; k < resumed.size(); ++k)
-      ASSERT_EQ(resumed[k], straight[k + 6 * static_cast<std::size_t>(stop)]) << "stop " << stop << ", entry " << k;
+    for (const int stop : {1, 12, 13}) {  // after the first step, just before and just after the time-step change
+      std::vector<double> first, resumed;
+      FlowSolver b = make_solver(40, kernel);
+      advance(b, 0, stop, first);
+      const FlowCheckpoint c = b.checkpoint();
+      FlowSolver fresh = make_solver(40, kernel);
+      fresh.restore(c);
+      EXPECT_EQ(fresh.steps(), stop);
+      advance(fresh, stop, 24, resumed);
+      ASSERT_EQ(resumed.size(), straight.size() - 6 * static_cast<std::size_t>(stop));
+      // Loads from the stop on, then the final fields: every value identical.
+      for (std::size_t k = 0; k < resumed.size(); ++k)
+        ASSERT_EQ(resumed[k], straight[k + 6 * static_cast<std::size_t>(stop)])
+            << "kernel " << static_cast<int>(kernel) << ", stop " << stop << ", entry " << k;
+    }
   }
 }
 

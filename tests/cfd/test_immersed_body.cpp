@@ -35,27 +35,38 @@ TEST(Boundaries, UniformStreamIsPreserved) {
   }
 }
 
-TEST(ImmersedBody, StokesLikeDragPointsDownstreamAndSymmetricBodyHasNoLift) {
+namespace {
+
+/// A cylinder at Re = 20 (steady, symmetric wake), coarse (D/10) in a small domain: a quick check
+/// of signs and symmetry; the validation at D/16 and D/32 in a 2%-blockage domain is in docs/cfd.md.
+BodyLoads steady_cylinder(InterfaceKernel kernel) {
   FlowOptions o;
   o.density = 1.0;
-  o.viscosity = 0.05;  // Re = 20: steady, symmetric wake
+  o.viscosity = 0.05;
   o.dt = 0.025;
   o.freestream = Eigen::Vector2d(1.0, 0.0);
-  // Coarse (D/10) and a small domain: a quick check of signs and symmetry; the validation at
-  // D/20 in a 2%-blockage domain is in docs/cfd.md.
+  o.interface_kernel = kernel;
   AxisSpec sx{-8, 15, -1, 2, 0.1, 1.1, 1.0}, sy{-8, 8, -1, 1, 0.1, 1.1, 1.0};
   FlowSolver s(make_grid_2d(Axis::stretched(sx), Axis::stretched(sy)), o);
   s.add_body(Outline::circle(1.0, 256), BodyState{});
   s.initialize_uniform(o.freestream);
   for (int k = 0; k < 800; ++k) s.step();
-  const BodyLoads& l = s.loads(0);
-  const double cd = l.force.x() / (0.5 * 1.0 * 1.0 * 1.0);
-  std::printf("cylinder Re=20: Cd %.4f Cl %.2e (grid %s)\n", cd, l.force.y() / 0.5, s.grid().describe().c_str());
-  // Reference: Cd = 2.05 - 2.15 at Re = 20 (Tritton 1959; Dennis & Chang 1970 2.05).
-  EXPECT_GT(cd, 1.9);
-  EXPECT_LT(cd, 2.4);
-  EXPECT_NEAR(l.force.y(), 0.0, 1e-6 * std::fabs(l.force.x()));
-  EXPECT_NEAR(l.moment, 0.0, 1e-6 * std::fabs(l.force.x()));
+  return s.loads(0);
+}
+
+}  // namespace
+
+TEST(ImmersedBody, StokesLikeDragPointsDownstreamAndSymmetricBodyHasNoLift) {
+  for (const InterfaceKernel kernel : {InterfaceKernel::linear, InterfaceKernel::markers}) {
+    const BodyLoads l = steady_cylinder(kernel);
+    const double cd = l.force.x() / (0.5 * 1.0 * 1.0 * 1.0);
+    std::printf("cylinder Re=20, kernel %d: Cd %.4f Cl %.2e\n", static_cast<int>(kernel), cd, l.force.y() / 0.5);
+    // Reference: Cd = 2.05 - 2.15 at Re = 20 (Tritton 1959; Dennis & Chang 1970 2.05).
+    EXPECT_GT(cd, 1.9);
+    EXPECT_LT(cd, 2.4);
+    EXPECT_NEAR(l.force.y(), 0.0, 1e-6 * std::fabs(l.force.x()));
+    EXPECT_NEAR(l.moment, 0.0, 1e-6 * std::fabs(l.force.x()));
+  }
 }
 
 TEST(Threads, OneAndTwoThreadsGiveBitwiseIdenticalResults) {

@@ -68,3 +68,38 @@ TEST(SingleBody, DivergenceIsDetected) {
   s.initialize_uniform(o.freestream);
   EXPECT_THROW(s.step(), cfd::DivergenceError);
 }
+
+namespace {
+/// The cylinder of cylinder_re100_moving.yaml at Re = 20 (steady: every drag fluctuation is
+/// numerical), moving at 1 m/s through still air for 5 D on the coarse grid (16 cells/D).
+cfd::SingleBodySummary moving_steady_cylinder(const std::string& kernel, double dt, const std::string& name) {
+  const base::Scenario sc = base::load_scenario(fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/cylinder_re100_moving.yaml",
+                                                {{"air.kinematic_viscosity", YAML::Node(0.05), "test"},
+                                                 {"time.duration", YAML::Node(5.0), "test"},
+                                                 {"time.step", YAML::Node(dt), "test"},
+                                                 {"cfd.interface_kernel", YAML::Node(kernel), "test"},
+                                                 {"output.plots", YAML::Node(false), "test"},
+                                                 {"output.directory", YAML::Node(scratch(name).string()), "test"}});
+  return cfd::run_single_body(sc, {base::ProgressStyle::none, 1});
+}
+}  // namespace
+
+TEST(SingleBody, MarkerForcingOfAMovingBodyIsSmoothAndIndependentOfTheStep) {
+  // The solid-fraction forcing relaxes each face toward the body's velocity by its fraction per
+  // step, so a face that the moving body covers or uncovers snaps to its new state faster as the
+  // step shrinks: the drag carries a ripple at the cell-crossing frequency U / h that grows as dt
+  // falls (docs/cfd.md, the Galilean check). The marker forcing's constraint does not depend on
+  // dt nor on where the body sits in a cell.
+  const cfd::SingleBodySummary m2 = moving_steady_cylinder("markers", 0.02, "markers_dt2");
+  const cfd::SingleBodySummary m1 = moving_steady_cylinder("markers", 0.01, "markers_dt1");
+  const cfd::SingleBodySummary l1 = moving_steady_cylinder("linear", 0.01, "linear_dt1");
+  std::printf("moving cylinder Re = 20: markers dt 0.02 Cd %.4f hp %.3f %%, dt 0.01 Cd %.4f hp %.3f %%; linear dt 0.01 Cd %.4f hp %.3f %%\n",
+              m2.mean_drag, 100 * m2.drag_highpass_rms, m1.mean_drag, 100 * m1.drag_highpass_rms, l1.mean_drag,
+              100 * l1.drag_highpass_rms);
+  // The criterion for spikes from uncovered cells: high-pass rms below 0.5 % of the mean.
+  EXPECT_LT(m2.drag_highpass_rms, 0.005);
+  EXPECT_LT(m1.drag_highpass_rms, 0.005);
+  EXPECT_NEAR(m1.mean_drag, m2.mean_drag, 0.005 * m2.mean_drag);
+  // The solid fraction at the same step fails it (the test can tell the two apart).
+  EXPECT_GT(l1.drag_highpass_rms, 0.005);
+}

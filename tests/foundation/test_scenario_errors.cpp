@@ -69,7 +69,7 @@ TEST(ScenarioErrors, EveryBadInputNamesFileKeyAndWhatIsAllowed) {
       {"bad grid preset", [](YAML::Node& n) { set(n, "cfd.grid", YAML::Node("ultra")); }, {"cfd.grid", "'coarse', 'medium', 'default' or 'fine'", "'ultra'"}},
       {"non-integer dimension", [](YAML::Node& n) { set(n, "cfd.dimension", YAML::Node(2.5)); }, {"cfd.dimension", "integer", "'2.5'"}},
       {"dimension out of range", [](YAML::Node& n) { set(n, "cfd.dimension", YAML::Node(4)); }, {"cfd.dimension", "[2, 3]"}},
-      {"bad interface kernel", [](YAML::Node& n) { set(n, "cfd.interface_kernel", YAML::Node("gauss")); }, {"cfd.interface_kernel", "'linear', 'smooth' or 'area'", "'gauss'"}},
+      {"bad interface kernel", [](YAML::Node& n) { set(n, "cfd.interface_kernel", YAML::Node("gauss")); }, {"cfd.interface_kernel", "'linear', 'smooth', 'area' or 'markers'", "'gauss'"}},
       {"interface band too wide", [](YAML::Node& n) { set(n, "cfd.interface_width_cells", YAML::Node(8)); }, {"cfd.interface_width_cells", "[0.5, 4]"}},
       {"no flow step per exchange", [](YAML::Node& n) { set(n, "time.min_flow_substeps", YAML::Node(0)); }, {"time.min_flow_substeps", "[1, 16]"}},
       {"missing vehicle file", [](YAML::Node& n) { set(n, "cars[0].vehicle", YAML::Node("nope.yaml")); }, {"cars[0].vehicle", "not found", "nope.yaml"}},

@@ -176,6 +176,8 @@ void FlowSolver::restore(const FlowCheckpoint& c) {
     b.loads.moment = loads[2];
     b.u_faces = faces_from_array(*c.find(prefix + "u_faces"));
     b.v_faces = faces_from_array(*c.find(prefix + "v_faces"));
+    // Markers are not stored: placing them again at the same pose gives the same taps.
+    if (s.options.interface_kernel == InterfaceKernel::markers && b.placed) s.place_markers(b, b.placed_state);
   }
   s.time = c.time;
   s.steps = c.steps;

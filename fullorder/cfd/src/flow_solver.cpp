@@ -24,6 +24,10 @@ FlowSolver::FlowSolver(Grid grid, FlowOptions options) : s_(std::make_unique<Sta
   OVERTAKE_CHECK(s.nx >= 4 && s.ny >= 4, "the grid needs at least 4 x 4 cells");
   if (!(options.interface_width >= 0.5 && options.interface_width <= 4.0))
     throw std::invalid_argument("interface width " + std::to_string(options.interface_width) + " cells: expected 0.5 to 4");
+  if (!(options.marker_retraction >= 0.0 && options.marker_retraction <= 1.0))
+    throw std::invalid_argument("marker retraction " + std::to_string(options.marker_retraction) + " cells: expected 0 to 1");
+  if (options.marker_passes < 1 || options.marker_passes > 10)
+    throw std::invalid_argument("marker passes " + std::to_string(options.marker_passes) + ": expected 1 to 10");
   s.build_boundaries();
   s.ax.build(s.grid.x, s.periodic_x);
   s.ay.build(s.grid.y, s.periodic_y);
@@ -76,6 +80,8 @@ std::size_t FlowSolver::add_body(Outline outline, const BodyState& state) {
     for (int i = 0; i < b.raster_nx; ++i)
       b.raster[static_cast<std::size_t>(j * b.raster_nx + i)] =
           b.outline.signed_distance(Eigen::Vector2d(b.raster_x0 + i * h, b.raster_y0 + j * h));
+  if (s.options.interface_kernel == InterfaceKernel::markers)
+    lay_out_markers(b, std::sqrt(s.grid.x.min_size() * s.grid.y.min_size()), s.options.marker_retraction);
   s.bodies.push_back(std::move(b));
   return s.bodies.size() - 1;
 }

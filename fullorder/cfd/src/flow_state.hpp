@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -50,6 +51,23 @@ struct ForcedFace {
   double acceleration = 0.0;   ///< the face-normal component of the body's acceleration there
 };
 
+/// A face within a marker's kernel: flat index into the padded field, the kernel weight
+/// phi(dx / h_x) phi(dy / h_y), and the spreading factor weight * marker volume / face volume.
+struct MarkerTap {
+  std::size_t index = 0;
+  double weight = 0.0;
+  double spread = 0.0;
+};
+
+/// A Lagrangian marker placed in the grid: where it is, how it moves, and its taps in
+/// [begin, end) of the body's u_taps and v_taps.
+struct PlacedMarker {
+  Eigen::Vector2d r = Eigen::Vector2d::Zero();         ///< from the body origin [m]
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< the body's velocity there [m/s]
+  double volume = 0.0;                                 ///< arc length x cell size [m^2 per m depth]
+  std::uint32_t u_begin = 0, u_end = 0, v_begin = 0, v_end = 0;
+};
+
 /// A body: outline, state, signed-distance raster in its own frame, forced faces.
 struct Body {
   Outline outline;
@@ -59,6 +77,13 @@ struct Body {
   int raster_nx = 0, raster_ny = 0;
   std::vector<double> raster;
   std::vector<ForcedFace> u_faces, v_faces;
+  // InterfaceKernel::markers: markers in the body frame (retracted into the body) with their
+  // volumes, and their placement at the last move.
+  std::vector<Eigen::Vector2d> marker_points;
+  std::vector<double> marker_volumes;
+  double marker_spacing = 0.0;  ///< the cell size the markers were laid out for [m]
+  std::vector<PlacedMarker> markers;
+  std::vector<MarkerTap> u_taps, v_taps;
   bool placed = false;
   BodyState placed_state;
   BodyLoads loads;
@@ -72,6 +97,9 @@ struct Body {
   /// normalized): the outward normal direction near the outline.
   Eigen::Vector2d distance_gradient(const Eigen::Vector2d& body_point) const;
 };
+
+/// Lays out b's markers along its outline at `spacing`, moved `retraction_cells` x spacing inward.
+void lay_out_markers(Body& b, double spacing, double retraction_cells);
 
 /// RAII wrapper of CHOLMOD: factor once, solve many times without allocating.
 class CholeskySolver {
@@ -130,6 +158,7 @@ struct FlowSolver::State {
   CholeskySolver pressure;
 
   std::vector<Body> bodies;
+  std::vector<Eigen::Vector2d> marker_slip;  ///< per marker: body velocity minus interpolated velocity
   double time = 0.0;
   long steps = 0;
   bool restart_history = false;  ///< the next step uses backward Euler (after a time-step change)
@@ -138,6 +167,9 @@ struct FlowSolver::State {
   void build_boundaries();
   void fill_ghosts(PaddedField& uu, PaddedField& vv) const;
   void move_bodies();
+  void place_markers(Body& b, const BodyState& pose);
+  /// Multi-direct forcing at the markers of b: adds the force on the fluid to `force`, `moment`.
+  void marker_forcing(Body& b, double bdt, Eigen::Vector2d& force, double& moment);
   void explicit_terms(PaddedField& uu, PaddedField& vv, PaddedField& e_u, PaddedField& e_v);
   void diffusion_terms(PaddedField& uu, PaddedField& vv);
   void implicit_diffusion(PaddedField& delta_u, PaddedField& delta_v, double b);

@@ -21,6 +21,28 @@
 //   F = -rho sum(f V_f) + rho sum(alpha V_f a_b),   M = -rho sum(r x f V_f) + rho sum(alpha V_f r x a_b)
 // the second terms being the rate of change of the momentum of the fluid carried inside the body.
 // The signed distance comes from a body-fixed raster computed once (bilinear lookup per face).
+//
+// InterfaceKernel::markers (Uhlmann 2005, J. Comput. Phys. 209: 448) replaces the solid fraction
+// by Lagrangian markers X_l, laid out along the outline at one cell's spacing and moved a
+// fraction r_d of a cell into the body (Breugem 2012, J. Comput. Phys. 231: 4469: a diffuse
+// kernel makes the body look about that much thicker). Each forcing interpolates the predicted
+// velocity to the markers and spreads the slip back,
+//   U_l = sum_f w_lf u*_f,   u*_f += sum_l w_lf (V_l / V_f) (u_b(X_l) - U_l),
+//   w_lf = phi((x_f - X_l) / h_x) phi((y_f - Y_l) / h_y),
+// with V_l the marker's arc length times the cell size, `marker_passes` times (multi-direct
+// forcing, Luo et al. 2007: neighbouring kernels overlap, so one pass leaves part of the slip).
+// phi is Roma et al.'s three-cell delta averaged over one cell (Yang, Zhang, Li & Balaras 2009,
+// J. Comput. Phys. 228: 7821): four cells wide, with a continuous slope. The constraint is an
+// equality at points that move continuously, so it neither sharpens as dt falls nor depends on
+// where the body sits in a cell the way the solid fraction does; measured (docs/cfd.md, the
+// Galilean check): the steady Re = 40 cylinder moving across the grid keeps its drag to 0.07 %
+// from dt 0.02 to 0.005, where the solid fraction's doubles its ripple with each halving.
+// Roma's kernel itself gives twice the smoothed one's ripple, and relaxing the faces inside the
+// body toward its motion (as the solid fraction does) brings the step dependence back, so the
+// inside is left to follow the markers (incompressibility makes it translate with them). The
+// load counts that inside fluid as moving rigidly, from the outline's exact area integrals:
+//   F = -rho sum(f V) + rho (A a + alpha_z z x S - omega^2 S),  M = -rho sum(r x f V) + rho (S x a + alpha_z J)
+// with A the area, S the first moment and J the polar moment of the outline about the body origin.
 #include <algorithm>
 #include <cmath>
 
@@ -57,12 +79,131 @@ double solid_fraction(double d, double delta, InterfaceKernel kernel, double wid
   return kernel == InterfaceKernel::smooth ? s * s * (3.0 - 2.0 * s) : s;
 }
 
+/// Roma, Peskin & Berger's (1999, J. Comput. Phys. 153: 509) three-cell regularized delta,
+///   phi(r) = (1 + sqrt(1 - 3 r^2)) / 3 for |r| <= 1/2, (5 - 3|r| - sqrt(1 - 3 (1 - |r|)^2)) / 6 to 3/2,
+/// integrated from 0 to x (odd in x; 1/2 beyond 3/2).
+double roma_integral(double x) {
+  const double a = std::fabs(x), sign = x < 0 ? -1.0 : 1.0;
+  const double k = 1.0 / (2.0 * std::sqrt(3.0));
+  // G(w) = integral of sqrt(1 - 3 w^2) dw from 0 to w.
+  auto G = [k](double w) { return 0.5 * w * std::sqrt(std::max(0.0, 1.0 - 3.0 * w * w)) + k * std::asin(std::clamp(std::sqrt(3.0) * w, -1.0, 1.0)); };
+  if (a <= 0.5) return sign * (a + G(a)) / 3.0;
+  if (a >= 1.5) return 0.5 * sign;
+  const double half = (0.5 + G(0.5)) / 3.0;
+  return sign * (half + (5.0 * (a - 0.5) - 1.5 * (a * a - 0.25) - (G(a - 1.0) - G(-0.5))) / 6.0);
+}
+
+/// Yang, Zhang, Li & Balaras (2009), J. Comput. Phys. 228: 7821: Roma's kernel averaged over one
+/// cell, phi_s(r) = integral of phi over [r - 1/2, r + 1/2], four cells wide with a continuous
+/// slope; its smoothness is what keeps a moving body's forces free of the grid-crossing ripple.
+double smoothed_roma_kernel(double r) {
+  if (std::fabs(r) >= 2.0) return 0.0;
+  return roma_integral(r + 0.5) - roma_integral(r - 0.5);
+}
+
 bool same_pose(const BodyState& a, const BodyState& b) {
   return a.position == b.position && a.yaw == b.yaw && a.velocity == b.velocity && a.yaw_rate == b.yaw_rate &&
          a.acceleration == b.acceleration && a.yaw_acceleration == b.yaw_acceleration;
 }
 
 }  // namespace
+
+void lay_out_markers(Body& b, double spacing, double retraction_cells) {
+  const std::vector<Eigen::Vector2d>& p = b.outline.vertices();
+  const std::size_t n = p.size();
+  double perimeter = 0.0;
+  for (std::size_t k = 0; k < n; ++k) perimeter += (p[(k + 1) % n] - p[k]).norm();
+  const auto count = static_cast<std::size_t>(std::max(8.0, std::round(perimeter / spacing)));
+  const double ds = perimeter / static_cast<double>(count);
+  b.marker_points.clear();
+  b.marker_volumes.assign(count, ds * spacing);
+  b.marker_spacing = spacing;
+  // Walk the counter-clockwise outline; marker m sits at arc length (m + 1/2) ds, moved inward
+  // along its segment's normal.
+  std::size_t seg = 0;
+  double seg_start = 0.0;
+  for (std::size_t m = 0; m < count; ++m) {
+    const double s = (static_cast<double>(m) + 0.5) * ds;
+    while (seg + 1 < n && seg_start + (p[(seg + 1) % n] - p[seg]).norm() < s) {
+      seg_start += (p[(seg + 1) % n] - p[seg]).norm();
+      ++seg;
+    }
+    const Eigen::Vector2d a = p[seg], e = p[(seg + 1) % n] - p[seg];
+    const double len = e.norm();
+    const Eigen::Vector2d outward = len > 0 ? Eigen::Vector2d(Eigen::Vector2d(e.y(), -e.x()) / len) : Eigen::Vector2d::Zero();
+    const double t = len > 0 ? std::clamp((s - seg_start) / len, 0.0, 1.0) : 0.0;
+    b.marker_points.push_back(a + t * e - retraction_cells * spacing * outward);
+  }
+}
+
+void FlowSolver::State::place_markers(Body& b, const BodyState& s) {
+  b.markers.clear();
+  b.u_taps.clear();
+  b.v_taps.clear();
+  const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
+  // Taps of one lattice: faces at (xf(i), yf(j)) with kernel widths hx(i), hy(j); weights
+  // normalized to sum 1 (exact on a uniform grid, where they already do).
+  auto taps = [&](std::vector<MarkerTap>& out, const PaddedField& field, const Eigen::Vector2d& X, double volume, bool u_lattice) {
+    const auto begin = out.size();
+    const int ic = static_cast<int>(grid.x.locate(X.x())), jc = static_cast<int>(grid.y.locate(X.y()));
+    double sum = 0.0;
+    for (int j = jc - 3; j <= jc + 3; ++j)
+      for (int i = ic - 3; i <= ic + 4; ++i) {
+        if (u_lattice ? (j < 0 || j >= ny || i < 0 || i > nx || !u_unknown(i)) : (i < 0 || i >= nx || j < 0 || j > ny || !v_unknown(j)))
+          continue;
+        const double xf = u_lattice ? ax.face(i) : ax.centre(i), yf = u_lattice ? ay.centre(j) : ay.face(j);
+        const double hx = u_lattice ? ax.centre(i) - ax.centre(i - 1) : ax.size(i);
+        const double hy = u_lattice ? ay.size(j) : ay.centre(j) - ay.centre(j - 1);
+        const double w = smoothed_roma_kernel((xf - X.x()) / hx) * smoothed_roma_kernel((yf - X.y()) / hy);
+        if (w <= 0.0) continue;
+        out.push_back(MarkerTap{field.index(i, j), w, volume / (hx * hy)});
+        sum += w;
+      }
+    for (auto k = begin; k < out.size(); ++k) {
+      out[k].weight /= sum;
+      out[k].spread *= out[k].weight;
+    }
+    return static_cast<std::uint32_t>(out.size());
+  };
+  for (std::size_t m = 0; m < b.marker_points.size(); ++m) {
+    const Eigen::Vector2d& q = b.marker_points[m];
+    PlacedMarker pm;
+    pm.r = Eigen::Vector2d(c * q.x() - sn * q.y(), sn * q.x() + c * q.y());
+    pm.velocity = s.velocity + s.yaw_rate * Eigen::Vector2d(-pm.r.y(), pm.r.x());
+    pm.volume = b.marker_volumes[m];
+    const Eigen::Vector2d X = s.position + pm.r;
+    pm.u_begin = static_cast<std::uint32_t>(b.u_taps.size());
+    pm.u_end = taps(b.u_taps, u, X, pm.volume, true);
+    pm.v_begin = static_cast<std::uint32_t>(b.v_taps.size());
+    pm.v_end = taps(b.v_taps, v, X, pm.volume, false);
+    b.markers.push_back(pm);
+  }
+}
+
+void FlowSolver::State::marker_forcing(Body& b, double bdt, Eigen::Vector2d& force, double& moment) {
+  const double rho = options.density;
+  std::vector<Eigen::Vector2d>& slip = marker_slip;
+  slip.resize(b.markers.size());
+  for (int pass = 0; pass < options.marker_passes; ++pass) {
+    // Interpolate every marker first, then spread (the passes are Jacobi sweeps).
+    for (std::size_t m = 0; m < b.markers.size(); ++m) {
+      const PlacedMarker& pm = b.markers[m];
+      double U = 0.0, V = 0.0;
+      for (std::uint32_t k = pm.u_begin; k < pm.u_end; ++k) U += b.u_taps[k].weight * us.a[b.u_taps[k].index];
+      for (std::uint32_t k = pm.v_begin; k < pm.v_end; ++k) V += b.v_taps[k].weight * vs.a[b.v_taps[k].index];
+      slip[m] = pm.velocity - Eigen::Vector2d(U, V);
+    }
+    for (std::size_t m = 0; m < b.markers.size(); ++m) {
+      const PlacedMarker& pm = b.markers[m];
+      for (std::uint32_t k = pm.u_begin; k < pm.u_end; ++k) us.a[b.u_taps[k].index] += b.u_taps[k].spread * slip[m].x();
+      for (std::uint32_t k = pm.v_begin; k < pm.v_end; ++k) vs.a[b.v_taps[k].index] += b.v_taps[k].spread * slip[m].y();
+      // The force on the fluid is rho slip V_l / bdt; the body feels its opposite.
+      const Eigen::Vector2d f = -rho * slip[m] * pm.volume / bdt;
+      force += f;
+      moment += pm.r.x() * f.y() - pm.r.y() * f.x();
+    }
+  }
+}
 
 void FlowSolver::State::move_bodies() {
   for (Body& b : bodies) {
@@ -105,6 +246,12 @@ void FlowSolver::State::move_bodies() {
       const Eigen::Vector2d acc = s.acceleration + s.yaw_acceleration * Eigen::Vector2d(-r.y(), r.x()) - s.yaw_rate * s.yaw_rate * r;
       list.push_back(ForcedFace{field.index(i, j), alpha, vel[component], volume, r, acc[component]});
     };
+    if (options.interface_kernel == InterfaceKernel::markers) {
+      place_markers(b, s);
+      b.placed = true;
+      b.placed_state = b.state;
+      continue;
+    }
     for (int j = j_lo; j <= j_hi; ++j)
       for (int i = std::max(i_lo, 1); i <= std::min(i_hi + 1, nx - 1); ++i) {
         const double dxu = ax.centre(i) - ax.centre(i - 1), dy = ay.size(j);
@@ -139,6 +286,18 @@ void FlowSolver::State::direct_forcing(double beta, bool record_loads) {
       vs_f += f.alpha * (f.body_velocity - vs_f);
       force.y() += -rho * forcing * f.volume + rho * f.alpha * f.volume * f.acceleration;
       moment += f.r.x() * (-rho * forcing * f.volume + rho * f.alpha * f.volume * f.acceleration);  // r x (0, Fy) = r_x Fy
+    }
+    if (options.interface_kernel == InterfaceKernel::markers) {
+      marker_forcing(b, bdt, force, moment);
+      // The fluid inside the outline, moving with the body: rho times the integral of a_b.
+      const BodyState& s = b.state;
+      const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
+      const double area = b.outline.area();
+      const Eigen::Vector2d centroid = b.outline.centroid();
+      const Eigen::Vector2d first = area * Eigen::Vector2d(c * centroid.x() - sn * centroid.y(), sn * centroid.x() + c * centroid.y());
+      force += rho * (area * s.acceleration + s.yaw_acceleration * Eigen::Vector2d(-first.y(), first.x()) -
+                      s.yaw_rate * s.yaw_rate * first);
+      moment += rho * (first.x() * s.acceleration.y() - first.y() * s.acceleration.x() + s.yaw_acceleration * b.outline.polar_moment());
     }
     if (record_loads) {
       b.loads.force = force;

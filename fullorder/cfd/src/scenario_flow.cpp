@@ -15,8 +15,11 @@ FlowOptions scenario_flow_options(const base::Scenario& sc, int threads) {
     case base::InterfaceKernel::linear: fo.interface_kernel = InterfaceKernel::linear; break;
     case base::InterfaceKernel::smooth: fo.interface_kernel = InterfaceKernel::smooth; break;
     case base::InterfaceKernel::area: fo.interface_kernel = InterfaceKernel::area; break;
+    case base::InterfaceKernel::markers: fo.interface_kernel = InterfaceKernel::markers; break;
   }
   fo.interface_width = sc.cfd.interface_width_cells;
+  fo.marker_retraction = sc.cfd.marker_retraction_cells;
+  fo.marker_passes = sc.cfd.marker_passes;
   return fo;
 }
 

@@ -41,7 +41,7 @@ struct TimeOptions {
 
 /// Full-order CFD settings (the CFD module maps the preset names to grids).
 enum class TurbulenceModel { rng_k_epsilon, laminar };
-enum class InterfaceKernel { linear, smooth, area };  ///< solid-fraction profile across an immersed surface (docs/cfd.md)
+enum class InterfaceKernel { linear, smooth, area, markers };  ///< immersed-surface forcing (docs/cfd.md)
 struct CfdOptions {
   int dimension = 2;                 ///< 2 (plan view at mid-height) or 3
   std::string grid = "default";      ///< preset: "coarse", "medium", "default" or "fine"
@@ -50,6 +50,8 @@ struct CfdOptions {
   double inflow_length_scale = 0.5;           ///< [m] turbulent length scale at the inflow
   InterfaceKernel interface_kernel = InterfaceKernel::linear;
   double interface_width_cells = 1.0;         ///< band of the solid fraction across a surface [cells]
+  double marker_retraction_cells = 0.3;       ///< markers: inward shift of the markers from the outline [cells]
+  int marker_passes = 3;                      ///< markers: multi-direct forcing passes per forcing
 };
 
 /// Lane geometry, for the clearance to the lane edges. y positions in the ground frame [m].

@@ -45,6 +45,10 @@ enum class InterfaceKernel {
   linear,  ///< alpha = s: a straight wall's area fraction in a cell when w = 1; its slope jumps at the band's edges
   smooth,  ///< alpha = s^2 (3 - 2 s): the same mean wall position, a continuous slope (a face entering the band starts smoothly)
   area,    ///< the area that a straight wall (the local tangent) cuts from the face's control volume, for any wall direction; interface_width unused
+  /// Lagrangian markers on the outline with a regularized delta (Uhlmann 2005; Roma et al.'s
+  /// kernel smoothed over a cell, Yang et al. 2009) and multi-direct forcing passes (Luo et al.
+  /// 2007; Breugem 2012): a moving body's forces do not depend on the step; interface_width unused
+  markers,
 };
 
 enum class Turbulence {
@@ -75,6 +79,8 @@ struct FlowOptions {
   double max_courant = 1.5;          ///< a step above this stops the run (DivergenceError)
   InterfaceKernel interface_kernel = InterfaceKernel::linear;
   double interface_width = 1.0;      ///< width of the solid-fraction band, in local cell sizes (0.5 to 4)
+  double marker_retraction = 0.3;    ///< markers: inward shift of the markers from the outline, in cells (0 to 1)
+  int marker_passes = 3;             ///< markers: forcing passes per forcing (1 to 10)
   bool second_order_time = true;     ///< BDF2 (else backward Euler, for tests)
   bool project_predictor = true;     ///< project the predicted velocity before the outer corrector
   int threads = 0;                   ///< OpenMP threads; 0 = the OpenMP default
