@@ -95,7 +95,7 @@ double roma_integral(double x) {
 
 /// Yang, Zhang, Li & Balaras (2009), J. Comput. Phys. 228: 7821: Roma's kernel averaged over one
 /// cell, phi_s(r) = integral of phi over [r - 1/2, r + 1/2], four cells wide with a continuous
-/// slope; its smoothness is what keeps a moving body's forces free of the grid-crossing ripple.
+/// slope: a moving body's grid-crossing ripple is half of what Roma's kernel gives (docs/cfd.md).
 double smoothed_roma_kernel(double r) {
   if (std::fabs(r) >= 2.0) return 0.0;
   return roma_integral(r + 0.5) - roma_integral(r - 0.5);
