@@ -64,7 +64,6 @@ struct MarkerTap {
 struct PlacedMarker {
   Eigen::Vector2d r = Eigen::Vector2d::Zero();         ///< from the body origin [m]
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< the body's velocity there [m/s]
-  double volume = 0.0;                                 ///< arc length x cell size [m^2 per m depth]
   std::uint32_t u_begin = 0, u_end = 0, v_begin = 0, v_end = 0;
 };
 
@@ -77,12 +76,14 @@ struct Body {
   int raster_nx = 0, raster_ny = 0;
   std::vector<double> raster;
   std::vector<ForcedFace> u_faces, v_faces;
-  // InterfaceKernel::markers: markers in the body frame (retracted into the body) with their
-  // volumes, and their placement at the last move.
+  // InterfaceKernel::markers: markers in the body frame (retracted into the body), each with the
+  // same volume (arc length x cell size [m^2 per m depth]), and their placement at the last move;
+  // the outline's area integrals for the load of the fluid inside (body frame, about the origin).
   std::vector<Eigen::Vector2d> marker_points;
-  std::vector<double> marker_volumes;
-  double marker_spacing = 0.0;  ///< the cell size the markers were laid out for [m]
+  double marker_volume = 0.0;
   std::vector<PlacedMarker> markers;
+  double inside_area = 0.0, inside_polar_moment = 0.0;
+  Eigen::Vector2d inside_centroid = Eigen::Vector2d::Zero();
   std::vector<MarkerTap> u_taps, v_taps;
   bool placed = false;
   BodyState placed_state;

@@ -116,8 +116,10 @@ void lay_out_markers(Body& b, double spacing, double retraction_cells) {
   const auto count = static_cast<std::size_t>(std::max(8.0, std::round(perimeter / spacing)));
   const double ds = perimeter / static_cast<double>(count);
   b.marker_points.clear();
-  b.marker_volumes.assign(count, ds * spacing);
-  b.marker_spacing = spacing;
+  b.marker_volume = ds * spacing;
+  b.inside_area = b.outline.area();
+  b.inside_centroid = b.outline.centroid();
+  b.inside_polar_moment = b.outline.polar_moment();
   // Walk the counter-clockwise outline; marker m sits at arc length (m + 1/2) ds, moved inward
   // along its segment's normal.
   std::size_t seg = 0;
@@ -170,12 +172,11 @@ void FlowSolver::State::place_markers(Body& b, const BodyState& s) {
     PlacedMarker pm;
     pm.r = Eigen::Vector2d(c * q.x() - sn * q.y(), sn * q.x() + c * q.y());
     pm.velocity = s.velocity + s.yaw_rate * Eigen::Vector2d(-pm.r.y(), pm.r.x());
-    pm.volume = b.marker_volumes[m];
     const Eigen::Vector2d X = s.position + pm.r;
     pm.u_begin = static_cast<std::uint32_t>(b.u_taps.size());
-    pm.u_end = taps(b.u_taps, u, X, pm.volume, true);
+    pm.u_end = taps(b.u_taps, u, X, b.marker_volume, true);
     pm.v_begin = static_cast<std::uint32_t>(b.v_taps.size());
-    pm.v_end = taps(b.v_taps, v, X, pm.volume, false);
+    pm.v_end = taps(b.v_taps, v, X, b.marker_volume, false);
     b.markers.push_back(pm);
   }
 }
@@ -198,7 +199,7 @@ void FlowSolver::State::marker_forcing(Body& b, double bdt, Eigen::Vector2d& for
       for (std::uint32_t k = pm.u_begin; k < pm.u_end; ++k) us.a[b.u_taps[k].index] += b.u_taps[k].spread * slip[m].x();
       for (std::uint32_t k = pm.v_begin; k < pm.v_end; ++k) vs.a[b.v_taps[k].index] += b.v_taps[k].spread * slip[m].y();
       // The force on the fluid is rho slip V_l / bdt; the body feels its opposite.
-      const Eigen::Vector2d f = -rho * slip[m] * pm.volume / bdt;
+      const Eigen::Vector2d f = -rho * slip[m] * b.marker_volume / bdt;
       force += f;
       moment += pm.r.x() * f.y() - pm.r.y() * f.x();
     }
@@ -211,6 +212,12 @@ void FlowSolver::State::move_bodies() {
     b.u_faces.clear();
     b.v_faces.clear();
     const BodyState& s = b.state;
+    if (options.interface_kernel == InterfaceKernel::markers) {
+      place_markers(b, s);
+      b.placed = true;
+      b.placed_state = b.state;
+      continue;
+    }
     const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
     const double reach = b.outline.radius();
     const double margin = (1.0 + options.interface_width) * std::max(ax.size(0), ay.size(0));
@@ -246,12 +253,6 @@ void FlowSolver::State::move_bodies() {
       const Eigen::Vector2d acc = s.acceleration + s.yaw_acceleration * Eigen::Vector2d(-r.y(), r.x()) - s.yaw_rate * s.yaw_rate * r;
       list.push_back(ForcedFace{field.index(i, j), alpha, vel[component], volume, r, acc[component]});
     };
-    if (options.interface_kernel == InterfaceKernel::markers) {
-      place_markers(b, s);
-      b.placed = true;
-      b.placed_state = b.state;
-      continue;
-    }
     for (int j = j_lo; j <= j_hi; ++j)
       for (int i = std::max(i_lo, 1); i <= std::min(i_hi + 1, nx - 1); ++i) {
         const double dxu = ax.centre(i) - ax.centre(i - 1), dy = ay.size(j);
@@ -292,12 +293,11 @@ void FlowSolver::State::direct_forcing(double beta, bool record_loads) {
       // The fluid inside the outline, moving with the body: rho times the integral of a_b.
       const BodyState& s = b.state;
       const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
-      const double area = b.outline.area();
-      const Eigen::Vector2d centroid = b.outline.centroid();
-      const Eigen::Vector2d first = area * Eigen::Vector2d(c * centroid.x() - sn * centroid.y(), sn * centroid.x() + c * centroid.y());
-      force += rho * (area * s.acceleration + s.yaw_acceleration * Eigen::Vector2d(-first.y(), first.x()) -
+      const Eigen::Vector2d& q = b.inside_centroid;
+      const Eigen::Vector2d first = b.inside_area * Eigen::Vector2d(c * q.x() - sn * q.y(), sn * q.x() + c * q.y());
+      force += rho * (b.inside_area * s.acceleration + s.yaw_acceleration * Eigen::Vector2d(-first.y(), first.x()) -
                       s.yaw_rate * s.yaw_rate * first);
-      moment += rho * (first.x() * s.acceleration.y() - first.y() * s.acceleration.x() + s.yaw_acceleration * b.outline.polar_moment());
+      moment += rho * (first.x() * s.acceleration.y() - first.y() * s.acceleration.x() + s.yaw_acceleration * b.inside_polar_moment);
     }
     if (record_loads) {
       b.loads.force = force;
