@@ -3,6 +3,7 @@ overtake_test(cfd
     test_checkpoint.cpp
     test_grid_outline.cpp
     test_taylor_green.cpp
+    test_three_d.cpp
     test_immersed_body.cpp
     test_single_body.cpp
     test_surface.cpp

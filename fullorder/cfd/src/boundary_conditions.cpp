@@ -55,83 +55,157 @@ void FlowSolver::State::build_boundaries() {
   periodic_y = bc[y_min] == BoundaryKind::periodic;
   if (periodic_x != (bc[x_max] == BoundaryKind::periodic) || periodic_y != (bc[y_max] == BoundaryKind::periodic))
     throw std::invalid_argument("periodic boundaries must come in pairs (x-min with x-max, y-min with y-max)");
+  // z sides (3D): slip or periodic; the moving ground is not built yet.
+  bc_z = options.z_boundaries;
+  for (BoundaryKind k : bc_z)
+    if (k != BoundaryKind::slip && k != BoundaryKind::periodic)
+      throw std::invalid_argument("the z sides take slip or periodic boundaries (the moving ground is not built yet)");
+  periodic_z = bc_z[0] == BoundaryKind::periodic;
+  if (periodic_z != (bc_z[1] == BoundaryKind::periodic)) throw std::invalid_argument("periodic boundaries must come in pairs (z-min with z-max)");
 }
 
 bool FlowSolver::State::u_unknown(int i) const { return periodic_x ? (i >= 0 && i < nx) : (i >= 1 && i < nx); }
 bool FlowSolver::State::v_unknown(int j) const { return periodic_y ? (j >= 0 && j < ny) : (j >= 1 && j < ny); }
+bool FlowSolver::State::w_unknown(int k) const { return periodic_z ? (k >= 0 && k < nz) : (k >= 1 && k < nz); }
 
 void FlowSolver::State::fill_ghosts(PaddedField& uu, PaddedField& vv) const {
   constexpr int G = PaddedField::kGhost;
-  // u: normal to x. Along x first.
-  for (int j = 0; j < ny; ++j) {
-    if (periodic_x) {
-      uu(nx, j) = uu(0, j);
-      for (int k = 1; k <= G; ++k) {
-        uu(-k, j) = uu(nx - k, j);
-        uu(nx + k, j) = uu(k, j);
-      }
-    } else {
-      for (int k = 1; k <= G; ++k) {
-        uu(-k, j) = uu(0, j);
-        uu(nx + k, j) = uu(nx, j);
-      }
-    }
-  }
-  // u along y (tangential there).
-  for (int i = -G; i <= nx + G; ++i) {
-    for (int k = 1; k <= G; ++k) {
-      if (periodic_y) {
-        uu(i, -k) = uu(i, ny - k);
-        uu(i, ny - 1 + k) = uu(i, k - 1);
-        continue;
-      }
-      const double lo = uu(i, k - 1), hi = uu(i, ny - k);
-      uu(i, -k) = bc[y_min] == BoundaryKind::inflow ? 2.0 * inflow_u() - lo : lo;
-      uu(i, ny - 1 + k) = bc[y_max] == BoundaryKind::inflow ? 2.0 * inflow_u() - hi : hi;
-    }
-  }
-  // v: normal to y. Along y first.
-  for (int i = 0; i < nx; ++i) {
-    if (periodic_y) {
-      vv(i, ny) = vv(i, 0);
-      for (int k = 1; k <= G; ++k) {
-        vv(i, -k) = vv(i, ny - k);
-        vv(i, ny + k) = vv(i, k);
-      }
-    } else {
-      for (int k = 1; k <= G; ++k) {
-        vv(i, -k) = vv(i, 0);
-        vv(i, ny + k) = vv(i, ny);
-      }
-    }
-  }
-  // v along x (tangential there).
-  for (int j = -G; j <= ny + G; ++j) {
-    for (int k = 1; k <= G; ++k) {
+  for (int kz = 0; kz < nz; ++kz) {
+    // u: normal to x. Along x first.
+    for (int j = 0; j < ny; ++j) {
       if (periodic_x) {
-        vv(-k, j) = vv(nx - k, j);
-        vv(nx - 1 + k, j) = vv(k - 1, j);
-        continue;
+        uu(nx, j, kz) = uu(0, j, kz);
+        for (int k = 1; k <= G; ++k) {
+          uu(-k, j, kz) = uu(nx - k, j, kz);
+          uu(nx + k, j, kz) = uu(k, j, kz);
+        }
+      } else {
+        for (int k = 1; k <= G; ++k) {
+          uu(-k, j, kz) = uu(0, j, kz);
+          uu(nx + k, j, kz) = uu(nx, j, kz);
+        }
       }
-      const double lo = vv(k - 1, j), hi = vv(nx - k, j);
-      vv(-k, j) = bc[x_min] == BoundaryKind::inflow ? 2.0 * inflow_v() - lo : lo;
-      vv(nx - 1 + k, j) = bc[x_max] == BoundaryKind::inflow ? 2.0 * inflow_v() - hi : hi;
     }
+    // u along y (tangential there).
+    for (int i = -G; i <= nx + G; ++i) {
+      for (int k = 1; k <= G; ++k) {
+        if (periodic_y) {
+          uu(i, -k, kz) = uu(i, ny - k, kz);
+          uu(i, ny - 1 + k, kz) = uu(i, k - 1, kz);
+          continue;
+        }
+        const double lo = uu(i, k - 1, kz), hi = uu(i, ny - k, kz);
+        uu(i, -k, kz) = bc[y_min] == BoundaryKind::inflow ? 2.0 * inflow_u() - lo : lo;
+        uu(i, ny - 1 + k, kz) = bc[y_max] == BoundaryKind::inflow ? 2.0 * inflow_u() - hi : hi;
+      }
+    }
+    // v: normal to y. Along y first.
+    for (int i = 0; i < nx; ++i) {
+      if (periodic_y) {
+        vv(i, ny, kz) = vv(i, 0, kz);
+        for (int k = 1; k <= G; ++k) {
+          vv(i, -k, kz) = vv(i, ny - k, kz);
+          vv(i, ny + k, kz) = vv(i, k, kz);
+        }
+      } else {
+        for (int k = 1; k <= G; ++k) {
+          vv(i, -k, kz) = vv(i, 0, kz);
+          vv(i, ny + k, kz) = vv(i, ny, kz);
+        }
+      }
+    }
+    // v along x (tangential there).
+    for (int j = -G; j <= ny + G; ++j) {
+      for (int k = 1; k <= G; ++k) {
+        if (periodic_x) {
+          vv(-k, j, kz) = vv(nx - k, j, kz);
+          vv(nx - 1 + k, j, kz) = vv(k - 1, j, kz);
+          continue;
+        }
+        const double lo = vv(k - 1, j, kz), hi = vv(nx - k, j, kz);
+        vv(-k, j, kz) = bc[x_min] == BoundaryKind::inflow ? 2.0 * inflow_v() - lo : lo;
+        vv(nx - 1 + k, j, kz) = bc[x_max] == BoundaryKind::inflow ? 2.0 * inflow_v() - hi : hi;
+      }
+    }
+  }
+}
+
+void FlowSolver::State::fill_ghosts_z(PaddedField& uu, PaddedField& vv, PaddedField& ww) const {
+  // Tangential u and v across z: wrapped, or copied (slip: zero shear).
+  constexpr int G = PaddedField::kGhost;
+  for (PaddedField* f : {&uu, &vv})
+    for (int j = -G; j < f->nj + G; ++j)
+      for (int i = -G; i < f->ni + G; ++i)
+        for (int k = 1; k <= G; ++k) {
+          PaddedField& ff = *f;
+          ff(i, j, -k) = periodic_z ? ff(i, j, nz - k) : ff(i, j, k - 1);
+          ff(i, j, nz - 1 + k) = periodic_z ? ff(i, j, k - 1) : ff(i, j, nz - k);
+        }
+  // w: normal to z (the boundary faces are the slip condition w = 0, or wrapped).
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      if (periodic_z) {
+        ww(i, j, nz) = ww(i, j, 0);
+        for (int k = 1; k <= G; ++k) {
+          ww(i, j, -k) = ww(i, j, nz - k);
+          ww(i, j, nz + k) = ww(i, j, k);
+        }
+      } else {
+        for (int k = 1; k <= G; ++k) {
+          ww(i, j, -k) = ww(i, j, 0);
+          ww(i, j, nz + k) = ww(i, j, nz);
+        }
+      }
+    }
+  // w along x and y (tangential there): the freestream has no z component, so an inflow side
+  // mirrors it about zero.
+  for (int kz = -G; kz <= nz + G; ++kz) {
+    for (int j = 0; j < ny; ++j)
+      for (int k = 1; k <= G; ++k) {
+        if (periodic_x) {
+          ww(-k, j, kz) = ww(nx - k, j, kz);
+          ww(nx - 1 + k, j, kz) = ww(k - 1, j, kz);
+          continue;
+        }
+        const double lo = ww(k - 1, j, kz), hi = ww(nx - k, j, kz);
+        ww(-k, j, kz) = bc[x_min] == BoundaryKind::inflow ? -lo : lo;
+        ww(nx - 1 + k, j, kz) = bc[x_max] == BoundaryKind::inflow ? -hi : hi;
+      }
+    for (int i = -G; i < nx + G; ++i)
+      for (int k = 1; k <= G; ++k) {
+        if (periodic_y) {
+          ww(i, -k, kz) = ww(i, ny - k, kz);
+          ww(i, ny - 1 + k, kz) = ww(i, k - 1, kz);
+          continue;
+        }
+        const double lo = ww(i, k - 1, kz), hi = ww(i, ny - k, kz);
+        ww(i, -k, kz) = bc[y_min] == BoundaryKind::inflow ? -lo : lo;
+        ww(i, ny - 1 + k, kz) = bc[y_max] == BoundaryKind::inflow ? -hi : hi;
+      }
   }
 }
 
 void FlowSolver::State::fill_viscosity_ghosts() {
   constexpr int G = PaddedField::kGhost;
-  for (int j = 0; j < ny; ++j)
-    for (int k = 1; k <= G; ++k) {
-      nu_eff(-k, j) = periodic_x ? nu_eff(nx - k, j) : nu_eff(0, j);
-      nu_eff(nx - 1 + k, j) = periodic_x ? nu_eff(k - 1, j) : nu_eff(nx - 1, j);
-    }
-  for (int i = -G; i < nx + G; ++i)
-    for (int k = 1; k <= G; ++k) {
-      nu_eff(i, -k) = periodic_y ? nu_eff(i, ny - k) : nu_eff(i, 0);
-      nu_eff(i, ny - 1 + k) = periodic_y ? nu_eff(i, k - 1) : nu_eff(i, ny - 1);
-    }
+  for (int kz = 0; kz < nz; ++kz) {
+    for (int j = 0; j < ny; ++j)
+      for (int k = 1; k <= G; ++k) {
+        nu_eff(-k, j, kz) = periodic_x ? nu_eff(nx - k, j, kz) : nu_eff(0, j, kz);
+        nu_eff(nx - 1 + k, j, kz) = periodic_x ? nu_eff(k - 1, j, kz) : nu_eff(nx - 1, j, kz);
+      }
+    for (int i = -G; i < nx + G; ++i)
+      for (int k = 1; k <= G; ++k) {
+        nu_eff(i, -k, kz) = periodic_y ? nu_eff(i, ny - k, kz) : nu_eff(i, 0, kz);
+        nu_eff(i, ny - 1 + k, kz) = periodic_y ? nu_eff(i, k - 1, kz) : nu_eff(i, ny - 1, kz);
+      }
+  }
+  if (!three_d) return;
+  for (int j = -G; j < ny + G; ++j)
+    for (int i = -G; i < nx + G; ++i)
+      for (int k = 1; k <= G; ++k) {
+        nu_eff(i, j, -k) = periodic_z ? nu_eff(i, j, nz - k) : nu_eff(i, j, k - 1);
+        nu_eff(i, j, nz - 1 + k) = periodic_z ? nu_eff(i, j, k - 1) : nu_eff(i, j, nz - k);
+      }
 }
 
 }  // namespace overtake::cfd

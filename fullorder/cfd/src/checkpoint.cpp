@@ -73,6 +73,8 @@ std::vector<std::pair<const char*, PaddedField*>> history_fields(FlowSolver::Sta
                                                          {"v_old", &s.v_old}, {"eu", &s.eu},       {"ev", &s.ev},
                                                          {"eu_old", &s.eu_old}, {"ev_old", &s.ev_old}, {"us", &s.us},
                                                          {"vs", &s.vs},       {"p", &s.p},         {"nu_eff", &s.nu_eff}};
+  if (s.three_d)
+    f.insert(f.end(), {{"w", &s.w}, {"w_old", &s.w_old}, {"ew", &s.ew}, {"ew_old", &s.ew_old}, {"ws", &s.ws}});
   if (s.options.turbulence == Turbulence::rng_k_epsilon)
     f.insert(f.end(), {{"k", &s.tke}, {"epsilon", &s.dissipation}, {"nu_t", &s.nu_t}});
   return f;
@@ -95,6 +97,7 @@ FlowCheckpoint FlowSolver::checkpoint() const {
   c.restart_history = s.restart_history;
   c.arrays.emplace_back("grid/x_faces", s.grid.x.faces());
   c.arrays.emplace_back("grid/y_faces", s.grid.y.faces());
+  if (s.three_d) c.arrays.emplace_back("grid/z_faces", s.grid.z.faces());
   for (const auto& [name, field] : history_fields(s)) c.arrays.emplace_back(name, field->a);
   if (!s.wall_distance.empty()) {
     c.arrays.emplace_back("wall/distance", s.wall_distance);
@@ -133,6 +136,8 @@ void FlowSolver::restore(const FlowCheckpoint& c) {
   if (need("grid/x_faces", s.grid.x.faces().size(), true) != s.grid.x.faces() ||
       need("grid/y_faces", s.grid.y.faces().size(), true) != s.grid.y.faces())
     throw std::invalid_argument("flow checkpoint: taken on another grid (the face coordinates differ)");
+  if (s.three_d && need("grid/z_faces", s.grid.z.faces().size(), true) != s.grid.z.faces())
+    throw std::invalid_argument("flow checkpoint: taken on another grid (the z face coordinates differ)");
   const auto fields = history_fields(s);
   for (const auto& [name, field] : fields) need(name, field->a.size(), true);
   const std::size_t cells = static_cast<std::size_t>(s.nx * s.ny);

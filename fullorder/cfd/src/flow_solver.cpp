@@ -14,14 +14,21 @@
 namespace overtake::cfd {
 
 FlowSolver::FlowSolver(Grid grid, FlowOptions options) : s_(std::make_unique<State>()) {
-  if (!grid.is_2d()) throw std::invalid_argument("the 3D solver path is not built yet (issue #4): use a 2D grid (nz = 1)");
   OVERTAKE_CHECK(options.dt > 0.0 && options.viscosity >= 0.0 && options.density > 0.0, "bad flow options");
   State& s = *s_;
   s.grid = std::move(grid);
   s.options = options;
   s.nx = static_cast<int>(s.grid.nx());
   s.ny = static_cast<int>(s.grid.ny());
+  s.nz = static_cast<int>(s.grid.nz());
+  s.three_d = s.nz > 1;
   OVERTAKE_CHECK(s.nx >= 4 && s.ny >= 4, "the grid needs at least 4 x 4 cells");
+  if (s.three_d) {
+    // The 3D path so far: laminar flow without bodies, slip or periodic top and bottom.
+    if (s.nz < 4) throw std::invalid_argument("a 3D grid needs at least 4 cells in z (nz = 1 is the 2D plan view)");
+    if (options.turbulence != Turbulence::laminar)
+      throw std::invalid_argument("the 3D path is laminar so far: RNG k-epsilon runs on 2D grids (issue #4)");
+  }
   if (!(options.interface_width >= 0.5 && options.interface_width <= 4.0))
     throw std::invalid_argument("interface width " + std::to_string(options.interface_width) + " cells: expected 0.5 to 4");
   if (!(options.marker_retraction >= 0.0 && options.marker_retraction <= 1.0))
@@ -31,10 +38,13 @@ FlowSolver::FlowSolver(Grid grid, FlowOptions options) : s_(std::make_unique<Sta
   s.build_boundaries();
   s.ax.build(s.grid.x, s.periodic_x);
   s.ay.build(s.grid.y, s.periodic_y);
-  for (PaddedField* f : {&s.u, &s.u_old, &s.us, &s.eu, &s.eu_old, &s.eu_pass, &s.du}) f->resize(s.nx + 1, s.ny);
-  for (PaddedField* f : {&s.v, &s.v_old, &s.vs, &s.ev, &s.ev_old, &s.ev_pass, &s.dv}) f->resize(s.nx, s.ny + 1);
-  s.p.resize(s.nx, s.ny);
-  s.nu_eff.resize(s.nx, s.ny);
+  s.az.build(s.grid.z, s.periodic_z);
+  for (PaddedField* f : {&s.u, &s.u_old, &s.us, &s.eu, &s.eu_old, &s.eu_pass, &s.du}) f->resize(s.nx + 1, s.ny, s.nz);
+  for (PaddedField* f : {&s.v, &s.v_old, &s.vs, &s.ev, &s.ev_old, &s.ev_pass, &s.dv}) f->resize(s.nx, s.ny + 1, s.nz);
+  if (s.three_d)
+    for (PaddedField* f : {&s.w, &s.w_old, &s.ws, &s.ew, &s.ew_old, &s.ew_pass, &s.dw}) f->resize(s.nx, s.ny, s.nz + 1);
+  s.p.resize(s.nx, s.ny, s.nz);
+  s.nu_eff.resize(s.nx, s.ny, s.nz);
   std::fill(s.nu_eff.a.begin(), s.nu_eff.a.end(), options.viscosity);
   if (options.turbulence == Turbulence::rng_k_epsilon) {
     for (PaddedField* f : {&s.tke, &s.dissipation, &s.nu_t, &s.k_new, &s.eps_new, &s.work, &s.scale_eps, &s.diff_k, &s.diff_e})
@@ -63,6 +73,7 @@ FlowSolver& FlowSolver::operator=(FlowSolver&&) noexcept = default;
 
 std::size_t FlowSolver::add_body(Outline outline, const BodyState& state) {
   State& s = *s_;
+  if (s.three_d) throw std::invalid_argument("immersed bodies on a 3D grid are not built yet (issue #4): 3D runs hold no body so far");
   Body b;
   b.outline = std::move(outline);
   b.state = state;
@@ -99,17 +110,28 @@ double FlowSolver::factorization_seconds() const { return s_->pressure.factor_se
 double FlowSolver::pressure_solve_seconds() const { return s_->pressure.solve_seconds; }
 
 void FlowSolver::initialize_uniform(const Eigen::Vector2d& velocity) {
-  initialize([&](const Eigen::Vector2d&) { return velocity; });
+  if (grid().is_2d()) initialize([&](const Eigen::Vector2d&) { return velocity; });
+  else initialize_3d([&](const Eigen::Vector3d&) { return Eigen::Vector3d(velocity.x(), velocity.y(), 0.0); });
 }
 
-void FlowSolver::set_velocity_from(const std::vector<double>& uf, const std::vector<double>& vf) {
+void FlowSolver::set_velocity_from(const std::vector<double>& uf, const std::vector<double>& vf, const std::vector<double>& wf) {
   State& s = *s_;
-  for (int j = 0; j < s.ny; ++j)
-    for (int i = 0; i <= s.nx; ++i) s.u(i, j) = uf[static_cast<std::size_t>(j * (s.nx + 1) + i)];
-  for (int j = 0; j <= s.ny; ++j)
-    for (int i = 0; i < s.nx; ++i) s.v(i, j) = vf[static_cast<std::size_t>(j * s.nx + i)];
+  OVERTAKE_CHECK(uf.size() == static_cast<std::size_t>((s.nx + 1) * s.ny * s.nz) && vf.size() == static_cast<std::size_t>(s.nx * (s.ny + 1) * s.nz) &&
+                     wf.size() == (s.three_d ? static_cast<std::size_t>(s.nx * s.ny * (s.nz + 1)) : 0),
+                 "face velocity arrays of the wrong size");
+  for (int k = 0; k < s.nz; ++k)
+    for (int j = 0; j < s.ny; ++j)
+      for (int i = 0; i <= s.nx; ++i) s.u(i, j, k) = uf[static_cast<std::size_t>((k * s.ny + j) * (s.nx + 1) + i)];
+  for (int k = 0; k < s.nz; ++k)
+    for (int j = 0; j <= s.ny; ++j)
+      for (int i = 0; i < s.nx; ++i) s.v(i, j, k) = vf[static_cast<std::size_t>((k * (s.ny + 1) + j) * s.nx + i)];
+  if (s.three_d)
+    for (int k = 0; k <= s.nz; ++k)
+      for (int j = 0; j < s.ny; ++j)
+        for (int i = 0; i < s.nx; ++i) s.w(i, j, k) = wf[static_cast<std::size_t>((k * s.ny + j) * s.nx + i)];
   s.u_old = s.u;
   s.v_old = s.v;
+  s.w_old = s.w;
   std::fill(s.p.a.begin(), s.p.a.end(), 0.0);
   s.time = 0.0;
   s.steps = 0;
@@ -120,14 +142,22 @@ StepReport FlowSolver::State::check_step() const {
   double courant = 0.0, divergence = 0.0;
   bool finite = true;
   const double dt = options.dt;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const double uc = 0.5 * (u(i, j) + u(i + 1, j)), vc = 0.5 * (v(i, j) + v(i, j + 1));
-      if (!std::isfinite(uc) || !std::isfinite(vc) || !std::isfinite(p(i, j))) finite = false;
-      courant = std::max(courant, (std::fabs(uc) / ax.size(i) + std::fabs(vc) / ay.size(j)) * dt);
-      const double div = (u(i + 1, j) - u(i, j)) / ax.size(i) + (v(i, j + 1) - v(i, j)) / ay.size(j);
-      divergence = std::max(divergence, std::fabs(div));
-    }
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const double uc = 0.5 * (u(i, j, k) + u(i + 1, j, k)), vc = 0.5 * (v(i, j, k) + v(i, j + 1, k));
+        if (!std::isfinite(uc) || !std::isfinite(vc) || !std::isfinite(p(i, j, k))) finite = false;
+        double rate = std::fabs(uc) / ax.size(i) + std::fabs(vc) / ay.size(j);
+        double div = (u(i + 1, j, k) - u(i, j, k)) / ax.size(i) + (v(i, j + 1, k) - v(i, j, k)) / ay.size(j);
+        if (three_d) {
+          const double wc = 0.5 * (w(i, j, k) + w(i, j, k + 1));
+          if (!std::isfinite(wc)) finite = false;
+          rate += std::fabs(wc) / az.size(k);
+          div += (w(i, j, k + 1) - w(i, j, k)) / az.size(k);
+        }
+        courant = std::max(courant, rate * dt);
+        divergence = std::max(divergence, std::fabs(div));
+      }
   r.max_courant = courant;
   r.max_divergence = divergence;
   if (!finite) throw DivergenceError("the flow solution is no longer finite (NaN or infinity) at t = " + std::to_string(time));
@@ -170,6 +200,7 @@ StepReport FlowSolver::step() {
 
 Eigen::Vector2d FlowSolver::velocity_at(const Eigen::Vector2d& x) const {
   const State& s = *s_;
+  OVERTAKE_CHECK(!s.three_d, "velocity_at(x, y) samples a 2D grid");
   // u lives at (face_i, centre_j), v at (centre_i, face_j): bilinear in each lattice.
   auto bilinear = [](const PaddedField& f, const PaddedAxis& axi, bool faces_i, const PaddedAxis& axj, bool faces_j, int ni,
                      int nj, double px, double py) {
@@ -189,6 +220,7 @@ Eigen::Vector2d FlowSolver::velocity_at(const Eigen::Vector2d& x) const {
 
 double FlowSolver::pressure_at(const Eigen::Vector2d& x) const {
   const State& s = *s_;
+  OVERTAKE_CHECK(!s.three_d, "pressure_at(x, y) samples a 2D grid");
   int i = 0;
   while (i < s.nx - 2 && s.ax.centre(i + 1) < x.x()) ++i;
   int j = 0;
@@ -213,18 +245,19 @@ bool FlowSolver::inside_body(const Eigen::Vector2d& x) const {
 void FlowSolver::cell_fields(std::vector<double>& uc, std::vector<double>& vc, std::vector<double>& pc,
                              std::vector<double>& solid) const {
   const State& s = *s_;
-  const auto n = static_cast<std::size_t>(s.nx * s.ny);
+  const auto n = static_cast<std::size_t>(s.nx * s.ny * s.nz);
   uc.assign(n, 0.0);
   vc.assign(n, 0.0);
   pc.assign(n, 0.0);
   solid.assign(n, 0.0);
-  for (int j = 0; j < s.ny; ++j)
-    for (int i = 0; i < s.nx; ++i) {
-      const auto k = static_cast<std::size_t>(j * s.nx + i);
-      uc[k] = 0.5 * (s.u(i, j) + s.u(i + 1, j));
-      vc[k] = 0.5 * (s.v(i, j) + s.v(i, j + 1));
-      pc[k] = s.options.density * s.p(i, j);
-    }
+  for (int k = 0; k < s.nz; ++k)
+    for (int j = 0; j < s.ny; ++j)
+      for (int i = 0; i < s.nx; ++i) {
+        const auto c = static_cast<std::size_t>(s.cell(i, j, k));
+        uc[c] = 0.5 * (s.u(i, j, k) + s.u(i + 1, j, k));
+        vc[c] = 0.5 * (s.v(i, j, k) + s.v(i, j + 1, k));
+        pc[c] = s.options.density * s.p(i, j, k);
+      }
   for (const Body& b : s.bodies) {
     const double c = std::cos(b.state.yaw), sn = std::sin(b.state.yaw);
     for (int j = 0; j < s.ny; ++j)
@@ -269,18 +302,30 @@ void FlowSolver::set_turbulence(double kv, double ev) {
 
 const std::vector<double>& FlowSolver::face_u() const {
   State& s = *s_;
-  s.flat_u.resize(static_cast<std::size_t>((s.nx + 1) * s.ny));
-  for (int j = 0; j < s.ny; ++j)
-    for (int i = 0; i <= s.nx; ++i) s.flat_u[static_cast<std::size_t>(j * (s.nx + 1) + i)] = s.u(i, j);
+  s.flat_u.resize(static_cast<std::size_t>((s.nx + 1) * s.ny * s.nz));
+  for (int k = 0; k < s.nz; ++k)
+    for (int j = 0; j < s.ny; ++j)
+      for (int i = 0; i <= s.nx; ++i) s.flat_u[static_cast<std::size_t>((k * s.ny + j) * (s.nx + 1) + i)] = s.u(i, j, k);
   return s.flat_u;
 }
 
 const std::vector<double>& FlowSolver::face_v() const {
   State& s = *s_;
-  s.flat_v.resize(static_cast<std::size_t>(s.nx * (s.ny + 1)));
-  for (int j = 0; j <= s.ny; ++j)
-    for (int i = 0; i < s.nx; ++i) s.flat_v[static_cast<std::size_t>(j * s.nx + i)] = s.v(i, j);
+  s.flat_v.resize(static_cast<std::size_t>(s.nx * (s.ny + 1) * s.nz));
+  for (int k = 0; k < s.nz; ++k)
+    for (int j = 0; j <= s.ny; ++j)
+      for (int i = 0; i < s.nx; ++i) s.flat_v[static_cast<std::size_t>((k * (s.ny + 1) + j) * s.nx + i)] = s.v(i, j, k);
   return s.flat_v;
+}
+
+const std::vector<double>& FlowSolver::face_w() const {
+  State& s = *s_;
+  s.flat_w.resize(s.three_d ? static_cast<std::size_t>(s.nx * s.ny * (s.nz + 1)) : 0);
+  if (!s.three_d) return s.flat_w;
+  for (int k = 0; k <= s.nz; ++k)
+    for (int j = 0; j < s.ny; ++j)
+      for (int i = 0; i < s.nx; ++i) s.flat_w[static_cast<std::size_t>((k * s.ny + j) * s.nx + i)] = s.w(i, j, k);
+  return s.flat_w;
 }
 
 }  // namespace overtake::cfd

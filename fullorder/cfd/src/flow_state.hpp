@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -14,19 +15,34 @@
 
 namespace overtake::cfd {
 
-/// Values on an ni x nj lattice with kGhost ghost layers on every side.
+/// Values on an ni x nj (x nk) lattice with kGhost ghost layers on every side; a lattice with one
+/// layer in k (2D) has no ghosts in k, so its layout is that of a plane and (i, j) is (i, j, 0).
 struct PaddedField {
   static constexpr int kGhost = 2;
-  int ni = 0, nj = 0;
+  int ni = 0, nj = 0, nk = 1;
+  std::size_t row = 0, plane = 0, origin = 0;  ///< strides in j and k, offset of (0, 0, 0)
   std::vector<double> a;
-  void resize(int ni_, int nj_) {
+  void resize(int ni_, int nj_, int nk_ = 1) {
     ni = ni_;
     nj = nj_;
-    a.assign(static_cast<std::size_t>((ni + 2 * kGhost) * (nj + 2 * kGhost)), 0.0);
+    nk = nk_;
+    const int gk = nk > 1 ? kGhost : 0;
+    row = static_cast<std::size_t>(ni + 2 * kGhost);
+    plane = row * static_cast<std::size_t>(nj + 2 * kGhost);
+    origin = static_cast<std::size_t>(gk) * plane + static_cast<std::size_t>(kGhost) * row + static_cast<std::size_t>(kGhost);
+    a.assign(plane * static_cast<std::size_t>(nk + 2 * gk), 0.0);
   }
-  std::size_t index(int i, int j) const { return static_cast<std::size_t>((j + kGhost) * (ni + 2 * kGhost) + (i + kGhost)); }
+  std::size_t index(int i, int j) const {
+    return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(origin) + static_cast<std::ptrdiff_t>(j) * static_cast<std::ptrdiff_t>(row) + i);
+  }
+  std::size_t index(int i, int j, int k) const {
+    return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(origin) + static_cast<std::ptrdiff_t>(k) * static_cast<std::ptrdiff_t>(plane) +
+                                    static_cast<std::ptrdiff_t>(j) * static_cast<std::ptrdiff_t>(row) + i);
+  }
   double& operator()(int i, int j) { return a[index(i, j)]; }
   double operator()(int i, int j) const { return a[index(i, j)]; }
+  double& operator()(int i, int j, int k) { return a[index(i, j, k)]; }
+  double operator()(int i, int j, int k) const { return a[index(i, j, k)]; }
 };
 
 /// Coordinates along one axis with ghost cells (mirrored sizes, or wrapped when periodic).
@@ -132,9 +148,11 @@ struct FlowSolver::State {
   Grid grid;
   FlowOptions options;
   std::array<BoundaryKind, 4> bc{};
-  bool periodic_x = false, periodic_y = false;
-  int nx = 0, ny = 0;
-  PaddedAxis ax, ay;
+  std::array<BoundaryKind, 2> bc_z{};  ///< z-min, z-max (3D)
+  bool periodic_x = false, periodic_y = false, periodic_z = false;
+  int nx = 0, ny = 0, nz = 1;
+  bool three_d = false;  ///< nz > 1: the z terms and the w lattice are on
+  PaddedAxis ax, ay, az;
 
   // Kinematic pressure p/rho at cell centres; face velocities at time n and n-1; explicit terms.
   PaddedField u, v, u_old, v_old, p;
@@ -142,6 +160,8 @@ struct FlowSolver::State {
   PaddedField eu_pass, ev_pass;        ///< explicit terms at the predicted velocity (corrector)
   PaddedField us, vs;                  ///< predicted velocities
   PaddedField du, dv;                  ///< diffusion D u^n on the u and v lattices
+  // 3D only: w on z-faces and its work fields, as for u and v (empty in 2D).
+  PaddedField w, w_old, ew, ew_old, ew_pass, ws, dw;
   PaddedField nu_eff;                  ///< effective kinematic viscosity nu + nu_t at cell centres
   PaddedField tke, dissipation, nu_t;  ///< k [m^2/s^2], epsilon [m^2/s^3], nu_t [m^2/s] at cell centres
   PaddedField k_new, eps_new, work;    ///< turbulence work fields
@@ -155,7 +175,7 @@ struct FlowSolver::State {
   std::vector<double> scratch;         ///< per-thread line-solver work space
   int line_length = 0;
   std::vector<double> rhs;             ///< pressure right-hand side / solution, one per cell
-  std::vector<double> flat_u, flat_v;  ///< unpadded copies for face_u()/face_v()
+  std::vector<double> flat_u, flat_v, flat_w;  ///< unpadded copies for face_u()/face_v()/face_w()
   CholeskySolver pressure;
 
   std::vector<Body> bodies;
@@ -167,20 +187,25 @@ struct FlowSolver::State {
   // Phases.
   void build_boundaries();
   void fill_ghosts(PaddedField& uu, PaddedField& vv) const;
+  /// 3D: the z ghost layers of u and v, and every ghost of w.
+  void fill_ghosts_z(PaddedField& uu, PaddedField& vv, PaddedField& ww) const;
   void move_bodies();
   void place_markers(Body& b, const BodyState& pose);
   /// Multi-direct forcing at the markers of b: adds the force on the fluid to `force`, `moment`.
   void marker_forcing(Body& b, double bdt, Eigen::Vector2d& force, double& moment);
-  void explicit_terms(PaddedField& uu, PaddedField& vv, PaddedField& e_u, PaddedField& e_v);
-  void diffusion_terms(PaddedField& uu, PaddedField& vv);
-  void implicit_diffusion(PaddedField& delta_u, PaddedField& delta_v, double b);
+  void explicit_terms(PaddedField& uu, PaddedField& vv, PaddedField& ww, PaddedField& e_u, PaddedField& e_v, PaddedField& e_w);
+  void diffusion_terms(PaddedField& uu, PaddedField& vv, PaddedField& ww);
+  void implicit_diffusion(PaddedField& delta_u, PaddedField& delta_v, PaddedField& delta_w, double b);
   void fill_viscosity_ghosts();
   void prepare_scratch();
   void turbulence_step();
   void update_wall_cells();
   void fill_scalar_ghosts(PaddedField& f, double inflow_value) const;
   void scalar_adi(PaddedField& delta, const PaddedField& diffusivity, const PaddedField& scale, double dt_, bool dirichlet_inflow);
-  double viscosity_at_corner(int i, int j) const;
+  double viscosity_at_corner(int i, int j) const;  ///< x-y edge (face_x i, face_y j) of plane 0
+  double viscosity_xy(int i, int j, int k) const;  ///< x-y edge (face_x i, face_y j) in plane k
+  double viscosity_xz(int i, int j, int k) const;  ///< x-z edge (face_x i, face_z k) in row j
+  double viscosity_yz(int i, int j, int k) const;  ///< y-z edge (face_y j, face_z k) in column i
   void momentum_predictor(double beta, bool bdf2, bool corrector);
   void direct_forcing(double beta, bool record_loads);
   void assemble_pressure_operator();
@@ -189,12 +214,16 @@ struct FlowSolver::State {
   /// Solves L phi = div(us, vs) / bdt into rhs (and, with rotational_nu > 0, p -= nu div).
   void solve_projection(double bdt, double rotational_nu);
   /// to = from - bdt grad phi on the solved and outflow faces.
-  void subtract_gradient(const PaddedField& from_u, const PaddedField& from_v, PaddedField& to_u, PaddedField& to_v, double bdt) const;
+  void subtract_gradient(const PaddedField& from_u, const PaddedField& from_v, const PaddedField& from_w, PaddedField& to_u,
+                         PaddedField& to_v, PaddedField& to_w, double bdt) const;
   StepReport check_step() const;
 
   // Helpers.
   bool u_unknown(int i) const;  ///< is x-face i solved for (not a Dirichlet boundary face)?
   bool v_unknown(int j) const;
+  bool w_unknown(int k) const;
+  /// Flat index of cell (i, j, k) in the pressure unknowns.
+  int cell(int i, int j, int k) const { return (k * ny + j) * nx + i; }
   double inflow_u() const { return options.freestream.x(); }
   double inflow_v() const { return options.freestream.y(); }
 };

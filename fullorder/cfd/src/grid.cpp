@@ -77,4 +77,12 @@ Grid make_grid_2d(Axis x, Axis y) {
   return g;
 }
 
+Grid make_grid_3d(Axis x, Axis y, Axis z) {
+  Grid g;
+  g.x = std::move(x);
+  g.y = std::move(y);
+  g.z = std::move(z);
+  return g;
+}
+
 }  // namespace overtake::cfd

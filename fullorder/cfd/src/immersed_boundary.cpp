@@ -156,10 +156,10 @@ void FlowSolver::State::place_markers(Body& b, const BodyState& s) {
         const double xf = u_lattice ? ax.face(i) : ax.centre(i), yf = u_lattice ? ay.centre(j) : ay.face(j);
         const double hx = u_lattice ? ax.centre(i) - ax.centre(i - 1) : ax.size(i);
         const double hy = u_lattice ? ay.size(j) : ay.centre(j) - ay.centre(j - 1);
-        const double w = smoothed_roma_kernel((xf - X.x()) / hx) * smoothed_roma_kernel((yf - X.y()) / hy);
-        if (w <= 0.0) continue;
-        out.push_back(MarkerTap{field.index(i, j), w, volume / (hx * hy)});
-        sum += w;
+        const double weight = smoothed_roma_kernel((xf - X.x()) / hx) * smoothed_roma_kernel((yf - X.y()) / hy);
+        if (weight <= 0.0) continue;
+        out.push_back(MarkerTap{field.index(i, j), weight, volume / (hx * hy)});
+        sum += weight;
       }
     for (auto k = begin; k < out.size(); ++k) {
       out[k].weight /= sum;

@@ -9,6 +9,8 @@
 // diffusion: the time step is then limited by convection alone. Periodic lines use the cyclic
 // Thomas algorithm (Sherman-Morrison). Boundary rows: Dirichlet faces keep delta = 0; a Dirichlet
 // tangential ghost (inflow) mirrors delta (delta_g = -delta_1), the others copy it.
+// 3D: (I - b Dx)(I - b Dy)(I - b Dz), with a third sweep along z and the w lattice; the
+// factorization error stays O(dt^3) per step.
 #include <omp.h>
 
 #include <cmath>
@@ -51,139 +53,291 @@ void cyclic_thomas(int m, double* a, double* b, double* c, double* d, double* u,
 
 void FlowSolver::State::prepare_scratch() {
   const int threads = std::max(1, omp_get_max_threads());
-  const int m = std::max(nx, ny) + 2;
+  const int m = std::max({nx, ny, nz}) + 2;
   line_length = m;
   scratch.assign(static_cast<std::size_t>(threads) * 7 * static_cast<std::size_t>(m), 0.0);
 }
 
-double FlowSolver::State::viscosity_at_corner(int i, int j) const {
-  // Corner (face_x i, face_y j): the mean of the four cells around it.
-  return 0.25 * (nu_eff(i - 1, j - 1) + nu_eff(i, j - 1) + nu_eff(i - 1, j) + nu_eff(i, j));
+double FlowSolver::State::viscosity_xy(int i, int j, int k) const {
+  // Edge (face_x i, face_y j) in plane k: the mean of the four cells around it.
+  return 0.25 * (nu_eff(i - 1, j - 1, k) + nu_eff(i, j - 1, k) + nu_eff(i - 1, j, k) + nu_eff(i, j, k));
 }
 
-void FlowSolver::State::diffusion_terms(PaddedField& uu, PaddedField& vv) {
-  // D u^n on the u and v lattices, into du / dv (ghosts of uu, vv and nu_eff are filled).
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j < ny; ++j) {
-    const double dy = ay.size(j);
-    for (int i = 0; i <= nx; ++i) {
-      if (!u_unknown(i)) continue;
-      const double dxu = ax.centre(i) - ax.centre(i - 1);
-      const double fe = nu_eff(i, j) * (uu(i + 1, j) - uu(i, j)) / (ax.face(i + 1) - ax.face(i));
-      const double fw = nu_eff(i - 1, j) * (uu(i, j) - uu(i - 1, j)) / (ax.face(i) - ax.face(i - 1));
-      const double fn = viscosity_at_corner(i, j + 1) * (uu(i, j + 1) - uu(i, j)) / (ay.centre(j + 1) - ay.centre(j));
-      const double fs = viscosity_at_corner(i, j) * (uu(i, j) - uu(i, j - 1)) / (ay.centre(j) - ay.centre(j - 1));
-      du(i, j) = (fe - fw) / dxu + (fn - fs) / dy;
-    }
-  }
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j <= ny; ++j) {
-    if (!v_unknown(j)) continue;
-    const double dyv = ay.centre(j) - ay.centre(j - 1);
-    for (int i = 0; i < nx; ++i) {
-      const double dx = ax.size(i);
-      const double fn = nu_eff(i, j) * (vv(i, j + 1) - vv(i, j)) / (ay.face(j + 1) - ay.face(j));
-      const double fs = nu_eff(i, j - 1) * (vv(i, j) - vv(i, j - 1)) / (ay.face(j) - ay.face(j - 1));
-      const double fe = viscosity_at_corner(i + 1, j) * (vv(i + 1, j) - vv(i, j)) / (ax.centre(i + 1) - ax.centre(i));
-      const double fw = viscosity_at_corner(i, j) * (vv(i, j) - vv(i - 1, j)) / (ax.centre(i) - ax.centre(i - 1));
-      dv(i, j) = (fn - fs) / dyv + (fe - fw) / dx;
-    }
-  }
+double FlowSolver::State::viscosity_at_corner(int i, int j) const { return viscosity_xy(i, j, 0); }
+
+double FlowSolver::State::viscosity_xz(int i, int j, int k) const {
+  return 0.25 * (nu_eff(i - 1, j, k - 1) + nu_eff(i, j, k - 1) + nu_eff(i - 1, j, k) + nu_eff(i, j, k));
 }
 
-void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& delta_v, double b) {
-  const int m = line_length;
-  // ---- u lattice: x lines (faces i), then y lines (cells j).
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j < ny; ++j) {
-    double* s = scratch.data() + static_cast<std::size_t>(omp_get_thread_num()) * 7 * static_cast<std::size_t>(m);
-    double *a = s, *bd = s + m, *c = s + 2 * m, *d = s + 3 * m;
-    const int i0 = periodic_x ? 0 : 1, i1 = periodic_x ? nx - 1 : nx - 1;
-    const int n = i1 - i0 + 1;
-    const double dy = ay.size(j);
-    (void)dy;
-    for (int k = 0; k < n; ++k) {
-      const int i = i0 + k;
-      const double dxu = ax.centre(i) - ax.centre(i - 1);
-      const double ae = b * nu_eff(i, j) / ((ax.face(i + 1) - ax.face(i)) * dxu);
-      const double aw = b * nu_eff(i - 1, j) / ((ax.face(i) - ax.face(i - 1)) * dxu);
-      a[k] = -aw;
-      c[k] = -ae;
-      bd[k] = 1.0 + aw + ae;  // non-periodic ends: the boundary face's delta is 0
-      d[k] = delta_u(i, j);
-    }
-    if (periodic_x) cyclic_thomas(n, a, bd, c, d, s + 4 * m, s + 5 * m, s + 6 * m);
-    else thomas(n, a, bd, c, d);
-    for (int k = 0; k < n; ++k) delta_u(i0 + k, j) = d[k];
-  }
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i <= nx; ++i) {
-    if (!u_unknown(i)) continue;
-    double* s = scratch.data() + static_cast<std::size_t>(omp_get_thread_num()) * 7 * static_cast<std::size_t>(m);
-    double *a = s, *bd = s + m, *c = s + 2 * m, *d = s + 3 * m;
+double FlowSolver::State::viscosity_yz(int i, int j, int k) const {
+  return 0.25 * (nu_eff(i, j - 1, k - 1) + nu_eff(i, j, k - 1) + nu_eff(i, j - 1, k) + nu_eff(i, j, k));
+}
+
+void FlowSolver::State::diffusion_terms(PaddedField& uu, PaddedField& vv, PaddedField& ww) {
+  // D u^n on the u, v (and w) lattices, into du / dv / dw (ghosts of the fields and nu_eff are filled).
+  const PaddedAxis& Z = az;
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j) {
       const double dy = ay.size(j);
-      const double an = b * viscosity_at_corner(i, j + 1) / ((ay.centre(j + 1) - ay.centre(j)) * dy);
-      const double as = b * viscosity_at_corner(i, j) / ((ay.centre(j) - ay.centre(j - 1)) * dy);
-      a[j] = -as;
-      c[j] = -an;
-      bd[j] = 1.0 + as + an;
-      d[j] = delta_u(i, j);
+      for (int i = 0; i <= nx; ++i) {
+        if (!u_unknown(i)) continue;
+        const double dxu = ax.centre(i) - ax.centre(i - 1);
+        const double fe = nu_eff(i, j, k) * (uu(i + 1, j, k) - uu(i, j, k)) / (ax.face(i + 1) - ax.face(i));
+        const double fw = nu_eff(i - 1, j, k) * (uu(i, j, k) - uu(i - 1, j, k)) / (ax.face(i) - ax.face(i - 1));
+        const double fn = viscosity_xy(i, j + 1, k) * (uu(i, j + 1, k) - uu(i, j, k)) / (ay.centre(j + 1) - ay.centre(j));
+        const double fs = viscosity_xy(i, j, k) * (uu(i, j, k) - uu(i, j - 1, k)) / (ay.centre(j) - ay.centre(j - 1));
+        double d = (fe - fw) / dxu + (fn - fs) / dy;
+        if (three_d) {
+          const double ft = viscosity_xz(i, j, k + 1) * (uu(i, j, k + 1) - uu(i, j, k)) / (Z.centre(k + 1) - Z.centre(k));
+          const double fb = viscosity_xz(i, j, k) * (uu(i, j, k) - uu(i, j, k - 1)) / (Z.centre(k) - Z.centre(k - 1));
+          d += (ft - fb) / Z.size(k);
+        }
+        du(i, j, k) = d;
+      }
     }
-    if (periodic_y) {
-      cyclic_thomas(ny, a, bd, c, d, s + 4 * m, s + 5 * m, s + 6 * m);
-    } else {
-      // Ghost rows: inflow mirrors delta (Dirichlet tangential value), the others copy it.
-      bd[0] += bc[y_min] == BoundaryKind::inflow ? -a[0] : a[0];
-      bd[ny - 1] += bc[y_max] == BoundaryKind::inflow ? -c[ny - 1] : c[ny - 1];
-      thomas(ny, a, bd, c, d);
-    }
-    for (int j = 0; j < ny; ++j) delta_u(i, j) = d[j];
-  }
-  // ---- v lattice: x lines (cells i), then y lines (faces j).
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j <= ny; ++j) {
-    if (!v_unknown(j)) continue;
-    double* s = scratch.data() + static_cast<std::size_t>(omp_get_thread_num()) * 7 * static_cast<std::size_t>(m);
-    double *a = s, *bd = s + m, *c = s + 2 * m, *d = s + 3 * m;
-    for (int i = 0; i < nx; ++i) {
-      const double dx = ax.size(i);
-      const double ae = b * viscosity_at_corner(i + 1, j) / ((ax.centre(i + 1) - ax.centre(i)) * dx);
-      const double aw = b * viscosity_at_corner(i, j) / ((ax.centre(i) - ax.centre(i - 1)) * dx);
-      a[i] = -aw;
-      c[i] = -ae;
-      bd[i] = 1.0 + aw + ae;
-      d[i] = delta_v(i, j);
-    }
-    if (periodic_x) {
-      cyclic_thomas(nx, a, bd, c, d, s + 4 * m, s + 5 * m, s + 6 * m);
-    } else {
-      bd[0] += bc[x_min] == BoundaryKind::inflow ? -a[0] : a[0];
-      bd[nx - 1] += bc[x_max] == BoundaryKind::inflow ? -c[nx - 1] : c[nx - 1];
-      thomas(nx, a, bd, c, d);
-    }
-    for (int i = 0; i < nx; ++i) delta_v(i, j) = d[i];
-  }
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < nx; ++i) {
-    double* s = scratch.data() + static_cast<std::size_t>(omp_get_thread_num()) * 7 * static_cast<std::size_t>(m);
-    double *a = s, *bd = s + m, *c = s + 2 * m, *d = s + 3 * m;
-    const int j0 = periodic_y ? 0 : 1, j1 = ny - 1;
-    const int n = j1 - j0 + 1;
-    for (int k = 0; k < n; ++k) {
-      const int j = j0 + k;
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j <= ny; ++j) {
+      if (!v_unknown(j)) continue;
       const double dyv = ay.centre(j) - ay.centre(j - 1);
-      const double an = b * nu_eff(i, j) / ((ay.face(j + 1) - ay.face(j)) * dyv);
-      const double as = b * nu_eff(i, j - 1) / ((ay.face(j) - ay.face(j - 1)) * dyv);
-      a[k] = -as;
-      c[k] = -an;
-      bd[k] = 1.0 + as + an;
-      d[k] = delta_v(i, j);
+      for (int i = 0; i < nx; ++i) {
+        const double dx = ax.size(i);
+        const double fn = nu_eff(i, j, k) * (vv(i, j + 1, k) - vv(i, j, k)) / (ay.face(j + 1) - ay.face(j));
+        const double fs = nu_eff(i, j - 1, k) * (vv(i, j, k) - vv(i, j - 1, k)) / (ay.face(j) - ay.face(j - 1));
+        const double fe = viscosity_xy(i + 1, j, k) * (vv(i + 1, j, k) - vv(i, j, k)) / (ax.centre(i + 1) - ax.centre(i));
+        const double fw = viscosity_xy(i, j, k) * (vv(i, j, k) - vv(i - 1, j, k)) / (ax.centre(i) - ax.centre(i - 1));
+        double d = (fn - fs) / dyv + (fe - fw) / dx;
+        if (three_d) {
+          const double ft = viscosity_yz(i, j, k + 1) * (vv(i, j, k + 1) - vv(i, j, k)) / (Z.centre(k + 1) - Z.centre(k));
+          const double fb = viscosity_yz(i, j, k) * (vv(i, j, k) - vv(i, j, k - 1)) / (Z.centre(k) - Z.centre(k - 1));
+          d += (ft - fb) / Z.size(k);
+        }
+        dv(i, j, k) = d;
+      }
     }
-    if (periodic_y) cyclic_thomas(n, a, bd, c, d, s + 4 * m, s + 5 * m, s + 6 * m);
-    else thomas(n, a, bd, c, d);
-    for (int k = 0; k < n; ++k) delta_v(i, j0 + k) = d[k];
+  if (!three_d) return;
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j < ny; ++j) {
+      if (!w_unknown(k)) continue;
+      const double dzw = Z.centre(k) - Z.centre(k - 1);
+      const double dy = ay.size(j);
+      for (int i = 0; i < nx; ++i) {
+        const double dx = ax.size(i);
+        const double ft = nu_eff(i, j, k) * (ww(i, j, k + 1) - ww(i, j, k)) / (Z.face(k + 1) - Z.face(k));
+        const double fb = nu_eff(i, j, k - 1) * (ww(i, j, k) - ww(i, j, k - 1)) / (Z.face(k) - Z.face(k - 1));
+        const double fe = viscosity_xz(i + 1, j, k) * (ww(i + 1, j, k) - ww(i, j, k)) / (ax.centre(i + 1) - ax.centre(i));
+        const double fw = viscosity_xz(i, j, k) * (ww(i, j, k) - ww(i - 1, j, k)) / (ax.centre(i) - ax.centre(i - 1));
+        const double fn = viscosity_yz(i, j + 1, k) * (ww(i, j + 1, k) - ww(i, j, k)) / (ay.centre(j + 1) - ay.centre(j));
+        const double fs = viscosity_yz(i, j, k) * (ww(i, j, k) - ww(i, j - 1, k)) / (ay.centre(j) - ay.centre(j - 1));
+        dw(i, j, k) = (ft - fb) / dzw + (fe - fw) / dx + (fn - fs) / dy;
+      }
+    }
+}
+
+namespace {
+
+/// One tridiagonal line: the thread's scratch, split into the three diagonals, the right-hand
+/// side and the cyclic solver's work space.
+struct Line {
+  double *a, *b, *c, *d, *w0, *w1, *w2;
+  Line(std::vector<double>& scratch, int m) {
+    double* s = scratch.data() + static_cast<std::size_t>(omp_get_thread_num()) * 7 * static_cast<std::size_t>(m);
+    a = s;
+    b = s + m;
+    c = s + 2 * m;
+    d = s + 3 * m;
+    w0 = s + 4 * m;
+    w1 = s + 5 * m;
+    w2 = s + 6 * m;
   }
+  /// Solves the n rows: cyclic when periodic, else with the end rows' ghosts either mirrored
+  /// (Dirichlet tangential value: -coefficient) or copied (+coefficient), or left out (normal lines).
+  void solve(int n, bool periodic, int lo_ghost, int hi_ghost) {
+    if (periodic) {
+      cyclic_thomas(n, a, b, c, d, w0, w1, w2);
+      return;
+    }
+    b[0] += lo_ghost * a[0];
+    b[n - 1] += hi_ghost * c[n - 1];
+    thomas(n, a, b, c, d);
+  }
+};
+
+}  // namespace
+
+void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& delta_v, PaddedField& delta_w, double b) {
+  const int m = line_length;
+  const PaddedAxis& Z = az;
+  // Ghost rule of a tangential line's ends: +1 copy (slip, outflow), -1 mirror (inflow), 0 none.
+  auto tangential = [](BoundaryKind kind) { return kind == BoundaryKind::inflow ? -1 : 1; };
+  // ---- u lattice: x lines (faces i), then y lines (cells j), then z lines (cells k).
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j) {
+      Line L(scratch, m);
+      const int i0 = periodic_x ? 0 : 1, i1 = periodic_x ? nx - 1 : nx - 1;
+      const int n = i1 - i0 + 1;
+      for (int q = 0; q < n; ++q) {
+        const int i = i0 + q;
+        const double dxu = ax.centre(i) - ax.centre(i - 1);
+        const double ae = b * nu_eff(i, j, k) / ((ax.face(i + 1) - ax.face(i)) * dxu);
+        const double aw = b * nu_eff(i - 1, j, k) / ((ax.face(i) - ax.face(i - 1)) * dxu);
+        L.a[q] = -aw;
+        L.c[q] = -ae;
+        L.b[q] = 1.0 + aw + ae;  // non-periodic ends: the boundary face's delta is 0
+        L.d[q] = delta_u(i, j, k);
+      }
+      L.solve(n, periodic_x, 0, 0);
+      for (int q = 0; q < n; ++q) delta_u(i0 + q, j, k) = L.d[q];
+    }
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < nz; ++k)
+    for (int i = 0; i <= nx; ++i) {
+      if (!u_unknown(i)) continue;
+      Line L(scratch, m);
+      for (int j = 0; j < ny; ++j) {
+        const double dy = ay.size(j);
+        const double an = b * viscosity_xy(i, j + 1, k) / ((ay.centre(j + 1) - ay.centre(j)) * dy);
+        const double as = b * viscosity_xy(i, j, k) / ((ay.centre(j) - ay.centre(j - 1)) * dy);
+        L.a[j] = -as;
+        L.c[j] = -an;
+        L.b[j] = 1.0 + as + an;
+        L.d[j] = delta_u(i, j, k);
+      }
+      // Ghost rows: inflow mirrors delta (Dirichlet tangential value), the others copy it.
+      L.solve(ny, periodic_y, tangential(bc[y_min]), tangential(bc[y_max]));
+      for (int j = 0; j < ny; ++j) delta_u(i, j, k) = L.d[j];
+    }
+  if (three_d) {
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i <= nx; ++i) {
+        if (!u_unknown(i)) continue;
+        Line L(scratch, m);
+        for (int k = 0; k < nz; ++k) {
+          const double dz = Z.size(k);
+          const double at = b * viscosity_xz(i, j, k + 1) / ((Z.centre(k + 1) - Z.centre(k)) * dz);
+          const double ab = b * viscosity_xz(i, j, k) / ((Z.centre(k) - Z.centre(k - 1)) * dz);
+          L.a[k] = -ab;
+          L.c[k] = -at;
+          L.b[k] = 1.0 + ab + at;
+          L.d[k] = delta_u(i, j, k);
+        }
+        L.solve(nz, periodic_z, tangential(bc_z[0]), tangential(bc_z[1]));
+        for (int k = 0; k < nz; ++k) delta_u(i, j, k) = L.d[k];
+      }
+  }
+  // ---- v lattice: x lines (cells i), then y lines (faces j), then z lines (cells k).
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j <= ny; ++j) {
+      if (!v_unknown(j)) continue;
+      Line L(scratch, m);
+      for (int i = 0; i < nx; ++i) {
+        const double dx = ax.size(i);
+        const double ae = b * viscosity_xy(i + 1, j, k) / ((ax.centre(i + 1) - ax.centre(i)) * dx);
+        const double aw = b * viscosity_xy(i, j, k) / ((ax.centre(i) - ax.centre(i - 1)) * dx);
+        L.a[i] = -aw;
+        L.c[i] = -ae;
+        L.b[i] = 1.0 + aw + ae;
+        L.d[i] = delta_v(i, j, k);
+      }
+      L.solve(nx, periodic_x, tangential(bc[x_min]), tangential(bc[x_max]));
+      for (int i = 0; i < nx; ++i) delta_v(i, j, k) = L.d[i];
+    }
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < nz; ++k)
+    for (int i = 0; i < nx; ++i) {
+      Line L(scratch, m);
+      const int j0 = periodic_y ? 0 : 1, j1 = ny - 1;
+      const int n = j1 - j0 + 1;
+      for (int q = 0; q < n; ++q) {
+        const int j = j0 + q;
+        const double dyv = ay.centre(j) - ay.centre(j - 1);
+        const double an = b * nu_eff(i, j, k) / ((ay.face(j + 1) - ay.face(j)) * dyv);
+        const double as = b * nu_eff(i, j - 1, k) / ((ay.face(j) - ay.face(j - 1)) * dyv);
+        L.a[q] = -as;
+        L.c[q] = -an;
+        L.b[q] = 1.0 + as + an;
+        L.d[q] = delta_v(i, j, k);
+      }
+      L.solve(n, periodic_y, 0, 0);
+      for (int q = 0; q < n; ++q) delta_v(i, j0 + q, k) = L.d[q];
+    }
+  if (!three_d) return;
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      if (!v_unknown(j)) continue;
+      Line L(scratch, m);
+      for (int k = 0; k < nz; ++k) {
+        const double dz = Z.size(k);
+        const double at = b * viscosity_yz(i, j, k + 1) / ((Z.centre(k + 1) - Z.centre(k)) * dz);
+        const double ab = b * viscosity_yz(i, j, k) / ((Z.centre(k) - Z.centre(k - 1)) * dz);
+        L.a[k] = -ab;
+        L.c[k] = -at;
+        L.b[k] = 1.0 + ab + at;
+        L.d[k] = delta_v(i, j, k);
+      }
+      L.solve(nz, periodic_z, tangential(bc_z[0]), tangential(bc_z[1]));
+      for (int k = 0; k < nz; ++k) delta_v(i, j, k) = L.d[k];
+    }
+  // ---- w lattice (3D): x lines (cells i), y lines (cells j), z lines (faces k).
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j < ny; ++j) {
+      if (!w_unknown(k)) continue;
+      Line L(scratch, m);
+      for (int i = 0; i < nx; ++i) {
+        const double dx = ax.size(i);
+        const double ae = b * viscosity_xz(i + 1, j, k) / ((ax.centre(i + 1) - ax.centre(i)) * dx);
+        const double aw = b * viscosity_xz(i, j, k) / ((ax.centre(i) - ax.centre(i - 1)) * dx);
+        L.a[i] = -aw;
+        L.c[i] = -ae;
+        L.b[i] = 1.0 + aw + ae;
+        L.d[i] = delta_w(i, j, k);
+      }
+      L.solve(nx, periodic_x, tangential(bc[x_min]), tangential(bc[x_max]));
+      for (int i = 0; i < nx; ++i) delta_w(i, j, k) = L.d[i];
+    }
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k <= nz; ++k)
+    for (int i = 0; i < nx; ++i) {
+      if (!w_unknown(k)) continue;
+      Line L(scratch, m);
+      for (int j = 0; j < ny; ++j) {
+        const double dy = ay.size(j);
+        const double an = b * viscosity_yz(i, j + 1, k) / ((ay.centre(j + 1) - ay.centre(j)) * dy);
+        const double as = b * viscosity_yz(i, j, k) / ((ay.centre(j) - ay.centre(j - 1)) * dy);
+        L.a[j] = -as;
+        L.c[j] = -an;
+        L.b[j] = 1.0 + as + an;
+        L.d[j] = delta_w(i, j, k);
+      }
+      L.solve(ny, periodic_y, tangential(bc[y_min]), tangential(bc[y_max]));
+      for (int j = 0; j < ny; ++j) delta_w(i, j, k) = L.d[j];
+    }
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      Line L(scratch, m);
+      const int k0 = periodic_z ? 0 : 1, k1 = nz - 1;
+      const int n = k1 - k0 + 1;
+      for (int q = 0; q < n; ++q) {
+        const int k = k0 + q;
+        const double dzw = Z.centre(k) - Z.centre(k - 1);
+        const double at = b * nu_eff(i, j, k) / ((Z.face(k + 1) - Z.face(k)) * dzw);
+        const double ab = b * nu_eff(i, j, k - 1) / ((Z.face(k) - Z.face(k - 1)) * dzw);
+        L.a[q] = -ab;
+        L.c[q] = -at;
+        L.b[q] = 1.0 + ab + at;
+        L.d[q] = delta_w(i, j, k);
+      }
+      L.solve(n, periodic_z, 0, 0);
+      for (int q = 0; q < n; ++q) delta_w(i, j, k0 + q) = L.d[q];
+    }
 }
 
 }  // namespace overtake::cfd

@@ -17,6 +17,8 @@
 // limited-linear TVD, van Leer or upwind) from its upwind side. Diffusion: second-order central
 // differences on the stretched grid. Boundary faces: inflow = freestream, slip = 0, outflow:
 // convective condition du/dt + U_n du/dn = 0 (then corrected by the pressure step).
+// 3D (nz > 1): the same with the z fluxes added to u and v, and w-momentum on the z-faces; in 2D
+// the z terms are skipped, not added as zeros, so the plan-view results are those of a 2D code.
 #include <cmath>
 
 #include "flow_state.hpp"
@@ -24,173 +26,299 @@
 namespace overtake::cfd {
 
 
-void FlowSolver::State::explicit_terms(PaddedField& uu, PaddedField& vv, PaddedField& e_u, PaddedField& e_v) {
+void FlowSolver::State::explicit_terms(PaddedField& uu, PaddedField& vv, PaddedField& ww, PaddedField& e_u, PaddedField& e_v,
+                                       PaddedField& e_w) {
   fill_ghosts(uu, vv);
+  if (three_d) fill_ghosts_z(uu, vv, ww);
   const ConvectionScheme scheme = options.convection;
   const PaddedAxis& X = ax;
   const PaddedAxis& Y = ay;
+  const PaddedAxis& Z = az;
   // u-momentum on x-faces.
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j < ny; ++j) {
-    const double dy = Y.size(j);
-    const double yn = Y.face(j + 1), ys = Y.face(j);
-    for (int i = 0; i <= nx; ++i) {
-      if (!u_unknown(i)) continue;
-      const double xw = X.centre(i - 1), xe = X.centre(i);
-      const double dxu = xe - xw;
-      // East and west faces of the u control volume.
-      const double ua_e = 0.5 * (uu(i, j) + uu(i + 1, j));
-      const double ua_w = 0.5 * (uu(i - 1, j) + uu(i, j));
-      const double phi_e = ua_e >= 0.0
-                               ? interpolate_face(scheme, uu(i - 1, j), uu(i, j), uu(i + 1, j), X.face(i - 1), X.face(i), X.face(i + 1), xe)
-                               : interpolate_face(scheme, uu(i + 2, j), uu(i + 1, j), uu(i, j), X.face(i + 2), X.face(i + 1), X.face(i), xe);
-      const double phi_w = ua_w >= 0.0
-                               ? interpolate_face(scheme, uu(i - 2, j), uu(i - 1, j), uu(i, j), X.face(i - 2), X.face(i - 1), X.face(i), xw)
-                               : interpolate_face(scheme, uu(i + 1, j), uu(i, j), uu(i - 1, j), X.face(i + 1), X.face(i), X.face(i - 1), xw);
-      // North and south faces: v interpolated to (x_face(i), y_face).
-      const double wx = (X.face(i) - X.centre(i - 1)) / (X.centre(i) - X.centre(i - 1));
-      const double va_n = (1.0 - wx) * vv(i - 1, j + 1) + wx * vv(i, j + 1);
-      const double va_s = (1.0 - wx) * vv(i - 1, j) + wx * vv(i, j);
-      const double phi_n = va_n >= 0.0
-                               ? interpolate_face(scheme, uu(i, j - 1), uu(i, j), uu(i, j + 1), Y.centre(j - 1), Y.centre(j), Y.centre(j + 1), yn)
-                               : interpolate_face(scheme, uu(i, j + 2), uu(i, j + 1), uu(i, j), Y.centre(j + 2), Y.centre(j + 1), Y.centre(j), yn);
-      const double phi_s = va_s >= 0.0
-                               ? interpolate_face(scheme, uu(i, j - 2), uu(i, j - 1), uu(i, j), Y.centre(j - 2), Y.centre(j - 1), Y.centre(j), ys)
-                               : interpolate_face(scheme, uu(i, j + 1), uu(i, j), uu(i, j - 1), Y.centre(j + 1), Y.centre(j), Y.centre(j - 1), ys);
-      const double conv = (ua_e * phi_e - ua_w * phi_w) / dxu + (va_n * phi_n - va_s * phi_s) / dy;
-      const double e = -conv;
-      e_u(i, j) = e;
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j) {
+      const double dy = Y.size(j);
+      const double yn = Y.face(j + 1), ys = Y.face(j);
+      for (int i = 0; i <= nx; ++i) {
+        if (!u_unknown(i)) continue;
+        const double xw = X.centre(i - 1), xe = X.centre(i);
+        const double dxu = xe - xw;
+        // East and west faces of the u control volume.
+        const double ua_e = 0.5 * (uu(i, j, k) + uu(i + 1, j, k));
+        const double ua_w = 0.5 * (uu(i - 1, j, k) + uu(i, j, k));
+        const double phi_e = ua_e >= 0.0 ? interpolate_face(scheme, uu(i - 1, j, k), uu(i, j, k), uu(i + 1, j, k), X.face(i - 1), X.face(i),
+                                                            X.face(i + 1), xe)
+                                         : interpolate_face(scheme, uu(i + 2, j, k), uu(i + 1, j, k), uu(i, j, k), X.face(i + 2),
+                                                            X.face(i + 1), X.face(i), xe);
+        const double phi_w = ua_w >= 0.0 ? interpolate_face(scheme, uu(i - 2, j, k), uu(i - 1, j, k), uu(i, j, k), X.face(i - 2),
+                                                            X.face(i - 1), X.face(i), xw)
+                                         : interpolate_face(scheme, uu(i + 1, j, k), uu(i, j, k), uu(i - 1, j, k), X.face(i + 1), X.face(i),
+                                                            X.face(i - 1), xw);
+        // North and south faces: v interpolated to (x_face(i), y_face).
+        const double wx = (X.face(i) - X.centre(i - 1)) / (X.centre(i) - X.centre(i - 1));
+        const double va_n = (1.0 - wx) * vv(i - 1, j + 1, k) + wx * vv(i, j + 1, k);
+        const double va_s = (1.0 - wx) * vv(i - 1, j, k) + wx * vv(i, j, k);
+        const double phi_n = va_n >= 0.0 ? interpolate_face(scheme, uu(i, j - 1, k), uu(i, j, k), uu(i, j + 1, k), Y.centre(j - 1),
+                                                            Y.centre(j), Y.centre(j + 1), yn)
+                                         : interpolate_face(scheme, uu(i, j + 2, k), uu(i, j + 1, k), uu(i, j, k), Y.centre(j + 2),
+                                                            Y.centre(j + 1), Y.centre(j), yn);
+        const double phi_s = va_s >= 0.0 ? interpolate_face(scheme, uu(i, j - 2, k), uu(i, j - 1, k), uu(i, j, k), Y.centre(j - 2),
+                                                            Y.centre(j - 1), Y.centre(j), ys)
+                                         : interpolate_face(scheme, uu(i, j + 1, k), uu(i, j, k), uu(i, j - 1, k), Y.centre(j + 1),
+                                                            Y.centre(j), Y.centre(j - 1), ys);
+        double conv = (ua_e * phi_e - ua_w * phi_w) / dxu + (va_n * phi_n - va_s * phi_s) / dy;
+        if (three_d) {
+          // Top and bottom faces: w interpolated to (x_face(i), z_face).
+          const double zt = Z.face(k + 1), zb = Z.face(k);
+          const double wa_t = (1.0 - wx) * ww(i - 1, j, k + 1) + wx * ww(i, j, k + 1);
+          const double wa_b = (1.0 - wx) * ww(i - 1, j, k) + wx * ww(i, j, k);
+          const double phi_t = wa_t >= 0.0 ? interpolate_face(scheme, uu(i, j, k - 1), uu(i, j, k), uu(i, j, k + 1), Z.centre(k - 1),
+                                                              Z.centre(k), Z.centre(k + 1), zt)
+                                           : interpolate_face(scheme, uu(i, j, k + 2), uu(i, j, k + 1), uu(i, j, k), Z.centre(k + 2),
+                                                              Z.centre(k + 1), Z.centre(k), zt);
+          const double phi_b = wa_b >= 0.0 ? interpolate_face(scheme, uu(i, j, k - 2), uu(i, j, k - 1), uu(i, j, k), Z.centre(k - 2),
+                                                              Z.centre(k - 1), Z.centre(k), zb)
+                                           : interpolate_face(scheme, uu(i, j, k + 1), uu(i, j, k), uu(i, j, k - 1), Z.centre(k + 1),
+                                                              Z.centre(k), Z.centre(k - 1), zb);
+          conv += (wa_t * phi_t - wa_b * phi_b) / Z.size(k);
+        }
+        e_u(i, j, k) = -conv;
+      }
     }
-  }
 
   // v-momentum on y-faces.
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j <= ny; ++j) {
-    if (!v_unknown(j)) continue;
-    const double ys = Y.centre(j - 1), yn = Y.centre(j);
-    const double dyv = yn - ys;
-    const double wy = (Y.face(j) - Y.centre(j - 1)) / (Y.centre(j) - Y.centre(j - 1));
-    for (int i = 0; i < nx; ++i) {
-      const double dx = X.size(i);
-      const double xe = X.face(i + 1), xw = X.face(i);
-      const double va_n = 0.5 * (vv(i, j) + vv(i, j + 1));
-      const double va_s = 0.5 * (vv(i, j - 1) + vv(i, j));
-      const double phi_n = va_n >= 0.0
-                               ? interpolate_face(scheme, vv(i, j - 1), vv(i, j), vv(i, j + 1), Y.face(j - 1), Y.face(j), Y.face(j + 1), yn)
-                               : interpolate_face(scheme, vv(i, j + 2), vv(i, j + 1), vv(i, j), Y.face(j + 2), Y.face(j + 1), Y.face(j), yn);
-      const double phi_s = va_s >= 0.0
-                               ? interpolate_face(scheme, vv(i, j - 2), vv(i, j - 1), vv(i, j), Y.face(j - 2), Y.face(j - 1), Y.face(j), ys)
-                               : interpolate_face(scheme, vv(i, j + 1), vv(i, j), vv(i, j - 1), Y.face(j + 1), Y.face(j), Y.face(j - 1), ys);
-      const double ua_e = (1.0 - wy) * uu(i + 1, j - 1) + wy * uu(i + 1, j);
-      const double ua_w = (1.0 - wy) * uu(i, j - 1) + wy * uu(i, j);
-      const double phi_e = ua_e >= 0.0
-                               ? interpolate_face(scheme, vv(i - 1, j), vv(i, j), vv(i + 1, j), X.centre(i - 1), X.centre(i), X.centre(i + 1), xe)
-                               : interpolate_face(scheme, vv(i + 2, j), vv(i + 1, j), vv(i, j), X.centre(i + 2), X.centre(i + 1), X.centre(i), xe);
-      const double phi_w = ua_w >= 0.0
-                               ? interpolate_face(scheme, vv(i - 2, j), vv(i - 1, j), vv(i, j), X.centre(i - 2), X.centre(i - 1), X.centre(i), xw)
-                               : interpolate_face(scheme, vv(i + 1, j), vv(i, j), vv(i - 1, j), X.centre(i + 1), X.centre(i), X.centre(i - 1), xw);
-      const double conv = (va_n * phi_n - va_s * phi_s) / dyv + (ua_e * phi_e - ua_w * phi_w) / dx;
-      const double e = -conv;
-      e_v(i, j) = e;
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j <= ny; ++j) {
+      if (!v_unknown(j)) continue;
+      const double ys = Y.centre(j - 1), yn = Y.centre(j);
+      const double dyv = yn - ys;
+      const double wy = (Y.face(j) - Y.centre(j - 1)) / (Y.centre(j) - Y.centre(j - 1));
+      for (int i = 0; i < nx; ++i) {
+        const double dx = X.size(i);
+        const double xe = X.face(i + 1), xw = X.face(i);
+        const double va_n = 0.5 * (vv(i, j, k) + vv(i, j + 1, k));
+        const double va_s = 0.5 * (vv(i, j - 1, k) + vv(i, j, k));
+        const double phi_n = va_n >= 0.0 ? interpolate_face(scheme, vv(i, j - 1, k), vv(i, j, k), vv(i, j + 1, k), Y.face(j - 1), Y.face(j),
+                                                            Y.face(j + 1), yn)
+                                         : interpolate_face(scheme, vv(i, j + 2, k), vv(i, j + 1, k), vv(i, j, k), Y.face(j + 2),
+                                                            Y.face(j + 1), Y.face(j), yn);
+        const double phi_s = va_s >= 0.0 ? interpolate_face(scheme, vv(i, j - 2, k), vv(i, j - 1, k), vv(i, j, k), Y.face(j - 2),
+                                                            Y.face(j - 1), Y.face(j), ys)
+                                         : interpolate_face(scheme, vv(i, j + 1, k), vv(i, j, k), vv(i, j - 1, k), Y.face(j + 1), Y.face(j),
+                                                            Y.face(j - 1), ys);
+        const double ua_e = (1.0 - wy) * uu(i + 1, j - 1, k) + wy * uu(i + 1, j, k);
+        const double ua_w = (1.0 - wy) * uu(i, j - 1, k) + wy * uu(i, j, k);
+        const double phi_e = ua_e >= 0.0 ? interpolate_face(scheme, vv(i - 1, j, k), vv(i, j, k), vv(i + 1, j, k), X.centre(i - 1),
+                                                            X.centre(i), X.centre(i + 1), xe)
+                                         : interpolate_face(scheme, vv(i + 2, j, k), vv(i + 1, j, k), vv(i, j, k), X.centre(i + 2),
+                                                            X.centre(i + 1), X.centre(i), xe);
+        const double phi_w = ua_w >= 0.0 ? interpolate_face(scheme, vv(i - 2, j, k), vv(i - 1, j, k), vv(i, j, k), X.centre(i - 2),
+                                                            X.centre(i - 1), X.centre(i), xw)
+                                         : interpolate_face(scheme, vv(i + 1, j, k), vv(i, j, k), vv(i - 1, j, k), X.centre(i + 1),
+                                                            X.centre(i), X.centre(i - 1), xw);
+        double conv = (va_n * phi_n - va_s * phi_s) / dyv + (ua_e * phi_e - ua_w * phi_w) / dx;
+        if (three_d) {
+          const double zt = Z.face(k + 1), zb = Z.face(k);
+          const double wa_t = (1.0 - wy) * ww(i, j - 1, k + 1) + wy * ww(i, j, k + 1);
+          const double wa_b = (1.0 - wy) * ww(i, j - 1, k) + wy * ww(i, j, k);
+          const double phi_t = wa_t >= 0.0 ? interpolate_face(scheme, vv(i, j, k - 1), vv(i, j, k), vv(i, j, k + 1), Z.centre(k - 1),
+                                                              Z.centre(k), Z.centre(k + 1), zt)
+                                           : interpolate_face(scheme, vv(i, j, k + 2), vv(i, j, k + 1), vv(i, j, k), Z.centre(k + 2),
+                                                              Z.centre(k + 1), Z.centre(k), zt);
+          const double phi_b = wa_b >= 0.0 ? interpolate_face(scheme, vv(i, j, k - 2), vv(i, j, k - 1), vv(i, j, k), Z.centre(k - 2),
+                                                              Z.centre(k - 1), Z.centre(k), zb)
+                                           : interpolate_face(scheme, vv(i, j, k + 1), vv(i, j, k), vv(i, j, k - 1), Z.centre(k + 1),
+                                                              Z.centre(k), Z.centre(k - 1), zb);
+          conv += (wa_t * phi_t - wa_b * phi_b) / Z.size(k);
+        }
+        e_v(i, j, k) = -conv;
+      }
     }
-  }
+  if (!three_d) return;
 
+  // w-momentum on z-faces (3D).
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j < ny; ++j) {
+      if (!w_unknown(k)) continue;
+      const double zb = Z.centre(k - 1), zt = Z.centre(k);
+      const double dzw = zt - zb;
+      const double wz = (Z.face(k) - Z.centre(k - 1)) / (Z.centre(k) - Z.centre(k - 1));
+      const double dy = Y.size(j);
+      const double yn = Y.face(j + 1), ys = Y.face(j);
+      for (int i = 0; i < nx; ++i) {
+        const double dx = X.size(i);
+        const double xe = X.face(i + 1), xw = X.face(i);
+        const double wa_t = 0.5 * (ww(i, j, k) + ww(i, j, k + 1));
+        const double wa_b = 0.5 * (ww(i, j, k - 1) + ww(i, j, k));
+        const double phi_t = wa_t >= 0.0 ? interpolate_face(scheme, ww(i, j, k - 1), ww(i, j, k), ww(i, j, k + 1), Z.face(k - 1), Z.face(k),
+                                                            Z.face(k + 1), zt)
+                                         : interpolate_face(scheme, ww(i, j, k + 2), ww(i, j, k + 1), ww(i, j, k), Z.face(k + 2),
+                                                            Z.face(k + 1), Z.face(k), zt);
+        const double phi_b = wa_b >= 0.0 ? interpolate_face(scheme, ww(i, j, k - 2), ww(i, j, k - 1), ww(i, j, k), Z.face(k - 2),
+                                                            Z.face(k - 1), Z.face(k), zb)
+                                         : interpolate_face(scheme, ww(i, j, k + 1), ww(i, j, k), ww(i, j, k - 1), Z.face(k + 1), Z.face(k),
+                                                            Z.face(k - 1), zb);
+        const double ua_e = (1.0 - wz) * uu(i + 1, j, k - 1) + wz * uu(i + 1, j, k);
+        const double ua_w = (1.0 - wz) * uu(i, j, k - 1) + wz * uu(i, j, k);
+        const double phi_e = ua_e >= 0.0 ? interpolate_face(scheme, ww(i - 1, j, k), ww(i, j, k), ww(i + 1, j, k), X.centre(i - 1),
+                                                            X.centre(i), X.centre(i + 1), xe)
+                                         : interpolate_face(scheme, ww(i + 2, j, k), ww(i + 1, j, k), ww(i, j, k), X.centre(i + 2),
+                                                            X.centre(i + 1), X.centre(i), xe);
+        const double phi_w = ua_w >= 0.0 ? interpolate_face(scheme, ww(i - 2, j, k), ww(i - 1, j, k), ww(i, j, k), X.centre(i - 2),
+                                                            X.centre(i - 1), X.centre(i), xw)
+                                         : interpolate_face(scheme, ww(i + 1, j, k), ww(i, j, k), ww(i - 1, j, k), X.centre(i + 1),
+                                                            X.centre(i), X.centre(i - 1), xw);
+        const double va_n = (1.0 - wz) * vv(i, j + 1, k - 1) + wz * vv(i, j + 1, k);
+        const double va_s = (1.0 - wz) * vv(i, j, k - 1) + wz * vv(i, j, k);
+        const double phi_n = va_n >= 0.0 ? interpolate_face(scheme, ww(i, j - 1, k), ww(i, j, k), ww(i, j + 1, k), Y.centre(j - 1),
+                                                            Y.centre(j), Y.centre(j + 1), yn)
+                                         : interpolate_face(scheme, ww(i, j + 2, k), ww(i, j + 1, k), ww(i, j, k), Y.centre(j + 2),
+                                                            Y.centre(j + 1), Y.centre(j), yn);
+        const double phi_s = va_s >= 0.0 ? interpolate_face(scheme, ww(i, j - 2, k), ww(i, j - 1, k), ww(i, j, k), Y.centre(j - 2),
+                                                            Y.centre(j - 1), Y.centre(j), ys)
+                                         : interpolate_face(scheme, ww(i, j + 1, k), ww(i, j, k), ww(i, j - 1, k), Y.centre(j + 1),
+                                                            Y.centre(j), Y.centre(j - 1), ys);
+        const double conv = (wa_t * phi_t - wa_b * phi_b) / dzw + (ua_e * phi_e - ua_w * phi_w) / dx + (va_n * phi_n - va_s * phi_s) / dy;
+        e_w(i, j, k) = -conv;
+      }
+    }
 }
 
 void FlowSolver::State::momentum_predictor(double beta, bool bdf2, bool corrector) {
   const double dt = options.dt;
   if (corrector) {
-    explicit_terms(us, vs, eu_pass, ev_pass);
+    explicit_terms(us, vs, ws, eu_pass, ev_pass, ew_pass);
   } else {
-    explicit_terms(u, v, eu, ev);  // also fills the ghosts of u^n
+    explicit_terms(u, v, w, eu, ev, ew);  // also fills the ghosts of u^n
     fill_viscosity_ghosts();
-    diffusion_terms(u, v);
+    diffusion_terms(u, v, w);
   }
-  if (periodic_x || periodic_y) {
-    // Pressure ghosts are needed only where a u/v face straddles a periodic boundary.
-    for (int j = 0; j < ny; ++j) {
-      p(-1, j) = periodic_x ? p(nx - 1, j) : p(0, j);
-      p(nx, j) = periodic_x ? p(0, j) : p(nx - 1, j);
+  if (periodic_x || periodic_y || periodic_z) {
+    // Pressure ghosts are needed only where a u/v/w face straddles a periodic boundary.
+    for (int k = 0; k < nz; ++k) {
+      for (int j = 0; j < ny; ++j) {
+        p(-1, j, k) = periodic_x ? p(nx - 1, j, k) : p(0, j, k);
+        p(nx, j, k) = periodic_x ? p(0, j, k) : p(nx - 1, j, k);
+      }
+      for (int i = -1; i <= nx; ++i) {
+        p(i, -1, k) = periodic_y ? p(i, ny - 1, k) : p(i, 0, k);
+        p(i, ny, k) = periodic_y ? p(i, 0, k) : p(i, ny - 1, k);
+      }
     }
-    for (int i = -1; i <= nx; ++i) {
-      p(i, -1) = periodic_y ? p(i, ny - 1) : p(i, 0);
-      p(i, ny) = periodic_y ? p(i, 0) : p(i, ny - 1);
-    }
+    if (three_d)
+      for (int j = -1; j <= ny; ++j)
+        for (int i = -1; i <= nx; ++i) {
+          p(i, j, -1) = periodic_z ? p(i, j, nz - 1) : p(i, j, 0);
+          p(i, j, nz) = periodic_z ? p(i, j, 0) : p(i, j, nz - 1);
+        }
   }
   // E used: extrapolated 2 E^n - E^{n-1} (BDF2 predictor), E^n (Euler predictor), E(u(1)) (corrector).
-  auto explicit_u = [&](int i, int j) {
-    if (corrector) return eu_pass(i, j);
-    return bdf2 ? 2.0 * eu(i, j) - eu_old(i, j) : eu(i, j);
+  auto explicit_term = [&](const PaddedField& e_pass, const PaddedField& e, const PaddedField& e_old, std::size_t at) {
+    if (corrector) return e_pass.a[at];
+    return bdf2 ? 2.0 * e.a[at] - e_old.a[at] : e.a[at];
   };
-  auto explicit_v = [&](int i, int j) {
-    if (corrector) return ev_pass(i, j);
-    return bdf2 ? 2.0 * ev(i, j) - ev_old(i, j) : ev(i, j);
-  };
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i <= nx; ++i) {
-      if (!u_unknown(i)) continue;
-      const double gradp = (p(i, j) - p(i - 1, j)) / (ax.centre(i) - ax.centre(i - 1));
-      const double base = bdf2 ? (4.0 * u(i, j) - u_old(i, j)) / 3.0 : u(i, j);
-      us(i, j) = base - u(i, j) + beta * dt * (explicit_u(i, j) + du(i, j) - gradp);  // delta right-hand side
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i <= nx; ++i) {
+        if (!u_unknown(i)) continue;
+        const std::size_t at = u.index(i, j, k);
+        const double gradp = (p(i, j, k) - p(i - 1, j, k)) / (ax.centre(i) - ax.centre(i - 1));
+        const double base = bdf2 ? (4.0 * u.a[at] - u_old.a[at]) / 3.0 : u.a[at];
+        us.a[at] = base - u.a[at] + beta * dt * (explicit_term(eu_pass, eu, eu_old, at) + du.a[at] - gradp);  // delta right-hand side
+      }
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j <= ny; ++j) {
+      if (!v_unknown(j)) continue;
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t at = v.index(i, j, k);
+        const double gradp = (p(i, j, k) - p(i, j - 1, k)) / (ay.centre(j) - ay.centre(j - 1));
+        const double base = bdf2 ? (4.0 * v.a[at] - v_old.a[at]) / 3.0 : v.a[at];
+        vs.a[at] = base - v.a[at] + beta * dt * (explicit_term(ev_pass, ev, ev_old, at) + dv.a[at] - gradp);
+      }
     }
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j <= ny; ++j) {
-    if (!v_unknown(j)) continue;
-    for (int i = 0; i < nx; ++i) {
-      const double gradp = (p(i, j) - p(i, j - 1)) / (ay.centre(j) - ay.centre(j - 1));
-      const double base = bdf2 ? (4.0 * v(i, j) - v_old(i, j)) / 3.0 : v(i, j);
-      vs(i, j) = base - v(i, j) + beta * dt * (explicit_v(i, j) + dv(i, j) - gradp);
-    }
+  if (three_d) {
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int k = 0; k <= nz; ++k)
+      for (int j = 0; j < ny; ++j) {
+        if (!w_unknown(k)) continue;
+        for (int i = 0; i < nx; ++i) {
+          const std::size_t at = w.index(i, j, k);
+          const double gradp = (p(i, j, k) - p(i, j, k - 1)) / (az.centre(k) - az.centre(k - 1));
+          const double base = bdf2 ? (4.0 * w.a[at] - w_old.a[at]) / 3.0 : w.a[at];
+          ws.a[at] = base - w.a[at] + beta * dt * (explicit_term(ew_pass, ew, ew_old, at) + dw.a[at] - gradp);
+        }
+      }
   }
   // Implicit diffusion (implicit_diffusion.cpp), then back from the increment to the velocity.
-  implicit_diffusion(us, vs, beta * dt);
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i <= nx; ++i)
-      if (u_unknown(i)) us(i, j) += u(i, j);
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j <= ny; ++j)
-    if (v_unknown(j))
-      for (int i = 0; i < nx; ++i) vs(i, j) += v(i, j);
+  implicit_diffusion(us, vs, ws, beta * dt);
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i <= nx; ++i)
+        if (u_unknown(i)) us(i, j, k) += u(i, j, k);
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      if (v_unknown(j))
+        for (int i = 0; i < nx; ++i) vs(i, j, k) += v(i, j, k);
+  if (three_d) {
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int k = 0; k <= nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        if (w_unknown(k))
+          for (int i = 0; i < nx; ++i) ws(i, j, k) += w(i, j, k);
+  }
   const PaddedAxis& X = ax;
   const PaddedAxis& Y = ay;
 
   // Boundary faces.
   if (!periodic_x) {
     const double un = std::max(std::fabs(options.freestream.x()), 1e-6);
-    for (int j = 0; j < ny; ++j) {
-      for (int side = 0; side < 2; ++side) {
-        const int i = side == 0 ? 0 : nx;
-        const int inner = side == 0 ? 1 : nx - 1;
-        switch (bc[side == 0 ? x_min : x_max]) {
-          case BoundaryKind::inflow: us(i, j) = inflow_u(); break;
-          case BoundaryKind::slip: us(i, j) = 0.0; break;
-          case BoundaryKind::outflow:
-            us(i, j) = u(i, j) - dt * un * (u(i, j) - u(inner, j)) / std::fabs(X.face(i) - X.face(inner));
-            break;
-          case BoundaryKind::periodic: break;
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j) {
+        for (int side = 0; side < 2; ++side) {
+          const int i = side == 0 ? 0 : nx;
+          const int inner = side == 0 ? 1 : nx - 1;
+          switch (bc[side == 0 ? x_min : x_max]) {
+            case BoundaryKind::inflow: us(i, j, k) = inflow_u(); break;
+            case BoundaryKind::slip: us(i, j, k) = 0.0; break;
+            case BoundaryKind::outflow:
+              us(i, j, k) = u(i, j, k) - dt * un * (u(i, j, k) - u(inner, j, k)) / std::fabs(X.face(i) - X.face(inner));
+              break;
+            case BoundaryKind::periodic: break;
+          }
         }
       }
-    }
   }
   if (!periodic_y) {
     const double vn = std::max(std::fabs(options.freestream.y()), 1e-6);
-    for (int i = 0; i < nx; ++i) {
-      for (int side = 0; side < 2; ++side) {
-        const int j = side == 0 ? 0 : ny;
-        const int inner = side == 0 ? 1 : ny - 1;
-        switch (bc[side == 0 ? y_min : y_max]) {
-          case BoundaryKind::inflow: vs(i, j) = inflow_v(); break;
-          case BoundaryKind::slip: vs(i, j) = 0.0; break;
-          case BoundaryKind::outflow:
-            vs(i, j) = v(i, j) - dt * vn * (v(i, j) - v(i, inner)) / std::fabs(Y.face(j) - Y.face(inner));
-            break;
-          case BoundaryKind::periodic: break;
+    for (int k = 0; k < nz; ++k)
+      for (int i = 0; i < nx; ++i) {
+        for (int side = 0; side < 2; ++side) {
+          const int j = side == 0 ? 0 : ny;
+          const int inner = side == 0 ? 1 : ny - 1;
+          switch (bc[side == 0 ? y_min : y_max]) {
+            case BoundaryKind::inflow: vs(i, j, k) = inflow_v(); break;
+            case BoundaryKind::slip: vs(i, j, k) = 0.0; break;
+            case BoundaryKind::outflow:
+              vs(i, j, k) = v(i, j, k) - dt * vn * (v(i, j, k) - v(i, inner, k)) / std::fabs(Y.face(j) - Y.face(inner));
+              break;
+            case BoundaryKind::periodic: break;
+          }
         }
       }
-    }
   }
+  if (three_d && !periodic_z)  // slip top and bottom (build_boundaries allows nothing else yet)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        ws(i, j, 0) = 0.0;
+        ws(i, j, nz) = 0.0;
+      }
 }
 
 }  // namespace overtake::cfd

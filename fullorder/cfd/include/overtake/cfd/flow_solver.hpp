@@ -15,6 +15,10 @@
 // The grid frame is inertial: it may move at a constant velocity relative to the ground
 // (Galilean), in which case the caller gives body velocities and the freestream in the grid
 // frame. Units SI; forces per metre of depth in 2D.
+//
+// 2D and 3D: a grid with one cell in z is the plan view (unit depth); with nz > 1 the same phases
+// add the z terms and the w velocity on z-faces. The 3D path is laminar and holds no body yet
+// (issue #4): its z sides are slip or periodic (the moving ground is not built).
 #pragma once
 
 #include <Eigen/Core>
@@ -76,6 +80,8 @@ struct FlowOptions {
   /// Per side; when unset, a side is inflow where the freestream enters through it, outflow where
   /// it leaves, and slip where the freestream is parallel to it.
   std::optional<std::array<BoundaryKind, 4>> boundaries;
+  /// z-min and z-max (3D grids only): slip or periodic so far.
+  std::array<BoundaryKind, 2> z_boundaries{BoundaryKind::slip, BoundaryKind::slip};
   double max_courant = 1.5;          ///< a step above this stops the run (DivergenceError)
   InterfaceKernel interface_kernel = InterfaceKernel::linear;
   double interface_width = 1.0;      ///< width of the solid-fraction band, in local cell sizes (0.5 to 4)
@@ -151,9 +157,12 @@ class FlowSolver {
 
   /// Sets u = velocity everywhere (bodies forced at the first step) and p = 0.
   void initialize_uniform(const Eigen::Vector2d& velocity);
-  /// Sets the velocity from a function of position (tests: Taylor-Green vortex).
+  /// Sets the velocity from a function of position (tests: Taylor-Green vortex). 2D grids.
   template <class F>
   void initialize(F velocity_at);
+  /// The same on a 3D grid, from a function Eigen::Vector3d -> Eigen::Vector3d.
+  template <class F>
+  void initialize_3d(F velocity_of);
 
   /// Advances one time step. Throws DivergenceError on NaN or too large a Courant number.
   StepReport step();
@@ -179,16 +188,18 @@ class FlowSolver {
   double pressure_at(const Eigen::Vector2d& x) const;
   /// Whether a point lies inside one of the body outlines.
   bool inside_body(const Eigen::Vector2d& x) const;
-  /// Cell-centre fields, row-major [ny][nx]: u, v, p [Pa], solid fraction.
+  /// Cell-centre fields, row-major [nz][ny][nx]: u, v, p [Pa], solid fraction.
   void cell_fields(std::vector<double>& u, std::vector<double>& v, std::vector<double>& p, std::vector<double>& solid) const;
   /// Turbulence fields at cell centres, row-major [ny][nx]: k [m^2/s^2], epsilon [m^2/s^3],
   /// nu_t [m^2/s] (zeros when laminar).
   void turbulence_fields(std::vector<double>& k, std::vector<double>& eps, std::vector<double>& nu_t) const;
   /// Sets uniform k and epsilon (tests).
   void set_turbulence(double k, double eps);
-  /// Face velocities (MAC): u on x-faces [(nx+1) * ny], v on y-faces [nx * (ny+1)].
+  /// Face velocities (MAC): u on x-faces [nz][ny][nx+1], v on y-faces [nz][ny+1][nx], w on
+  /// z-faces [nz+1][ny][nx] (3D; empty in 2D, where nz = 1).
   const std::vector<double>& face_u() const;
   const std::vector<double>& face_v() const;
+  const std::vector<double>& face_w() const;
   /// Seconds spent factorizing the pressure operator (once) and in pressure solves so far.
   double factorization_seconds() const;
   double pressure_solve_seconds() const;
@@ -196,19 +207,38 @@ class FlowSolver {
   struct State;  ///< implementation (src/flow_state.hpp)
 
  private:
-  void set_velocity_from(const std::vector<double>& u, const std::vector<double>& v);
+  void set_velocity_from(const std::vector<double>& u, const std::vector<double>& v, const std::vector<double>& w);
   std::unique_ptr<State> s_;
 };
 
 template <class F>
 void FlowSolver::initialize(F velocity_at) {
   const Grid& g = grid();
+  if (!g.is_2d()) throw std::invalid_argument("initialize(f(x, y)) sets a 2D grid: use initialize_3d on a 3D one");
   std::vector<double> u((g.nx() + 1) * g.ny()), v(g.nx() * (g.ny() + 1));
   for (std::size_t j = 0; j < g.ny(); ++j)
     for (std::size_t i = 0; i <= g.nx(); ++i) u[j * (g.nx() + 1) + i] = velocity_at(Eigen::Vector2d(g.x.face(i), g.y.centre(j))).x();
   for (std::size_t j = 0; j <= g.ny(); ++j)
     for (std::size_t i = 0; i < g.nx(); ++i) v[j * g.nx() + i] = velocity_at(Eigen::Vector2d(g.x.centre(i), g.y.face(j))).y();
-  set_velocity_from(u, v);
+  set_velocity_from(u, v, {});
+}
+
+template <class F>
+void FlowSolver::initialize_3d(F velocity_of) {
+  const Grid& g = grid();
+  if (g.is_2d()) throw std::invalid_argument("initialize_3d sets a 3D grid: use initialize on a 2D one");
+  const std::size_t nx = g.nx(), ny = g.ny(), nz = g.nz();
+  std::vector<double> u((nx + 1) * ny * nz), v(nx * (ny + 1) * nz), w(nx * ny * (nz + 1));
+  for (std::size_t k = 0; k < nz; ++k)
+    for (std::size_t j = 0; j < ny; ++j)
+      for (std::size_t i = 0; i <= nx; ++i) u[(k * ny + j) * (nx + 1) + i] = velocity_of(Eigen::Vector3d(g.x.face(i), g.y.centre(j), g.z.centre(k))).x();
+  for (std::size_t k = 0; k < nz; ++k)
+    for (std::size_t j = 0; j <= ny; ++j)
+      for (std::size_t i = 0; i < nx; ++i) v[(k * (ny + 1) + j) * nx + i] = velocity_of(Eigen::Vector3d(g.x.centre(i), g.y.face(j), g.z.centre(k))).y();
+  for (std::size_t k = 0; k <= nz; ++k)
+    for (std::size_t j = 0; j < ny; ++j)
+      for (std::size_t i = 0; i < nx; ++i) w[(k * ny + j) * nx + i] = velocity_of(Eigen::Vector3d(g.x.centre(i), g.y.centre(j), g.z.face(k))).z();
+  set_velocity_from(u, v, w);
 }
 
 }  // namespace overtake::cfd

@@ -61,5 +61,7 @@ struct Grid {
 
 /// A 2D grid with unit depth.
 Grid make_grid_2d(Axis x, Axis y);
+/// A 3D grid (z needs at least 4 cells; one cell is the plan view).
+Grid make_grid_3d(Axis x, Axis y, Axis z);
 
 }  // namespace overtake::cfd

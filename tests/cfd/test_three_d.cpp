@@ -1,0 +1,205 @@
+// The solver on 3D grids (nz > 1): the same code path as the plan view, with the z terms on.
+//
+// Order of accuracy on the Arnold-Beltrami-Childress flow in a periodic box, an exact solution of
+// the Navier-Stokes equations: u = (A sin z + C cos y, B sin x + A cos z, C sin y + B cos x) F(t),
+// F = exp(-nu t). It is a Beltrami field (curl u = u), so (u . grad) u = grad |u|^2 / 2 is taken
+// up by the pressure, and every velocity component depends on two coordinates: the convection and
+// diffusion of all three components along all three axes are exercised. Space: errors on 8^3,
+// 16^3, 32^3 with a small time step; time: dt, dt/2, dt/4 against dt/16 on one grid. Both observed
+// orders must be >= 1.8 (issue #4), as in 2D (test_taylor_green.cpp).
+// Consistency: a plan-view flow set up on a 3D grid with w = 0 and slip or periodic top and bottom
+// stays in its planes, and every plane equals the 2D solver's result to round-off.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "overtake/cfd/flow_solver.hpp"
+
+using namespace overtake::cfd;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kA = 1.0, kB = 0.8, kC = 0.6;
+
+Eigen::Vector3d abc_flow(const Eigen::Vector3d& x) {
+  return Eigen::Vector3d(kA * std::sin(x.z()) + kC * std::cos(x.y()), kB * std::sin(x.x()) + kA * std::cos(x.z()),
+                         kC * std::sin(x.y()) + kB * std::cos(x.x()));
+}
+
+FlowSolver make_abc(int n, double dt, double nu) {
+  const auto cells = static_cast<std::size_t>(n);
+  Grid g = make_grid_3d(Axis::uniform(0.0, 2 * kPi, cells), Axis::uniform(0.0, 2 * kPi, cells), Axis::uniform(0.0, 2 * kPi, cells));
+  FlowOptions o;
+  o.density = 1.0;
+  o.viscosity = nu;
+  o.dt = dt;
+  o.convection = ConvectionScheme::central;
+  o.boundaries = std::array<BoundaryKind, 4>{BoundaryKind::periodic, BoundaryKind::periodic, BoundaryKind::periodic, BoundaryKind::periodic};
+  o.z_boundaries = {BoundaryKind::periodic, BoundaryKind::periodic};
+  FlowSolver s(std::move(g), o);
+  s.initialize_3d(abc_flow);
+  return s;
+}
+
+void run_to(FlowSolver& s, double t_end) {
+  const long n = std::lround(t_end / s.options().dt);
+  for (long k = 0; k < n; ++k) s.step();
+}
+
+// RMS error of the face velocities against the exact solution at time t.
+double abc_error(const FlowSolver& s, double t, double nu) {
+  const Grid& g = s.grid();
+  const double F = std::exp(-nu * t);
+  const std::size_t nx = g.nx(), ny = g.ny(), nz = g.nz();
+  const auto &u = s.face_u(), &v = s.face_v(), &w = s.face_w();
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < nz; ++k)
+    for (std::size_t j = 0; j < ny; ++j)
+      for (std::size_t i = 0; i < nx; ++i) {
+        const double eu = u[(k * ny + j) * (nx + 1) + i] - F * abc_flow({g.x.face(i), g.y.centre(j), g.z.centre(k)}).x();
+        const double ev = v[(k * (ny + 1) + j) * nx + i] - F * abc_flow({g.x.centre(i), g.y.face(j), g.z.centre(k)}).y();
+        const double ew = w[(k * ny + j) * nx + i] - F * abc_flow({g.x.centre(i), g.y.centre(j), g.z.face(k)}).z();
+        sum += eu * eu + ev * ev + ew * ew;
+        count += 3;
+      }
+  return std::sqrt(sum / static_cast<double>(count));
+}
+
+double rms_difference(const FlowSolver& a, const FlowSolver& b) {
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (auto face : {&FlowSolver::face_u, &FlowSolver::face_v, &FlowSolver::face_w}) {
+    const std::vector<double>& fa = (a.*face)();
+    const std::vector<double>& fb = (b.*face)();
+    for (std::size_t k = 0; k < fa.size(); ++k) sum += (fa[k] - fb[k]) * (fa[k] - fb[k]);
+    count += fa.size();
+  }
+  return std::sqrt(sum / static_cast<double>(count));
+}
+
+}  // namespace
+
+TEST(ThreeD, BeltramiFlowIsSecondOrderInSpace) {
+  const double nu = 0.05, t_end = 0.25, dt = 2.5e-3;
+  std::vector<double> errors;
+  for (int n : {8, 16, 32}) {
+    FlowSolver s = make_abc(n, dt, nu);
+    run_to(s, t_end);
+    errors.push_back(abc_error(s, t_end, nu));
+  }
+  const double order1 = std::log2(errors[0] / errors[1]);
+  const double order2 = std::log2(errors[1] / errors[2]);
+  std::printf("ABC flow space: errors %.3e %.3e %.3e, observed orders %.3f %.3f\n", errors[0], errors[1], errors[2], order1, order2);
+  EXPECT_GE(order1, 1.8);
+  EXPECT_GE(order2, 1.8);
+}
+
+TEST(ThreeD, BeltramiFlowIsSecondOrderInTime) {
+  const double nu = 0.01, t_end = 1.0;
+  const int n = 16;
+  FlowSolver reference = make_abc(n, 0.1 / 16, nu);
+  run_to(reference, t_end);
+  std::vector<double> errors;
+  for (double dt : {0.1, 0.05, 0.025}) {
+    FlowSolver s = make_abc(n, dt, nu);
+    run_to(s, t_end);
+    errors.push_back(rms_difference(s, reference));
+  }
+  const double order1 = std::log2(errors[0] / errors[1]);
+  const double order2 = std::log2(errors[1] / errors[2]);
+  std::printf("ABC flow time: errors %.3e %.3e %.3e, observed orders %.3f %.3f\n", errors[0], errors[1], errors[2], order1, order2);
+  EXPECT_GE(order1, 1.8);
+  EXPECT_GE(order2, 1.8);
+}
+
+TEST(ThreeD, DivergenceFreeAfterEveryStep) {
+  FlowSolver s = make_abc(12, 0.02, 0.05);
+  for (int k = 0; k < 10; ++k) EXPECT_LT(s.step().max_divergence, 1e-9);
+}
+
+// A vortex carried by a stream through a stretched box: inflow at x-min, outflow at x-max, slip
+// sides; in 3D also slip (or periodic) top and bottom. Every plane of the 3D run must equal the
+// 2D run: the z terms of a flow without z variation and without w are zero.
+TEST(ThreeD, PlanarFlowOnAThreeDimensionalGridEqualsTheTwoDimensionalSolver) {
+  AxisSpec xs{-4.0, 6.0, -1.5, 1.5, 0.2, 1.1, 0.6};
+  AxisSpec ys{-3.0, 3.0, -1.0, 1.0, 0.2, 1.1, 0.6};
+  FlowOptions o;
+  o.density = 1.0;
+  o.viscosity = 0.01;
+  o.dt = 0.02;
+  o.freestream = Eigen::Vector2d(1.0, 0.0);
+  auto vortex = [](double x, double y) {
+    const double r2 = x * x + y * y, g = std::exp(-r2 / 0.5);
+    return Eigen::Vector2d(1.0 - 1.5 * y * g, 1.5 * x * g);
+  };
+  FlowSolver flat(make_grid_2d(Axis::stretched(xs), Axis::stretched(ys)), o);
+  flat.initialize([&](const Eigen::Vector2d& x) { return vortex(x.x(), x.y()); });
+  for (BoundaryKind top : {BoundaryKind::slip, BoundaryKind::periodic}) {
+    FlowOptions o3 = o;
+    o3.z_boundaries = {top, top};
+    FlowSolver deep(make_grid_3d(Axis::stretched(xs), Axis::stretched(ys), Axis::uniform(0.0, 1.0, 4)), o3);
+    deep.initialize_3d([&](const Eigen::Vector3d& x) {
+      const Eigen::Vector2d v = vortex(x.x(), x.y());
+      return Eigen::Vector3d(v.x(), v.y(), 0.0);
+    });
+    FlowSolver reference(make_grid_2d(Axis::stretched(xs), Axis::stretched(ys)), o);
+    reference.initialize([&](const Eigen::Vector2d& x) { return vortex(x.x(), x.y()); });
+    for (int step = 0; step < 40; ++step) {
+      reference.step();
+      deep.step();
+    }
+    const std::vector<double>& u2 = reference.face_u();
+    const std::vector<double>& v2 = reference.face_v();
+    const std::vector<double>& u3 = deep.face_u();
+    const std::vector<double>& v3 = deep.face_v();
+    ASSERT_EQ(u3.size(), 4 * u2.size());
+    ASSERT_EQ(v3.size(), 4 * v2.size());
+    double worst = 0.0, swirl = 0.0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      for (std::size_t f = 0; f < u2.size(); ++f) worst = std::max(worst, std::fabs(u3[k * u2.size() + f] - u2[f]));
+      for (std::size_t f = 0; f < v2.size(); ++f) worst = std::max(worst, std::fabs(v3[k * v2.size() + f] - v2[f]));
+    }
+    for (double v : v2) swirl = std::max(swirl, std::fabs(v));
+    double w_max = 0.0;
+    for (double w : deep.face_w()) w_max = std::max(w_max, std::fabs(w));
+    std::printf("planar flow, %s top and bottom: max |3D - 2D| %.3e, max |w| %.3e (max |v| %.3f)\n",
+                top == BoundaryKind::slip ? "slip" : "periodic", worst, w_max, swirl);
+    EXPECT_GT(swirl, 0.1);  // the vortex is still there to compare
+    EXPECT_LT(worst, 1e-11);
+    EXPECT_LT(w_max, 1e-11);
+  }
+}
+
+TEST(ThreeD, CheckpointContinuesBitForBit) {
+  FlowSolver a = make_abc(8, 0.05, 0.05);
+  for (int k = 0; k < 3; ++k) a.step();
+  const FlowCheckpoint c = a.checkpoint();
+  FlowSolver b = make_abc(8, 0.05, 0.05);
+  b.restore(c);
+  for (int k = 0; k < 3; ++k) {
+    a.step();
+    b.step();
+  }
+  EXPECT_EQ(a.face_u(), b.face_u());
+  EXPECT_EQ(a.face_v(), b.face_v());
+  EXPECT_EQ(a.face_w(), b.face_w());
+  // A 2D checkpoint does not restore into the 3D solver.
+  FlowSolver flat(make_grid_2d(Axis::uniform(0.0, 2 * kPi, 8), Axis::uniform(0.0, 2 * kPi, 8)), a.options());
+  EXPECT_THROW(b.restore(flat.checkpoint()), std::invalid_argument);
+}
+
+TEST(ThreeD, WhatIsNotBuiltYetIsRefusedWithAMessage) {
+  const Grid g = make_grid_3d(Axis::uniform(0.0, 1.0, 8), Axis::uniform(0.0, 1.0, 8), Axis::uniform(0.0, 1.0, 8));
+  FlowOptions o;
+  o.turbulence = Turbulence::rng_k_epsilon;
+  EXPECT_THROW(FlowSolver(g, o), std::invalid_argument);
+  o.turbulence = Turbulence::laminar;
+  FlowSolver s(g, o);
+  EXPECT_THROW(s.add_body(Outline::circle(0.1, 32), BodyState{}), std::invalid_argument);
+  FlowOptions ground = o;
+  ground.z_boundaries = {BoundaryKind::inflow, BoundaryKind::slip};
+  EXPECT_THROW(FlowSolver(g, ground), std::invalid_argument);
+}
