@@ -7,6 +7,7 @@ overtake_module(cfd
     src/grid.cpp
     src/grid_presets.cpp
     src/immersed_boundary.cpp
+    src/immersed_surface.cpp
     src/implicit_diffusion.cpp
     src/momentum_predictor.cpp
     src/outline.cpp

@@ -2,6 +2,7 @@
 // plan-view outline equal to the slice of the surface at half the car height.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -49,4 +50,28 @@ TEST(Surface, BadFilesAndMissedPlanesAreClearErrors) {
   } catch (const overtake::base::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("does not cut the surface"), std::string::npos) << e.what();
   }
+}
+
+// data/geometry/sphere_d1.stl is Surface::sphere(1, 3) written by save_stl: the shipped file
+// and the generator agree (to the file's single precision), and a write-read round trip keeps
+// every vertex.
+TEST(Surface, ShippedSphereIsTheGeneratedOneAndSurvivesARoundTrip) {
+  const Surface shipped = Surface::load_stl(kGeometry / "sphere_d1.stl");
+  const Surface made = Surface::sphere(1.0, 3);
+  ASSERT_EQ(shipped.triangles(), 1280u);
+  ASSERT_EQ(shipped.triangles(), made.triangles());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < made.triangles(); ++k)
+    for (std::size_t v = 0; v < 3; ++v) {
+      worst = std::max(worst, (shipped.triangle_list()[k][v] - made.triangle_list()[k][v]).norm());
+      EXPECT_NEAR(made.triangle_list()[k][v].norm(), 0.5, 1e-12);
+    }
+  EXPECT_LT(worst, 1e-7);
+  const fs::path file = fs::temp_directory_path() / "overtake_sphere_roundtrip.stl";
+  made.save_stl(file);
+  const Surface back = Surface::load_stl(file);
+  ASSERT_EQ(back.triangles(), made.triangles());
+  EXPECT_LT((back.lower() - made.lower()).norm(), 1e-7);
+  EXPECT_LT((back.upper() - made.upper()).norm(), 1e-7);
+  fs::remove(file);
 }

@@ -9,12 +9,15 @@
 // orders must be >= 1.8 (issue #4), as in 2D (test_taylor_green.cpp).
 // Consistency: a plan-view flow set up on a 3D grid with w = 0 and slip or periodic top and bottom
 // stays in its planes, and every plane equals the 2D solver's result to round-off.
+// Bodies: a cylinder given as a 3D surface equals the plan-view cylinder; a sphere at Re = 20.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "overtake/cfd/flow_solver.hpp"
+#include "overtake/cfd/surface.hpp"
 
 using namespace overtake::cfd;
 
@@ -202,4 +205,148 @@ TEST(ThreeD, WhatIsNotBuiltYetIsRefusedWithAMessage) {
   FlowOptions ground = o;
   ground.z_boundaries = {BoundaryKind::inflow, BoundaryKind::slip};
   EXPECT_THROW(FlowSolver(g, ground), std::invalid_argument);
+  FlowOptions markers = o;
+  markers.interface_kernel = InterfaceKernel::markers;
+  EXPECT_THROW(FlowSolver(g, markers), std::invalid_argument);
+  FlowSolver flat(make_grid_2d(Axis::uniform(0.0, 1.0, 8), Axis::uniform(0.0, 1.0, 8)), o);
+  EXPECT_THROW(flat.add_body(Surface::sphere(0.2, 1, Eigen::Vector3d(0.5, 0.5, 0.0)), BodyState{}), std::invalid_argument);
+  // An open surface (one triangle short of a sphere) is refused when it is rasterized.
+  std::vector<std::array<Eigen::Vector3d, 3>> open = Surface::sphere(0.3, 1, Eigen::Vector3d(0.5, 0.5, 0.5)).triangle_list();
+  // Drop the triangle nearest the top, where vertical lines cross the hole.
+  const auto top = std::max_element(open.begin(), open.end(), [](const auto& a, const auto& b) {
+    return a[0].z() + a[1].z() + a[2].z() < b[0].z() + b[1].z() + b[2].z();
+  });
+  open.erase(top);
+  EXPECT_THROW(s.add_body(Surface(open), BodyState{}), std::invalid_argument);
+}
+
+// The moving ground: Stokes' first problem. A wall at z = 0 slides at U under fluid at rest; the
+// exact velocity is u = U erfc(z / (2 sqrt(nu t))). Started from the exact profile at t0 (not
+// impulsively, whose singular start would dominate the error), run to t1 and compared on three
+// grids: the observed order must be >= 1.8.
+TEST(ThreeD, MovingGroundDragsTheFluidAsStokesFirstProblem) {
+  const double nu = 0.01, U = 1.0, t0 = 0.25, t1 = 1.0, H = 1.0;
+  auto exact = [&](double z, double t) { return U * std::erfc(z / (2.0 * std::sqrt(nu * t))); };
+  std::vector<double> errors;
+  for (std::size_t n : {16, 32, 64}) {
+    FlowOptions o;
+    o.density = 1.0;
+    o.viscosity = nu;
+    o.dt = 2.5e-3;
+    o.convection = ConvectionScheme::central;
+    o.boundaries = std::array<BoundaryKind, 4>{BoundaryKind::periodic, BoundaryKind::periodic, BoundaryKind::periodic, BoundaryKind::periodic};
+    o.z_boundaries = {BoundaryKind::wall, BoundaryKind::slip};
+    o.wall_velocity = Eigen::Vector2d(U, 0.0);
+    FlowSolver s(make_grid_3d(Axis::uniform(0.0, 1.0, 4), Axis::uniform(0.0, 1.0, 4), Axis::uniform(0.0, H, n)), o);
+    s.initialize_3d([&](const Eigen::Vector3d& x) { return Eigen::Vector3d(exact(x.z(), t0), 0.0, 0.0); });
+    run_to(s, t1 - t0);
+    const Grid& g = s.grid();
+    const std::vector<double>& u = s.face_u();
+    double sum = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double e = u[(k * g.ny() + 1) * (g.nx() + 1) + 1] - exact(g.z.centre(k), t1);
+      sum += e * e;
+    }
+    errors.push_back(std::sqrt(sum / static_cast<double>(n)));
+  }
+  const double order1 = std::log2(errors[0] / errors[1]);
+  const double order2 = std::log2(errors[1] / errors[2]);
+  std::printf("Stokes first problem: errors %.3e %.3e %.3e, observed orders %.3f %.3f\n", errors[0], errors[1], errors[2], order1, order2);
+  EXPECT_LT(errors[2], 1e-3 * U);
+  EXPECT_GE(order1, 1.8);
+  EXPECT_GE(order2, 1.8);
+}
+
+// A sphere in a uniform stream at Re = 20 (steady, attached wake). The standard drag curves give
+// C_D = 24/Re (1 + 0.15 Re^0.687) = 2.61 (Schiller & Naumann 1933) and 24/Re (1 + 0.1935
+// Re^0.6305) = 2.74 (Clift, Grace & Weber 1978, table 5.2); held to 5 % of the first. Coarse test
+// grid, 8 cells per diameter with the solid fraction, domain 12 D x 8 D x 8 D (1.2 % blockage);
+// by symmetry the side force, lift and moments vanish. Re = 100 on three grids: docs/cfd.md.
+TEST(ThreeD, SphereDragAtReynoldsTwenty) {
+  const double D = 1.0, U = 1.0, nu = U * D / 20.0;
+  AxisSpec xs{-4.0, 8.0, -0.75, 1.5, D / 8, 1.12, 0.75};
+  AxisSpec ys{-4.0, 4.0, -0.75, 0.75, D / 8, 1.12, 0.75};
+  FlowOptions o;
+  o.density = 1.0;
+  o.viscosity = nu;
+  o.dt = 0.05;
+  o.freestream = Eigen::Vector2d(U, 0.0);
+  Grid g = make_grid_3d(Axis::stretched(xs), Axis::stretched(ys), Axis::stretched(ys));
+  std::printf("sphere grid: %s\n", g.describe().c_str());
+  FlowSolver s(std::move(g), o);
+  s.add_body(Surface::sphere(D, 3), BodyState{});
+  s.initialize_uniform(Eigen::Vector2d(U, 0.0));
+  const double q_area = 0.5 * U * U * std::numbers::pi * D * D / 4.0;
+  double cd = 0.0, cy = 0.0, cz = 0.0, cm = 0.0;
+  int samples = 0;
+  const int steps = 240, average_from = 200;
+  for (int n = 1; n <= steps; ++n) {
+    s.step();
+    if (n <= average_from) continue;
+    const BodyLoads& l = s.loads(0);
+    cd += l.force.x() / q_area;
+    cy += l.force.y() / q_area;
+    cz += l.force_z / q_area;
+    cm += (std::fabs(l.moment) + l.moment_xy.norm()) / (q_area * D);
+    ++samples;
+  }
+  cd /= samples;
+  cy /= samples;
+  cz /= samples;
+  cm /= samples;
+  const double reference = 24.0 / 20.0 * (1.0 + 0.15 * std::pow(20.0, 0.687));
+  std::printf("sphere Re 20: C_D %.4f (Schiller-Naumann %.4f, %+.2f %%), C_Y %.2e, C_Z %.2e, |C_M| %.2e\n", cd, reference,
+              100.0 * (cd / reference - 1.0), cy, cz, cm);
+  EXPECT_NEAR(cd, reference, 0.05 * reference);
+  EXPECT_LT(std::fabs(cy), 0.01 * cd);
+  EXPECT_LT(std::fabs(cz), 0.01 * cd);
+  EXPECT_LT(cm, 0.01 * cd);
+}
+
+// A cylinder given as a surface (a 128-sided prism reaching beyond the domain in z) on a 3D grid
+// of four cubic cells in z, periodic, is the plan-view cylinder: its drag per metre must equal
+// the 2D solver's with the same cells to round-off, and the moment about y must be the drag times
+// the slab's mid-height (the arm of every z layer's share).
+TEST(ThreeD, ExtrudedCylinderEqualsThePlanView) {
+  const double D = 1.0, U = 1.0, h = D / 8;
+  AxisSpec xs{-6.0, 10.0, -1.0, 2.0, h, 1.1, 0.5};
+  AxisSpec ys{-6.0, 6.0, -1.0, 1.0, h, 1.1, 0.5};
+  FlowOptions o;
+  o.density = 1.0;
+  o.viscosity = U * D / 20.0;
+  o.dt = 0.04;
+  o.freestream = Eigen::Vector2d(U, 0.0);
+  FlowSolver flat(make_grid_2d(Axis::stretched(xs), Axis::stretched(ys)), o);
+  flat.add_body(Outline::circle(D, 128), BodyState{});
+  flat.initialize_uniform(Eigen::Vector2d(U, 0.0));
+  FlowOptions o3 = o;
+  o3.z_boundaries = {BoundaryKind::periodic, BoundaryKind::periodic};
+  const double depth = 4 * h;
+  FlowSolver deep(make_grid_3d(Axis::stretched(xs), Axis::stretched(ys), Axis::uniform(0.0, depth, 4)), o3);
+  std::vector<std::array<Eigen::Vector3d, 3>> prism;
+  const int sides = 128;
+  const double z0 = -1.0, z1 = 1.5;
+  for (int k = 0; k < sides; ++k) {
+    const double a = 2 * kPi * k / sides, b = 2 * kPi * (k + 1) / sides;
+    const Eigen::Vector3d p0(0.5 * D * std::cos(a), 0.5 * D * std::sin(a), z0), p1(0.5 * D * std::cos(b), 0.5 * D * std::sin(b), z0);
+    const Eigen::Vector3d q0(p0.x(), p0.y(), z1), q1(p1.x(), p1.y(), z1);
+    prism.push_back({p0, p1, q1});
+    prism.push_back({p0, q1, q0});
+    prism.push_back({Eigen::Vector3d(0, 0, z0), p1, p0});
+    prism.push_back({Eigen::Vector3d(0, 0, z1), q0, q1});
+  }
+  deep.add_body(Surface(prism), BodyState{});
+  deep.initialize_uniform(Eigen::Vector2d(U, 0.0));
+  for (int k = 0; k < 50; ++k) {
+    flat.step();
+    deep.step();
+  }
+  const BodyLoads &l2 = flat.loads(0), &l3 = deep.loads(0);
+  std::printf("extruded cylinder: drag per metre 2D %.8f, 3D %.8f; My / Fx %.6f (mid-height %.6f)\n", l2.force.x(), l3.force.x() / depth,
+              l3.moment_xy.y() / l3.force.x(), 0.5 * depth);
+  EXPECT_NEAR(l3.force.x() / depth, l2.force.x(), 1e-6 * l2.force.x());
+  EXPECT_NEAR(l3.force.y() / depth, l2.force.y(), 1e-6 * l2.force.x());
+  EXPECT_NEAR(l3.moment / depth, l2.moment, 1e-6 * l2.force.x());
+  EXPECT_NEAR(l3.moment_xy.y() / l3.force.x(), 0.5 * depth, 1e-6);
+  EXPECT_NEAR(l3.force_z, 0.0, 1e-9 * l3.force.x());
 }

@@ -55,11 +55,13 @@ void FlowSolver::State::build_boundaries() {
   periodic_y = bc[y_min] == BoundaryKind::periodic;
   if (periodic_x != (bc[x_max] == BoundaryKind::periodic) || periodic_y != (bc[y_max] == BoundaryKind::periodic))
     throw std::invalid_argument("periodic boundaries must come in pairs (x-min with x-max, y-min with y-max)");
-  // z sides (3D): slip or periodic; the moving ground is not built yet.
+  for (BoundaryKind k : bc)
+    if (k == BoundaryKind::wall) throw std::invalid_argument("wall boundaries are for the z sides (the ground) only");
+  // z sides (3D): slip, periodic or wall (the moving ground).
   bc_z = options.z_boundaries;
   for (BoundaryKind k : bc_z)
-    if (k != BoundaryKind::slip && k != BoundaryKind::periodic)
-      throw std::invalid_argument("the z sides take slip or periodic boundaries (the moving ground is not built yet)");
+    if (k != BoundaryKind::slip && k != BoundaryKind::periodic && k != BoundaryKind::wall)
+      throw std::invalid_argument("the z sides take slip, periodic or wall boundaries");
   periodic_z = bc_z[0] == BoundaryKind::periodic;
   if (periodic_z != (bc_z[1] == BoundaryKind::periodic)) throw std::invalid_argument("periodic boundaries must come in pairs (z-min with z-max)");
 }
@@ -131,17 +133,27 @@ void FlowSolver::State::fill_ghosts(PaddedField& uu, PaddedField& vv) const {
 }
 
 void FlowSolver::State::fill_ghosts_z(PaddedField& uu, PaddedField& vv, PaddedField& ww) const {
-  // Tangential u and v across z: wrapped, or copied (slip: zero shear).
+  // Tangential u and v across z: wrapped, copied (slip: zero shear), or mirrored about the wall's
+  // velocity (wall: u = U_wall on the face).
   constexpr int G = PaddedField::kGhost;
-  for (PaddedField* f : {&uu, &vv})
-    for (int j = -G; j < f->nj + G; ++j)
-      for (int i = -G; i < f->ni + G; ++i)
+  for (int c = 0; c < 2; ++c) {
+    PaddedField& ff = c == 0 ? uu : vv;
+    const double wall = options.wall_velocity[c];
+    const bool wall_lo = bc_z[0] == BoundaryKind::wall, wall_hi = bc_z[1] == BoundaryKind::wall;
+    for (int j = -G; j < ff.nj + G; ++j)
+      for (int i = -G; i < ff.ni + G; ++i)
         for (int k = 1; k <= G; ++k) {
-          PaddedField& ff = *f;
-          ff(i, j, -k) = periodic_z ? ff(i, j, nz - k) : ff(i, j, k - 1);
-          ff(i, j, nz - 1 + k) = periodic_z ? ff(i, j, k - 1) : ff(i, j, nz - k);
+          if (periodic_z) {
+            ff(i, j, -k) = ff(i, j, nz - k);
+            ff(i, j, nz - 1 + k) = ff(i, j, k - 1);
+            continue;
+          }
+          const double lo = ff(i, j, k - 1), hi = ff(i, j, nz - k);
+          ff(i, j, -k) = wall_lo ? 2.0 * wall - lo : lo;
+          ff(i, j, nz - 1 + k) = wall_hi ? 2.0 * wall - hi : hi;
         }
-  // w: normal to z (the boundary faces are the slip condition w = 0, or wrapped).
+  }
+  // w: normal to z (the boundary faces are w = 0 on slip and wall sides, or wrapped).
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       if (periodic_z) {

@@ -37,19 +37,23 @@ BodyState get_body(const double* v) {
   return b;
 }
 
-std::vector<double> faces_to_array(const std::vector<ForcedFace>& faces) {
+// 3D bodies' faces also carry r_z (one value more).
+std::vector<double> faces_to_array(const std::vector<ForcedFace>& faces, bool three_d) {
   std::vector<double> out;
-  out.reserve(faces.size() * kFaceSize);
-  for (const ForcedFace& f : faces)
+  out.reserve(faces.size() * (kFaceSize + 1));
+  for (const ForcedFace& f : faces) {
     out.insert(out.end(), {static_cast<double>(f.index), f.alpha, f.body_velocity, f.volume, f.r.x(), f.r.y(), f.acceleration});
+    if (three_d) out.push_back(f.rz);
+  }
   return out;
 }
 
-std::vector<ForcedFace> faces_from_array(const std::vector<double>& a) {
-  std::vector<ForcedFace> out(a.size() / kFaceSize);
+std::vector<ForcedFace> faces_from_array(const std::vector<double>& a, bool three_d) {
+  const std::size_t size = three_d ? kFaceSize + 1 : kFaceSize;
+  std::vector<ForcedFace> out(a.size() / size);
   for (std::size_t k = 0; k < out.size(); ++k) {
-    const double* v = &a[k * kFaceSize];
-    out[k] = {static_cast<std::size_t>(v[0]), v[1], v[2], v[3], Eigen::Vector2d(v[4], v[5]), v[6]};
+    const double* v = &a[k * size];
+    out[k] = {static_cast<std::size_t>(v[0]), v[1], v[2], v[3], Eigen::Vector2d(v[4], v[5]), v[6], three_d ? v[7] : 0.0};
   }
   return out;
 }
@@ -112,9 +116,12 @@ FlowCheckpoint FlowSolver::checkpoint() const {
     put(placed, b.placed_state);
     c.arrays.emplace_back(prefix + "state", state);
     c.arrays.emplace_back(prefix + "placed", placed);
-    c.arrays.emplace_back(prefix + "loads", std::vector<double>{b.loads.force.x(), b.loads.force.y(), b.loads.moment});
-    c.arrays.emplace_back(prefix + "u_faces", faces_to_array(b.u_faces));
-    c.arrays.emplace_back(prefix + "v_faces", faces_to_array(b.v_faces));
+    std::vector<double> loads{b.loads.force.x(), b.loads.force.y(), b.loads.moment};
+    if (s.three_d) loads.insert(loads.end(), {b.loads.force_z, b.loads.moment_xy.x(), b.loads.moment_xy.y()});
+    c.arrays.emplace_back(prefix + "loads", loads);
+    c.arrays.emplace_back(prefix + "u_faces", faces_to_array(b.u_faces, s.three_d));
+    c.arrays.emplace_back(prefix + "v_faces", faces_to_array(b.v_faces, s.three_d));
+    if (s.three_d) c.arrays.emplace_back(prefix + "w_faces", faces_to_array(b.w_faces, true));
   }
   return c;
 }
@@ -153,9 +160,11 @@ void FlowSolver::restore(const FlowCheckpoint& c) {
     const std::string prefix = "body" + std::to_string(k) + "/";
     need(prefix + "state", kBodyStateSize, true);
     need(prefix + "placed", 1 + kBodyStateSize, true);
-    need(prefix + "loads", 3, true);
-    need(prefix + "u_faces", kFaceSize, false);
-    need(prefix + "v_faces", kFaceSize, false);
+    need(prefix + "loads", s.three_d ? 6 : 3, true);
+    const std::size_t face_size = s.three_d ? kFaceSize + 1 : kFaceSize;
+    need(prefix + "u_faces", face_size, false);
+    need(prefix + "v_faces", face_size, false);
+    if (s.three_d) need(prefix + "w_faces", face_size, false);
   }
   OVERTAKE_CHECK(c.dt > 0.0, "flow checkpoint: the time step must be positive");
 
@@ -179,8 +188,13 @@ void FlowSolver::restore(const FlowCheckpoint& c) {
     const std::vector<double>& loads = *c.find(prefix + "loads");
     b.loads.force = Eigen::Vector2d(loads[0], loads[1]);
     b.loads.moment = loads[2];
-    b.u_faces = faces_from_array(*c.find(prefix + "u_faces"));
-    b.v_faces = faces_from_array(*c.find(prefix + "v_faces"));
+    if (s.three_d) {
+      b.loads.force_z = loads[3];
+      b.loads.moment_xy = Eigen::Vector2d(loads[4], loads[5]);
+      b.w_faces = faces_from_array(*c.find(prefix + "w_faces"), true);
+    }
+    b.u_faces = faces_from_array(*c.find(prefix + "u_faces"), s.three_d);
+    b.v_faces = faces_from_array(*c.find(prefix + "v_faces"), s.three_d);
     // Markers are not stored: placing them again at the same pose gives the same taps.
     if (s.options.interface_kernel == InterfaceKernel::markers && b.placed) s.place_markers(b, b.placed_state);
   }

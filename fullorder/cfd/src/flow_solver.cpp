@@ -24,10 +24,12 @@ FlowSolver::FlowSolver(Grid grid, FlowOptions options) : s_(std::make_unique<Sta
   s.three_d = s.nz > 1;
   OVERTAKE_CHECK(s.nx >= 4 && s.ny >= 4, "the grid needs at least 4 x 4 cells");
   if (s.three_d) {
-    // The 3D path so far: laminar flow without bodies, slip or periodic top and bottom.
+    // The 3D path so far: laminar, bodies forced with the solid fraction.
     if (s.nz < 4) throw std::invalid_argument("a 3D grid needs at least 4 cells in z (nz = 1 is the 2D plan view)");
     if (options.turbulence != Turbulence::laminar)
       throw std::invalid_argument("the 3D path is laminar so far: RNG k-epsilon runs on 2D grids (issue #4)");
+    if (options.interface_kernel != InterfaceKernel::linear && options.interface_kernel != InterfaceKernel::smooth)
+      throw std::invalid_argument("3D bodies are forced with the solid fraction (interface kernel linear or smooth) so far");
   }
   if (!(options.interface_width >= 0.5 && options.interface_width <= 4.0))
     throw std::invalid_argument("interface width " + std::to_string(options.interface_width) + " cells: expected 0.5 to 4");
@@ -73,7 +75,7 @@ FlowSolver& FlowSolver::operator=(FlowSolver&&) noexcept = default;
 
 std::size_t FlowSolver::add_body(Outline outline, const BodyState& state) {
   State& s = *s_;
-  if (s.three_d) throw std::invalid_argument("immersed bodies on a 3D grid are not built yet (issue #4): 3D runs hold no body so far");
+  if (s.three_d) throw std::invalid_argument("a 3D grid takes a body as a closed surface (add_body(Surface, ...)), not an outline");
   Body b;
   b.outline = std::move(outline);
   b.state = state;
@@ -93,6 +95,26 @@ std::size_t FlowSolver::add_body(Outline outline, const BodyState& state) {
           b.outline.signed_distance(Eigen::Vector2d(b.raster_x0 + i * h, b.raster_y0 + j * h));
   if (s.options.interface_kernel == InterfaceKernel::markers)
     lay_out_markers(b, std::sqrt(s.grid.x.min_size() * s.grid.y.min_size()), s.options.marker_retraction);
+  s.bodies.push_back(std::move(b));
+  return s.bodies.size() - 1;
+}
+
+std::size_t FlowSolver::add_body(const Surface& surface, const BodyState& state) {
+  State& s = *s_;
+  if (!s.three_d) throw std::invalid_argument("a surface is a 3D body: a 2D grid takes its plan-view outline (Surface::slice)");
+  Body b;
+  b.state = state;
+  // Raster at half the finest cell; the band covers the solid fraction's reach on the cells
+  // around the body's box at its first pose, with one cell to spare.
+  const double h = 0.5 * std::min({s.grid.x.min_size(), s.grid.y.min_size(), s.grid.z.min_size()});
+  const double reach = std::max(std::hypot(surface.lower().x(), surface.lower().y()), std::hypot(surface.upper().x(), surface.upper().y()));
+  double largest = 0.0;
+  for (double x : {state.position.x() - reach, state.position.x() + reach})
+    largest = std::max(largest, s.grid.x.size(s.grid.x.locate(x)));
+  for (double y : {state.position.y() - reach, state.position.y() + reach})
+    largest = std::max(largest, s.grid.y.size(s.grid.y.locate(y)));
+  for (double z : {surface.lower().z(), surface.upper().z()}) largest = std::max(largest, s.grid.z.size(s.grid.z.locate(z)));
+  build_surface_raster(b, surface, h, (0.5 * s.options.interface_width + 1.0) * largest);
   s.bodies.push_back(std::move(b));
   return s.bodies.size() - 1;
 }
@@ -260,6 +282,19 @@ void FlowSolver::cell_fields(std::vector<double>& uc, std::vector<double>& vc, s
       }
   for (const Body& b : s.bodies) {
     const double c = std::cos(b.state.yaw), sn = std::sin(b.state.yaw);
+    if (b.surface_body) {
+      for (int k = 0; k < s.nz; ++k)
+        for (int j = 0; j < s.ny; ++j)
+          for (int i = 0; i < s.nx; ++i) {
+            const Eigen::Vector2d r = Eigen::Vector2d(s.ax.centre(i), s.ay.centre(j)) - b.state.position;
+            const Eigen::Vector3d local(c * r.x() + sn * r.y(), -sn * r.x() + c * r.y(), s.az.centre(k));
+            const double delta = std::cbrt(s.ax.size(i) * s.ay.size(j) * s.az.size(k));
+            const double alpha = std::clamp(0.5 - b.signed_distance_3d(local, 0.5 * delta) / delta, 0.0, 1.0);
+            auto& a = solid[static_cast<std::size_t>(s.cell(i, j, k))];
+            a = std::max(a, alpha);
+          }
+      continue;
+    }
     for (int j = 0; j < s.ny; ++j)
       for (int i = 0; i < s.nx; ++i) {
         const Eigen::Vector2d r = Eigen::Vector2d(s.ax.centre(i), s.ay.centre(j)) - b.state.position;

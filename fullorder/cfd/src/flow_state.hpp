@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "overtake/cfd/flow_solver.hpp"
+#include "overtake/cfd/surface.hpp"
 
 namespace overtake::cfd {
 
@@ -65,6 +66,7 @@ struct ForcedFace {
   double volume = 0.0;         ///< the face's control volume [m^2 per m depth]
   Eigen::Vector2d r = Eigen::Vector2d::Zero();  ///< from the body origin to the face [m]
   double acceleration = 0.0;   ///< the face-normal component of the body's acceleration there
+  double rz = 0.0;             ///< 3D: the z component of r [m]
 };
 
 /// A face within a marker's kernel: flat index into the padded field, the kernel weight
@@ -101,6 +103,15 @@ struct Body {
   double inside_area = 0.0, inside_polar_moment = 0.0;
   Eigen::Vector2d inside_centroid = Eigen::Vector2d::Zero();
   std::vector<MarkerTap> u_taps, v_taps;
+  // 3D bodies (a closed surface on a 3D grid): the raster is (x0 + i h, y0 + j h, z0 + k h),
+  // looked up trilinearly; faces on the w lattice; the surface's box in the body frame and its
+  // largest distance from the body's vertical axis.
+  bool surface_body = false;
+  double raster_z0 = 0.0;
+  int raster_nz = 1;
+  Eigen::Vector3d box_lower = Eigen::Vector3d::Zero(), box_upper = Eigen::Vector3d::Zero();
+  double horizontal_radius = 0.0;
+  std::vector<ForcedFace> w_faces;
   bool placed = false;
   BodyState placed_state;
   BodyLoads loads;
@@ -113,7 +124,17 @@ struct Body {
   /// Central-difference gradient of signed_distance over the raster spacing (body frame, not
   /// normalized): the outward normal direction near the outline.
   Eigen::Vector2d distance_gradient(const Eigen::Vector2d& body_point) const;
+  /// 3D bodies: the same for a point in the body frame: exact to the raster's trilinear error
+  /// within the raster's band about the surface, and +-band (or the distance to the box, beyond
+  /// the raster) farther away, so callers pass a cutoff no larger than the band.
+  double signed_distance_3d(const Eigen::Vector3d& body_point, double cutoff = std::numeric_limits<double>::infinity()) const;
 };
+
+/// 3D bodies: fills b's signed-distance raster at spacing h from a closed surface (body frame):
+/// unsigned distance to the nearest triangle within `band` of the surface (clamped to band
+/// beyond), signed by the parity of a vertical ray's crossings. Throws std::invalid_argument
+/// when a vertical line crosses the surface an odd number of times (not closed).
+void build_surface_raster(Body& b, const Surface& surface, double h, double band);
 
 /// Lays out b's markers along its outline at `spacing`, moved `retraction_cells` x spacing inward.
 void lay_out_markers(Body& b, double spacing, double retraction_cells);
@@ -191,6 +212,8 @@ struct FlowSolver::State {
   void fill_ghosts_z(PaddedField& uu, PaddedField& vv, PaddedField& ww) const;
   void move_bodies();
   void place_markers(Body& b, const BodyState& pose);
+  /// 3D bodies: the forced faces of the three lattices at b's current state.
+  void place_surface_faces(Body& b);
   /// Multi-direct forcing at the markers of b: adds the force on the fluid to `force`, `moment`.
   void marker_forcing(Body& b, double bdt, Eigen::Vector2d& force, double& moment);
   void explicit_terms(PaddedField& uu, PaddedField& vv, PaddedField& ww, PaddedField& e_u, PaddedField& e_v, PaddedField& e_w);

@@ -41,6 +41,38 @@ Grid single_body_grid(const base::SingleBodyOptions& body, const std::string& pr
   return make_grid_2d(Axis::stretched(sx), Axis::stretched(sy));
 }
 
+int single_body_cells_per_length_3d(const std::string& preset) {
+  if (preset == "coarse") return 8;
+  if (preset == "medium") return 12;
+  if (preset == "default") return 16;
+  if (preset == "fine") return 24;
+  throw std::invalid_argument("unknown grid preset '" + preset + "' (expected coarse, medium, default or fine)");
+}
+
+Grid single_body_grid_3d(const base::SingleBodyOptions& body, const std::string& preset, double duration, double reach, double z_lo,
+                         double z_hi, bool ground) {
+  const double L = body.reference_length;
+  const double h = L / single_body_cells_per_length_3d(preset);
+  double x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0;
+  if (body.motion == base::BodyMotion::constant_velocity) {
+    x0 = std::min(0.0, body.velocity[0] * duration);
+    x1 = std::max(0.0, body.velocity[0] * duration);
+    y0 = std::min(0.0, body.velocity[1] * duration);
+    y1 = std::max(0.0, body.velocity[1] * duration);
+  } else if (body.motion == base::BodyMotion::oscillation) {
+    y0 = -body.oscillation_amplitude;
+    y1 = body.oscillation_amplitude;
+  }
+  const double ux = body.stream_speed * std::cos(body.stream_direction_rad) - (body.motion == base::BodyMotion::constant_velocity ? body.velocity[0] : 0.0);
+  const double up = reach + 0.25 * L, down = reach + L;
+  const double fx0 = x0 - (ux >= 0.0 ? up : down), fx1 = x1 + (ux >= 0.0 ? down : up);
+  AxisSpec sx{fx0 - (ux >= 0.0 ? 5.0 : 10.0) * L, fx1 + (ux >= 0.0 ? 10.0 : 5.0) * L, fx0, fx1, h, 1.12, L};
+  AxisSpec sy{y0 - reach - 6.25 * L, y1 + reach + 6.25 * L, y0 - reach - 0.25 * L, y1 + reach + 0.25 * L, h, 1.12, L};
+  const double fz0 = ground ? 0.0 : z_lo - 0.25 * L, fz1 = z_hi + 0.25 * L;
+  AxisSpec sz{ground ? 0.0 : z_lo - 6.25 * L, z_hi + 6.25 * L, fz0, fz1, h, 1.12, L};
+  return make_grid_3d(Axis::stretched(sx), Axis::stretched(sy), Axis::stretched(sz));
+}
+
 double overtaking_cell_size(const std::string& preset) {
   if (preset == "coarse") return 0.2;
   if (preset == "medium") return 0.1;

@@ -209,6 +209,12 @@ void FlowSolver::State::marker_forcing(Body& b, double bdt, Eigen::Vector2d& for
 void FlowSolver::State::move_bodies() {
   for (Body& b : bodies) {
     if (b.placed && same_pose(b.state, b.placed_state)) continue;  // a fixed body is placed once
+    if (b.surface_body) {
+      place_surface_faces(b);  // immersed_surface.cpp
+      b.placed = true;
+      b.placed_state = b.state;
+      continue;
+    }
     b.u_faces.clear();
     b.v_faces.clear();
     const BodyState& s = b.state;
@@ -251,7 +257,7 @@ void FlowSolver::State::move_bodies() {
       if (alpha <= 0.0) return;
       const Eigen::Vector2d vel = s.velocity + s.yaw_rate * Eigen::Vector2d(-r.y(), r.x());
       const Eigen::Vector2d acc = s.acceleration + s.yaw_acceleration * Eigen::Vector2d(-r.y(), r.x()) - s.yaw_rate * s.yaw_rate * r;
-      list.push_back(ForcedFace{field.index(i, j), alpha, vel[component], volume, r, acc[component]});
+      list.push_back(ForcedFace{field.index(i, j), alpha, vel[component], volume, r, acc[component], 0.0});
     };
     for (int j = j_lo; j <= j_hi; ++j)
       for (int i = std::max(i_lo, 1); i <= std::min(i_hi + 1, nx - 1); ++i) {
@@ -274,19 +280,35 @@ void FlowSolver::State::direct_forcing(double beta, bool record_loads) {
   for (Body& b : bodies) {
     Eigen::Vector2d force = Eigen::Vector2d::Zero();
     double moment = 0.0;
+    // 3D bodies also: the vertical force and the moments about x and y, (r x F)_x = r_y F_z -
+    // r_z F_y and (r x F)_y = r_z F_x - r_x F_z.
+    double force_z = 0.0;
+    Eigen::Vector2d moment_xy = Eigen::Vector2d::Zero();
     for (const ForcedFace& f : b.u_faces) {
       double& us_f = us.a[f.index];
       const double forcing = f.alpha * (f.body_velocity - us_f) / bdt;
       us_f += f.alpha * (f.body_velocity - us_f);
-      force.x() += -rho * forcing * f.volume + rho * f.alpha * f.volume * f.acceleration;
+      const double fx = -rho * forcing * f.volume + rho * f.alpha * f.volume * f.acceleration;
+      force.x() += fx;
       moment += f.r.y() * (rho * forcing * f.volume - rho * f.alpha * f.volume * f.acceleration);  // r x (Fx, 0) = -r_y Fx
+      moment_xy.y() += f.rz * fx;
     }
     for (const ForcedFace& f : b.v_faces) {
       double& vs_f = vs.a[f.index];
       const double forcing = f.alpha * (f.body_velocity - vs_f) / bdt;
       vs_f += f.alpha * (f.body_velocity - vs_f);
-      force.y() += -rho * forcing * f.volume + rho * f.alpha * f.volume * f.acceleration;
+      const double fy = -rho * forcing * f.volume + rho * f.alpha * f.volume * f.acceleration;
+      force.y() += fy;
       moment += f.r.x() * (-rho * forcing * f.volume + rho * f.alpha * f.volume * f.acceleration);  // r x (0, Fy) = r_x Fy
+      moment_xy.x() -= f.rz * fy;
+    }
+    for (const ForcedFace& f : b.w_faces) {
+      double& ws_f = ws.a[f.index];
+      const double forcing = f.alpha * (f.body_velocity - ws_f) / bdt;
+      ws_f += f.alpha * (f.body_velocity - ws_f);
+      const double fz = -rho * forcing * f.volume + rho * f.alpha * f.volume * f.acceleration;
+      force_z += fz;
+      moment_xy += Eigen::Vector2d(f.r.y() * fz, -f.r.x() * fz);
     }
     if (options.interface_kernel == InterfaceKernel::markers) {
       marker_forcing(b, bdt, force, moment);
@@ -302,6 +324,8 @@ void FlowSolver::State::direct_forcing(double beta, bool record_loads) {
     if (record_loads) {
       b.loads.force = force;
       b.loads.moment = moment;
+      b.loads.force_z = force_z;
+      b.loads.moment_xy = moment_xy;
     }
   }
 }

@@ -170,8 +170,8 @@ struct Line {
 void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& delta_v, PaddedField& delta_w, double b) {
   const int m = line_length;
   const PaddedAxis& Z = az;
-  // Ghost rule of a tangential line's ends: +1 copy (slip, outflow), -1 mirror (inflow), 0 none.
-  auto tangential = [](BoundaryKind kind) { return kind == BoundaryKind::inflow ? -1 : 1; };
+  // Ghost rule of a tangential line's ends: +1 copy (slip, outflow), -1 mirror (inflow, wall), 0 none.
+  auto tangential = [](BoundaryKind kind) { return kind == BoundaryKind::inflow || kind == BoundaryKind::wall ? -1 : 1; };
   // ---- u lattice: x lines (faces i), then y lines (cells j), then z lines (cells k).
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k < nz; ++k)

@@ -290,7 +290,8 @@ void FlowSolver::State::momentum_predictor(double beta, bool bdf2, bool correcto
             case BoundaryKind::outflow:
               us(i, j, k) = u(i, j, k) - dt * un * (u(i, j, k) - u(inner, j, k)) / std::fabs(X.face(i) - X.face(inner));
               break;
-            case BoundaryKind::periodic: break;
+            case BoundaryKind::periodic:
+            case BoundaryKind::wall: break;  // build_boundaries allows walls on the z sides only
           }
         }
       }
@@ -308,12 +309,13 @@ void FlowSolver::State::momentum_predictor(double beta, bool bdf2, bool correcto
             case BoundaryKind::outflow:
               vs(i, j, k) = v(i, j, k) - dt * vn * (v(i, j, k) - v(i, inner, k)) / std::fabs(Y.face(j) - Y.face(inner));
               break;
-            case BoundaryKind::periodic: break;
+            case BoundaryKind::periodic:
+            case BoundaryKind::wall: break;
           }
         }
       }
   }
-  if (three_d && !periodic_z)  // slip top and bottom (build_boundaries allows nothing else yet)
+  if (three_d && !periodic_z)  // slip or wall top and bottom: no flow through them
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
         ws(i, j, 0) = 0.0;

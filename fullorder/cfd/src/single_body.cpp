@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <numbers>
+#include <optional>
 
 #include "overtake/base/error.hpp"
 #include "overtake/base/interrupt.hpp"
@@ -14,6 +15,7 @@
 #include "overtake/base/plot.hpp"
 #include "overtake/cfd/flow_solver.hpp"
 #include "overtake/cfd/grid_presets.hpp"
+#include "overtake/cfd/surface.hpp"
 
 namespace overtake::cfd {
 
@@ -93,13 +95,13 @@ void write_xdmf(const std::filesystem::path& path, const std::string& h5_name, c
     x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n<Grid Name=\"flow\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (const auto& [name, t] : frames) {
       x << "<Grid Name=\"" << name << "\" GridType=\"Uniform\">\n<Time Value=\"" << t << "\"/>\n";
-      x << "<Topology TopologyType=\"3DRectMesh\" Dimensions=\"2 " << g.ny() + 1 << " " << g.nx() + 1 << "\"/>\n";
+      x << "<Topology TopologyType=\"3DRectMesh\" Dimensions=\"" << g.nz() + 1 << " " << g.ny() + 1 << " " << g.nx() + 1 << "\"/>\n";
       x << "<Geometry GeometryType=\"VXVYVZ\">\n";
       x << "<DataItem Dimensions=\"" << g.nx() + 1 << "\" Format=\"HDF\">" << h5_name << ":/grid/x</DataItem>\n";
       x << "<DataItem Dimensions=\"" << g.ny() + 1 << "\" Format=\"HDF\">" << h5_name << ":/grid/y</DataItem>\n";
-      x << "<DataItem Dimensions=\"2\" Format=\"HDF\">" << h5_name << ":/grid/z</DataItem>\n</Geometry>\n";
+      x << "<DataItem Dimensions=\"" << g.nz() + 1 << "\" Format=\"HDF\">" << h5_name << ":/grid/z</DataItem>\n</Geometry>\n";
       for (const char* f : {"u", "v", "p", "solid", "k", "epsilon", "nu_t"})
-        x << "<Attribute Name=\"" << f << "\" Center=\"Cell\"><DataItem Dimensions=\"1 " << g.ny() << " " << g.nx()
+        x << "<Attribute Name=\"" << f << "\" Center=\"Cell\"><DataItem Dimensions=\"" << g.nz() << " " << g.ny() << " " << g.nx()
           << "\" Format=\"HDF\">" << h5_name << ":/fields/" << name << "/" << f << "</DataItem></Attribute>\n";
       x << "</Grid>\n";
     }
@@ -113,25 +115,46 @@ void write_xdmf(const std::filesystem::path& path, const std::string& h5_name, c
 SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyControl& control) {
   OVERTAKE_CHECK(sc.kind == base::ScenarioKind::single_body, "run_single_body needs a single_body scenario");
   const base::SingleBodyOptions& b = sc.single_body;
-  if (sc.cfd.dimension != 2) throw base::InputError(sc.source_file.string(), "cfd.dimension", "the 3D solver is not built yet (issue #4): use 2");
+  // 2D: an outline in a plan-view grid. 3D: a closed surface (STL) in a 3D grid, with a ground
+  // at rest at z = 0 when cfd.ground is wall; loads in N and N m instead of per metre of depth.
+  const bool three_d = sc.cfd.dimension == 3;
+  const bool ground = three_d && sc.cfd.ground == base::Ground::wall;
+  if (!three_d && sc.cfd.ground != base::Ground::none)
+    throw base::InputError(sc.source_file.string(), "cfd.ground", "a ground needs a 3D run (cfd.dimension: 3)");
   SingleBodySummary summary;
-  Outline outline = Outline::load(b.geometry_file);
-  Grid grid = single_body_grid(b, sc.cfd.grid, sc.time.duration);
-  summary.cells = grid.cells();
+  std::optional<Outline> outline;
+  std::optional<Surface> surface;
+  std::optional<Grid> grid;
+  if (three_d) {
+    if (b.geometry_file.extension() != ".stl")
+      throw base::InputError(sc.source_file.string(), "single_body.geometry", "a 3D run takes a closed surface (an .stl file), not " + b.geometry_file.string());
+    surface = Surface::load_stl(b.geometry_file);
+    double reach = 0.0;
+    for (double x : {surface->lower().x(), surface->upper().x()})
+      for (double y : {surface->lower().y(), surface->upper().y()}) reach = std::max(reach, std::hypot(x, y));
+    if (ground && surface->lower().z() < 0.0)
+      throw base::InputError(b.geometry_file.string(), "", "the surface reaches below the ground (z = " + std::to_string(surface->lower().z()) + " m)");
+    grid = single_body_grid_3d(b, sc.cfd.grid, sc.time.duration, reach, surface->lower().z(), surface->upper().z(), ground);
+  } else {
+    outline = Outline::load(b.geometry_file);
+    grid = single_body_grid(b, sc.cfd.grid, sc.time.duration);
+  }
+  summary.cells = grid->cells();
 
   FlowOptions fo = scenario_flow_options(sc, control.threads);
   fo.freestream = b.stream_speed * Eigen::Vector2d(std::cos(b.stream_direction_rad), std::sin(b.stream_direction_rad));
+  if (ground) fo.z_boundaries = {BoundaryKind::wall, BoundaryKind::slip};  // at rest: wall_velocity 0
   std::unique_ptr<FlowSolver> solver;
   try {
-    solver = std::make_unique<FlowSolver>(std::move(grid), fo);
+    solver = std::make_unique<FlowSolver>(std::move(*grid), fo);
   } catch (const std::invalid_argument& e) {
-    throw base::InputError(sc.source_file.string(), "time.step", e.what());
+    throw base::InputError(sc.source_file.string(), three_d ? "cfd" : "time.step", e.what());
   }
   FlowSolver& s = *solver;
   {
     // Convective limit: the flow reaches about 1.5 times the relative speed beside a bluff body.
     const double u_rel = (fo.freestream - (b.motion == base::BodyMotion::constant_velocity ? Eigen::Vector2d(b.velocity[0], b.velocity[1]) : Eigen::Vector2d::Zero())).norm();
-    const double h = std::min(s.grid().x.min_size(), s.grid().y.min_size());
+    const double h = std::min({s.grid().x.min_size(), s.grid().y.min_size(), three_d ? s.grid().z.min_size() : 1e300});
     const double courant = 1.5 * u_rel * sc.time.step / h;
     if (courant > 0.8 * fo.max_courant)
       throw base::InputError(sc.source_file.string(), "time.step",
@@ -142,7 +165,8 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
   BodyState state;
   state.yaw = b.yaw_rad;
   if (b.motion == base::BodyMotion::constant_velocity) state.velocity = Eigen::Vector2d(b.velocity[0], b.velocity[1]);
-  s.add_body(std::move(outline), state);
+  if (three_d) s.add_body(*surface, state);
+  else s.add_body(std::move(*outline), state);
   const Eigen::Vector2d relative = fo.freestream - state.velocity;
   const double U = relative.norm();
   if (U <= 0.0) throw base::InputError(sc.source_file.string(), "stream.speed", "the stream and the body do not move relative to each other");
@@ -153,10 +177,20 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
     const double L = b.reference_length;
     const Eigen::Vector2d d = relative / U, n(-d.y(), d.x()), centre = state.position + 2.0 * L * d;
     const Eigen::Vector2d stream = fo.freestream;
-    s.initialize([&](const Eigen::Vector2d& x) {
-      const double g = std::exp(-(x - centre).squaredNorm() / (L * L));
-      return Eigen::Vector2d(stream + 0.05 * U * g * n);
-    });
+    if (three_d) {
+      // Centred at the body's mid-height.
+      const double zc = 0.5 * (surface->lower().z() + surface->upper().z());
+      s.initialize_3d([&](const Eigen::Vector3d& x) {
+        const double g = std::exp(-((x.head<2>() - centre).squaredNorm() + (x.z() - zc) * (x.z() - zc)) / (L * L));
+        const Eigen::Vector2d v = stream + 0.05 * U * g * n;
+        return Eigen::Vector3d(v.x(), v.y(), 0.0);
+      });
+    } else {
+      s.initialize([&](const Eigen::Vector2d& x) {
+        const double g = std::exp(-(x - centre).squaredNorm() / (L * L));
+        return Eigen::Vector2d(stream + 0.05 * U * g * n);
+      });
+    }
   }
   const Eigen::Vector2d drag_dir = relative / U, lift_dir(-drag_dir.y(), drag_dir.x());
   const double q = 0.5 * sc.air.density * U * U;
@@ -178,7 +212,7 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
     base::h5::Group g = fields->create_group("grid");
     g.write("x", std::span<const double>(s.grid().x.faces()), "m");
     g.write("y", std::span<const double>(s.grid().y.faces()), "m");
-    const std::vector<double> z{-0.5, 0.5};
+    const std::vector<double> z = three_d ? s.grid().z.faces() : std::vector<double>{-0.5, 0.5};
     g.write("z", std::span<const double>(z), "m");
     fields->create_group("fields");
   }
@@ -188,8 +222,16 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
   base::ProgressBar bar("fom " + sc.name, n_steps, control.progress);
   Series series;
   {
-    base::h5::TimeSeries ts = forces.create_time_series("forces", {"t", "Fx", "Fy", "Mz", "Cd", "Cl", "Cm", "x", "y"},
-                                                        {"s", "N/m", "N/m", "N", "1", "1", "1", "m", "m"});
+    // Grid axes about the body origin; 2D per metre of depth. 3D adds the vertical force, the
+    // moments about x and y and the vertical force coefficient (on the same q A).
+    std::vector<std::string> columns{"t", "Fx", "Fy", "Mz", "Cd", "Cl", "Cm", "x", "y"};
+    std::vector<std::string> units{"s", "N/m", "N/m", "N", "1", "1", "1", "m", "m"};
+    if (three_d) {
+      units = {"s", "N", "N", "N m", "1", "1", "1", "m", "m"};
+      columns.insert(columns.end(), {"Fz", "Mx", "My", "Cz"});
+      units.insert(units.end(), {"N", "N m", "N m", "1"});
+    }
+    base::h5::TimeSeries ts = forces.create_time_series("forces", columns, units);
     const auto t0 = std::chrono::steady_clock::now();
     double courant = 0.0;
     for (long k = 0; k < n_steps; ++k) {
@@ -217,8 +259,9 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
       const BodyLoads& l = s.loads(0);
       const double cd = l.force.dot(drag_dir) / qa, cl = l.force.dot(lift_dir) / qa;
       const double cm = l.moment / (qa * b.reference_length);
-      const double row[9] = {s.time(), l.force.x(), l.force.y(), l.moment, cd, cl, cm, state.position.x(), state.position.y()};
-      ts.append(row);
+      const double row[13] = {s.time(), l.force.x(), l.force.y(), l.moment, cd, cl, cm, state.position.x(), state.position.y(),
+                              l.force_z, l.moment_xy.x(), l.moment_xy.y(), l.force_z / qa};
+      ts.append(std::span<const double>(row, three_d ? 13 : 9));
       series.t.push_back(s.time());
       series.cd.push_back(cd);
       series.cl.push_back(cl);

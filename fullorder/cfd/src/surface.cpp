@@ -1,5 +1,7 @@
 #include "overtake/cfd/surface.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -21,6 +23,60 @@ Surface::Surface(std::vector<std::array<Eigen::Vector3d, 3>> triangles) : triang
       lower_ = lower_.cwiseMin(p);
       upper_ = upper_.cwiseMax(p);
     }
+}
+
+Surface Surface::sphere(double diameter, int subdivisions, const Eigen::Vector3d& centre) {
+  OVERTAKE_CHECK(diameter > 0.0 && subdivisions >= 0 && subdivisions <= 6, "a sphere needs a positive diameter and 0 to 6 subdivisions");
+  const double r = 0.5 * diameter, g = 0.5 * (1.0 + std::sqrt(5.0));
+  // The icosahedron's 12 vertices (0, +-1, +-g) cyclically, and its 20 faces, counter-clockwise
+  // seen from outside.
+  std::vector<Eigen::Vector3d> v = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
+                                    {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+  std::vector<std::array<int, 3>> faces = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                                           {11, 10, 2}, {10, 7, 6}, {7, 1, 8},   {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                                           {3, 8, 9},  {4, 9, 5},  {2, 4, 11},  {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  std::vector<std::array<Eigen::Vector3d, 3>> tris;
+  for (const auto& f : faces) tris.push_back({v[f[0]].normalized(), v[f[1]].normalized(), v[f[2]].normalized()});
+  for (int level = 0; level < subdivisions; ++level) {
+    std::vector<std::array<Eigen::Vector3d, 3>> finer;
+    finer.reserve(4 * tris.size());
+    for (const auto& t : tris) {
+      const Eigen::Vector3d a = (t[0] + t[1]).normalized(), b = (t[1] + t[2]).normalized(), c = (t[2] + t[0]).normalized();
+      finer.push_back({t[0], a, c});
+      finer.push_back({a, t[1], b});
+      finer.push_back({c, b, t[2]});
+      finer.push_back({a, b, c});
+    }
+    tris = std::move(finer);
+  }
+  for (auto& t : tris)
+    for (auto& p : t) p = centre + r * p;
+  return Surface(std::move(tris));
+}
+
+void Surface::save_stl(const std::filesystem::path& file, const std::string& header) const {
+  const std::filesystem::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw base::InputError(file.string(), "", "cannot write the STL file");
+    char head[80] = {};
+    std::memcpy(head, header.data(), std::min<std::size_t>(header.size(), 79));
+    out.write(head, 80);
+    const auto n = static_cast<std::uint32_t>(triangles_.size());
+    out.write(reinterpret_cast<const char*>(&n), 4);
+    for (const auto& t : triangles_) {
+      const Eigen::Vector3d normal = (t[1] - t[0]).cross(t[2] - t[0]).normalized();
+      float rec[12];
+      for (int c = 0; c < 3; ++c) rec[c] = static_cast<float>(normal[c]);
+      for (int v = 0; v < 3; ++v)
+        for (int c = 0; c < 3; ++c) rec[3 + 3 * v + c] = static_cast<float>(t[static_cast<std::size_t>(v)][c]);
+      out.write(reinterpret_cast<const char*>(rec), sizeof rec);
+      const std::uint16_t attribute = 0;
+      out.write(reinterpret_cast<const char*>(&attribute), 2);
+    }
+    if (!out) throw base::InputError(file.string(), "", "writing the STL file failed");
+  }
+  std::filesystem::rename(tmp, file);
 }
 
 Surface Surface::load_stl(const std::filesystem::path& file) {

@@ -42,6 +42,10 @@ struct TimeOptions {
 /// Full-order CFD settings (the CFD module maps the preset names to grids).
 enum class TurbulenceModel { rng_k_epsilon, laminar };
 enum class InterfaceKernel { linear, smooth, area, markers };  ///< immersed-surface forcing (docs/cfd.md)
+/// 3D: the plane z = 0 below the bodies. none: free stream (slip top and bottom); wall: a no-slip
+/// ground at rest in the ground frame (under a body moving through still air: the road; under a
+/// fixed body in a stream: a wind tunnel's fixed floor).
+enum class Ground { none, wall };
 struct CfdOptions {
   int dimension = 2;                 ///< 2 (plan view at mid-height) or 3
   std::string grid = "default";      ///< preset: "coarse", "medium", "default" or "fine"
@@ -52,6 +56,7 @@ struct CfdOptions {
   double interface_width_cells = 1.0;         ///< band of the solid fraction across a surface [cells]
   double marker_retraction_cells = 0.3;       ///< markers: inward shift of the markers from the outline [cells]
   int marker_passes = 3;                      ///< markers: multi-direct forcing passes per forcing
+  Ground ground = Ground::none;               ///< 3D only: the plane z = 0
 };
 
 /// Lane geometry, for the clearance to the lane edges. y positions in the ground frame [m].

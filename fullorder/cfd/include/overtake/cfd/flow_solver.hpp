@@ -17,8 +17,8 @@
 // frame. Units SI; forces per metre of depth in 2D.
 //
 // 2D and 3D: a grid with one cell in z is the plan view (unit depth); with nz > 1 the same phases
-// add the z terms and the w velocity on z-faces. The 3D path is laminar and holds no body yet
-// (issue #4): its z sides are slip or periodic (the moving ground is not built).
+// add the z terms and the w velocity on z-faces. The 3D path is laminar so far (issue #4): its z
+// sides are slip, periodic or moving walls (the ground).
 #pragma once
 
 #include <Eigen/Core>
@@ -31,6 +31,7 @@
 
 #include "overtake/cfd/grid.hpp"
 #include "overtake/cfd/outline.hpp"
+#include "overtake/cfd/surface.hpp"
 
 namespace overtake::cfd {
 
@@ -66,6 +67,7 @@ enum class BoundaryKind {
   outflow,   ///< zero normal velocity gradient, pressure = 0 (Dirichlet)
   slip,      ///< zero normal velocity, zero shear
   periodic,  ///< wraps to the opposite side (both sides must be periodic)
+  wall,      ///< no-slip, moving tangentially at FlowOptions::wall_velocity (z sides only: the ground)
 };
 
 /// Sides in the order x-min, x-max, y-min, y-max.
@@ -80,8 +82,11 @@ struct FlowOptions {
   /// Per side; when unset, a side is inflow where the freestream enters through it, outflow where
   /// it leaves, and slip where the freestream is parallel to it.
   std::optional<std::array<BoundaryKind, 4>> boundaries;
-  /// z-min and z-max (3D grids only): slip or periodic so far.
+  /// z-min and z-max (3D grids only): slip, periodic or wall.
   std::array<BoundaryKind, 2> z_boundaries{BoundaryKind::slip, BoundaryKind::slip};
+  /// Tangential velocity of the wall sides, grid frame [m/s]: the moving ground is a z-min wall
+  /// moving at the ground's velocity in the grid frame (minus the grid's velocity).
+  Eigen::Vector2d wall_velocity = Eigen::Vector2d::Zero();
   double max_courant = 1.5;          ///< a step above this stops the run (DivergenceError)
   InterfaceKernel interface_kernel = InterfaceKernel::linear;
   double interface_width = 1.0;      ///< width of the solid-fraction band, in local cell sizes (0.5 to 4)
@@ -106,10 +111,14 @@ struct BodyState {
 };
 
 /// The load the fluid exerts on a body, grid-frame axes, about the body-frame origin, per metre
-/// of depth in 2D: force [N/m], moment about z [N m/m] (positive counter-clockwise).
+/// of depth in 2D: force [N/m], moment about z [N m/m] (positive counter-clockwise). 3D bodies:
+/// [N] and [N m], with the vertical force and the moments about the grid's x and y axes through
+/// the body origin (right-handed, z up) besides.
 struct BodyLoads {
   Eigen::Vector2d force = Eigen::Vector2d::Zero();
   double moment = 0.0;
+  double force_z = 0.0;                                 ///< 3D: vertical force [N] (0 in 2D)
+  Eigen::Vector2d moment_xy = Eigen::Vector2d::Zero();  ///< 3D: moments about x and y [N m] (0 in 2D)
 };
 
 struct StepReport {
@@ -148,8 +157,12 @@ class FlowSolver {
   FlowSolver(FlowSolver&&) noexcept;
   FlowSolver& operator=(FlowSolver&&) noexcept;
 
-  /// Adds a body (outline in its body frame) and returns its index.
+  /// Adds a body (outline in its body frame) and returns its index. 2D grids.
   std::size_t add_body(Outline outline, const BodyState& state);
+  /// Adds a 3D body, a closed surface in its body frame (z up, the origin on the grid's z = 0
+  /// plane), and returns its index. 3D grids. The state moves it in x and y and yaws it about
+  /// its vertical axis (heave, roll and pitch are not built yet).
+  std::size_t add_body(const Surface& surface, const BodyState& state);
   /// The state the body has at the end of the next step (moved in phase 1).
   void set_body_state(std::size_t body, const BodyState& state);
   const BodyState& body_state(std::size_t body) const;

@@ -5,6 +5,11 @@
 // fine zone spans 1.5 L upstream to 4 L downstream and 1.5 L either side, extended over the path a
 // moving body sweeps; cells grow by 5 % per cell to at most 1 L; the domain reaches 25 L upstream
 // and sideways and 40 L downstream (2 % blockage for a cylinder).
+// single_body in 3D: coarse 8, medium 12, default 16, fine 24 cells per L; the fine zone is the
+// body's reach (its largest distance from its vertical axis, R) plus L/4 around and L behind,
+// over the swept path; cells grow by 12 % per cell to at most 1 L, out to 5 L upstream, 10 L
+// downstream and 6 L sideways and above (and below, without a ground): 0.4 % blockage for a
+// sphere.
 #pragma once
 
 #include <string>
@@ -23,6 +28,14 @@ int single_body_cells_per_length(const std::string& preset);
 
 /// The grid of a single-body scenario (2D).
 Grid single_body_grid(const base::SingleBodyOptions& body, const std::string& preset, double duration);
+
+/// Cells per reference length near the body for a preset name, 3D.
+int single_body_cells_per_length_3d(const std::string& preset);
+
+/// The grid of a 3D single-body scenario for a body whose surface spans [z_lo, z_hi] and reaches
+/// `reach` from its vertical axis; with a ground the grid starts at z = 0.
+Grid single_body_grid_3d(const base::SingleBodyOptions& body, const std::string& preset, double duration, double reach, double z_lo,
+                         double z_hi, bool ground);
 
 /// Cell size near the cars' paths of an overtaking preset [m]: coarse 0.2, medium 0.1 (the training campaigns' grid), default 0.05, fine 0.033.
 double overtaking_cell_size(const std::string& preset);

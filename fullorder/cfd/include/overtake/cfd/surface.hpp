@@ -20,9 +20,16 @@ class Surface {
  public:
   /// Reads an STL file; throws base::InputError naming the file on a bad or truncated one.
   static Surface load_stl(const std::filesystem::path& file);
+  /// Writes a binary STL (single-precision vertices, facet normals from the vertex order), under a
+  /// temporary name first; throws base::InputError naming the file when it cannot be written.
+  void save_stl(const std::filesystem::path& file, const std::string& header = "overtake surface") const;
   explicit Surface(std::vector<std::array<Eigen::Vector3d, 3>> triangles);
+  /// A sphere centred on `centre`: an icosahedron subdivided `subdivisions` times (20 x 4^n
+  /// triangles, outward normals) with its vertices on the sphere (validation cases).
+  static Surface sphere(double diameter, int subdivisions, const Eigen::Vector3d& centre = Eigen::Vector3d::Zero());
 
   std::size_t triangles() const { return triangles_.size(); }
+  const std::vector<std::array<Eigen::Vector3d, 3>>& triangle_list() const { return triangles_; }
   Eigen::Vector3d lower() const { return lower_; }
   Eigen::Vector3d upper() const { return upper_; }
   /// Area of the surface's projection on the y-z plane (frontal area), by rasterizing the
