@@ -5,6 +5,8 @@
 //     grid frame (the bodies re-placed every step, as in a coupled run), flow steps of 1 ms on the
 //     coarse and medium grids and 0.5 ms on the default one (a coupled run there sub-cycles the
 //     1 ms exchange into 2-3 flow steps for the Courant number).
+//   Sphere/<cells per D>/<threads>: the 3D solver, laminar Re = 100 sphere on the 3D
+//     single_body grid preset (8 coarse, 12 medium), dt 0.02.
 // Run: build/bench/bin/bench_cfd --benchmark_min_time=5 [--benchmark_format=json]
 #include <benchmark/benchmark.h>
 
@@ -16,6 +18,7 @@
 #include "overtake/cfd/grid_presets.hpp"
 #include "overtake/cfd/outline.hpp"
 #include "overtake/cfd/scenario_flow.hpp"
+#include "overtake/cfd/surface.hpp"
 
 using namespace overtake;
 
@@ -35,6 +38,26 @@ void Cylinder(benchmark::State& state) {
   s.add_body(cfd::Outline::load(sc.single_body.geometry_file), cfd::BodyState{});
   s.initialize_uniform(o.freestream);
   for (int k = 0; k < 20; ++k) s.step();  // past the impulsive start
+  long steps = 0;
+  for (auto _ : state) {
+    s.step();
+    ++steps;
+  }
+  const double cells = static_cast<double>(s.grid().cells());
+  state.counters["cells"] = cells;
+  state.counters["cell_updates_per_s"] = benchmark::Counter(cells * static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+
+void Sphere(benchmark::State& state) {
+  const std::string preset = state.range(0) == 8 ? "coarse" : "medium";
+  const base::Scenario sc = base::load_scenario(std::filesystem::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/sphere_re100.yaml");
+  cfd::FlowOptions o = cfd::scenario_flow_options(sc, static_cast<int>(state.range(1)));
+  o.freestream = Eigen::Vector2d(1.0, 0.0);
+  const cfd::Surface sphere = cfd::Surface::load_stl(sc.single_body.geometry_file);
+  cfd::FlowSolver s(cfd::single_body_grid_3d(sc.single_body, preset, sc.time.duration, 0.5, -0.5, 0.5, false), o);
+  s.add_body(sphere, cfd::BodyState{});
+  s.initialize_uniform(o.freestream);
+  for (int k = 0; k < 5; ++k) s.step();  // past the impulsive start
   long steps = 0;
   for (auto _ : state) {
     s.step();
@@ -88,5 +111,6 @@ void CarGrid(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(CarGrid)->Args({1, 1})->Args({2, 1})->Args({2, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(Sphere)->Args({8, 1})->Args({8, 2})->Args({12, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Cylinder)->Args({16, 1})->Args({32, 1})->Args({32, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();
