@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "overtake/base/error.hpp"
@@ -102,4 +103,44 @@ TEST(SingleBody, MarkerForcingOfAMovingBodyIsSmoothAndIndependentOfTheStep) {
   EXPECT_NEAR(m1.mean_drag, m2.mean_drag, 0.005 * m2.mean_drag);
   // The solid fraction at the same step fails it (the test can tell the two apart).
   EXPECT_GT(l1.drag_highpass_rms, 0.005);
+}
+
+// The 3D path through the scenario layer: the sphere scenario on the coarse 3D preset writes the
+// 3D force columns (vertical force, moments about x and y, C_z) and fields of the grid's full
+// size; an outline in a 3D run and a ground in a 2D run are clear errors naming the key.
+TEST(SingleBody, ThreeDimensionalSphereRunWritesTheThreeDColumnsAndFields) {
+  const fs::path sphere = fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/sphere_re100.yaml";
+  const fs::path out = scratch("sphere");
+  const base::Scenario sc = base::load_scenario(sphere, {{"cfd.grid", YAML::Node("coarse"), "test"},
+                                                         {"time.duration", YAML::Node(0.2), "test"},
+                                                         {"output.field_every_steps", YAML::Node(5), "test"},
+                                                         {"output.directory", YAML::Node(out.string()), "test"}});
+  const cfd::SingleBodySummary r = cfd::run_single_body(sc, {base::ProgressStyle::none, 2});
+  EXPECT_FALSE(r.diverged);
+  EXPECT_EQ(r.steps, 10);
+  base::h5::File f = base::h5::File::open(out / "forces.h5", "overtake.cfd.forces", 1);
+  const Eigen::MatrixXd m = f.read_matrix("forces");
+  ASSERT_EQ(m.rows(), 10);
+  ASSERT_EQ(m.cols(), 13);
+  EXPECT_GT(m(9, 4), 0.5);                     // C_D: the sphere drags
+  EXPECT_LT(std::fabs(m(9, 12)), 0.05 * m(9, 4));  // C_z: the start-up disturbance is in y only
+  base::h5::File fields = base::h5::File::open(out / "fields.h5", "overtake.cfd.fields", 1);
+  const std::vector<std::string> frames = fields.group("fields").children();
+  ASSERT_EQ(frames.size(), 2u);
+  for (const char* name : {"u", "v", "p", "solid", "k", "nu_t"})
+    EXPECT_EQ(fields.group("fields").group(frames[0]).read_doubles(name).size(), r.cells) << name;
+  const std::vector<double> z = fields.group("grid").read_doubles("z");
+  EXPECT_GT(z.size(), 20u);
+  EXPECT_TRUE(fs::exists(out / "fields.xmf"));
+
+  auto refused = [&](const std::vector<base::Override>& o, const std::string& key) {
+    try {
+      cfd::run_single_body(base::load_scenario(kScenario, o), {base::ProgressStyle::none, 1});
+      ADD_FAILURE() << key;
+    } catch (const base::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  refused({{"cfd.dimension", YAML::Node(3), "test"}, {"output.directory", YAML::Node(scratch("csv3d").string()), "test"}}, "geometry");
+  refused({{"cfd.ground", YAML::Node("wall"), "test"}, {"output.directory", YAML::Node(scratch("ground2d").string()), "test"}}, "cfd.ground");
 }

@@ -311,7 +311,7 @@ void FlowSolver::cell_fields(std::vector<double>& uc, std::vector<double>& vc, s
 
 void FlowSolver::turbulence_fields(std::vector<double>& kf, std::vector<double>& ef, std::vector<double>& nf) const {
   const State& s = *s_;
-  const auto n = static_cast<std::size_t>(s.nx * s.ny);
+  const auto n = static_cast<std::size_t>(s.nx * s.ny * s.nz);  // zeros on laminar (and so far all 3D) runs
   kf.assign(n, 0.0);
   ef.assign(n, 0.0);
   nf.assign(n, 0.0);
