@@ -197,9 +197,6 @@ TEST(ThreeD, CheckpointContinuesBitForBit) {
 TEST(ThreeD, WhatIsNotBuiltYetIsRefusedWithAMessage) {
   const Grid g = make_grid_3d(Axis::uniform(0.0, 1.0, 8), Axis::uniform(0.0, 1.0, 8), Axis::uniform(0.0, 1.0, 8));
   FlowOptions o;
-  o.turbulence = Turbulence::rng_k_epsilon;
-  EXPECT_THROW(FlowSolver(g, o), std::invalid_argument);
-  o.turbulence = Turbulence::laminar;
   FlowSolver s(g, o);
   EXPECT_THROW(s.add_body(Outline::circle(0.1, 32), BodyState{}), std::invalid_argument);
   FlowOptions ground = o;
@@ -349,4 +346,118 @@ TEST(ThreeD, ExtrudedCylinderEqualsThePlanView) {
   EXPECT_NEAR(l3.moment / depth, l2.moment, 1e-6 * l2.force.x());
   EXPECT_NEAR(l3.moment_xy.y() / l3.force.x(), 0.5 * depth, 1e-6);
   EXPECT_NEAR(l3.force_z, 0.0, 1e-9 * l3.force.x());
+}
+
+// RNG k-epsilon on a 3D grid: the plan-view vortex of the planar test, carried by a turbulent
+// stream, on four periodic layers equals the 2D k-epsilon solver layer by layer; then the extruded
+// cylinder at Re = 20 000 with wall functions on its 3D surface against the plan view.
+TEST(ThreeD, KEpsilonOnAThreeDimensionalGridEqualsThePlanView) {
+  AxisSpec xs{-4.0, 6.0, -1.5, 1.5, 0.2, 1.1, 0.6};
+  AxisSpec ys{-3.0, 3.0, -1.0, 1.0, 0.2, 1.1, 0.6};
+  FlowOptions o;
+  o.density = 1.0;
+  o.viscosity = 1e-4;
+  o.dt = 0.02;
+  o.freestream = Eigen::Vector2d(1.0, 0.0);
+  o.turbulence = Turbulence::rng_k_epsilon;
+  o.inflow_turbulence_intensity = 0.05;
+  o.inflow_length_scale = 0.2;
+  auto vortex = [](double x, double y) {
+    const double g = std::exp(-(x * x + y * y) / 0.5);
+    return Eigen::Vector2d(1.0 - 1.5 * y * g, 1.5 * x * g);
+  };
+  FlowSolver flat(make_grid_2d(Axis::stretched(xs), Axis::stretched(ys)), o);
+  flat.initialize([&](const Eigen::Vector2d& x) { return vortex(x.x(), x.y()); });
+  FlowOptions o3 = o;
+  o3.z_boundaries = {BoundaryKind::periodic, BoundaryKind::periodic};
+  FlowSolver deep(make_grid_3d(Axis::stretched(xs), Axis::stretched(ys), Axis::uniform(0.0, 0.8, 4)), o3);
+  deep.initialize_3d([&](const Eigen::Vector3d& x) {
+    const Eigen::Vector2d v = vortex(x.x(), x.y());
+    return Eigen::Vector3d(v.x(), v.y(), 0.0);
+  });
+  for (int step = 0; step < 40; ++step) {
+    flat.step();
+    deep.step();
+  }
+  std::vector<double> k2, e2, n2, k3, e3, n3;
+  flat.turbulence_fields(k2, e2, n2);
+  deep.turbulence_fields(k3, e3, n3);
+  ASSERT_EQ(n3.size(), 4 * n2.size());
+  double worst = 0.0, nut_max = 0.0;
+  for (std::size_t k = 0; k < 4; ++k)
+    for (std::size_t c = 0; c < n2.size(); ++c) {
+      worst = std::max(worst, std::fabs(n3[k * n2.size() + c] - n2[c]) / std::max(n2[c], 1e-12));
+      nut_max = std::max(nut_max, n2[c]);
+    }
+  std::printf("k-epsilon planar flow: max relative |nu_t 3D - 2D| %.3e (max nu_t %.3e)\n", worst, nut_max);
+  EXPECT_GT(nut_max, 10 * o.viscosity);  // the turbulence is there to compare
+  EXPECT_LT(worst, 1e-9);
+
+  // The extruded cylinder with wall functions.
+  const double D = 1.0, h = D / 8;
+  AxisSpec cx{-6.0, 10.0, -1.0, 2.0, h, 1.1, 0.5};
+  AxisSpec cy{-6.0, 6.0, -1.0, 1.0, h, 1.1, 0.5};
+  FlowOptions oc = o;
+  oc.viscosity = 1.0 / 20000.0;
+  oc.dt = 0.04;
+  FlowSolver cyl2(make_grid_2d(Axis::stretched(cx), Axis::stretched(cy)), oc);
+  cyl2.add_body(Outline::circle(D, 128), BodyState{});
+  cyl2.initialize_uniform(Eigen::Vector2d(1.0, 0.0));
+  FlowOptions oc3 = oc;
+  oc3.z_boundaries = {BoundaryKind::periodic, BoundaryKind::periodic};
+  FlowSolver cyl3(make_grid_3d(Axis::stretched(cx), Axis::stretched(cy), Axis::uniform(0.0, 4 * h, 4)), oc3);
+  std::vector<std::array<Eigen::Vector3d, 3>> prism;
+  const int sides = 128;
+  for (int k = 0; k < sides; ++k) {
+    const double a = 2 * kPi * k / sides, b = 2 * kPi * (k + 1) / sides;
+    const Eigen::Vector3d p0(0.5 * std::cos(a), 0.5 * std::sin(a), -1.0), p1(0.5 * std::cos(b), 0.5 * std::sin(b), -1.0);
+    const Eigen::Vector3d q0(p0.x(), p0.y(), 1.5), q1(p1.x(), p1.y(), 1.5);
+    prism.push_back({p0, p1, q1});
+    prism.push_back({p0, q1, q0});
+    prism.push_back({Eigen::Vector3d(0, 0, -1.0), p1, p0});
+    prism.push_back({Eigen::Vector3d(0, 0, 1.5), q0, q1});
+  }
+  cyl3.add_body(Surface(prism), BodyState{});
+  cyl3.initialize_uniform(Eigen::Vector2d(1.0, 0.0));
+  for (int step = 0; step < 50; ++step) {
+    cyl2.step();
+    cyl3.step();
+  }
+  const double drag2 = cyl2.loads(0).force.x(), drag3 = cyl3.loads(0).force.x() / (4 * h);
+  std::printf("k-epsilon extruded cylinder: drag per metre 2D %.6f, 3D %.6f (%+.2e)\n", drag2, drag3, drag3 / drag2 - 1.0);
+  EXPECT_NEAR(drag3, drag2, 1e-6 * drag2);
+}
+
+// A 3D k-epsilon run with a body over the ground (wall functions on the surface and on the
+// ground, whose normals the checkpoint carries) continues bit for bit from its checkpoint.
+TEST(ThreeD, KEpsilonCheckpointWithABodyOverTheGroundContinuesBitForBit) {
+  auto make = [] {
+    FlowOptions o;
+    o.density = 1.0;
+    o.viscosity = 1e-4;
+    o.dt = 0.02;
+    o.freestream = Eigen::Vector2d(1.0, 0.0);
+    o.turbulence = Turbulence::rng_k_epsilon;
+    o.z_boundaries = {BoundaryKind::wall, BoundaryKind::slip};
+    FlowSolver s(make_grid_3d(Axis::uniform(-2.0, 4.0, 24), Axis::uniform(-2.0, 2.0, 16), Axis::uniform(0.0, 2.0, 8)), o);
+    s.add_body(Surface::sphere(1.0, 2, Eigen::Vector3d(0.0, 0.0, 0.75)), BodyState{});
+    s.initialize_uniform(Eigen::Vector2d(1.0, 0.0));
+    return s;
+  };
+  FlowSolver a = make();
+  for (int k = 0; k < 3; ++k) a.step();
+  FlowSolver b = make();
+  b.restore(a.checkpoint());
+  for (int k = 0; k < 3; ++k) {
+    a.step();
+    b.step();
+  }
+  EXPECT_EQ(a.face_u(), b.face_u());
+  EXPECT_EQ(a.face_w(), b.face_w());
+  std::vector<double> ka, ea, na, kb, eb, nb;
+  a.turbulence_fields(ka, ea, na);
+  b.turbulence_fields(kb, eb, nb);
+  EXPECT_EQ(na, nb);
+  EXPECT_EQ(a.loads(0).force_z, b.loads(0).force_z);
+  EXPECT_GT(a.loads(0).force.x(), 0.0);
 }

@@ -107,6 +107,7 @@ FlowCheckpoint FlowSolver::checkpoint() const {
     c.arrays.emplace_back("wall/distance", s.wall_distance);
     c.arrays.emplace_back("wall/velocity", flatten(s.wall_velocity));
     c.arrays.emplace_back("wall/normal", flatten(s.wall_normal));
+    if (s.three_d) c.arrays.emplace_back("wall/normal_z", s.wall_normal_z);
   }
   for (std::size_t k = 0; k < s.bodies.size(); ++k) {
     const Body& b = s.bodies[k];
@@ -147,12 +148,13 @@ void FlowSolver::restore(const FlowCheckpoint& c) {
     throw std::invalid_argument("flow checkpoint: taken on another grid (the z face coordinates differ)");
   const auto fields = history_fields(s);
   for (const auto& [name, field] : fields) need(name, field->a.size(), true);
-  const std::size_t cells = static_cast<std::size_t>(s.nx * s.ny);
+  const std::size_t cells = static_cast<std::size_t>(s.nx * s.ny * s.nz);
   const bool walls = c.find("wall/distance") != nullptr;
   if (walls) {
     need("wall/distance", cells, true);
     need("wall/velocity", 2 * cells, true);
     need("wall/normal", 2 * cells, true);
+    if (s.three_d) need("wall/normal_z", cells, true);
   }
   if (c.find("body" + std::to_string(s.bodies.size()) + "/state"))
     throw std::invalid_argument("flow checkpoint: has more bodies than the " + std::to_string(s.bodies.size()) + " of this solver");
@@ -173,10 +175,12 @@ void FlowSolver::restore(const FlowCheckpoint& c) {
     s.wall_distance = *c.find("wall/distance");
     s.wall_velocity = unflatten(*c.find("wall/velocity"));
     s.wall_normal = unflatten(*c.find("wall/normal"));
+    if (s.three_d) s.wall_normal_z = *c.find("wall/normal_z");
   } else {
     s.wall_distance.clear();
     s.wall_velocity.clear();
     s.wall_normal.clear();
+    s.wall_normal_z.clear();
   }
   for (std::size_t k = 0; k < s.bodies.size(); ++k) {
     Body& b = s.bodies[k];

@@ -26,8 +26,6 @@ FlowSolver::FlowSolver(Grid grid, FlowOptions options) : s_(std::make_unique<Sta
   if (s.three_d) {
     // The 3D path so far: laminar, bodies forced with the solid fraction.
     if (s.nz < 4) throw std::invalid_argument("a 3D grid needs at least 4 cells in z (nz = 1 is the 2D plan view)");
-    if (options.turbulence != Turbulence::laminar)
-      throw std::invalid_argument("the 3D path is laminar so far: RNG k-epsilon runs on 2D grids (issue #4)");
     if (options.interface_kernel != InterfaceKernel::linear && options.interface_kernel != InterfaceKernel::smooth)
       throw std::invalid_argument("3D bodies are forced with the solid fraction (interface kernel linear or smooth) so far");
   }
@@ -50,7 +48,7 @@ FlowSolver::FlowSolver(Grid grid, FlowOptions options) : s_(std::make_unique<Sta
   std::fill(s.nu_eff.a.begin(), s.nu_eff.a.end(), options.viscosity);
   if (options.turbulence == Turbulence::rng_k_epsilon) {
     for (PaddedField* f : {&s.tke, &s.dissipation, &s.nu_t, &s.k_new, &s.eps_new, &s.work, &s.scale_eps, &s.diff_k, &s.diff_e})
-      f->resize(s.nx, s.ny);
+      f->resize(s.nx, s.ny, s.nz);
     // Inflow turbulence from intensity and length scale; a body moving through still air uses
     // its own speed as the reference.
     const double U = std::max(options.freestream.norm(), 1e-3);
@@ -311,18 +309,19 @@ void FlowSolver::cell_fields(std::vector<double>& uc, std::vector<double>& vc, s
 
 void FlowSolver::turbulence_fields(std::vector<double>& kf, std::vector<double>& ef, std::vector<double>& nf) const {
   const State& s = *s_;
-  const auto n = static_cast<std::size_t>(s.nx * s.ny * s.nz);  // zeros on laminar (and so far all 3D) runs
+  const auto n = static_cast<std::size_t>(s.nx * s.ny * s.nz);  // zeros on laminar runs
   kf.assign(n, 0.0);
   ef.assign(n, 0.0);
   nf.assign(n, 0.0);
   if (s.options.turbulence != Turbulence::rng_k_epsilon) return;
-  for (int j = 0; j < s.ny; ++j)
-    for (int i = 0; i < s.nx; ++i) {
-      const auto idx = static_cast<std::size_t>(j * s.nx + i);
-      kf[idx] = s.tke(i, j);
-      ef[idx] = s.dissipation(i, j);
-      nf[idx] = s.nu_t(i, j);
-    }
+  for (int k = 0; k < s.nz; ++k)
+    for (int j = 0; j < s.ny; ++j)
+      for (int i = 0; i < s.nx; ++i) {
+        const auto idx = static_cast<std::size_t>(s.cell(i, j, k));
+        kf[idx] = s.tke(i, j, k);
+        ef[idx] = s.dissipation(i, j, k);
+        nf[idx] = s.nu_t(i, j, k);
+      }
 }
 
 void FlowSolver::set_turbulence(double kv, double ev) {

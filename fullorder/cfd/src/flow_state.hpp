@@ -189,6 +189,7 @@ struct FlowSolver::State {
   std::vector<double> wall_distance;   ///< per cell: distance to the nearest body surface (inf: none near)
   std::vector<Eigen::Vector2d> wall_velocity;  ///< per cell: that body's velocity there
   std::vector<Eigen::Vector2d> wall_normal;    ///< per cell: outward unit normal of that surface
+  std::vector<double> wall_normal_z;           ///< 3D: its z component (the ground's is 1; bodies do not heave, so their wall velocity has no z component)
   std::vector<double> wall_nu_eff;     ///< per cell: wall-function viscosity (0: not a wall cell)
   std::vector<double> strain;          ///< per cell: strain rate S = sqrt(2 S_ij S_ij) [1/s]
   PaddedField scale_eps, diff_k, diff_e;

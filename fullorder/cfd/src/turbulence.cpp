@@ -19,8 +19,12 @@
 //   nu_eff = (tau_w/rho) d / U_t   (so that the forced no-slip gradient carries the wall stress)
 // with U_t the velocity relative to the body, tangential to its surface, kappa = 0.4187, E = 9.793
 // (Launder & Spalding 1974). Inside bodies k and eps are held at the inflow values and nu_t = 0.
+// 3D: the same with the z fluxes, S^2 with all nine gradients, a third ADI sweep, the wall layer
+// one cell of size (dx dy dz)^(1/3) from a surface body or from the ground (a z-min wall, normal
+// +z, moving at FlowOptions::wall_velocity).
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -37,13 +41,47 @@ const double kRealizability = 2.0 / (3.0 * std::sqrt(6.0));
 }  // namespace
 
 void FlowSolver::State::update_wall_cells() {
-  const auto n = static_cast<std::size_t>(nx * ny);
+  const auto n = static_cast<std::size_t>(nx * ny * nz);
   wall_distance.assign(n, std::numeric_limits<double>::infinity());
   wall_velocity.assign(n, Eigen::Vector2d::Zero());
   wall_normal.assign(n, Eigen::Vector2d::Zero());
+  if (three_d) wall_normal_z.assign(n, 0.0);
   for (const Body& b : bodies) {
     const BodyState& s = b.state;
     const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
+    if (b.surface_body) {
+      // 3D: the cells around the surface's reach; normal from the raster's central differences.
+      const double reach3 = b.horizontal_radius + 3.0 * std::max({grid.x.min_size(), grid.y.min_size(), grid.z.min_size()});
+      const auto i_lo = static_cast<int>(grid.x.locate(s.position.x() - reach3)), i_hi = static_cast<int>(grid.x.locate(s.position.x() + reach3));
+      const auto j_lo = static_cast<int>(grid.y.locate(s.position.y() - reach3)), j_hi = static_cast<int>(grid.y.locate(s.position.y() + reach3));
+      const double margin = 3.0 * grid.z.min_size();
+      const auto k_lo = static_cast<int>(grid.z.locate(b.box_lower.z() - margin)), k_hi = static_cast<int>(grid.z.locate(b.box_upper.z() + margin));
+      for (int k = k_lo; k <= k_hi; ++k)
+        for (int j = j_lo; j <= j_hi; ++j)
+          for (int i = i_lo; i <= i_hi; ++i) {
+            const Eigen::Vector2d r = Eigen::Vector2d(ax.centre(i), ay.centre(j)) - s.position;
+            const Eigen::Vector3d local(c * r.x() + sn * r.y(), -sn * r.x() + c * r.y(), az.centre(k));
+            const double layer = std::cbrt(ax.size(i) * ay.size(j) * az.size(k));
+            const double d = b.signed_distance_3d(local, layer);
+            const auto idx = static_cast<std::size_t>(cell(i, j, k));
+            if (d >= wall_distance[idx]) continue;
+            wall_distance[idx] = d;
+            wall_velocity[idx] = s.velocity + s.yaw_rate * Eigen::Vector2d(-r.y(), r.x());
+            wall_normal[idx] = Eigen::Vector2d::Zero();
+            wall_normal_z[idx] = 0.0;
+            if (d >= layer) continue;
+            const double h = b.raster_h;
+            const Eigen::Vector3d g((b.signed_distance_3d(local + Eigen::Vector3d(h, 0, 0)) - b.signed_distance_3d(local - Eigen::Vector3d(h, 0, 0))) / (2 * h),
+                                    (b.signed_distance_3d(local + Eigen::Vector3d(0, h, 0)) - b.signed_distance_3d(local - Eigen::Vector3d(0, h, 0))) / (2 * h),
+                                    (b.signed_distance_3d(local + Eigen::Vector3d(0, 0, h)) - b.signed_distance_3d(local - Eigen::Vector3d(0, 0, h))) / (2 * h));
+            const Eigen::Vector3d gg(c * g.x() - sn * g.y(), sn * g.x() + c * g.y(), g.z());
+            const double gn = gg.norm();
+            if (gn <= 0.0) continue;
+            wall_normal[idx] = Eigen::Vector2d(gg.x() / gn, gg.y() / gn);
+            wall_normal_z[idx] = gg.z() / gn;
+          }
+      continue;
+    }
     const double reach = b.outline.radius() + 3.0 * std::max(grid.x.min_size(), grid.y.min_size());
     const auto i_lo = static_cast<int>(grid.x.locate(s.position.x() - reach)), i_hi = static_cast<int>(grid.x.locate(s.position.x() + reach));
     const auto j_lo = static_cast<int>(grid.y.locate(s.position.y() - reach)), j_hi = static_cast<int>(grid.y.locate(s.position.y() + reach));
@@ -69,86 +107,138 @@ void FlowSolver::State::update_wall_cells() {
         wall_normal[idx] = gn > 0 ? Eigen::Vector2d(g / gn) : Eigen::Vector2d::Zero();
       }
   }
+  // 3D: the ground, in the cells nearer to it than to a body and within one cell of it.
+  if (three_d && bc_z[0] == BoundaryKind::wall)
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const double d = az.centre(k) - az.face(0);
+          const auto idx = static_cast<std::size_t>(cell(i, j, k));
+          if (d >= std::cbrt(ax.size(i) * ay.size(j) * az.size(k)) || d >= wall_distance[idx]) continue;
+          wall_distance[idx] = d;
+          wall_velocity[idx] = options.wall_velocity;
+          wall_normal[idx] = Eigen::Vector2d::Zero();
+          wall_normal_z[idx] = 1.0;
+        }
 }
 
 void FlowSolver::State::scalar_adi(PaddedField& delta, const PaddedField& gamma, const PaddedField& scale, double dt_, bool dirichlet_inflow) {
   const int m = line_length;
-  // [I - dt Dx / scale] w = rhs / scale, then [I - dt Dy / scale] delta = w.
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j < ny; ++j) {
-    double* s = scratch.data() + static_cast<std::size_t>(omp_get_thread_num()) * 7 * static_cast<std::size_t>(m);
-    double *a = s, *bd = s + m, *c = s + 2 * m, *d = s + 3 * m;
-    for (int i = 0; i < nx; ++i) {
-      const double dx = ax.size(i);
-      const double ge = 0.5 * (gamma(i, j) + gamma(i + 1, j)), gw = 0.5 * (gamma(i - 1, j) + gamma(i, j));
-      const double ae = dt_ * ge / ((ax.centre(i + 1) - ax.centre(i)) * dx) / scale(i, j);
-      const double aw = dt_ * gw / ((ax.centre(i) - ax.centre(i - 1)) * dx) / scale(i, j);
-      a[i] = -aw;
-      c[i] = -ae;
-      bd[i] = 1.0 + aw + ae;
-      d[i] = delta(i, j) / scale(i, j);
-    }
-    if (!periodic_x) {
-      bd[0] += (dirichlet_inflow && bc[x_min] == BoundaryKind::inflow) ? -a[0] : a[0];
-      bd[nx - 1] += (dirichlet_inflow && bc[x_max] == BoundaryKind::inflow) ? -c[nx - 1] : c[nx - 1];
-      thomas(nx, a, bd, c, d);
-    } else {
-      // Periodic scalar lines (tests of homogeneous turbulence only): approximate, the wrap
-      // coupling is taken from the right-hand side, which is exact for homogeneous fields.
-      d[0] -= a[0] * delta(nx - 1, j) / scale(nx - 1, j);
-      d[nx - 1] -= c[nx - 1] * delta(0, j) / scale(0, j);
-      thomas(nx, a, bd, c, d);
-    }
-    for (int i = 0; i < nx; ++i) delta(i, j) = d[i];
-  }
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < nx; ++i) {
-    double* s = scratch.data() + static_cast<std::size_t>(omp_get_thread_num()) * 7 * static_cast<std::size_t>(m);
-    double *a = s, *bd = s + m, *c = s + 2 * m, *d = s + 3 * m;
+  // [I - dt Dx / scale] w = rhs / scale, then [I - dt Dy / scale] delta = w (3D: and a z sweep).
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int kz = 0; kz < nz; ++kz)
     for (int j = 0; j < ny; ++j) {
-      const double dy = ay.size(j);
-      const double gn = 0.5 * (gamma(i, j) + gamma(i, j + 1)), gs = 0.5 * (gamma(i, j - 1) + gamma(i, j));
-      const double an = dt_ * gn / ((ay.centre(j + 1) - ay.centre(j)) * dy) / scale(i, j);
-      const double as = dt_ * gs / ((ay.centre(j) - ay.centre(j - 1)) * dy) / scale(i, j);
-      a[j] = -as;
-      c[j] = -an;
-      bd[j] = 1.0 + as + an;
-      d[j] = delta(i, j);
+      double* s = scratch.data() + static_cast<std::size_t>(omp_get_thread_num()) * 7 * static_cast<std::size_t>(m);
+      double *a = s, *bd = s + m, *c = s + 2 * m, *d = s + 3 * m;
+      for (int i = 0; i < nx; ++i) {
+        const double dx = ax.size(i);
+        const double ge = 0.5 * (gamma(i, j, kz) + gamma(i + 1, j, kz)), gw = 0.5 * (gamma(i - 1, j, kz) + gamma(i, j, kz));
+        const double ae = dt_ * ge / ((ax.centre(i + 1) - ax.centre(i)) * dx) / scale(i, j, kz);
+        const double aw = dt_ * gw / ((ax.centre(i) - ax.centre(i - 1)) * dx) / scale(i, j, kz);
+        a[i] = -aw;
+        c[i] = -ae;
+        bd[i] = 1.0 + aw + ae;
+        d[i] = delta(i, j, kz) / scale(i, j, kz);
+      }
+      if (!periodic_x) {
+        bd[0] += (dirichlet_inflow && bc[x_min] == BoundaryKind::inflow) ? -a[0] : a[0];
+        bd[nx - 1] += (dirichlet_inflow && bc[x_max] == BoundaryKind::inflow) ? -c[nx - 1] : c[nx - 1];
+        thomas(nx, a, bd, c, d);
+      } else {
+        // Periodic scalar lines (tests of homogeneous turbulence only): approximate, the wrap
+        // coupling is taken from the right-hand side, which is exact for homogeneous fields.
+        d[0] -= a[0] * delta(nx - 1, j, kz) / scale(nx - 1, j, kz);
+        d[nx - 1] -= c[nx - 1] * delta(0, j, kz) / scale(0, j, kz);
+        thomas(nx, a, bd, c, d);
+      }
+      for (int i = 0; i < nx; ++i) delta(i, j, kz) = d[i];
     }
-    if (!periodic_y) {
-      bd[0] += (dirichlet_inflow && bc[y_min] == BoundaryKind::inflow) ? -a[0] : a[0];
-      bd[ny - 1] += (dirichlet_inflow && bc[y_max] == BoundaryKind::inflow) ? -c[ny - 1] : c[ny - 1];
-    } else {
-      d[0] -= a[0] * delta(i, ny - 1);
-      d[ny - 1] -= c[ny - 1] * delta(i, 0);
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int kz = 0; kz < nz; ++kz)
+    for (int i = 0; i < nx; ++i) {
+      double* s = scratch.data() + static_cast<std::size_t>(omp_get_thread_num()) * 7 * static_cast<std::size_t>(m);
+      double *a = s, *bd = s + m, *c = s + 2 * m, *d = s + 3 * m;
+      for (int j = 0; j < ny; ++j) {
+        const double dy = ay.size(j);
+        const double gn = 0.5 * (gamma(i, j, kz) + gamma(i, j + 1, kz)), gs = 0.5 * (gamma(i, j - 1, kz) + gamma(i, j, kz));
+        const double an = dt_ * gn / ((ay.centre(j + 1) - ay.centre(j)) * dy) / scale(i, j, kz);
+        const double as = dt_ * gs / ((ay.centre(j) - ay.centre(j - 1)) * dy) / scale(i, j, kz);
+        a[j] = -as;
+        c[j] = -an;
+        bd[j] = 1.0 + as + an;
+        d[j] = delta(i, j, kz);
+      }
+      if (!periodic_y) {
+        bd[0] += (dirichlet_inflow && bc[y_min] == BoundaryKind::inflow) ? -a[0] : a[0];
+        bd[ny - 1] += (dirichlet_inflow && bc[y_max] == BoundaryKind::inflow) ? -c[ny - 1] : c[ny - 1];
+      } else {
+        d[0] -= a[0] * delta(i, ny - 1, kz);
+        d[ny - 1] -= c[ny - 1] * delta(i, 0, kz);
+      }
+      thomas(ny, a, bd, c, d);
+      for (int j = 0; j < ny; ++j) delta(i, j, kz) = d[j];
     }
-    thomas(ny, a, bd, c, d);
-    for (int j = 0; j < ny; ++j) delta(i, j) = d[j];
-  }
+  if (!three_d) return;
+  // z lines: zero-gradient ghosts on slip and wall sides (the wall cells' values are set by the
+  // wall function), the periodic wrap from the right-hand side as in x.
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      double* s = scratch.data() + static_cast<std::size_t>(omp_get_thread_num()) * 7 * static_cast<std::size_t>(m);
+      double *a = s, *bd = s + m, *c = s + 2 * m, *d = s + 3 * m;
+      for (int kz = 0; kz < nz; ++kz) {
+        const double dz = az.size(kz);
+        const double gt = 0.5 * (gamma(i, j, kz) + gamma(i, j, kz + 1)), gb = 0.5 * (gamma(i, j, kz - 1) + gamma(i, j, kz));
+        const double at = dt_ * gt / ((az.centre(kz + 1) - az.centre(kz)) * dz) / scale(i, j, kz);
+        const double ab = dt_ * gb / ((az.centre(kz) - az.centre(kz - 1)) * dz) / scale(i, j, kz);
+        a[kz] = -ab;
+        c[kz] = -at;
+        bd[kz] = 1.0 + ab + at;
+        d[kz] = delta(i, j, kz);
+      }
+      if (!periodic_z) {
+        bd[0] += a[0];
+        bd[nz - 1] += c[nz - 1];
+      } else {
+        d[0] -= a[0] * delta(i, j, nz - 1);
+        d[nz - 1] -= c[nz - 1] * delta(i, j, 0);
+      }
+      thomas(nz, a, bd, c, d);
+      for (int kz = 0; kz < nz; ++kz) delta(i, j, kz) = d[kz];
+    }
 }
 
 void FlowSolver::State::fill_scalar_ghosts(PaddedField& f, double inflow_value) const {
   constexpr int G = PaddedField::kGhost;
-  for (int j = 0; j < ny; ++j)
-    for (int k = 1; k <= G; ++k) {
-      if (periodic_x) {
-        f(-k, j) = f(nx - k, j);
-        f(nx - 1 + k, j) = f(k - 1, j);
-      } else {
-        f(-k, j) = bc[x_min] == BoundaryKind::inflow ? 2.0 * inflow_value - f(k - 1, j) : f(k - 1, j);
-        f(nx - 1 + k, j) = bc[x_max] == BoundaryKind::inflow ? 2.0 * inflow_value - f(nx - k, j) : f(nx - k, j);
+  for (int kz = 0; kz < nz; ++kz) {
+    for (int j = 0; j < ny; ++j)
+      for (int k = 1; k <= G; ++k) {
+        if (periodic_x) {
+          f(-k, j, kz) = f(nx - k, j, kz);
+          f(nx - 1 + k, j, kz) = f(k - 1, j, kz);
+        } else {
+          f(-k, j, kz) = bc[x_min] == BoundaryKind::inflow ? 2.0 * inflow_value - f(k - 1, j, kz) : f(k - 1, j, kz);
+          f(nx - 1 + k, j, kz) = bc[x_max] == BoundaryKind::inflow ? 2.0 * inflow_value - f(nx - k, j, kz) : f(nx - k, j, kz);
+        }
       }
-    }
-  for (int i = -G; i < nx + G; ++i)
-    for (int k = 1; k <= G; ++k) {
-      if (periodic_y) {
-        f(i, -k) = f(i, ny - k);
-        f(i, ny - 1 + k) = f(i, k - 1);
-      } else {
-        f(i, -k) = bc[y_min] == BoundaryKind::inflow ? 2.0 * inflow_value - f(i, k - 1) : f(i, k - 1);
-        f(i, ny - 1 + k) = bc[y_max] == BoundaryKind::inflow ? 2.0 * inflow_value - f(i, ny - k) : f(i, ny - k);
+    for (int i = -G; i < nx + G; ++i)
+      for (int k = 1; k <= G; ++k) {
+        if (periodic_y) {
+          f(i, -k, kz) = f(i, ny - k, kz);
+          f(i, ny - 1 + k, kz) = f(i, k - 1, kz);
+        } else {
+          f(i, -k, kz) = bc[y_min] == BoundaryKind::inflow ? 2.0 * inflow_value - f(i, k - 1, kz) : f(i, k - 1, kz);
+          f(i, ny - 1 + k, kz) = bc[y_max] == BoundaryKind::inflow ? 2.0 * inflow_value - f(i, ny - k, kz) : f(i, ny - k, kz);
+        }
       }
-    }
+  }
+  if (!three_d) return;
+  for (int j = -G; j < ny + G; ++j)
+    for (int i = -G; i < nx + G; ++i)
+      for (int k = 1; k <= G; ++k) {
+        f(i, j, -k) = periodic_z ? f(i, j, nz - k) : f(i, j, k - 1);
+        f(i, j, nz - 1 + k) = periodic_z ? f(i, j, k - 1) : f(i, j, nz - k);
+      }
 }
 
 void FlowSolver::State::turbulence_step() {
@@ -158,6 +248,7 @@ void FlowSolver::State::turbulence_step() {
   const bool moving = std::any_of(bodies.begin(), bodies.end(), [](const Body& b) { return !b.placed || b.state.velocity.norm() > 0 || b.state.yaw_rate != 0; });
   if (moving || wall_distance.empty()) update_wall_cells();
   fill_ghosts(u, v);
+  if (three_d) fill_ghosts_z(u, v, w);
   fill_scalar_ghosts(tke, k_inflow);
   fill_scalar_ghosts(dissipation, eps_inflow);
   const double cmu34 = std::pow(kCmu, 0.75), cmu14 = std::pow(kCmu, 0.25);
@@ -168,109 +259,154 @@ void FlowSolver::State::turbulence_step() {
   PaddedField& scale_k = work;
   PaddedField& gamma = nu_t;  // holds nu_t of the previous step; the diffusivities are formed from it
   std::vector<double>& wall_nu = wall_nu_eff;
-  wall_nu.assign(static_cast<std::size_t>(nx * ny), 0.0);
-  strain.resize(static_cast<std::size_t>(nx * ny));
+  wall_nu.assign(static_cast<std::size_t>(nx * ny * nz), 0.0);
+  strain.resize(static_cast<std::size_t>(nx * ny * nz));
   PaddedField& scale_e = scale_eps;
   PaddedField& gamma_k = diff_k;
   PaddedField& gamma_e = diff_e;
-#pragma omp parallel for schedule(static)
-  for (int j = -1; j <= ny; ++j)
-    for (int i = -1; i <= nx; ++i) {
-      const int ci = std::clamp(i, 0, nx - 1), cj = std::clamp(j, 0, ny - 1);
-      const double nt = gamma(ci, cj);
-      gamma_k(i, j) = nu + nt / kSigmaK;
-      gamma_e(i, j) = nu + nt / kSigmaE;
-    }
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const auto idx = static_cast<std::size_t>(j * nx + i);
-      const double dx = ax.size(i), dy = ay.size(j);
-      const double kk = std::max(tke(i, j), k_floor), ee = std::max(dissipation(i, j), eps_floor);
-      // Velocity gradients at the cell centre.
-      auto uc = [&](int a, int b) { return 0.5 * (u(a, b) + u(a + 1, b)); };
-      auto vc = [&](int a, int b) { return 0.5 * (v(a, b) + v(a, b + 1)); };
-      const double dudx = (u(i + 1, j) - u(i, j)) / dx, dvdy = (v(i, j + 1) - v(i, j)) / dy;
-      const double dudy = (uc(i, j + 1) - uc(i, j - 1)) / (ay.centre(j + 1) - ay.centre(j - 1));
-      const double dvdx = (vc(i + 1, j) - vc(i - 1, j)) / (ax.centre(i + 1) - ax.centre(i - 1));
-      const double S2 = 2.0 * (dudx * dudx + dvdy * dvdy) + (dudy + dvdx) * (dudy + dvdx);
-      strain[idx] = std::sqrt(S2);
-      const double nut = kCmu * kk * kk / ee;
-      double P = std::min(nut * S2, 10.0 * ee);
-      const double eta = std::sqrt(S2) * kk / ee;
-      const double c2 = kC2 + kCmu * eta * eta * eta * (1.0 - eta / kEta0) / (1.0 + kBeta * eta * eta * eta);
-      const double d = wall_distance[idx];
-      bool wall = false;
-      if (d > 0.0 && d < std::sqrt(dx * dy)) {
-        // Scalable wall function.
-        const Eigen::Vector2d rel = Eigen::Vector2d(uc(i, j), vc(i, j)) - wall_velocity[idx];
-        const Eigen::Vector2d n = wall_normal[idx];
-        const double ut = (rel - rel.dot(n) * n).norm();
-        const double uk = cmu14 * std::sqrt(kk);
-        const double ystar = std::max(uk * d / nu, kYStarLimit);
-        const double tau = kKappa * uk * ut / std::log(kE * ystar);
-        P = tau * uk / (kKappa * d);
-        if (ut > 1e-12) wall_nu[idx] = std::max(nu, tau * d / ut);
-        wall = true;
+  const int kg = three_d ? 1 : 0;  // ghost layers of the diffusivities in z
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int kz = -kg; kz < nz + kg; ++kz)
+    for (int j = -1; j <= ny; ++j)
+      for (int i = -1; i <= nx; ++i) {
+        const int ci = std::clamp(i, 0, nx - 1), cj = std::clamp(j, 0, ny - 1), ck = std::clamp(kz, 0, nz - 1);
+        const double nt = gamma(ci, cj, ck);
+        gamma_k(i, j, kz) = nu + nt / kSigmaK;
+        gamma_e(i, j, kz) = nu + nt / kSigmaE;
       }
-      // Convection with the new face velocities (TVD from the upwind side).
-      auto flux_x = [&](const PaddedField& f, int face) {  // face between cells face-1 and face
-        const double uf = u(face, j);
-        const double xf = ax.face(face);
-        return uf * (uf >= 0.0 ? interpolate_face(scheme, f(face - 2, j), f(face - 1, j), f(face, j), ax.centre(face - 2), ax.centre(face - 1), ax.centre(face), xf)
-                               : interpolate_face(scheme, f(face + 1, j), f(face, j), f(face - 1, j), ax.centre(face + 1), ax.centre(face), ax.centre(face - 1), xf));
-      };
-      auto flux_y = [&](const PaddedField& f, int face) {
-        const double vf = v(i, face);
-        const double yf = ay.face(face);
-        return vf * (vf >= 0.0 ? interpolate_face(scheme, f(i, face - 2), f(i, face - 1), f(i, face), ay.centre(face - 2), ay.centre(face - 1), ay.centre(face), yf)
-                               : interpolate_face(scheme, f(i, face + 1), f(i, face), f(i, face - 1), ay.centre(face + 1), ay.centre(face), ay.centre(face - 1), yf));
-      };
-      auto diffusion = [&](const PaddedField& f, const PaddedField& g) {
-        const double fe = 0.5 * (g(i, j) + g(i + 1, j)) * (f(i + 1, j) - f(i, j)) / (ax.centre(i + 1) - ax.centre(i));
-        const double fw = 0.5 * (g(i - 1, j) + g(i, j)) * (f(i, j) - f(i - 1, j)) / (ax.centre(i) - ax.centre(i - 1));
-        const double fn = 0.5 * (g(i, j) + g(i, j + 1)) * (f(i, j + 1) - f(i, j)) / (ay.centre(j + 1) - ay.centre(j));
-        const double fs = 0.5 * (g(i, j - 1) + g(i, j)) * (f(i, j) - f(i, j - 1)) / (ay.centre(j) - ay.centre(j - 1));
-        return (fe - fw) / dx + (fn - fs) / dy;
-      };
-      const double ck = (flux_x(tke, i + 1) - flux_x(tke, i)) / dx + (flux_y(tke, j + 1) - flux_y(tke, j)) / dy;
-      const double ce = (flux_x(dissipation, i + 1) - flux_x(dissipation, i)) / dx + (flux_y(dissipation, j + 1) - flux_y(dissipation, j)) / dy;
-      const double sk = ee / kk;                        // k sink rate [1/s]
-      const double se = std::max(c2, 0.0) * ee / kk;     // eps sink rate; a negative C2* acts as a source
-      const double extra_e = c2 < 0.0 ? -c2 * ee * ee / kk : 0.0;
-      // Delta-form right-hand sides: dt (RHS at n) with the implicit sinks.
-      k_new(i, j) = dt * (-ck + diffusion(tke, gamma_k) + P - sk * kk);
-      eps_new(i, j) = wall ? 0.0 : dt * (-ce + diffusion(dissipation, gamma_e) + kC1 * sk * P - se * ee + extra_e);
-      scale_k(i, j) = 1.0 + dt * sk;
-      scale_e(i, j) = 1.0 + dt * se;
-    }
+  const PaddedAxis& Z = az;
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int kz = 0; kz < nz; ++kz)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const auto idx = static_cast<std::size_t>(cell(i, j, kz));
+        const double dx = ax.size(i), dy = ay.size(j), dz = Z.size(kz);
+        const double kk = std::max(tke(i, j, kz), k_floor), ee = std::max(dissipation(i, j, kz), eps_floor);
+        // Velocity gradients at the cell centre.
+        auto uc = [&](int a, int b, int c) { return 0.5 * (u(a, b, c) + u(a + 1, b, c)); };
+        auto vc = [&](int a, int b, int c) { return 0.5 * (v(a, b, c) + v(a, b + 1, c)); };
+        auto wc = [&](int a, int b, int c) { return 0.5 * (w(a, b, c) + w(a, b, c + 1)); };
+        const double dudx = (u(i + 1, j, kz) - u(i, j, kz)) / dx, dvdy = (v(i, j + 1, kz) - v(i, j, kz)) / dy;
+        const double dudy = (uc(i, j + 1, kz) - uc(i, j - 1, kz)) / (ay.centre(j + 1) - ay.centre(j - 1));
+        const double dvdx = (vc(i + 1, j, kz) - vc(i - 1, j, kz)) / (ax.centre(i + 1) - ax.centre(i - 1));
+        double S2 = 2.0 * (dudx * dudx + dvdy * dvdy) + (dudy + dvdx) * (dudy + dvdx);
+        if (three_d) {
+          const double dwdz = (w(i, j, kz + 1) - w(i, j, kz)) / dz;
+          const double dudz = (uc(i, j, kz + 1) - uc(i, j, kz - 1)) / (Z.centre(kz + 1) - Z.centre(kz - 1));
+          const double dvdz = (vc(i, j, kz + 1) - vc(i, j, kz - 1)) / (Z.centre(kz + 1) - Z.centre(kz - 1));
+          const double dwdx = (wc(i + 1, j, kz) - wc(i - 1, j, kz)) / (ax.centre(i + 1) - ax.centre(i - 1));
+          const double dwdy = (wc(i, j + 1, kz) - wc(i, j - 1, kz)) / (ay.centre(j + 1) - ay.centre(j - 1));
+          S2 += 2.0 * dwdz * dwdz + (dudz + dwdx) * (dudz + dwdx) + (dvdz + dwdy) * (dvdz + dwdy);
+        }
+        strain[idx] = std::sqrt(S2);
+        const double nut = kCmu * kk * kk / ee;
+        double P = std::min(nut * S2, 10.0 * ee);
+        const double eta = std::sqrt(S2) * kk / ee;
+        const double c2 = kC2 + kCmu * eta * eta * eta * (1.0 - eta / kEta0) / (1.0 + kBeta * eta * eta * eta);
+        const double d = wall_distance[idx];
+        const double layer = three_d ? std::cbrt(dx * dy * dz) : std::sqrt(dx * dy);
+        bool wall = false;
+        if (d > 0.0 && d < layer) {
+          // Scalable wall function.
+          double ut = 0.0;
+          if (three_d) {
+            const Eigen::Vector3d rel(uc(i, j, kz) - wall_velocity[idx].x(), vc(i, j, kz) - wall_velocity[idx].y(), wc(i, j, kz));
+            const Eigen::Vector3d n(wall_normal[idx].x(), wall_normal[idx].y(), wall_normal_z[idx]);
+            ut = (rel - rel.dot(n) * n).norm();
+          } else {
+            const Eigen::Vector2d rel = Eigen::Vector2d(uc(i, j, kz), vc(i, j, kz)) - wall_velocity[idx];
+            const Eigen::Vector2d n = wall_normal[idx];
+            ut = (rel - rel.dot(n) * n).norm();
+          }
+          const double uk = cmu14 * std::sqrt(kk);
+          const double ystar = std::max(uk * d / nu, kYStarLimit);
+          const double tau = kKappa * uk * ut / std::log(kE * ystar);
+          P = tau * uk / (kKappa * d);
+          if (ut > 1e-12) wall_nu[idx] = std::max(nu, tau * d / ut);
+          wall = true;
+        }
+        // Convection with the new face velocities (TVD from the upwind side).
+        auto flux_x = [&](const PaddedField& f, int face) {  // face between cells face-1 and face
+          const double uf = u(face, j, kz);
+          const double xf = ax.face(face);
+          return uf * (uf >= 0.0 ? interpolate_face(scheme, f(face - 2, j, kz), f(face - 1, j, kz), f(face, j, kz), ax.centre(face - 2),
+                                                    ax.centre(face - 1), ax.centre(face), xf)
+                                 : interpolate_face(scheme, f(face + 1, j, kz), f(face, j, kz), f(face - 1, j, kz), ax.centre(face + 1),
+                                                    ax.centre(face), ax.centre(face - 1), xf));
+        };
+        auto flux_y = [&](const PaddedField& f, int face) {
+          const double vf = v(i, face, kz);
+          const double yf = ay.face(face);
+          return vf * (vf >= 0.0 ? interpolate_face(scheme, f(i, face - 2, kz), f(i, face - 1, kz), f(i, face, kz), ay.centre(face - 2),
+                                                    ay.centre(face - 1), ay.centre(face), yf)
+                                 : interpolate_face(scheme, f(i, face + 1, kz), f(i, face, kz), f(i, face - 1, kz), ay.centre(face + 1),
+                                                    ay.centre(face), ay.centre(face - 1), yf));
+        };
+        auto flux_z = [&](const PaddedField& f, int face) {
+          const double wf = w(i, j, face);
+          const double zf = Z.face(face);
+          return wf * (wf >= 0.0 ? interpolate_face(scheme, f(i, j, face - 2), f(i, j, face - 1), f(i, j, face), Z.centre(face - 2),
+                                                    Z.centre(face - 1), Z.centre(face), zf)
+                                 : interpolate_face(scheme, f(i, j, face + 1), f(i, j, face), f(i, j, face - 1), Z.centre(face + 1),
+                                                    Z.centre(face), Z.centre(face - 1), zf));
+        };
+        auto diffusion = [&](const PaddedField& f, const PaddedField& g) {
+          const double fe = 0.5 * (g(i, j, kz) + g(i + 1, j, kz)) * (f(i + 1, j, kz) - f(i, j, kz)) / (ax.centre(i + 1) - ax.centre(i));
+          const double fw = 0.5 * (g(i - 1, j, kz) + g(i, j, kz)) * (f(i, j, kz) - f(i - 1, j, kz)) / (ax.centre(i) - ax.centre(i - 1));
+          const double fn = 0.5 * (g(i, j, kz) + g(i, j + 1, kz)) * (f(i, j + 1, kz) - f(i, j, kz)) / (ay.centre(j + 1) - ay.centre(j));
+          const double fs = 0.5 * (g(i, j - 1, kz) + g(i, j, kz)) * (f(i, j, kz) - f(i, j - 1, kz)) / (ay.centre(j) - ay.centre(j - 1));
+          double sum = (fe - fw) / dx + (fn - fs) / dy;
+          if (three_d) {
+            const double ft = 0.5 * (g(i, j, kz) + g(i, j, kz + 1)) * (f(i, j, kz + 1) - f(i, j, kz)) / (Z.centre(kz + 1) - Z.centre(kz));
+            const double fb = 0.5 * (g(i, j, kz - 1) + g(i, j, kz)) * (f(i, j, kz) - f(i, j, kz - 1)) / (Z.centre(kz) - Z.centre(kz - 1));
+            sum += (ft - fb) / dz;
+          }
+          return sum;
+        };
+        double ck = (flux_x(tke, i + 1) - flux_x(tke, i)) / dx + (flux_y(tke, j + 1) - flux_y(tke, j)) / dy;
+        double ce = (flux_x(dissipation, i + 1) - flux_x(dissipation, i)) / dx + (flux_y(dissipation, j + 1) - flux_y(dissipation, j)) / dy;
+        if (three_d) {
+          ck += (flux_z(tke, kz + 1) - flux_z(tke, kz)) / dz;
+          ce += (flux_z(dissipation, kz + 1) - flux_z(dissipation, kz)) / dz;
+        }
+        const double sk = ee / kk;                        // k sink rate [1/s]
+        const double se = std::max(c2, 0.0) * ee / kk;     // eps sink rate; a negative C2* acts as a source
+        const double extra_e = c2 < 0.0 ? -c2 * ee * ee / kk : 0.0;
+        // Delta-form right-hand sides: dt (RHS at n) with the implicit sinks.
+        k_new(i, j, kz) = dt * (-ck + diffusion(tke, gamma_k) + P - sk * kk);
+        eps_new(i, j, kz) = wall ? 0.0 : dt * (-ce + diffusion(dissipation, gamma_e) + kC1 * sk * P - se * ee + extra_e);
+        scale_k(i, j, kz) = 1.0 + dt * sk;
+        scale_e(i, j, kz) = 1.0 + dt * se;
+      }
   fill_scalar_ghosts(scale_k, 1.0);
   fill_scalar_ghosts(scale_e, 1.0);
   scalar_adi(k_new, gamma_k, scale_k, dt, true);
   scalar_adi(eps_new, gamma_e, scale_e, dt, true);
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const auto idx = static_cast<std::size_t>(j * nx + i);
-      const double d = wall_distance[idx];
-      double kn = std::max(tke(i, j) + k_new(i, j), k_floor);
-      double en = std::max(dissipation(i, j) + eps_new(i, j), eps_floor);
-      if (d <= 0.0) {
-        kn = k_inflow;
-        en = eps_inflow;
-      } else if (d < std::sqrt(ax.size(i) * ay.size(j))) {
-        en = cmu34 * std::pow(kn, 1.5) / (kKappa * d);
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int kz = 0; kz < nz; ++kz)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const auto idx = static_cast<std::size_t>(cell(i, j, kz));
+        const double d = wall_distance[idx];
+        const double layer = three_d ? std::cbrt(ax.size(i) * ay.size(j) * az.size(kz)) : std::sqrt(ax.size(i) * ay.size(j));
+        double kn = std::max(tke(i, j, kz) + k_new(i, j, kz), k_floor);
+        double en = std::max(dissipation(i, j, kz) + eps_new(i, j, kz), eps_floor);
+        if (d <= 0.0) {
+          kn = k_inflow;
+          en = eps_inflow;
+        } else if (d < layer) {
+          en = cmu34 * std::pow(kn, 1.5) / (kKappa * d);
+        }
+        tke(i, j, kz) = kn;
+        dissipation(i, j, kz) = en;
+        double nut = 0.0;
+        if (d > 0.0) {
+          const double T = std::min(kn / en, kRealizability / (kCmu * std::max(strain[idx], 1e-12)));
+          nut = kCmu * kn * T;
+        }
+        nu_t(i, j, kz) = nut;
+        nu_eff(i, j, kz) = wall_nu[idx] > 0.0 ? wall_nu[idx] : nu + nut;
       }
-      tke(i, j) = kn;
-      dissipation(i, j) = en;
-      double nut = 0.0;
-      if (d > 0.0) {
-        const double T = std::min(kn / en, kRealizability / (kCmu * std::max(strain[idx], 1e-12)));
-        nut = kCmu * kn * T;
-      }
-      nu_t(i, j) = nut;
-      nu_eff(i, j) = wall_nu[idx] > 0.0 ? wall_nu[idx] : nu + nut;
-    }
 }
 
 }  // namespace overtake::cfd

@@ -17,8 +17,8 @@
 // frame. Units SI; forces per metre of depth in 2D.
 //
 // 2D and 3D: a grid with one cell in z is the plan view (unit depth); with nz > 1 the same phases
-// add the z terms and the w velocity on z-faces. The 3D path is laminar so far (issue #4): its z
-// sides are slip, periodic or moving walls (the ground).
+// add the z terms and the w velocity on z-faces, laminar or k-epsilon; its z sides are slip,
+// periodic or moving walls (the ground), and its bodies closed surfaces (docs/cfd.md).
 #pragma once
 
 #include <Eigen/Core>
