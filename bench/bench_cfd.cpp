@@ -24,6 +24,20 @@ using namespace overtake;
 
 namespace {
 
+/// Steps s `warm_up` times past the impulsive start, then times one step per iteration and
+/// reports the cell count and cell_updates_per_s.
+void time_steps(benchmark::State& state, cfd::FlowSolver& s, int warm_up) {
+  for (int k = 0; k < warm_up; ++k) s.step();
+  long steps = 0;
+  for (auto _ : state) {
+    s.step();
+    ++steps;
+  }
+  const double cells = static_cast<double>(s.grid().cells());
+  state.counters["cells"] = cells;
+  state.counters["cell_updates_per_s"] = benchmark::Counter(cells * static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+
 void Cylinder(benchmark::State& state) {
   const std::string preset = state.range(0) == 16 ? "coarse" : state.range(0) == 32 ? "default" : "fine";
   const base::Scenario sc = base::load_scenario(std::filesystem::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/cylinder_re100.yaml");
@@ -37,15 +51,7 @@ void Cylinder(benchmark::State& state) {
   cfd::FlowSolver s(cfd::single_body_grid(sc.single_body, preset, sc.time.duration), o);
   s.add_body(cfd::Outline::load(sc.single_body.geometry_file), cfd::BodyState{});
   s.initialize_uniform(o.freestream);
-  for (int k = 0; k < 20; ++k) s.step();  // past the impulsive start
-  long steps = 0;
-  for (auto _ : state) {
-    s.step();
-    ++steps;
-  }
-  const double cells = static_cast<double>(s.grid().cells());
-  state.counters["cells"] = cells;
-  state.counters["cell_updates_per_s"] = benchmark::Counter(cells * static_cast<double>(steps), benchmark::Counter::kIsRate);
+  time_steps(state, s, 20);
 }
 
 void Sphere(benchmark::State& state) {
@@ -57,15 +63,7 @@ void Sphere(benchmark::State& state) {
   cfd::FlowSolver s(cfd::single_body_grid_3d(sc.single_body, preset, sc.time.duration, 0.5, -0.5, 0.5, false), o);
   s.add_body(sphere, cfd::BodyState{});
   s.initialize_uniform(o.freestream);
-  for (int k = 0; k < 5; ++k) s.step();  // past the impulsive start
-  long steps = 0;
-  for (auto _ : state) {
-    s.step();
-    ++steps;
-  }
-  const double cells = static_cast<double>(s.grid().cells());
-  state.counters["cells"] = cells;
-  state.counters["cell_updates_per_s"] = benchmark::Counter(cells * static_cast<double>(steps), benchmark::Counter::kIsRate);
+  time_steps(state, s, 5);
 }
 
 void CarGrid(benchmark::State& state) {

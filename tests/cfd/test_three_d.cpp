@@ -26,6 +26,22 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kA = 1.0, kB = 0.8, kC = 0.6;
 
+/// A circular cylinder of diameter D as a closed surface: a prism of `sides` sides along z from
+/// z0 to z1, with fan caps.
+Surface prism_cylinder(double D, int sides, double z0, double z1) {
+  std::vector<std::array<Eigen::Vector3d, 3>> t;
+  for (int k = 0; k < sides; ++k) {
+    const double a = 2 * kPi * k / sides, b = 2 * kPi * (k + 1) / sides;
+    const Eigen::Vector3d p0(0.5 * D * std::cos(a), 0.5 * D * std::sin(a), z0), p1(0.5 * D * std::cos(b), 0.5 * D * std::sin(b), z0);
+    const Eigen::Vector3d q0(p0.x(), p0.y(), z1), q1(p1.x(), p1.y(), z1);
+    t.push_back({p0, p1, q1});
+    t.push_back({p0, q1, q0});
+    t.push_back({Eigen::Vector3d(0, 0, z0), p1, p0});
+    t.push_back({Eigen::Vector3d(0, 0, z1), q0, q1});
+  }
+  return Surface(std::move(t));
+}
+
 Eigen::Vector3d abc_flow(const Eigen::Vector3d& x) {
   return Eigen::Vector3d(kA * std::sin(x.z()) + kC * std::cos(x.y()), kB * std::sin(x.x()) + kA * std::cos(x.z()),
                          kC * std::sin(x.y()) + kB * std::cos(x.x()));
@@ -320,19 +336,7 @@ TEST(ThreeD, ExtrudedCylinderEqualsThePlanView) {
   o3.z_boundaries = {BoundaryKind::periodic, BoundaryKind::periodic};
   const double depth = 4 * h;
   FlowSolver deep(make_grid_3d(Axis::stretched(xs), Axis::stretched(ys), Axis::uniform(0.0, depth, 4)), o3);
-  std::vector<std::array<Eigen::Vector3d, 3>> prism;
-  const int sides = 128;
-  const double z0 = -1.0, z1 = 1.5;
-  for (int k = 0; k < sides; ++k) {
-    const double a = 2 * kPi * k / sides, b = 2 * kPi * (k + 1) / sides;
-    const Eigen::Vector3d p0(0.5 * D * std::cos(a), 0.5 * D * std::sin(a), z0), p1(0.5 * D * std::cos(b), 0.5 * D * std::sin(b), z0);
-    const Eigen::Vector3d q0(p0.x(), p0.y(), z1), q1(p1.x(), p1.y(), z1);
-    prism.push_back({p0, p1, q1});
-    prism.push_back({p0, q1, q0});
-    prism.push_back({Eigen::Vector3d(0, 0, z0), p1, p0});
-    prism.push_back({Eigen::Vector3d(0, 0, z1), q0, q1});
-  }
-  deep.add_body(Surface(prism), BodyState{});
+  deep.add_body(prism_cylinder(D, 128, -1.0, 1.5), BodyState{});
   deep.initialize_uniform(Eigen::Vector2d(U, 0.0));
   for (int k = 0; k < 50; ++k) {
     flat.step();
@@ -406,18 +410,7 @@ TEST(ThreeD, KEpsilonOnAThreeDimensionalGridEqualsThePlanView) {
   FlowOptions oc3 = oc;
   oc3.z_boundaries = {BoundaryKind::periodic, BoundaryKind::periodic};
   FlowSolver cyl3(make_grid_3d(Axis::stretched(cx), Axis::stretched(cy), Axis::uniform(0.0, 4 * h, 4)), oc3);
-  std::vector<std::array<Eigen::Vector3d, 3>> prism;
-  const int sides = 128;
-  for (int k = 0; k < sides; ++k) {
-    const double a = 2 * kPi * k / sides, b = 2 * kPi * (k + 1) / sides;
-    const Eigen::Vector3d p0(0.5 * std::cos(a), 0.5 * std::sin(a), -1.0), p1(0.5 * std::cos(b), 0.5 * std::sin(b), -1.0);
-    const Eigen::Vector3d q0(p0.x(), p0.y(), 1.5), q1(p1.x(), p1.y(), 1.5);
-    prism.push_back({p0, p1, q1});
-    prism.push_back({p0, q1, q0});
-    prism.push_back({Eigen::Vector3d(0, 0, -1.0), p1, p0});
-    prism.push_back({Eigen::Vector3d(0, 0, 1.5), q0, q1});
-  }
-  cyl3.add_body(Surface(prism), BodyState{});
+  cyl3.add_body(prism_cylinder(D, 128, -1.0, 1.5), BodyState{});
   cyl3.initialize_uniform(Eigen::Vector2d(1.0, 0.0));
   for (int step = 0; step < 50; ++step) {
     cyl2.step();
