@@ -60,7 +60,7 @@ void Sphere(benchmark::State& state) {
   cfd::FlowOptions o = cfd::scenario_flow_options(sc, static_cast<int>(state.range(1)));
   o.freestream = Eigen::Vector2d(1.0, 0.0);
   const cfd::Surface sphere = cfd::Surface::load_stl(sc.single_body.geometry_file);
-  cfd::FlowSolver s(cfd::single_body_grid_3d(sc.single_body, preset, sc.time.duration, 0.5, -0.5, 0.5, false), o);
+  cfd::FlowSolver s(cfd::single_body_grid_3d(sc.single_body, preset, sc.time.duration, 0.5, -0.5, 0.5, false, 1.0), o);
   s.add_body(sphere, cfd::BodyState{});
   s.initialize_uniform(o.freestream);
   time_steps(state, s, 5);

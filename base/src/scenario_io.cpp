@@ -50,7 +50,7 @@ void read_cfd(Section& root, CfdOptions& cfd) {
   s->optional("interface_width_cells", cfd.interface_width_cells, Range::closed(0.5, 4.0));
   s->optional("marker_retraction_cells", cfd.marker_retraction_cells, Range::closed(0.0, 1.0));
   s->optional("marker_passes", cfd.marker_passes, Range::closed(1, 10));
-  s->optional_enum<Ground>("ground", cfd.ground, {{"none", Ground::none}, {"wall", Ground::wall}});
+  s->optional_enum<Ground>("ground", cfd.ground, {{"none", Ground::none}, {"wall", Ground::wall}, {"moving", Ground::moving}});
   s->finish();
 }
 

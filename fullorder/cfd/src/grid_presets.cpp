@@ -50,8 +50,8 @@ int single_body_cells_per_length_3d(const std::string& preset) {
 }
 
 Grid single_body_grid_3d(const base::SingleBodyOptions& body, const std::string& preset, double duration, double reach, double z_lo,
-                         double z_hi, bool ground) {
-  const double L = body.reference_length;
+                         double z_hi, bool ground, double smallest) {
+  const double L = std::min(body.reference_length, smallest);  // the sphere: D; a car: its height
   const double h = L / single_body_cells_per_length_3d(preset);
   double x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0;
   if (body.motion == base::BodyMotion::constant_velocity) {

@@ -118,7 +118,7 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
   // 2D: an outline in a plan-view grid. 3D: a closed surface (STL) in a 3D grid, with a ground
   // at rest at z = 0 when cfd.ground is wall; loads in N and N m instead of per metre of depth.
   const bool three_d = sc.cfd.dimension == 3;
-  const bool ground = three_d && sc.cfd.ground == base::Ground::wall;
+  const bool ground = three_d && sc.cfd.ground != base::Ground::none;
   if (!three_d && sc.cfd.ground != base::Ground::none)
     throw base::InputError(sc.source_file.string(), "cfd.ground", "a ground needs a 3D run (cfd.dimension: 3)");
   SingleBodySummary summary;
@@ -134,7 +134,8 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
       for (double y : {surface->lower().y(), surface->upper().y()}) reach = std::max(reach, std::hypot(x, y));
     if (ground && surface->lower().z() < 0.0)
       throw base::InputError(b.geometry_file.string(), "", "the surface reaches below the ground (z = " + std::to_string(surface->lower().z()) + " m)");
-    grid = single_body_grid_3d(b, sc.cfd.grid, sc.time.duration, reach, surface->lower().z(), surface->upper().z(), ground);
+    const Eigen::Vector3d extent = surface->upper() - surface->lower();
+    grid = single_body_grid_3d(b, sc.cfd.grid, sc.time.duration, reach, surface->lower().z(), surface->upper().z(), ground, extent.minCoeff());
   } else {
     outline = Outline::load(b.geometry_file);
     grid = single_body_grid(b, sc.cfd.grid, sc.time.duration);
@@ -143,7 +144,13 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
 
   FlowOptions fo = scenario_flow_options(sc, control.threads);
   fo.freestream = b.stream_speed * Eigen::Vector2d(std::cos(b.stream_direction_rad), std::sin(b.stream_direction_rad));
-  if (ground) fo.z_boundaries = {BoundaryKind::wall, BoundaryKind::slip};  // at rest: wall_velocity 0
+  if (ground) {
+    fo.z_boundaries = {BoundaryKind::wall, BoundaryKind::slip};  // wall: at rest, wall_velocity 0
+    if (sc.cfd.ground == base::Ground::moving) {
+      const Eigen::Vector2d axis(std::cos(b.yaw_rad), std::sin(b.yaw_rad));
+      fo.wall_velocity = fo.freestream.dot(axis) * axis;
+    }
+  }
   std::unique_ptr<FlowSolver> solver;
   try {
     solver = std::make_unique<FlowSolver>(std::move(*grid), fo);

@@ -44,8 +44,10 @@ enum class TurbulenceModel { rng_k_epsilon, laminar };
 enum class InterfaceKernel { linear, smooth, area, markers };  ///< immersed-surface forcing (docs/cfd.md)
 /// 3D: the plane z = 0 below the bodies. none: free stream (slip top and bottom); wall: a no-slip
 /// ground at rest in the ground frame (under a body moving through still air: the road; under a
-/// fixed body in a stream: a wind tunnel's fixed floor).
-enum class Ground { none, wall };
+/// fixed body in a stream: a wind tunnel's fixed floor); moving: a no-slip ground moving with the
+/// stream's component along the body's x axis (the road under a car in a crosswind perpendicular
+/// to it, seen from the car: a moving-belt tunnel).
+enum class Ground { none, wall, moving };
 struct CfdOptions {
   int dimension = 2;                 ///< 2 (plan view at mid-height) or 3
   std::string grid = "default";      ///< preset: "coarse", "medium", "default" or "fine"

@@ -5,8 +5,10 @@
 // fine zone spans 1.5 L upstream to 4 L downstream and 1.5 L either side, extended over the path a
 // moving body sweeps; cells grow by 5 % per cell to at most 1 L; the domain reaches 25 L upstream
 // and sideways and 40 L downstream (2 % blockage for a cylinder).
-// single_body in 3D: coarse 8, medium 12, default 16, fine 24 cells per L; the fine zone is the
-// body's reach (its largest distance from its vertical axis, R) plus L/4 around and L behind,
+// single_body in 3D, with L here the smaller of the reference length and the body's smallest
+// extent (a sphere: D; a car: its height): coarse 8, medium 12, default 16, fine 24 cells per L;
+// the fine zone is the body's reach (its largest distance from its vertical axis, R) plus L/4
+// around and L behind,
 // over the swept path; cells grow by 12 % per cell to at most 1 L, out to 5 L upstream, 10 L
 // downstream and 6 L sideways and above (and below, without a ground): 0.4 % blockage for a
 // sphere.
@@ -33,9 +35,10 @@ Grid single_body_grid(const base::SingleBodyOptions& body, const std::string& pr
 int single_body_cells_per_length_3d(const std::string& preset);
 
 /// The grid of a 3D single-body scenario for a body whose surface spans [z_lo, z_hi] and reaches
-/// `reach` from its vertical axis; with a ground the grid starts at z = 0.
+/// `reach` from its vertical axis, with `smallest` its smallest extent; with a ground the grid
+/// starts at z = 0.
 Grid single_body_grid_3d(const base::SingleBodyOptions& body, const std::string& preset, double duration, double reach, double z_lo,
-                         double z_hi, bool ground);
+                         double z_hi, bool ground, double smallest);
 
 /// Cell size near the cars' paths of an overtaking preset [m]: coarse 0.2, medium 0.1 (the training campaigns' grid), default 0.05, fine 0.033.
 double overtaking_cell_size(const std::string& preset);
