@@ -1,6 +1,7 @@
 # The sedan alone in 3D over a moving ground: the reference study's car 1 (20 m/s) in the 10 m/s
-# crosswind perpendicular to the road, seen from the car. Apparent wind 22.36 m/s from 26.6 deg
-# off the nose on the left: it blows toward 153.43 deg (ISO 8855, x forward, y left). The ground
+# crosswind perpendicular to the road, seen from the car. The crosswind blows toward +y (the car's
+# left), so the apparent wind, 22.36 m/s, comes from 26.6 deg off the nose on the right and blows
+# toward 153.43 deg (ISO 8855, x forward, y left). The ground
 # moves with the stream's component along the car's axis, -20 m/s in x (cfd.ground: moving).
 # RNG k-epsilon with scalable wall functions on the car and on the ground. Grids: L here is the
 # car's height (1.3 m, its smallest extent): coarse 8 (0.16 m cells), medium 12, default 16,
