@@ -128,7 +128,18 @@ struct Body {
   /// within the raster's band about the surface, and +-band (or the distance to the box, beyond
   /// the raster) farther away, so callers pass a cutoff no larger than the band.
   double signed_distance_3d(const Eigen::Vector3d& body_point, double cutoff = std::numeric_limits<double>::infinity()) const;
+  /// 3D bodies: central-difference gradient of signed_distance_3d over the raster spacing (body
+  /// frame, not normalized), as distance_gradient in 2D.
+  Eigen::Vector3d distance_gradient_3d(const Eigen::Vector3d& body_point) const;
 };
+
+/// The solid fraction of a face at signed distance d from a surface (negative inside), with Delta
+/// the face's cell size (2D: sqrt of the control volume's area; 3D: cube root of its volume):
+/// s = clamp(1/2 - d / (w Delta), 0, 1), and s^2 (3 - 2 s) for the smooth kernel.
+inline double solid_fraction(double d, double delta, InterfaceKernel kernel, double width) {
+  const double s = std::clamp(0.5 - d / (width * delta), 0.0, 1.0);
+  return kernel == InterfaceKernel::smooth ? s * s * (3.0 - 2.0 * s) : s;
+}
 
 /// 3D bodies: fills b's signed-distance raster at spacing h from a closed surface (body frame):
 /// unsigned distance to the nearest triangle within `band` of the surface (clamped to band

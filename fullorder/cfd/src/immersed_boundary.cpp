@@ -74,11 +74,6 @@ Eigen::Vector2d Body::distance_gradient(const Eigen::Vector2d& q) const {
 
 namespace {
 
-double solid_fraction(double d, double delta, InterfaceKernel kernel, double width) {
-  const double s = std::clamp(0.5 - d / (width * delta), 0.0, 1.0);
-  return kernel == InterfaceKernel::smooth ? s * s * (3.0 - 2.0 * s) : s;
-}
-
 /// Roma, Peskin & Berger's (1999, J. Comput. Phys. 153: 509) three-cell regularized delta,
 ///   phi(r) = (1 + sqrt(1 - 3 r^2)) / 3 for |r| <= 1/2, (5 - 3|r| - sqrt(1 - 3 (1 - |r|)^2)) / 6 to 3/2,
 /// integrated from 0 to x (odd in x; 1/2 beyond 3/2).
@@ -284,29 +279,28 @@ void FlowSolver::State::direct_forcing(double beta, bool record_loads) {
     // r_z F_y and (r x F)_y = r_z F_x - r_x F_z.
     double force_z = 0.0;
     Eigen::Vector2d moment_xy = Eigen::Vector2d::Zero();
+    // Relaxes the face toward the body's velocity and returns the face's share of the load on the
+    // body along that face's normal.
+    auto relax = [&](PaddedField& field, const ForcedFace& f) {
+      double& u_f = field.a[f.index];
+      const double forcing = f.alpha * (f.body_velocity - u_f) / bdt;
+      u_f += f.alpha * (f.body_velocity - u_f);
+      return -rho * forcing * f.volume + rho * f.alpha * f.volume * f.acceleration;
+    };
     for (const ForcedFace& f : b.u_faces) {
-      double& us_f = us.a[f.index];
-      const double forcing = f.alpha * (f.body_velocity - us_f) / bdt;
-      us_f += f.alpha * (f.body_velocity - us_f);
-      const double fx = -rho * forcing * f.volume + rho * f.alpha * f.volume * f.acceleration;
+      const double fx = relax(us, f);
       force.x() += fx;
-      moment += f.r.y() * (rho * forcing * f.volume - rho * f.alpha * f.volume * f.acceleration);  // r x (Fx, 0) = -r_y Fx
+      moment -= f.r.y() * fx;  // r x (Fx, 0) = -r_y Fx
       moment_xy.y() += f.rz * fx;
     }
     for (const ForcedFace& f : b.v_faces) {
-      double& vs_f = vs.a[f.index];
-      const double forcing = f.alpha * (f.body_velocity - vs_f) / bdt;
-      vs_f += f.alpha * (f.body_velocity - vs_f);
-      const double fy = -rho * forcing * f.volume + rho * f.alpha * f.volume * f.acceleration;
+      const double fy = relax(vs, f);
       force.y() += fy;
-      moment += f.r.x() * (-rho * forcing * f.volume + rho * f.alpha * f.volume * f.acceleration);  // r x (0, Fy) = r_x Fy
+      moment += f.r.x() * fy;  // r x (0, Fy) = r_x Fy
       moment_xy.x() -= f.rz * fy;
     }
     for (const ForcedFace& f : b.w_faces) {
-      double& ws_f = ws.a[f.index];
-      const double forcing = f.alpha * (f.body_velocity - ws_f) / bdt;
-      ws_f += f.alpha * (f.body_velocity - ws_f);
-      const double fz = -rho * forcing * f.volume + rho * f.alpha * f.volume * f.acceleration;
+      const double fz = relax(ws, f);
       force_z += fz;
       moment_xy += Eigen::Vector2d(f.r.y() * fz, -f.r.x() * fz);
     }

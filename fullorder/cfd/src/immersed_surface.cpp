@@ -46,11 +46,6 @@ Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vecto
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
-double solid_fraction(double d, double delta, InterfaceKernel kernel, double width) {
-  const double s = std::clamp(0.5 - d / (width * delta), 0.0, 1.0);
-  return kernel == InterfaceKernel::smooth ? s * s * (3.0 - 2.0 * s) : s;
-}
-
 }  // namespace
 
 void build_surface_raster(Body& b, const Surface& surface, double h, double band) {
@@ -148,6 +143,16 @@ double Body::signed_distance_3d(const Eigen::Vector3d& q, double cutoff) const {
   const double c00 = (1 - tx) * r[0] + tx * r[1], c10 = (1 - tx) * r[nxs] + tx * r[nxs + 1];
   const double c01 = (1 - tx) * r[plane] + tx * r[plane + 1], c11 = (1 - tx) * r[plane + nxs] + tx * r[plane + nxs + 1];
   return (1 - tz) * ((1 - ty) * c00 + ty * c10) + tz * ((1 - ty) * c01 + ty * c11);
+}
+
+Eigen::Vector3d Body::distance_gradient_3d(const Eigen::Vector3d& q) const {
+  const double h = raster_h;
+  Eigen::Vector3d g;
+  for (int c = 0; c < 3; ++c) {
+    const Eigen::Vector3d e = h * Eigen::Vector3d::Unit(c);
+    g[c] = (signed_distance_3d(q + e) - signed_distance_3d(q - e)) / (2 * h);
+  }
+  return g;
 }
 
 void FlowSolver::State::place_surface_faces(Body& b) {

@@ -70,10 +70,7 @@ void FlowSolver::State::update_wall_cells() {
             wall_normal[idx] = Eigen::Vector2d::Zero();
             wall_normal_z[idx] = 0.0;
             if (d >= layer) continue;
-            const double h = b.raster_h;
-            const Eigen::Vector3d g((b.signed_distance_3d(local + Eigen::Vector3d(h, 0, 0)) - b.signed_distance_3d(local - Eigen::Vector3d(h, 0, 0))) / (2 * h),
-                                    (b.signed_distance_3d(local + Eigen::Vector3d(0, h, 0)) - b.signed_distance_3d(local - Eigen::Vector3d(0, h, 0))) / (2 * h),
-                                    (b.signed_distance_3d(local + Eigen::Vector3d(0, 0, h)) - b.signed_distance_3d(local - Eigen::Vector3d(0, 0, h))) / (2 * h));
+            const Eigen::Vector3d g = b.distance_gradient_3d(local);
             const Eigen::Vector3d gg(c * g.x() - sn * g.y(), sn * g.x() + c * g.y(), g.z());
             const double gn = gg.norm();
             if (gn <= 0.0) continue;
@@ -108,8 +105,15 @@ void FlowSolver::State::update_wall_cells() {
       }
   }
   // 3D: the ground, in the cells nearer to it than to a body and within one cell of it.
-  if (three_d && bc_z[0] == BoundaryKind::wall)
-    for (int k = 0; k < nz; ++k)
+  if (three_d && bc_z[0] == BoundaryKind::wall) {
+    // Planes farther from the ground than the largest cell of the plane are skipped whole: this
+    // runs every step while a body moves.
+    double widest = 0.0;
+    for (int i = 0; i < nx; ++i) widest = std::max(widest, ax.size(i));
+    double deepest = 0.0;
+    for (int j = 0; j < ny; ++j) deepest = std::max(deepest, ay.size(j));
+    for (int k = 0; k < nz; ++k) {
+      if (az.centre(k) - az.face(0) >= std::cbrt(widest * deepest * az.size(k))) continue;
       for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
           const double d = az.centre(k) - az.face(0);
@@ -120,6 +124,8 @@ void FlowSolver::State::update_wall_cells() {
           wall_normal[idx] = Eigen::Vector2d::Zero();
           wall_normal_z[idx] = 1.0;
         }
+    }
+  }
 }
 
 void FlowSolver::State::scalar_adi(PaddedField& delta, const PaddedField& gamma, const PaddedField& scale, double dt_, bool dirichlet_inflow) {
