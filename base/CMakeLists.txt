@@ -6,6 +6,7 @@ configure_file(include/overtake/base/build_info.hpp.in
 overtake_module(base
   SOURCES
     src/calibration_io.cpp
+    src/checkpoint_folder.cpp
     src/command.cpp
     src/conventions.cpp
     src/error.cpp

@@ -3,6 +3,7 @@ overtake_module(cfd
   SOURCES
     src/boundary_conditions.cpp
     src/checkpoint.cpp
+    src/checkpoint_file.cpp
     src/flow_solver.cpp
     src/grid.cpp
     src/grid_presets.cpp

@@ -144,3 +144,71 @@ TEST(SingleBody, ThreeDimensionalSphereRunWritesTheThreeDColumnsAndFields) {
   refused({{"cfd.dimension", YAML::Node(3), "test"}, {"output.directory", YAML::Node(scratch("csv3d").string()), "test"}}, "geometry");
   refused({{"cfd.ground", YAML::Node("wall"), "test"}, {"output.directory", YAML::Node(scratch("ground2d").string()), "test"}}, "cfd.ground");
 }
+
+namespace {
+/// The moving cylinder (coarse, Re = 20, 60 steps), with field frames every 10 steps and
+/// checkpoints every 15.
+base::Scenario resumable_cylinder(const fs::path& out, double viscosity = 0.05) {
+  return base::load_scenario(fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/cylinder_re100_moving.yaml",
+                             {{"air.kinematic_viscosity", YAML::Node(viscosity), "test"},
+                              {"time.duration", YAML::Node(1.2), "test"},
+                              {"output.field_every_steps", YAML::Node(10), "test"},
+                              {"output.checkpoint_every_steps", YAML::Node(15), "test"},
+                              {"output.plots", YAML::Node(false), "test"},
+                              {"output.directory", YAML::Node(out.string()), "test"}});
+}
+}  // namespace
+
+// A single-body run stopped (as by Ctrl-C) and resumed from its checkpoint gives the same force
+// rows and field frames, bit for bit, as one that ran through; the interrupted run leaves a
+// forces file saying so and its checkpoints; the complete one removes them.
+TEST(SingleBody, AResumedRunEqualsAnUninterruptedOneBitForBit) {
+  const fs::path whole = scratch("resume_whole"), parts = scratch("resume_parts");
+  const cfd::SingleBodySummary a = cfd::run_single_body(resumable_cylinder(whole), {base::ProgressStyle::none, 1});
+  ASSERT_FALSE(a.interrupted);
+  EXPECT_FALSE(fs::exists(whole / "cylinder_re100_moving.checkpoints"));
+
+  cfd::SingleBodyControl stop{base::ProgressStyle::none, 1};
+  stop.stop_after_steps = 25;
+  const cfd::SingleBodySummary b1 = cfd::run_single_body(resumable_cylinder(parts), stop);
+  EXPECT_TRUE(b1.interrupted);
+  EXPECT_EQ(base::h5::File::open(parts / "forces.h5", "overtake.cfd.forces", 1).attribute_string("status"), "interrupted");
+  EXPECT_EQ(base::h5::File::open(parts / "forces.h5", "overtake.cfd.forces", 1).read_matrix("forces").rows(), 25);
+  const fs::path folder = parts / "cylinder_re100_moving.checkpoints";
+  EXPECT_TRUE(fs::exists(folder / "checkpoint-000000015.h5"));
+  EXPECT_TRUE(fs::exists(folder / "checkpoint-000000025.h5"));
+  EXPECT_TRUE(fs::exists(folder / "frame-000000020.h5"));
+
+  // A different configuration is refused, naming the checkpoint and the line that differs.
+  cfd::SingleBodyControl resume{base::ProgressStyle::none, 1};
+  resume.resume = true;
+  try {
+    cfd::run_single_body(resumable_cylinder(parts, 0.04), resume);
+    ADD_FAILURE() << "a checkpoint of another configuration was accepted";
+  } catch (const base::FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("checkpoint-000000025.h5"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("kinematic_viscosity"), std::string::npos) << e.what();
+  }
+
+  const cfd::SingleBodySummary b2 = cfd::run_single_body(resumable_cylinder(parts), resume);
+  EXPECT_EQ(b2.resumed_from, 25);
+  EXPECT_FALSE(b2.interrupted);
+  EXPECT_EQ(b2.steps, a.steps);
+  EXPECT_FALSE(fs::exists(folder));
+  const base::h5::File fa = base::h5::File::open(whole / "forces.h5", "overtake.cfd.forces", 1);
+  const base::h5::File fb = base::h5::File::open(parts / "forces.h5", "overtake.cfd.forces", 1);
+  EXPECT_EQ(fb.attribute_string("status"), "complete");
+  const Eigen::MatrixXd ma = fa.read_matrix("forces"), mb = fb.read_matrix("forces");
+  ASSERT_EQ(ma.rows(), 60);
+  ASSERT_EQ(mb.rows(), ma.rows());
+  EXPECT_EQ((ma - mb).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(a.mean_drag, b2.mean_drag);
+  const base::h5::File ga = base::h5::File::open(whole / "fields.h5", "overtake.cfd.fields", 1);
+  const base::h5::File gb = base::h5::File::open(parts / "fields.h5", "overtake.cfd.fields", 1);
+  const std::vector<std::string> frames = ga.group("fields").children();
+  ASSERT_EQ(frames.size(), 6u);
+  ASSERT_EQ(gb.group("fields").children(), frames);
+  for (const std::string& frame : frames)
+    for (const char* name : {"u", "v", "p", "nu_t"})
+      EXPECT_EQ(ga.group("fields").group(frame).read_doubles(name), gb.group("fields").group(frame).read_doubles(name)) << frame << " " << name;
+}

@@ -9,10 +9,12 @@
 #include <numbers>
 #include <optional>
 
+#include "overtake/base/checkpoint_folder.hpp"
 #include "overtake/base/error.hpp"
 #include "overtake/base/interrupt.hpp"
 #include "overtake/base/hdf5.hpp"
 #include "overtake/base/plot.hpp"
+#include "overtake/cfd/checkpoint_file.hpp"
 #include "overtake/cfd/flow_solver.hpp"
 #include "overtake/cfd/grid_presets.hpp"
 #include "overtake/cfd/surface.hpp"
@@ -108,6 +110,99 @@ void write_xdmf(const std::filesystem::path& path, const std::string& h5_name, c
     x << "</Grid>\n</Domain>\n</Xdmf>\n";
   }
   std::filesystem::rename(tmp, path);
+}
+
+constexpr const char* kCheckpointSchema = "overtake.single_body_checkpoint";
+constexpr const char* kFrameSchema = "overtake.cfd.field_frame";
+const char* const kFieldNames[] = {"u", "v", "p", "solid", "k", "epsilon", "nu_t"};
+const char* const kFieldUnits[] = {"m/s", "m/s", "Pa", "1", "m^2/s^2", "m^2/s^3", "m^2/s"};
+
+// What a single-body run carries past step `step`: the solver's history (the body state is in
+// it) and the force rows so far.
+struct SingleBodyCheckpoint {
+  long step = 0;
+  FlowCheckpoint flow;
+  std::vector<double> rows;   // row-major, one row of the forces table per step
+  double wall_seconds = 0.0;  // of the run up to here
+};
+
+void write_single_body_checkpoint(const std::filesystem::path& path, const SingleBodyCheckpoint& c, const std::string& configuration,
+                                  const std::string& grid_description, const std::vector<std::string>& columns) {
+  base::h5::File f = base::h5::File::create(path, {kCheckpointSchema, 1, configuration});
+  f.set_attribute("configuration_fingerprint", base::configuration_fingerprint(configuration));
+  f.set_attribute("grid_description", grid_description);
+  f.set_attribute("step", static_cast<std::int64_t>(c.step));
+  f.set_attribute("wall_seconds", c.wall_seconds);
+  const auto n = static_cast<Eigen::Index>(columns.size());
+  f.write("forces", Eigen::MatrixXd(Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+                        c.rows.data(), static_cast<Eigen::Index>(c.rows.size()) / n, n)));
+  f.set_attribute("columns", columns, "forces");
+  write_flow_checkpoint(f, "flow", c.flow);
+  f.commit();
+}
+
+SingleBodyCheckpoint read_single_body_checkpoint(const std::filesystem::path& path, const std::string& configuration,
+                                                 const std::string& grid_description, std::size_t n_columns) {
+  const base::h5::File f = base::h5::File::open(path, kCheckpointSchema, 1);
+  base::check_same_configuration(path, f.read_string("configuration"), configuration);
+  const std::string grid = f.attribute_string("grid_description");
+  if (grid != grid_description)
+    throw base::FileError(path.string(), "was written on another grid: '" + grid + "' there, '" + grid_description +
+                                             "' here (same configuration: was the grid generator changed?)");
+  SingleBodyCheckpoint c;
+  c.step = static_cast<long>(f.attribute_int("step"));
+  c.wall_seconds = f.attribute_double("wall_seconds");
+  const Eigen::MatrixXd m = f.read_matrix("forces");
+  if (static_cast<long>(m.rows()) != c.step || static_cast<std::size_t>(m.cols()) != n_columns)
+    throw base::FileError(path.string(), "forces: expected " + std::to_string(c.step) + " rows of " + std::to_string(n_columns) +
+                                             " columns, found " + std::to_string(m.rows()) + " x " + std::to_string(m.cols()));
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rm = m;
+  c.rows.assign(rm.data(), rm.data() + rm.size());
+  c.flow = read_flow_checkpoint(f.group("flow"));
+  return c;
+}
+
+// One field frame: cell-centred u, v, p, solid fraction, k, epsilon, nu_t at the solver's time.
+void write_field_frame(const std::filesystem::path& path, const FlowSolver& s, const std::string& configuration) {
+  std::vector<double> uc, vc, pc, solid, kc, ec, nc;
+  s.cell_fields(uc, vc, pc, solid);
+  s.turbulence_fields(kc, ec, nc);
+  base::h5::File f = base::h5::File::create(path, {kFrameSchema, 1, configuration});
+  f.set_attribute("time", s.time());
+  const std::vector<double>* data[] = {&uc, &vc, &pc, &solid, &kc, &ec, &nc};
+  for (std::size_t i = 0; i < std::size(kFieldNames); ++i) f.write(kFieldNames[i], std::span<const double>(*data[i]), kFieldUnits[i]);
+  f.commit();
+}
+
+// fields.h5 from the frames in the checkpoint folder (schema overtake.cfd.fields: the grid's face
+// coordinates and one group per frame, named by its step); returns (frame name, time).
+std::vector<std::pair<std::string, double>> gather_field_frames(const std::filesystem::path& path, const base::CheckpointFolder& folder,
+                                                                const Grid& grid, const std::string& configuration) {
+  base::h5::File fields = base::h5::File::create(path, {"overtake.cfd.fields", 1, configuration});
+  {
+    base::h5::Group g = fields.create_group("grid");
+    g.write("x", std::span<const double>(grid.x.faces()), "m");
+    g.write("y", std::span<const double>(grid.y.faces()), "m");
+    const std::vector<double> z = grid.nz() > 1 ? grid.z.faces() : std::vector<double>{-0.5, 0.5};
+    g.write("z", std::span<const double>(z), "m");
+  }
+  std::vector<std::pair<std::string, double>> frames;
+  {
+    base::h5::Group all = fields.create_group("fields");
+    for (const auto& [step, frame_path] : folder.frames()) {
+      const base::h5::File frame = base::h5::File::open(frame_path, kFrameSchema, 1);
+      char name[32];
+      std::snprintf(name, sizeof name, "%08ld", step);
+      base::h5::Group fg = all.create_group(name);
+      const double t = frame.attribute_double("time");
+      fg.set_attribute("time", t);
+      for (std::size_t i = 0; i < std::size(kFieldNames); ++i)
+        fg.write(kFieldNames[i], std::span<const double>(frame.read_doubles(kFieldNames[i])), kFieldUnits[i]);
+      frames.emplace_back(name, t);
+    }
+  }
+  fields.commit();
+  return frames;
 }
 
 }  // namespace
@@ -206,94 +301,121 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
   const std::filesystem::path out = sc.output.directory;
   std::filesystem::create_directories(out);
   summary.forces_file = out / "forces.h5";
+  const bool write_fields = sc.output.field_every_steps > 0;
+  // Grid axes about the body origin; 2D per metre of depth. 3D adds the vertical force, the
+  // moments about x and y and the vertical force coefficient (on the same q A).
+  std::vector<std::string> columns{"t", "Fx", "Fy", "Mz", "Cd", "Cl", "Cm", "x", "y"};
+  std::vector<std::string> units{"s", "N/m", "N/m", "N", "1", "1", "1", "m", "m"};
+  if (three_d) {
+    units = {"s", "N", "N", "N m", "1", "1", "1", "m", "m"};
+    columns.insert(columns.end(), {"Fz", "Mx", "My", "Cz"});
+    units.insert(units.end(), {"N", "N m", "N m", "1"});
+  }
+  const std::size_t n_columns = columns.size();
+
+  // Checkpoints and field frames (see the top of single_body.hpp).
+  const base::CheckpointFolder folder(out / (sc.name + ".checkpoints"), sc.output.keep_checkpoints);
+  std::vector<double> rows;  // the force rows so far, n_columns per step
+  long first_step = 0;
+  double wall_before = 0.0;  // of the run's earlier parts, when resumed
+  if (control.resume) {
+    if (const auto latest = folder.latest()) {
+      const SingleBodyCheckpoint ck = read_single_body_checkpoint(*latest, sc.effective_yaml, s.grid().describe(), n_columns);
+      s.restore(ck.flow);
+      state = s.body_state(0);
+      first_step = ck.step;
+      rows = ck.rows;
+      wall_before = ck.wall_seconds;
+      folder.discard_after(first_step);
+      summary.resumed_from = first_step;
+    }
+  }
+  if (first_step == 0) {
+    if (!folder.checkpoints().empty() || !folder.frames().empty())
+      std::fprintf(stderr, "overtake fom: a new run: removing the checkpoints of an earlier one in %s (--resume continues it)\n",
+                   folder.directory().c_str());
+    folder.remove();
+  }
+  if (write_fields) std::filesystem::create_directories(folder.directory());
+  Series series;
+  for (std::size_t r = 0; r < rows.size(); r += n_columns) {
+    series.t.push_back(rows[r]);
+    series.cd.push_back(rows[r + 4]);
+    series.cl.push_back(rows[r + 5]);
+  }
+
+  const base::InterruptGuard interrupt;
+  const long n_steps = std::lround(sc.time.duration / sc.time.step);
+  base::ProgressBar bar("fom " + sc.name, n_steps, control.progress);
+  const auto t0 = std::chrono::steady_clock::now();
+  long last_checkpoint = first_step;
+  auto save_checkpoint = [&](long step) {
+    SingleBodyCheckpoint ck;
+    ck.step = step;
+    ck.flow = s.checkpoint();
+    ck.rows = rows;
+    ck.wall_seconds = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::filesystem::create_directories(folder.directory());
+    write_single_body_checkpoint(folder.checkpoint_path(step), ck, sc.effective_yaml, s.grid().describe(), columns);
+    folder.prune();
+    last_checkpoint = step;
+  };
+  double courant = 0.0;
+  for (long k = first_step; k < n_steps; ++k) {
+    if (interrupt.requested() || (control.stop_after_steps > 0 && k >= control.stop_after_steps)) {
+      if (k > last_checkpoint) save_checkpoint(k);
+      summary.interrupted = true;
+      summary.message = "interrupted at t = " + std::to_string(s.time()) + " s (step " + std::to_string(k) +
+                        "); checkpoint written, `overtake fom --resume` continues the run";
+      break;
+    }
+    if (b.motion == base::BodyMotion::constant_velocity) {
+      state.position += state.velocity * sc.time.step;
+    } else if (b.motion == base::BodyMotion::oscillation) {
+      const double w = 2.0 * std::numbers::pi * b.oscillation_frequency, t1 = s.time() + sc.time.step;
+      state.position = Eigen::Vector2d(0.0, b.oscillation_amplitude * std::sin(w * t1));
+      state.velocity = Eigen::Vector2d(0.0, b.oscillation_amplitude * w * std::cos(w * t1));
+      state.acceleration = Eigen::Vector2d(0.0, -b.oscillation_amplitude * w * w * std::sin(w * t1));
+    }
+    s.set_body_state(0, state);
+    try {
+      courant = s.step().max_courant;
+    } catch (const DivergenceError& e) {
+      summary.diverged = true;
+      summary.message = std::string(e.what()) + (last_checkpoint > 0 ? "; the last good checkpoint (step " + std::to_string(last_checkpoint) +
+                                                                         ") is kept in " + folder.directory().string()
+                                                                   : std::string());
+      break;
+    }
+    const BodyLoads& l = s.loads(0);
+    const double cd = l.force.dot(drag_dir) / qa, cl = l.force.dot(lift_dir) / qa;
+    const double cm = l.moment / (qa * b.reference_length);
+    const double row[13] = {s.time(), l.force.x(), l.force.y(), l.moment, cd, cl, cm, state.position.x(), state.position.y(),
+                            l.force_z, l.moment_xy.x(), l.moment_xy.y(), l.force_z / qa};
+    rows.insert(rows.end(), row, row + n_columns);
+    series.t.push_back(s.time());
+    series.cd.push_back(cd);
+    series.cl.push_back(cl);
+    if (write_fields && (k + 1) % sc.output.field_every_steps == 0) write_field_frame(folder.frame_path(k + 1), s, sc.effective_yaml);
+    bar.update(k + 1, {{"t", s.time(), "s"}, {"Co", courant, ""}, {"Cd", cd, ""}, {"Cl", cl, ""}});
+    if ((k + 1) % sc.output.checkpoint_every_steps == 0 && k + 1 < n_steps) save_checkpoint(k + 1);
+  }
+  summary.wall_seconds = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  summary.steps = s.steps();
+  bar.finish();
+  summarize(series, b.reference_length, U, summary);
+
   base::h5::File forces = base::h5::File::create(summary.forces_file, {"overtake.cfd.forces", 1, sc.effective_yaml});
   forces.set_attribute("grid", s.grid().describe());
   forces.set_attribute("reference_length", b.reference_length);
   forces.set_attribute("reference_area", b.reference_area);
   forces.set_attribute("dynamic_pressure", q);
   forces.set_attribute("relative_speed", U);
-  std::unique_ptr<base::h5::File> fields;
-  std::vector<std::pair<std::string, double>> frames;
-  if (sc.output.field_every_steps > 0) {
-    fields = std::make_unique<base::h5::File>(base::h5::File::create(out / "fields.h5", {"overtake.cfd.fields", 1, sc.effective_yaml}));
-    base::h5::Group g = fields->create_group("grid");
-    g.write("x", std::span<const double>(s.grid().x.faces()), "m");
-    g.write("y", std::span<const double>(s.grid().y.faces()), "m");
-    const std::vector<double> z = three_d ? s.grid().z.faces() : std::vector<double>{-0.5, 0.5};
-    g.write("z", std::span<const double>(z), "m");
-    fields->create_group("fields");
-  }
-
-  const base::InterruptGuard interrupt;
-  const long n_steps = std::lround(sc.time.duration / sc.time.step);
-  base::ProgressBar bar("fom " + sc.name, n_steps, control.progress);
-  Series series;
   {
-    // Grid axes about the body origin; 2D per metre of depth. 3D adds the vertical force, the
-    // moments about x and y and the vertical force coefficient (on the same q A).
-    std::vector<std::string> columns{"t", "Fx", "Fy", "Mz", "Cd", "Cl", "Cm", "x", "y"};
-    std::vector<std::string> units{"s", "N/m", "N/m", "N", "1", "1", "1", "m", "m"};
-    if (three_d) {
-      units = {"s", "N", "N", "N m", "1", "1", "1", "m", "m"};
-      columns.insert(columns.end(), {"Fz", "Mx", "My", "Cz"});
-      units.insert(units.end(), {"N", "N m", "N m", "1"});
-    }
     base::h5::TimeSeries ts = forces.create_time_series("forces", columns, units);
-    const auto t0 = std::chrono::steady_clock::now();
-    double courant = 0.0;
-    for (long k = 0; k < n_steps; ++k) {
-      if (interrupt.requested()) {
-        summary.interrupted = true;
-        summary.message = "interrupted at t = " + std::to_string(s.time()) + " s";
-        break;
-      }
-      if (b.motion == base::BodyMotion::constant_velocity) {
-        state.position += state.velocity * sc.time.step;
-      } else if (b.motion == base::BodyMotion::oscillation) {
-        const double w = 2.0 * std::numbers::pi * b.oscillation_frequency, t1 = s.time() + sc.time.step;
-        state.position = Eigen::Vector2d(0.0, b.oscillation_amplitude * std::sin(w * t1));
-        state.velocity = Eigen::Vector2d(0.0, b.oscillation_amplitude * w * std::cos(w * t1));
-        state.acceleration = Eigen::Vector2d(0.0, -b.oscillation_amplitude * w * w * std::sin(w * t1));
-      }
-      s.set_body_state(0, state);
-      try {
-        courant = s.step().max_courant;
-      } catch (const DivergenceError& e) {
-        summary.diverged = true;
-        summary.message = e.what();
-        break;
-      }
-      const BodyLoads& l = s.loads(0);
-      const double cd = l.force.dot(drag_dir) / qa, cl = l.force.dot(lift_dir) / qa;
-      const double cm = l.moment / (qa * b.reference_length);
-      const double row[13] = {s.time(), l.force.x(), l.force.y(), l.moment, cd, cl, cm, state.position.x(), state.position.y(),
-                              l.force_z, l.moment_xy.x(), l.moment_xy.y(), l.force_z / qa};
-      ts.append(std::span<const double>(row, three_d ? 13 : 9));
-      series.t.push_back(s.time());
-      series.cd.push_back(cd);
-      series.cl.push_back(cl);
-      if (fields && (k + 1) % sc.output.field_every_steps == 0) {
-        std::vector<double> uc, vc, pc, solid, kc, ec, nc;
-        s.cell_fields(uc, vc, pc, solid);
-        s.turbulence_fields(kc, ec, nc);
-        char name[32];
-        std::snprintf(name, sizeof name, "%08ld", k + 1);
-        base::h5::Group fg = fields->group("fields").create_group(name);
-        fg.set_attribute("time", s.time());
-        for (auto [field, unit, data] : {std::tuple{"u", "m/s", &uc}, std::tuple{"v", "m/s", &vc}, std::tuple{"p", "Pa", &pc},
-                                         std::tuple{"solid", "1", &solid}, std::tuple{"k", "m^2/s^2", &kc},
-                                         std::tuple{"epsilon", "m^2/s^3", &ec}, std::tuple{"nu_t", "m^2/s", &nc}})
-          fg.write(field, std::span<const double>(*data), unit);
-        frames.emplace_back(name, s.time());
-      }
-      bar.update(k + 1, {{"t", s.time(), "s"}, {"Co", courant, ""}, {"Cd", cd, ""}, {"Cl", cl, ""}});
-    }
-    summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    summary.steps = s.steps();
+    for (std::size_t r = 0; r < rows.size(); r += n_columns) ts.append(std::span<const double>(rows.data() + r, n_columns));
     ts.flush();
   }
-  bar.finish();
-  summarize(series, b.reference_length, U, summary);
   forces.set_attribute("status", summary.diverged ? "diverged" : summary.interrupted ? "interrupted" : "complete");
   forces.set_attribute("mean_drag_coefficient", summary.mean_drag);
   forces.set_attribute("rms_lift_coefficient", summary.rms_lift);
@@ -303,11 +425,14 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
   forces.set_attribute("wall_seconds", summary.wall_seconds);
   forces.set_attribute("pressure_factorization_seconds", s.factorization_seconds());
   forces.set_attribute("pressure_solve_seconds", s.pressure_solve_seconds());
+  if (summary.resumed_from > 0) forces.set_attribute("resumed_from_step", static_cast<std::int64_t>(summary.resumed_from));
   forces.commit();
-  if (fields) {
-    fields->commit();
+  if (write_fields) {
+    const std::vector<std::pair<std::string, double>> frames = gather_field_frames(out / "fields.h5", folder, s.grid(), sc.effective_yaml);
     write_xdmf(out / "fields.xmf", "fields.h5", s.grid(), frames);
   }
+  // A complete run needs its checkpoints no more; an interrupted or diverged one keeps them.
+  if (!summary.diverged && !summary.interrupted) folder.remove();
   if (sc.output.plots && !series.t.empty()) {
     base::Figure fig;
     fig.title = sc.name + " (" + s.grid().describe() + ")";

@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "overtake/base/checkpoint_folder.hpp"
 #include "overtake/base/snapshots.hpp"
 #include "overtake/cfd/flow_solver.hpp"
 
@@ -60,28 +61,7 @@ void write_checkpoint(const std::filesystem::path& path, const CoupledCheckpoint
 CoupledCheckpoint read_checkpoint(const std::filesystem::path& path, const std::string& configuration,
                                   const std::string& grid_description);
 
-/// The checkpoint folder of one run.
-class CheckpointFolder {
- public:
-  CheckpointFolder(std::filesystem::path directory, int keep);
-  const std::filesystem::path& directory() const { return directory_; }
-  std::filesystem::path checkpoint_path(long step) const;
-  std::filesystem::path segment_path(long first_step) const;
-  /// (step, path), ascending.
-  std::vector<std::pair<long, std::filesystem::path>> checkpoints() const;
-  /// (first step, path), ascending.
-  std::vector<std::pair<long, std::filesystem::path>> segments() const;
-  std::optional<std::filesystem::path> latest() const;
-  /// Removes all but the last `keep` checkpoints.
-  void prune() const;
-  /// Resuming from `step`: removes the segments and checkpoints after it and leftover temporaries.
-  void discard_after(long step) const;
-  void remove() const;
-
- private:
-  std::filesystem::path directory_;
-  int keep_ = 3;
-};
+using base::CheckpointFolder;
 
 /// The run's dataset as segments (see the top of this file).
 class SegmentedDataset {

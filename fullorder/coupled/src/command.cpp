@@ -5,6 +5,7 @@
 #include <vector>
 #include <memory>
 
+#include "overtake/base/hdf5.hpp"
 #include "overtake/base/snapshots.hpp"
 #include "overtake/cfd/single_body.hpp"
 #include "overtake/coupled/campaign.hpp"
@@ -27,6 +28,16 @@ void print_comparison(const std::filesystem::path& dataset, const std::filesyste
     std::printf("  %-8s drag %6.2f %%  side force %6.2f %%  yaw moment %6.2f %%\n", d.car.c_str(), 100 * d.rms[0], 100 * d.rms[1], 100 * d.rms[2]);
 }
 
+// Whether `forces` is a single-body run's committed forces file with status complete.
+bool single_body_complete(const std::filesystem::path& forces) {
+  if (!std::filesystem::exists(forces)) return false;
+  try {
+    return base::h5::File::open(forces, "overtake.cfd.forces", 1).attribute_string("status") == "complete";
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 }  // namespace
 
 base::Command add_fom_command(CLI::App& parent) {
@@ -43,7 +54,8 @@ base::Command add_fom_command(CLI::App& parent) {
   cmd->add_flag("--resume", *resume,
                 "Continue from the last checkpoint in <output>/<scenario>.checkpoints (docs/snapshot-schema.md); "
                 "without one, start from the beginning");
-  // Testing (hidden): stop as if interrupted after N exchange steps, writing a checkpoint.
+  // Testing (hidden): stop as if interrupted after N exchange steps (flow steps of a single-body
+  // run), writing a checkpoint.
   cmd->add_option("--stop-after-steps", *stop_after, "")->check(CLI::NonNegativeNumber)->group("");
   cmd->add_option("--threads", *threads,
                   "OpenMP threads (0: all cores). Default 1: with the other cores busy, OpenMP's spinning threads made a run "
@@ -65,8 +77,6 @@ base::Command add_fom_command(CLI::App& parent) {
             const base::Scenario sc = base::load_scenario(*file, base::to_overrides(*common));
             if (sc.kind == base::ScenarioKind::vehicle_only)
               throw base::InputError(*file, "kind", "overtake fom runs 'overtaking' or 'single_body' scenarios; use overtake vehicle");
-            if (*resume && sc.kind != base::ScenarioKind::overtaking)
-              throw base::InputError(*file, "kind", "--resume continues overtaking runs; a single-body run has no checkpoints");
             if (sc.kind == base::ScenarioKind::overtaking) {
               const std::filesystem::path dataset = sc.output.directory / (sc.name + ".h5");
               const std::filesystem::path checkpoints = sc.output.directory / (sc.name + ".checkpoints");
@@ -120,7 +130,20 @@ base::Command add_fom_command(CLI::App& parent) {
               if (!compare->empty()) print_comparison(r.dataset, *compare, *window);
               return 0;
             }
-            const cfd::SingleBodySummary r = cfd::run_single_body(sc, {*progress, *threads});
+            const std::filesystem::path checkpoints = sc.output.directory / (sc.name + ".checkpoints");
+            if (*resume && !std::filesystem::exists(checkpoints) && single_body_complete(sc.output.directory / "forces.h5")) {
+              std::printf("%s: nothing to resume, the run is complete\nforces: %s\n", sc.name.c_str(),
+                          (sc.output.directory / "forces.h5").c_str());
+              return 0;
+            }
+            cfd::SingleBodyControl control{*progress, *threads};
+            control.resume = *resume;
+            control.stop_after_steps = *stop_after;
+            const cfd::SingleBodySummary r = cfd::run_single_body(sc, control);
+            if (*resume && r.resumed_from == 0)
+              std::printf("%s: no checkpoint in %s: started from the beginning\n", sc.name.c_str(), checkpoints.c_str());
+            else if (r.resumed_from > 0)
+              std::printf("%s: resumed from the checkpoint at step %ld\n", sc.name.c_str(), r.resumed_from);
             std::printf("%s: %ld steps on %zu cells in %.1f s\n", sc.name.c_str(), r.steps, r.cells, r.wall_seconds);
             std::printf("mean Cd %.4f  rms Cl %.4f  Strouhal %.4f  drag high-pass rms %.3g %% of mean (moving average over %.3g s removed)\n",
                         r.mean_drag, r.rms_lift, r.strouhal, 100.0 * r.drag_highpass_rms, r.highpass_window);

@@ -3,7 +3,14 @@
 // Writes into the scenario's output folder:
 //   forces.h5   time series t, Fx, Fy, Mz, Cd, Cl, Cm, x, y (schema overtake.cfd.forces v1)
 //   forces.png  drag and lift coefficients against time
-//   fields.h5 + fields.xmf   u, v, p, solid fraction every output.field_every_steps (ParaView)
+//   fields.h5 + fields.xmf   u, v, p, solid fraction, k, epsilon, nu_t every
+//                            output.field_every_steps (ParaView), gathered when the run ends
+//   <name>.checkpoints/      checkpoint-<step>.h5 every output.checkpoint_every_steps and at an
+//                            interrupt (the last output.keep_checkpoints kept), and the field
+//                            frames written so far (frame-<step>.h5); removed when the run is
+//                            complete, kept when it was interrupted or diverged, so that
+//                            `overtake fom --resume` continues it. A resumed run gives the same
+//                            forces, bit for bit, as one that was not stopped.
 // Coefficients use the relative stream: q = rho |U_stream - V_body|^2 / 2, drag along the
 // relative flow, lift 90 degrees counter-clockwise from it, moment about the body origin
 // (positive counter-clockwise), per metre of depth.
@@ -20,6 +27,8 @@ namespace overtake::cfd {
 struct SingleBodyControl {
   base::ProgressStyle progress = base::ProgressStyle::bar;
   int threads = 0;
+  bool resume = false;         ///< continue from the last checkpoint, if there is one
+  long stop_after_steps = 0;   ///< testing: stop as if interrupted after this many steps (0: never)
 };
 
 struct SingleBodySummary {
@@ -32,6 +41,7 @@ struct SingleBodySummary {
   double drag_highpass_rms = 0.0;
   double highpass_window = 0.0;    ///< [s]; 0 when neither shedding nor a speed defines one
   long steps = 0;
+  long resumed_from = 0;       ///< the checkpoint's step when resumed, else 0
   std::size_t cells = 0;
   double wall_seconds = 0.0;
   bool diverged = false;
