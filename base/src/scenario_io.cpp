@@ -222,8 +222,16 @@ void read_single_body(Section& root, SingleBodyOptions& sb) {
     if (sb.motion == BodyMotion::constant_velocity) {
       m->required("velocity", sb.velocity, 2, Range::closed(-1.0e3, 1.0e3));
     } else if (sb.motion == BodyMotion::oscillation) {
-      m->required("amplitude", sb.oscillation_amplitude, Range{0.0, 1.0e3, false, true});
+      m->optional("amplitude", sb.oscillation_amplitude, Range::closed(0.0, 1.0e3));
+      m->optional("heave_amplitude", sb.heave_amplitude, Range::closed(0.0, 1.0e3));
+      read_degrees(*m, "roll_amplitude_deg", sb.roll_amplitude_rad, Range::closed(0.0, 45.0), false);
+      read_degrees(*m, "pitch_amplitude_deg", sb.pitch_amplitude_rad, Range::closed(0.0, 45.0), false);
+      read_degrees(*m, "yaw_amplitude_deg", sb.yaw_amplitude_rad, Range::closed(0.0, 45.0), false);
       m->required("frequency", sb.oscillation_frequency, Range{0.0, 1.0e3, false, true});
+      if (sb.oscillation_amplitude == 0.0 && sb.heave_amplitude == 0.0 && sb.roll_amplitude_rad == 0.0 && sb.pitch_amplitude_rad == 0.0 &&
+          sb.yaw_amplitude_rad == 0.0)
+        m->fail("amplitude", "an oscillation needs a non-zero amplitude: amplitude (sway) or heave_amplitude [m], or "
+                             "roll_amplitude_deg, pitch_amplitude_deg or yaw_amplitude_deg");
     }
     m->finish();
   }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "overtake/base/error.hpp"
 #include "overtake/base/hdf5.hpp"
@@ -211,4 +212,42 @@ TEST(SingleBody, AResumedRunEqualsAnUninterruptedOneBitForBit) {
   for (const std::string& frame : frames)
     for (const char* name : {"u", "v", "p", "nu_t"})
       EXPECT_EQ(ga.group("fields").group(frame).read_doubles(name), gb.group("fields").group(frame).read_doubles(name)) << frame << " " << name;
+}
+
+// A 3D body on a prescribed heave, roll and pitch oscillation through the scenario layer: the grid
+// covers the swept volume, the motion reaches the forces (the vertical force of the heaving
+// sphere follows its acceleration, a fixed sphere's stays near zero), and heave, roll or pitch in
+// a 2D run, or an oscillation without an amplitude, are clear errors naming the key.
+TEST(SingleBody, AThreeDimensionalBodyHeavesRollsAndPitchesThroughTheScenario) {
+  const fs::path sphere = fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/sphere_re100.yaml";
+  auto run = [&](const std::string& name, const YAML::Node& motion) {
+    std::vector<base::Override> o{{"cfd.grid", YAML::Node("coarse"), "test"},
+                                  {"time.duration", YAML::Node(0.16), "test"},
+                                  {"output.plots", YAML::Node(false), "test"},
+                                  {"output.directory", YAML::Node(scratch(name).string()), "test"}};
+    if (motion) o.push_back({"motion", motion, "test"});
+    cfd::run_single_body(base::load_scenario(sphere, o), {base::ProgressStyle::none, 1});
+    return base::h5::File::open(scratch(name) / "forces.h5", "overtake.cfd.forces", 1).read_matrix("forces");
+  };
+  const Eigen::MatrixXd still = run("sphere_still", YAML::Node());
+  const Eigen::MatrixXd moving = run("sphere_heave", YAML::Load("{type: oscillation, frequency: 2.0, heave_amplitude: 0.1, roll_amplitude_deg: 5, pitch_amplitude_deg: 5}"));
+  ASSERT_EQ(moving.rows(), 8);
+  // The heave acceleration -A w^2 sin(w t) is largest (downward) at t = 0.125 s; the added mass
+  // pushes back up: F_z at step 6 (t = 0.12 s) is well above the fixed sphere's.
+  const double m_added = 0.5 * std::numbers::pi / 6.0, a = 0.1 * std::pow(4.0 * std::numbers::pi, 2);
+  std::printf("heaving sphere: Fz at t = %.3f s: %.4f N (fixed sphere %.4f N; added mass alone %.4f N)\n", moving(5, 0), moving(5, 9),
+              still(5, 9), m_added * a);
+  EXPECT_GT(moving(5, 9) - still(5, 9), 0.5 * m_added * a);
+  EXPECT_LT(std::fabs(still(5, 9)), 0.05 * m_added * a);
+
+  auto refused = [&](const std::string& file, const std::vector<base::Override>& o, const std::string& key) {
+    try {
+      cfd::run_single_body(base::load_scenario(file, o), {base::ProgressStyle::none, 1});
+      ADD_FAILURE() << key;
+    } catch (const base::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  refused(kScenario.string(), {{"motion", YAML::Load("{type: oscillation, frequency: 1.0, heave_amplitude: 0.1}"), "test"}}, "motion.heave_amplitude");
+  refused(kScenario.string(), {{"motion", YAML::Load("{type: oscillation, frequency: 1.0}"), "test"}}, "amplitude");
 }

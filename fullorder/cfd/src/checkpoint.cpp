@@ -18,15 +18,20 @@ namespace overtake::cfd {
 
 namespace {
 
-constexpr std::size_t kBodyStateSize = 9;  // position (2), yaw, velocity (2), yaw rate, acceleration (2), yaw acceleration
+// position (2), yaw, velocity (2), yaw rate, acceleration (2), yaw acceleration; 3D bodies add
+// heave, roll, pitch, heave rate, heave acceleration, angular velocity (x, y), angular acceleration (x, y)
+constexpr std::size_t kBodyStateSize = 9, kBodyState3dSize = 18;
 constexpr std::size_t kFaceSize = 7;       // index, alpha, body velocity, volume, r (2), acceleration
 
-void put(std::vector<double>& out, const BodyState& b) {
+void put(std::vector<double>& out, const BodyState& b, bool three_d) {
   out.insert(out.end(), {b.position.x(), b.position.y(), b.yaw, b.velocity.x(), b.velocity.y(), b.yaw_rate, b.acceleration.x(),
                          b.acceleration.y(), b.yaw_acceleration});
+  if (three_d)
+    out.insert(out.end(), {b.heave, b.roll, b.pitch, b.heave_rate, b.heave_acceleration, b.angular_velocity_xy.x(), b.angular_velocity_xy.y(),
+                           b.angular_acceleration_xy.x(), b.angular_acceleration_xy.y()});
 }
 
-BodyState get_body(const double* v) {
+BodyState get_body(const double* v, bool three_d) {
   BodyState b;
   b.position = Eigen::Vector2d(v[0], v[1]);
   b.yaw = v[2];
@@ -34,6 +39,15 @@ BodyState get_body(const double* v) {
   b.yaw_rate = v[5];
   b.acceleration = Eigen::Vector2d(v[6], v[7]);
   b.yaw_acceleration = v[8];
+  if (three_d) {
+    b.heave = v[9];
+    b.roll = v[10];
+    b.pitch = v[11];
+    b.heave_rate = v[12];
+    b.heave_acceleration = v[13];
+    b.angular_velocity_xy = Eigen::Vector2d(v[14], v[15]);
+    b.angular_acceleration_xy = Eigen::Vector2d(v[16], v[17]);
+  }
   return b;
 }
 
@@ -107,14 +121,17 @@ FlowCheckpoint FlowSolver::checkpoint() const {
     c.arrays.emplace_back("wall/distance", s.wall_distance);
     c.arrays.emplace_back("wall/velocity", flatten(s.wall_velocity));
     c.arrays.emplace_back("wall/normal", flatten(s.wall_normal));
-    if (s.three_d) c.arrays.emplace_back("wall/normal_z", s.wall_normal_z);
+    if (s.three_d) {
+      c.arrays.emplace_back("wall/normal_z", s.wall_normal_z);
+      c.arrays.emplace_back("wall/velocity_z", s.wall_velocity_z);
+    }
   }
   for (std::size_t k = 0; k < s.bodies.size(); ++k) {
     const Body& b = s.bodies[k];
     const std::string prefix = "body" + std::to_string(k) + "/";
     std::vector<double> state, placed{b.placed ? 1.0 : 0.0};
-    put(state, b.state);
-    put(placed, b.placed_state);
+    put(state, b.state, s.three_d);
+    put(placed, b.placed_state, s.three_d);
     c.arrays.emplace_back(prefix + "state", state);
     c.arrays.emplace_back(prefix + "placed", placed);
     std::vector<double> loads{b.loads.force.x(), b.loads.force.y(), b.loads.moment};
@@ -154,14 +171,18 @@ void FlowSolver::restore(const FlowCheckpoint& c) {
     need("wall/distance", cells, true);
     need("wall/velocity", 2 * cells, true);
     need("wall/normal", 2 * cells, true);
-    if (s.three_d) need("wall/normal_z", cells, true);
+    if (s.three_d) {
+      need("wall/normal_z", cells, true);
+      need("wall/velocity_z", cells, true);
+    }
   }
   if (c.find("body" + std::to_string(s.bodies.size()) + "/state"))
     throw std::invalid_argument("flow checkpoint: has more bodies than the " + std::to_string(s.bodies.size()) + " of this solver");
   for (std::size_t k = 0; k < s.bodies.size(); ++k) {
     const std::string prefix = "body" + std::to_string(k) + "/";
-    need(prefix + "state", kBodyStateSize, true);
-    need(prefix + "placed", 1 + kBodyStateSize, true);
+    const std::size_t state_size = s.three_d ? kBodyState3dSize : kBodyStateSize;
+    need(prefix + "state", state_size, true);
+    need(prefix + "placed", 1 + state_size, true);
     need(prefix + "loads", s.three_d ? 6 : 3, true);
     const std::size_t face_size = s.three_d ? kFaceSize + 1 : kFaceSize;
     need(prefix + "u_faces", face_size, false);
@@ -175,20 +196,24 @@ void FlowSolver::restore(const FlowCheckpoint& c) {
     s.wall_distance = *c.find("wall/distance");
     s.wall_velocity = unflatten(*c.find("wall/velocity"));
     s.wall_normal = unflatten(*c.find("wall/normal"));
-    if (s.three_d) s.wall_normal_z = *c.find("wall/normal_z");
+    if (s.three_d) {
+      s.wall_normal_z = *c.find("wall/normal_z");
+      s.wall_velocity_z = *c.find("wall/velocity_z");
+    }
   } else {
     s.wall_distance.clear();
     s.wall_velocity.clear();
     s.wall_normal.clear();
     s.wall_normal_z.clear();
+    s.wall_velocity_z.clear();
   }
   for (std::size_t k = 0; k < s.bodies.size(); ++k) {
     Body& b = s.bodies[k];
     const std::string prefix = "body" + std::to_string(k) + "/";
-    b.state = get_body(c.find(prefix + "state")->data());
+    b.state = get_body(c.find(prefix + "state")->data(), s.three_d);
     const std::vector<double>& placed = *c.find(prefix + "placed");
     b.placed = placed[0] != 0.0;
-    b.placed_state = get_body(placed.data() + 1);
+    b.placed_state = get_body(placed.data() + 1, s.three_d);
     const std::vector<double>& loads = *c.find(prefix + "loads");
     b.loads.force = Eigen::Vector2d(loads[0], loads[1]);
     b.loads.moment = loads[2];

@@ -117,7 +117,12 @@ std::size_t FlowSolver::add_body(const Surface& surface, const BodyState& state)
   return s.bodies.size() - 1;
 }
 
-void FlowSolver::set_body_state(std::size_t body, const BodyState& state) { s_->bodies.at(body).state = state; }
+void FlowSolver::set_body_state(std::size_t body, const BodyState& state) {
+  if (!s_->three_d && (state.heave != 0.0 || state.roll != 0.0 || state.pitch != 0.0 || state.heave_rate != 0.0 ||
+                       state.angular_velocity_xy != Eigen::Vector2d::Zero()))
+    throw std::invalid_argument("a body on a 2D grid moves in its plane only: heave, roll and pitch need a 3D grid");
+  s_->bodies.at(body).state = state;
+}
 const BodyState& FlowSolver::body_state(std::size_t body) const { return s_->bodies.at(body).state; }
 std::size_t FlowSolver::bodies() const { return s_->bodies.size(); }
 const BodyLoads& FlowSolver::loads(std::size_t body) const { return s_->bodies.at(body).loads; }
@@ -281,11 +286,11 @@ void FlowSolver::cell_fields(std::vector<double>& uc, std::vector<double>& vc, s
   for (const Body& b : s.bodies) {
     const double c = std::cos(b.state.yaw), sn = std::sin(b.state.yaw);
     if (b.surface_body) {
+      const RigidMotion m(b.state);
       for (int k = 0; k < s.nz; ++k)
         for (int j = 0; j < s.ny; ++j)
           for (int i = 0; i < s.nx; ++i) {
-            const Eigen::Vector2d r = Eigen::Vector2d(s.ax.centre(i), s.ay.centre(j)) - b.state.position;
-            const Eigen::Vector3d local(c * r.x() + sn * r.y(), -sn * r.x() + c * r.y(), s.az.centre(k));
+            const Eigen::Vector3d local = m.to_body(Eigen::Vector3d(s.ax.centre(i), s.ay.centre(j), s.az.centre(k)) - m.origin);
             const double delta = std::cbrt(s.ax.size(i) * s.ay.size(j) * s.az.size(k));
             const double alpha = std::clamp(0.5 - b.signed_distance_3d(local, 0.5 * delta) / delta, 0.0, 1.0);
             auto& a = solid[static_cast<std::size_t>(s.cell(i, j, k))];

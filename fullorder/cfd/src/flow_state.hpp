@@ -4,6 +4,7 @@
 #include <cholmod.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -85,6 +86,25 @@ struct PlacedMarker {
   std::uint32_t u_begin = 0, u_end = 0, v_begin = 0, v_end = 0;
 };
 
+/// A body's rigid motion at one instant (BodyState) in grid axes: where a point sits in the body
+/// frame, and the body's velocity and acceleration there. r is from the body origin, grid axes.
+struct RigidMotion {
+  explicit RigidMotion(const BodyState& s);  // immersed_surface.cpp
+  Eigen::Matrix3d rotation;  ///< body to grid axes
+  Eigen::Vector3d origin, velocity, acceleration, omega, alpha;
+  bool tilted = false;       ///< rolled or pitched
+  Eigen::Vector3d to_body(const Eigen::Vector3d& r) const { return rotation.transpose() * r; }
+  Eigen::Vector3d to_grid(const Eigen::Vector3d& v) const { return rotation * v; }
+  Eigen::Vector3d velocity_at(const Eigen::Vector3d& r) const { return velocity + omega.cross(r); }
+  Eigen::Vector3d acceleration_at(const Eigen::Vector3d& r) const { return acceleration + alpha.cross(r) + omega.cross(omega.cross(r)); }
+};
+
+/// Where a 3D body can reach at a pose: its largest distance from the vertical through its
+/// origin, and its lowest and highest z.
+struct BodyReach {
+  double horizontal = 0.0, z_low = 0.0, z_high = 0.0;
+};
+
 /// A body: outline, state, signed-distance raster in its own frame, forced faces.
 struct Body {
   Outline outline;
@@ -111,7 +131,14 @@ struct Body {
   int raster_nz = 1;
   Eigen::Vector3d box_lower = Eigen::Vector3d::Zero(), box_upper = Eigen::Vector3d::Zero();
   double horizontal_radius = 0.0;
+  double radius = 0.0;  ///< the surface's largest distance from the body origin
   std::vector<ForcedFace> w_faces;
+  /// 3D bodies: the reach at the pose m: the box of the unturned body when it only yaws, the
+  /// sphere of `radius` about the origin when it rolls or pitches.
+  BodyReach reach(const RigidMotion& m) const {
+    if (m.tilted) return {radius, m.origin.z() - radius, m.origin.z() + radius};
+    return {horizontal_radius, m.origin.z() + box_lower.z(), m.origin.z() + box_upper.z()};
+  }
   bool placed = false;
   BodyState placed_state;
   BodyLoads loads;
@@ -200,7 +227,8 @@ struct FlowSolver::State {
   std::vector<double> wall_distance;   ///< per cell: distance to the nearest body surface (inf: none near)
   std::vector<Eigen::Vector2d> wall_velocity;  ///< per cell: that body's velocity there
   std::vector<Eigen::Vector2d> wall_normal;    ///< per cell: outward unit normal of that surface
-  std::vector<double> wall_normal_z;           ///< 3D: its z component (the ground's is 1; bodies do not heave, so their wall velocity has no z component)
+  std::vector<double> wall_normal_z;           ///< 3D: its z component (the ground's is 1)
+  std::vector<double> wall_velocity_z;         ///< 3D: the z component of wall_velocity (0 on the ground)
   std::vector<double> wall_nu_eff;     ///< per cell: wall-function viscosity (0: not a wall cell)
   std::vector<double> strain;          ///< per cell: strain rate S = sqrt(2 S_ij S_ij) [1/s]
   PaddedField scale_eps, diff_k, diff_e;

@@ -98,7 +98,9 @@ double smoothed_roma_kernel(double r) {
 
 bool same_pose(const BodyState& a, const BodyState& b) {
   return a.position == b.position && a.yaw == b.yaw && a.velocity == b.velocity && a.yaw_rate == b.yaw_rate &&
-         a.acceleration == b.acceleration && a.yaw_acceleration == b.yaw_acceleration;
+         a.acceleration == b.acceleration && a.yaw_acceleration == b.yaw_acceleration && a.heave == b.heave && a.roll == b.roll &&
+         a.pitch == b.pitch && a.heave_rate == b.heave_rate && a.heave_acceleration == b.heave_acceleration &&
+         a.angular_velocity_xy == b.angular_velocity_xy && a.angular_acceleration_xy == b.angular_acceleration_xy;
 }
 
 }  // namespace

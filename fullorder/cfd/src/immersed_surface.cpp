@@ -48,6 +48,40 @@ Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vecto
 
 }  // namespace
 
+Eigen::Matrix3d body_rotation(const BodyState& s) {
+  const double cy = std::cos(s.yaw), sy = std::sin(s.yaw), cp = std::cos(s.pitch), sp = std::sin(s.pitch);
+  const double cr = std::cos(s.roll), sr = std::sin(s.roll);
+  Eigen::Matrix3d rz, ry, rx;
+  rz << cy, -sy, 0, sy, cy, 0, 0, 0, 1;
+  ry << cp, 0, sp, 0, 1, 0, -sp, 0, cp;
+  rx << 1, 0, 0, 0, cr, -sr, 0, sr, cr;
+  return rz * ry * rx;
+}
+
+void set_euler_rates(BodyState& s, const Eigen::Vector3d& rates, const Eigen::Vector3d& accelerations) {
+  // omega = yaw' e_z + pitch' e_y' + roll' e_x'', with e_y' = Rz e_y and e_x'' = Rz Ry e_x; its
+  // derivative adds the turning of e_y' (by yaw' e_z) and of e_x'' (by yaw' e_z + pitch' e_y').
+  const double cy = std::cos(s.yaw), sy = std::sin(s.yaw), cp = std::cos(s.pitch), sp = std::sin(s.pitch);
+  const Eigen::Vector3d ez = Eigen::Vector3d::UnitZ(), ey(-sy, cy, 0.0), ex(cy * cp, sy * cp, -sp);
+  const Eigen::Vector3d turn_y = rates.z() * ez, turn_x = rates.z() * ez + rates.y() * ey;
+  const Eigen::Vector3d omega = rates.z() * ez + rates.y() * ey + rates.x() * ex;
+  const Eigen::Vector3d alpha = accelerations.z() * ez + accelerations.y() * ey + rates.y() * turn_y.cross(ey) + accelerations.x() * ex +
+                                rates.x() * turn_x.cross(ex);
+  s.angular_velocity_xy = omega.head<2>();
+  s.yaw_rate = omega.z();
+  s.angular_acceleration_xy = alpha.head<2>();
+  s.yaw_acceleration = alpha.z();
+}
+
+RigidMotion::RigidMotion(const BodyState& s)
+    : rotation(body_rotation(s)),
+      origin(s.position.x(), s.position.y(), s.heave),
+      velocity(s.velocity.x(), s.velocity.y(), s.heave_rate),
+      acceleration(s.acceleration.x(), s.acceleration.y(), s.heave_acceleration),
+      omega(s.angular_velocity_xy.x(), s.angular_velocity_xy.y(), s.yaw_rate),
+      alpha(s.angular_acceleration_xy.x(), s.angular_acceleration_xy.y(), s.yaw_acceleration),
+      tilted(s.roll != 0.0 || s.pitch != 0.0) {}
+
 void build_surface_raster(Body& b, const Surface& surface, double h, double band) {
   const auto& tris = surface.triangle_list();
   const double margin = band + 2.0 * h;
@@ -65,8 +99,12 @@ void build_surface_raster(Body& b, const Surface& surface, double h, double band
   const auto plane = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
   b.raster.assign(plane * static_cast<std::size_t>(nz), band);
   b.horizontal_radius = 0.0;
+  b.radius = 0.0;
   for (const auto& t : tris)
-    for (const auto& p : t) b.horizontal_radius = std::max(b.horizontal_radius, std::hypot(p.x(), p.y()));
+    for (const auto& p : t) {
+      b.horizontal_radius = std::max(b.horizontal_radius, std::hypot(p.x(), p.y()));
+      b.radius = std::max(b.radius, p.norm());
+    }
   auto lo_index = [&](double x, double x0) { return std::max(0, static_cast<int>(std::floor((x - x0) / h))); };
   // Unsigned distance within the band: plane by plane, so each thread writes its own planes.
 #pragma omp parallel for schedule(dynamic, 1)
@@ -159,30 +197,25 @@ void FlowSolver::State::place_surface_faces(Body& b) {
   b.u_faces.clear();
   b.v_faces.clear();
   b.w_faces.clear();
-  const BodyState& s = b.state;
-  const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
+  const RigidMotion m(b.state);
   // The index box of the surface's reach, grown by enough cells for the band.
   const int grow = static_cast<int>(std::ceil(0.5 * options.interface_width)) + 2;
-  const double reach = b.horizontal_radius;
-  const int i_lo = std::max(0, static_cast<int>(grid.x.locate(s.position.x() - reach)) - grow);
-  const int i_hi = std::min(nx - 1, static_cast<int>(grid.x.locate(s.position.x() + reach)) + grow);
-  const int j_lo = std::max(0, static_cast<int>(grid.y.locate(s.position.y() - reach)) - grow);
-  const int j_hi = std::min(ny - 1, static_cast<int>(grid.y.locate(s.position.y() + reach)) + grow);
-  const int k_lo = std::max(0, static_cast<int>(grid.z.locate(b.box_lower.z())) - grow);
-  const int k_hi = std::min(nz - 1, static_cast<int>(grid.z.locate(b.box_upper.z())) + grow);
+  const BodyReach reach = b.reach(m);
+  const int i_lo = std::max(0, static_cast<int>(grid.x.locate(m.origin.x() - reach.horizontal)) - grow);
+  const int i_hi = std::min(nx - 1, static_cast<int>(grid.x.locate(m.origin.x() + reach.horizontal)) + grow);
+  const int j_lo = std::max(0, static_cast<int>(grid.y.locate(m.origin.y() - reach.horizontal)) - grow);
+  const int j_hi = std::min(ny - 1, static_cast<int>(grid.y.locate(m.origin.y() + reach.horizontal)) + grow);
+  const int k_lo = std::max(0, static_cast<int>(grid.z.locate(reach.z_low)) - grow);
+  const int k_hi = std::min(nz - 1, static_cast<int>(grid.z.locate(reach.z_high)) + grow);
   auto add = [&](std::vector<ForcedFace>& list, const PaddedField& field, int i, int j, int k, const Eigen::Vector3d& x, double volume,
                  int component) {
-    const Eigen::Vector3d r(x.x() - s.position.x(), x.y() - s.position.y(), x.z());
-    const Eigen::Vector3d local(c * r.x() + sn * r.y(), -sn * r.x() + c * r.y(), r.z());
+    const Eigen::Vector3d r = x - m.origin;
     const double delta = std::cbrt(volume);
-    const double d = b.signed_distance_3d(local, 0.5 * options.interface_width * delta);
+    const double d = b.signed_distance_3d(m.to_body(r), 0.5 * options.interface_width * delta);
     const double alpha = solid_fraction(d, delta, options.interface_kernel, options.interface_width);
     if (alpha <= 0.0) return;
-    const double omega = s.yaw_rate, omega_dot = s.yaw_acceleration;
-    const Eigen::Vector3d vel(s.velocity.x() - omega * r.y(), s.velocity.y() + omega * r.x(), 0.0);
-    const Eigen::Vector3d acc(s.acceleration.x() - omega_dot * r.y() - omega * omega * r.x(),
-                              s.acceleration.y() + omega_dot * r.x() - omega * omega * r.y(), 0.0);
-    list.push_back(ForcedFace{field.index(i, j, k), alpha, vel[component], volume, Eigen::Vector2d(r.x(), r.y()), acc[component], r.z()});
+    list.push_back(ForcedFace{field.index(i, j, k), alpha, m.velocity_at(r)[component], volume, Eigen::Vector2d(r.x(), r.y()),
+                              m.acceleration_at(r)[component], r.z()});
   };
   for (int k = k_lo; k <= k_hi; ++k)
     for (int j = j_lo; j <= j_hi; ++j)

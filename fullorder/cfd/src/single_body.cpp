@@ -112,6 +112,28 @@ void write_xdmf(const std::filesystem::path& path, const std::string& h5_name, c
   std::filesystem::rename(tmp, path);
 }
 
+// The pose of an oscillating body at time t: sway, heave, roll, pitch and yaw about yaw_deg, all
+// as sin(2 pi f t), with their velocities and accelerations.
+BodyState oscillation_pose(const base::SingleBodyOptions& b, double t) {
+  const double w = 2.0 * std::numbers::pi * b.oscillation_frequency, sn = std::sin(w * t), cs = std::cos(w * t);
+  BodyState p;
+  p.position = Eigen::Vector2d(0.0, b.oscillation_amplitude * sn);
+  p.velocity = Eigen::Vector2d(0.0, b.oscillation_amplitude * w * cs);
+  p.acceleration = Eigen::Vector2d(0.0, -b.oscillation_amplitude * w * w * sn);
+  p.yaw = b.yaw_rad;
+  const Eigen::Vector3d turn(b.roll_amplitude_rad, b.pitch_amplitude_rad, b.yaw_amplitude_rad);
+  if (turn != Eigen::Vector3d::Zero() || b.heave_amplitude != 0.0) {
+    p.heave = b.heave_amplitude * sn;
+    p.heave_rate = b.heave_amplitude * w * cs;
+    p.heave_acceleration = -b.heave_amplitude * w * w * sn;
+    p.roll = turn.x() * sn;
+    p.pitch = turn.y() * sn;
+    p.yaw = b.yaw_rad + turn.z() * sn;
+    set_euler_rates(p, w * cs * turn, -w * w * sn * turn);
+  }
+  return p;
+}
+
 constexpr const char* kCheckpointSchema = "overtake.single_body_checkpoint";
 constexpr const char* kFrameSchema = "overtake.cfd.field_frame";
 const char* const kFieldNames[] = {"u", "v", "p", "solid", "k", "epsilon", "nu_t"};
@@ -216,6 +238,11 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
   const bool ground = three_d && sc.cfd.ground != base::Ground::none;
   if (!three_d && sc.cfd.ground != base::Ground::none)
     throw base::InputError(sc.source_file.string(), "cfd.ground", "a ground needs a 3D run (cfd.dimension: 3)");
+  const bool oscillates = b.motion == base::BodyMotion::oscillation;
+  if (!three_d && oscillates)
+    for (const auto& [key, value] : {std::pair{"motion.heave_amplitude", b.heave_amplitude}, std::pair{"motion.roll_amplitude_deg", b.roll_amplitude_rad},
+                                     std::pair{"motion.pitch_amplitude_deg", b.pitch_amplitude_rad}})
+      if (value != 0.0) throw base::InputError(sc.source_file.string(), key, "heave, roll and pitch need a 3D run (cfd.dimension: 3)");
   SingleBodySummary summary;
   std::optional<Outline> outline;
   std::optional<Surface> surface;
@@ -224,13 +251,30 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
     if (b.geometry_file.extension() != ".stl")
       throw base::InputError(sc.source_file.string(), "single_body.geometry", "a 3D run takes a closed surface (an .stl file), not " + b.geometry_file.string());
     surface = Surface::load_stl(b.geometry_file);
-    double reach = 0.0;
+    double reach = 0.0, z_lo = surface->lower().z(), z_hi = surface->upper().z();
     for (double x : {surface->lower().x(), surface->upper().x()})
       for (double y : {surface->lower().y(), surface->upper().y()}) reach = std::max(reach, std::hypot(x, y));
-    if (ground && surface->lower().z() < 0.0)
-      throw base::InputError(b.geometry_file.string(), "", "the surface reaches below the ground (z = " + std::to_string(surface->lower().z()) + " m)");
+    if (oscillates && (b.heave_amplitude != 0.0 || b.roll_amplitude_rad != 0.0 || b.pitch_amplitude_rad != 0.0)) {
+      // Where the vertices go over one period (64 phases) of the heave, roll and pitch.
+      z_lo = 1e300;
+      z_hi = -1e300;
+      for (int k = 0; k < 64; ++k) {
+        const BodyState pose = oscillation_pose(b, static_cast<double>(k) / (64.0 * b.oscillation_frequency));
+        const Eigen::Matrix3d turn = body_rotation(pose);
+        for (const auto& t : surface->triangle_list())
+          for (const Eigen::Vector3d& p : t) {
+            const Eigen::Vector3d q = turn * p;
+            z_lo = std::min(z_lo, q.z() + pose.heave);
+            z_hi = std::max(z_hi, q.z() + pose.heave);
+            reach = std::max(reach, std::hypot(q.x(), q.y()));
+          }
+      }
+    }
+    if (ground && z_lo < 0.0)
+      throw base::InputError(b.geometry_file.string(), "", "the surface reaches below the ground (z = " + std::to_string(z_lo) + " m" +
+                                                               (z_lo < surface->lower().z() ? " in its motion)" : ")"));
     const Eigen::Vector3d extent = surface->upper() - surface->lower();
-    grid = single_body_grid_3d(b, sc.cfd.grid, sc.time.duration, reach, surface->lower().z(), surface->upper().z(), ground, extent.minCoeff());
+    grid = single_body_grid_3d(b, sc.cfd.grid, sc.time.duration, reach, z_lo, z_hi, ground, extent.minCoeff());
   } else {
     outline = Outline::load(b.geometry_file);
     grid = single_body_grid(b, sc.cfd.grid, sc.time.duration);
@@ -371,11 +415,8 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
     }
     if (b.motion == base::BodyMotion::constant_velocity) {
       state.position += state.velocity * sc.time.step;
-    } else if (b.motion == base::BodyMotion::oscillation) {
-      const double w = 2.0 * std::numbers::pi * b.oscillation_frequency, t1 = s.time() + sc.time.step;
-      state.position = Eigen::Vector2d(0.0, b.oscillation_amplitude * std::sin(w * t1));
-      state.velocity = Eigen::Vector2d(0.0, b.oscillation_amplitude * w * std::cos(w * t1));
-      state.acceleration = Eigen::Vector2d(0.0, -b.oscillation_amplitude * w * w * std::sin(w * t1));
+    } else if (oscillates) {
+      state = oscillation_pose(b, s.time() + sc.time.step);
     }
     s.set_body_state(0, state);
     try {

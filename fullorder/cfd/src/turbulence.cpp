@@ -45,33 +45,39 @@ void FlowSolver::State::update_wall_cells() {
   wall_distance.assign(n, std::numeric_limits<double>::infinity());
   wall_velocity.assign(n, Eigen::Vector2d::Zero());
   wall_normal.assign(n, Eigen::Vector2d::Zero());
-  if (three_d) wall_normal_z.assign(n, 0.0);
+  if (three_d) {
+    wall_normal_z.assign(n, 0.0);
+    wall_velocity_z.assign(n, 0.0);
+  }
   for (const Body& b : bodies) {
     const BodyState& s = b.state;
     const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
     if (b.surface_body) {
       // 3D: the cells around the surface's reach; normal from the raster's central differences.
-      const double reach3 = b.horizontal_radius + 3.0 * std::max({grid.x.min_size(), grid.y.min_size(), grid.z.min_size()});
-      const auto i_lo = static_cast<int>(grid.x.locate(s.position.x() - reach3)), i_hi = static_cast<int>(grid.x.locate(s.position.x() + reach3));
-      const auto j_lo = static_cast<int>(grid.y.locate(s.position.y() - reach3)), j_hi = static_cast<int>(grid.y.locate(s.position.y() + reach3));
+      const RigidMotion m(s);
+      const BodyReach reach = b.reach(m);
+      const double reach3 = reach.horizontal + 3.0 * std::max({grid.x.min_size(), grid.y.min_size(), grid.z.min_size()});
+      const auto i_lo = static_cast<int>(grid.x.locate(m.origin.x() - reach3)), i_hi = static_cast<int>(grid.x.locate(m.origin.x() + reach3));
+      const auto j_lo = static_cast<int>(grid.y.locate(m.origin.y() - reach3)), j_hi = static_cast<int>(grid.y.locate(m.origin.y() + reach3));
       const double margin = 3.0 * grid.z.min_size();
-      const auto k_lo = static_cast<int>(grid.z.locate(b.box_lower.z() - margin)), k_hi = static_cast<int>(grid.z.locate(b.box_upper.z() + margin));
+      const auto k_lo = static_cast<int>(grid.z.locate(reach.z_low - margin)), k_hi = static_cast<int>(grid.z.locate(reach.z_high + margin));
       for (int k = k_lo; k <= k_hi; ++k)
         for (int j = j_lo; j <= j_hi; ++j)
           for (int i = i_lo; i <= i_hi; ++i) {
-            const Eigen::Vector2d r = Eigen::Vector2d(ax.centre(i), ay.centre(j)) - s.position;
-            const Eigen::Vector3d local(c * r.x() + sn * r.y(), -sn * r.x() + c * r.y(), az.centre(k));
+            const Eigen::Vector3d r = Eigen::Vector3d(ax.centre(i), ay.centre(j), az.centre(k)) - m.origin;
+            const Eigen::Vector3d local = m.to_body(r);
             const double layer = std::cbrt(ax.size(i) * ay.size(j) * az.size(k));
             const double d = b.signed_distance_3d(local, layer);
             const auto idx = static_cast<std::size_t>(cell(i, j, k));
             if (d >= wall_distance[idx]) continue;
             wall_distance[idx] = d;
-            wall_velocity[idx] = s.velocity + s.yaw_rate * Eigen::Vector2d(-r.y(), r.x());
+            const Eigen::Vector3d wall = m.velocity_at(r);
+            wall_velocity[idx] = wall.head<2>();
+            wall_velocity_z[idx] = wall.z();
             wall_normal[idx] = Eigen::Vector2d::Zero();
             wall_normal_z[idx] = 0.0;
             if (d >= layer) continue;
-            const Eigen::Vector3d g = b.distance_gradient_3d(local);
-            const Eigen::Vector3d gg(c * g.x() - sn * g.y(), sn * g.x() + c * g.y(), g.z());
+            const Eigen::Vector3d gg = m.to_grid(b.distance_gradient_3d(local));
             const double gn = gg.norm();
             if (gn <= 0.0) continue;
             wall_normal[idx] = Eigen::Vector2d(gg.x() / gn, gg.y() / gn);
@@ -121,6 +127,7 @@ void FlowSolver::State::update_wall_cells() {
           if (d >= std::cbrt(ax.size(i) * ay.size(j) * az.size(k)) || d >= wall_distance[idx]) continue;
           wall_distance[idx] = d;
           wall_velocity[idx] = options.wall_velocity;
+          wall_velocity_z[idx] = 0.0;
           wall_normal[idx] = Eigen::Vector2d::Zero();
           wall_normal_z[idx] = 1.0;
         }
@@ -316,7 +323,8 @@ void FlowSolver::State::turbulence_step() {
           // Scalable wall function.
           double ut = 0.0;
           if (three_d) {
-            const Eigen::Vector3d rel(uc(i, j, kz) - wall_velocity[idx].x(), vc(i, j, kz) - wall_velocity[idx].y(), wc(i, j, kz));
+            const Eigen::Vector3d rel(uc(i, j, kz) - wall_velocity[idx].x(), vc(i, j, kz) - wall_velocity[idx].y(),
+                                      wc(i, j, kz) - wall_velocity_z[idx]);
             const Eigen::Vector3d n(wall_normal[idx].x(), wall_normal[idx].y(), wall_normal_z[idx]);
             ut = (rel - rel.dot(n) * n).norm();
           } else {

@@ -169,8 +169,13 @@ struct SingleBodyOptions {
   double stream_direction_rad = 0.0;     ///< direction the stream flows toward, from +x [rad]
   BodyMotion motion = BodyMotion::fixed;
   std::vector<double> velocity{0.0, 0.0};   ///< constant_velocity: body velocity [m/s] (ground x, y)
-  double oscillation_amplitude = 0.0;    ///< oscillation: transverse amplitude [m]
+  /// oscillation: every amplitude below moves as sin(2 pi f t), in phase, about the body's rest pose
+  double oscillation_amplitude = 0.0;    ///< oscillation: transverse (sway, grid y) amplitude [m]
   double oscillation_frequency = 0.0;    ///< oscillation: [Hz]
+  double heave_amplitude = 0.0;          ///< oscillation, 3D only: vertical amplitude [m]
+  double roll_amplitude_rad = 0.0;       ///< oscillation, 3D only: [rad]
+  double pitch_amplitude_rad = 0.0;      ///< oscillation, 3D only: [rad]
+  double yaw_amplitude_rad = 0.0;        ///< oscillation: about yaw_deg [rad]
 };
 
 /// A vehicle under prescribed loads at its reference point (body axes, docs/conventions.md).

@@ -101,6 +101,14 @@ struct FlowOptions {
 };
 
 /// Rigid-body state of an immersed body in the grid frame (z up; yaw counter-clockwise).
+///
+/// 3D bodies also heave, roll and pitch (these members stay zero in 2D): the body frame's origin
+/// is at (position, heave) and its axes are rotated from the grid's by Rz(yaw) Ry(pitch) Rx(roll),
+/// the z-y'-x'' sequence of ISO 8855 (roll positive right side down, pitch positive nose down for a
+/// body whose x axis points forward). yaw_rate and yaw_acceleration are the z components of the
+/// body's angular velocity and acceleration in grid axes, angular_velocity_xy and
+/// angular_acceleration_xy their x and y components; for a body that only yaws, yaw_rate is the
+/// rate of the yaw angle. set_euler_rates() turns the Euler angles' rates into these.
 struct BodyState {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();      ///< body-frame origin [m]
   double yaw = 0.0;                                        ///< [rad]
@@ -108,7 +116,20 @@ struct BodyState {
   double yaw_rate = 0.0;                                   ///< [rad/s]
   Eigen::Vector2d acceleration = Eigen::Vector2d::Zero();  ///< of the origin [m/s^2]
   double yaw_acceleration = 0.0;                           ///< [rad/s^2]
+  double heave = 0.0;                                      ///< 3D: height of the origin above z = 0 [m]
+  double roll = 0.0, pitch = 0.0;                          ///< 3D: [rad]
+  double heave_rate = 0.0;                                 ///< 3D: vertical velocity of the origin [m/s]
+  double heave_acceleration = 0.0;                         ///< 3D: [m/s^2]
+  Eigen::Vector2d angular_velocity_xy = Eigen::Vector2d::Zero();      ///< 3D: [rad/s], grid axes
+  Eigen::Vector2d angular_acceleration_xy = Eigen::Vector2d::Zero();  ///< 3D: [rad/s^2], grid axes
 };
+
+/// Body to grid axes: Rz(yaw) Ry(pitch) Rx(roll).
+Eigen::Matrix3d body_rotation(const BodyState& s);
+/// Sets s's angular velocity and acceleration (yaw_rate, yaw_acceleration and the _xy members)
+/// from the first and second time derivatives of its Euler angles (roll, pitch, yaw) at its
+/// current attitude.
+void set_euler_rates(BodyState& s, const Eigen::Vector3d& rates, const Eigen::Vector3d& accelerations);
 
 /// The load the fluid exerts on a body, grid-frame axes, about the body-frame origin, per metre
 /// of depth in 2D: force [N/m], moment about z [N m/m] (positive counter-clockwise). 3D bodies:
@@ -159,9 +180,9 @@ class FlowSolver {
 
   /// Adds a body (outline in its body frame) and returns its index. 2D grids.
   std::size_t add_body(Outline outline, const BodyState& state);
-  /// Adds a 3D body, a closed surface in its body frame (z up, the origin on the grid's z = 0
-  /// plane), and returns its index. 3D grids. The state moves it in x and y and yaws it about
-  /// its vertical axis (heave, roll and pitch are not built yet).
+  /// Adds a 3D body, a closed surface in its body frame (z up; at zero heave the body's origin
+  /// is on the grid's z = 0 plane), and returns its index. 3D grids. The state moves it in x, y
+  /// and z and turns it about all three axes (BodyState).
   std::size_t add_body(const Surface& surface, const BodyState& state);
   /// The state the body has at the end of the next step (moved in phase 1).
   void set_body_state(std::size_t body, const BodyState& state);
