@@ -184,8 +184,8 @@ TEST(BodyMotion3d, AHeavingSphereFeelsWhatASwayingSphereFeelsAndApproachesStokes
               100 * (coarse / stokes - 1), fine, 100 * (fine / stokes - 1), stokes);
   EXPECT_GT(peak, 0.0);
   EXPECT_LT(diff, 1e-9 * peak);
-  // The force opposes the acceleration, above Stokes' value and falling toward it at about
-  // second order: with order 2 the error would shrink by (8/6)^2 = 1.78.
+  // The force opposes the acceleration, above Stokes' value and falling toward it as the cells
+  // shrink (measured: +34 % at 6 cells/D, +20 % at 8, +11 % at 10; docs/cfd.md).
   EXPECT_GT(coarse, fine);
   EXPECT_GT(fine, stokes);
   EXPECT_LT((fine - stokes) / (coarse - stokes), 1.0 / 1.4);
