@@ -5,8 +5,9 @@
 //     grid frame (the bodies re-placed every step, as in a coupled run), flow steps of 1 ms on the
 //     coarse and medium grids and 0.5 ms on the default one (a coupled run there sub-cycles the
 //     1 ms exchange into 2-3 flow steps for the Courant number).
-//   Sphere/<cells per D>/<threads>: the 3D solver, laminar Re = 100 sphere on the 3D
-//     single_body grid preset (8 coarse, 12 medium), dt 0.02.
+//   Sphere/<cells per D>/<threads>/<pressure>: the 3D solver, laminar Re = 100 sphere on the 3D
+//     single_body grid preset (8 coarse, 12 medium), dt 0.02; pressure 0 CHOLMOD, 1
+//     diagonalization (the 3D default).
 // Run: build/bench/bin/bench_cfd --benchmark_min_time=5 [--benchmark_format=json]
 #include <benchmark/benchmark.h>
 
@@ -59,6 +60,7 @@ void Sphere(benchmark::State& state) {
   const base::Scenario sc = base::load_scenario(std::filesystem::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/sphere_re100.yaml");
   cfd::FlowOptions o = cfd::scenario_flow_options(sc, static_cast<int>(state.range(1)));
   o.freestream = Eigen::Vector2d(1.0, 0.0);
+  o.pressure_solver = state.range(2) == 0 ? cfd::PressureSolver::cholmod : cfd::PressureSolver::diagonalization;
   const cfd::Surface sphere = cfd::Surface::load_stl(sc.single_body.geometry_file);
   cfd::FlowSolver s(cfd::single_body_grid_3d(sc.single_body, preset, sc.time.duration, 0.5, -0.5, 0.5, false, 1.0), o);
   s.add_body(sphere, cfd::BodyState{});
@@ -109,6 +111,15 @@ void CarGrid(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(CarGrid)->Args({1, 1})->Args({2, 1})->Args({2, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(Sphere)->Args({8, 1})->Args({8, 2})->Args({12, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(Sphere)
+    ->Args({8, 1, 0})
+    ->Args({8, 1, 1})
+    ->Args({8, 2, 0})
+    ->Args({8, 2, 1})
+    ->Args({12, 1, 0})
+    ->Args({12, 1, 1})
+    ->Args({12, 2, 0})
+    ->Args({12, 2, 1})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Cylinder)->Args({16, 1})->Args({32, 1})->Args({32, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

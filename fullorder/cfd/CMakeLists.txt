@@ -15,6 +15,7 @@ overtake_module(cfd
     src/pressure_corrector.cpp
     src/pressure_solver.cpp
     src/scenario_flow.cpp
+    src/separable_solver.cpp
     src/single_body.cpp
     src/surface.cpp
     src/turbulence.cpp
@@ -22,3 +23,7 @@ overtake_module(cfd
   PRIVATE_LIBRARIES
     OpenMP::OpenMP_CXX
     SuiteSparse::CHOLMOD)
+# Eigen's own threading would make a product's order of sums depend on the thread count; the
+# solver parallelizes over fixed blocks itself (separable_solver.cpp), so results stay bitwise
+# the same with 1 and 2 threads.
+target_compile_definitions(overtake_cfd PRIVATE EIGEN_DONT_PARALLELIZE)

@@ -454,3 +454,62 @@ TEST(ThreeD, KEpsilonCheckpointWithABodyOverTheGroundContinuesBitForBit) {
   EXPECT_EQ(a.loads(0).force_z, b.loads(0).force_z);
   EXPECT_GT(a.loads(0).force.x(), 0.0);
 }
+
+namespace {
+/// A sphere moving through a stretched 3D box (inflow, outflow, slip sides; z slip or
+/// periodic), `steps` steps with the given pressure solver and threads: loads and w faces.
+std::vector<double> moving_sphere(PressureSolver solver, int threads, BoundaryKind z_sides, int steps = 6) {
+  FlowOptions o;
+  o.density = 1.0;
+  o.viscosity = 0.02;
+  o.dt = 0.04;
+  o.freestream = Eigen::Vector2d(1.0, 0.1);
+  o.threads = threads;
+  o.pressure_solver = solver;
+  o.z_boundaries = {z_sides, z_sides};
+  AxisSpec xs{-3.0, 6.0, -0.8, 1.2, 0.125, 1.15, 0.75}, ys{-2.5, 2.5, -0.8, 0.8, 0.125, 1.15, 0.75};
+  FlowSolver s(make_grid_3d(Axis::stretched(xs), Axis::stretched(ys), Axis::stretched({-2.0, 2.0, -0.8, 0.8, 0.125, 1.2, 0.75})), o);
+  BodyState b;
+  b.velocity = Eigen::Vector2d(-0.3, 0.0);
+  s.add_body(Surface::sphere(1.0, 3), b);
+  s.initialize_uniform(o.freestream);
+  std::vector<double> out;
+  for (int k = 0; k < steps; ++k) {
+    b.position += b.velocity * o.dt;
+    s.set_body_state(0, b);
+    s.step();
+    out.insert(out.end(), {s.loads(0).force.x(), s.loads(0).force.y(), s.loads(0).force_z, s.loads(0).moment});
+  }
+  const auto& w = s.face_w();
+  out.insert(out.end(), w.begin(), w.end());
+  return out;
+}
+}  // namespace
+
+// The pressure solved by diagonalization (the 3D default with an outflow side) gives CHOLMOD's
+// solution to round-off, with slip or periodic top and bottom, and the same bits with 1 and 2
+// threads; without an outflow side it is refused (the operator would be singular).
+TEST(ThreeD, DiagonalizedPressureEqualsCholmodToRoundOff) {
+  for (BoundaryKind z : {BoundaryKind::slip, BoundaryKind::periodic}) {
+    const std::vector<double> fdm = moving_sphere(PressureSolver::diagonalization, 1, z);
+    const std::vector<double> chol = moving_sphere(PressureSolver::cholmod, 1, z);
+    ASSERT_EQ(fdm.size(), chol.size());
+    double scale = 0.0, diff = 0.0;
+    for (std::size_t k = 0; k < fdm.size(); ++k) {
+      scale = std::max(scale, std::fabs(chol[k]));
+      diff = std::max(diff, std::fabs(fdm[k] - chol[k]));
+    }
+    std::printf("diagonalization against CHOLMOD (%s z): largest difference %.2e of %.3g\n", z == BoundaryKind::slip ? "slip" : "periodic", diff,
+                scale);
+    EXPECT_LT(diff, 1e-10 * scale);
+    EXPECT_GT(scale, 0.0);
+  }
+  EXPECT_EQ(moving_sphere(PressureSolver::diagonalization, 1, BoundaryKind::slip, 3),
+            moving_sphere(PressureSolver::diagonalization, 2, BoundaryKind::slip, 3));
+  FlowOptions closed;
+  closed.pressure_solver = PressureSolver::diagonalization;
+  closed.boundaries = std::array<BoundaryKind, 4>{BoundaryKind::periodic, BoundaryKind::periodic, BoundaryKind::periodic, BoundaryKind::periodic};
+  closed.z_boundaries = {BoundaryKind::periodic, BoundaryKind::periodic};
+  EXPECT_THROW(FlowSolver(make_grid_3d(Axis::uniform(0.0, 1.0, 8), Axis::uniform(0.0, 1.0, 8), Axis::uniform(0.0, 1.0, 8)), closed),
+               std::invalid_argument);
+}

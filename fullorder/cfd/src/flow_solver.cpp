@@ -131,8 +131,8 @@ long FlowSolver::steps() const { return s_->steps; }
 const Grid& FlowSolver::grid() const { return s_->grid; }
 const FlowOptions& FlowSolver::options() const { return s_->options; }
 std::array<BoundaryKind, 4> FlowSolver::boundaries() const { return s_->bc; }
-double FlowSolver::factorization_seconds() const { return s_->pressure.factor_seconds; }
-double FlowSolver::pressure_solve_seconds() const { return s_->pressure.solve_seconds; }
+double FlowSolver::factorization_seconds() const { return s_->pressure.factor_seconds + s_->separable.factor_seconds; }
+double FlowSolver::pressure_solve_seconds() const { return s_->pressure.solve_seconds + s_->separable.solve_seconds; }
 
 void FlowSolver::initialize_uniform(const Eigen::Vector2d& velocity) {
   if (grid().is_2d()) initialize([&](const Eigen::Vector2d&) { return velocity; });

@@ -203,6 +203,30 @@ class CholeskySolver {
   int n_ = 0;
 };
 
+/// The pressure operator of a tensor-product grid, K = sum over the axes a of D_a (x) M_b (x) M_c
+/// (D_a the 1D operator of axis a: area over centre gap, M_b the diagonal of cell sizes), solved
+/// directly by diagonalization: with S_a the M_a-orthonormal eigenvectors of D_a (D_a S_a =
+/// M_a S_a Lambda_a, S_a^T M_a S_a = I), K^-1 = (S_x (x) S_y (x) S_z) diag(1 / (lambda_x +
+/// lambda_y + lambda_z)) (S_x^T (x) S_y^T (x) S_z^T). Each transform is a dense product along one
+/// axis of the cell array (i fastest), done in fixed blocks of lines so that the result does not
+/// depend on the number of threads. Cost per solve: 4 n (n_x + n_y + n_z) flops.
+class SeparableSolver {
+ public:
+  /// The 1D operators (symmetric, n_a x n_a) and cell sizes of each axis (one or two axes in 2D:
+  /// z absent). Every sum of eigenvalues must be positive (a Dirichlet side somewhere).
+  void factorize(std::vector<Eigen::MatrixXd> operators, std::vector<Eigen::VectorXd> sizes);
+  void solve(std::vector<double>& bx);
+  double factor_seconds = 0.0;
+  double solve_seconds = 0.0;
+
+ private:
+  void transform(std::size_t axis, bool forward);  // work_ -> work_
+  std::vector<int> n_;
+  std::vector<Eigen::MatrixXd> s_;   // S_a
+  std::vector<double> inverse_;      // 1 / (sum of eigenvalues), per cell
+  std::vector<double> work_, swap_;
+};
+
 struct FlowSolver::State {
   Grid grid;
   FlowOptions options;
@@ -238,6 +262,8 @@ struct FlowSolver::State {
   std::vector<double> rhs;             ///< pressure right-hand side / solution, one per cell
   std::vector<double> flat_u, flat_v, flat_w;  ///< unpadded copies for face_u()/face_v()/face_w()
   CholeskySolver pressure;
+  SeparableSolver separable;           ///< used instead of `pressure` when use_separable
+  bool use_separable = false;
 
   std::vector<Body> bodies;
   std::vector<Eigen::Vector2d> marker_slip;  ///< per marker: body velocity minus interpolated velocity

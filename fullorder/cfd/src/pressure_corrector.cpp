@@ -10,13 +10,68 @@
 // CHOLMOD once per grid (pressure_solver.cpp); only the right-hand side changes. 3D: the same
 // with the top and bottom neighbours (7 points) and rows scaled by the cell volume.
 #include <cmath>
+#include <stdexcept>
+#include <utility>
 
 #include "flow_state.hpp"
 
 namespace overtake::cfd {
 
+namespace {
+
+// The 1D operator of one axis as the 3D assembly below sees it along that axis (coefficients 1
+// over the centre gap; the outflow side's half cell on the diagonal; the periodic wrap), and its
+// cell sizes.
+std::pair<Eigen::MatrixXd, Eigen::VectorXd> axis_operator(const PaddedAxis& a, bool periodic, bool outflow_min, bool outflow_max) {
+  const int n = a.n;
+  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd sizes(n);
+  for (int i = 0; i < n; ++i) {
+    sizes[i] = a.size(i);
+    for (int side = 0; side < 2; ++side) {
+      const int ni = side == 0 ? i + 1 : i - 1;
+      const double coef = 1.0 / std::fabs(a.centre(ni) - a.centre(i));
+      if (ni >= 0 && ni < n) {
+        d(i, i) += coef;
+        d(i, ni) -= coef;
+      } else if (periodic) {
+        d(i, i) += coef;
+        if (side == 0) {  // the pair's coefficient as the lower triangle holds it (from the last cell)
+          d(i, 0) -= coef;
+          d(0, i) -= coef;
+        }
+      } else if (side == 0 ? outflow_max : outflow_min) {
+        d(i, i) += 1.0 / (0.5 * a.size(i));
+      }
+    }
+  }
+  return {d, sizes};
+}
+
+}  // namespace
+
 void FlowSolver::State::assemble_pressure_operator() {
   const int n = nx * ny * nz;
+  rhs.assign(static_cast<std::size_t>(n), 0.0);
+  const bool outflow = std::find(bc.begin(), bc.end(), BoundaryKind::outflow) != bc.end();
+  use_separable = options.pressure_solver == PressureSolver::diagonalization ||
+                  (options.pressure_solver == PressureSolver::automatic && three_d && outflow);
+  if (use_separable) {
+    if (!outflow)
+      throw std::invalid_argument("the diagonalization pressure solver needs an outflow side (without one the operator is singular): use cholmod");
+    std::vector<Eigen::MatrixXd> ops;
+    std::vector<Eigen::VectorXd> sizes;
+    auto add = [&](const PaddedAxis& a, bool periodic, bool lo, bool hi) {
+      auto [d, h] = axis_operator(a, periodic, lo, hi);
+      ops.push_back(std::move(d));
+      sizes.push_back(std::move(h));
+    };
+    add(ax, periodic_x, bc[x_min] == BoundaryKind::outflow, bc[x_max] == BoundaryKind::outflow);
+    add(ay, periodic_y, bc[y_min] == BoundaryKind::outflow, bc[y_max] == BoundaryKind::outflow);
+    if (three_d) add(az, periodic_z, false, false);
+    separable.factorize(std::move(ops), std::move(sizes));
+    return;
+  }
   std::vector<int> rows, cols;
   std::vector<double> vals;
   const std::size_t per_row = three_d ? 4 : 3;
@@ -84,7 +139,6 @@ void FlowSolver::State::assemble_pressure_operator() {
     vals.push_back(c == pinned ? 1.0 : diag[static_cast<std::size_t>(c)]);
   }
   pressure.factorize(n, rows, cols, vals);
-  rhs.assign(static_cast<std::size_t>(n), 0.0);
 }
 
 void FlowSolver::State::solve_projection(double bdt, double rotational_nu) {
@@ -110,7 +164,8 @@ void FlowSolver::State::solve_projection(double bdt, double rotational_nu) {
         if (rotational_nu != 0.0) p(i, j, k) -= rotational_nu * div;
       }
   if (std::find(bc.begin(), bc.end(), BoundaryKind::outflow) == bc.end()) rhs[0] = 0.0;  // the pinned cell
-  pressure.solve(rhs);
+  if (use_separable) separable.solve(rhs);
+  else pressure.solve(rhs);
 }
 
 void FlowSolver::State::subtract_gradient(const PaddedField& from_u, const PaddedField& from_v, const PaddedField& from_w,

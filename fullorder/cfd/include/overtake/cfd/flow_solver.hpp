@@ -44,6 +44,18 @@ enum class ConvectionScheme {
 };
 
 /// Turbulence closure.
+/// How the pressure equation is solved. Both are direct: the operator is set up once per grid.
+enum class PressureSolver {
+  /// diagonalization on 3D grids with an outflow side, CHOLMOD otherwise (2D results stay those
+  /// of CHOLMOD, bit for bit)
+  automatic,
+  cholmod,          ///< sparse Cholesky factor (SuiteSparse CHOLMOD), any grid and boundaries
+  /// the tensor-product grid's operator is separable: its 1D eigenvectors along each axis turn it
+  /// diagonal (Lynch, Rice & Thomas 1964, "direct solution of partial difference equations by
+  /// tensor product methods"); needs an outflow side (a Dirichlet condition)
+  diagonalization,
+};
+
 /// Profile of the solid fraction across the immersed surface, over a band of `interface_width`
 /// cells centred on the outline (d the signed distance, s = clamp(1/2 - d / (w Delta), 0, 1)):
 enum class InterfaceKernel {
@@ -89,6 +101,7 @@ struct FlowOptions {
   Eigen::Vector2d wall_velocity = Eigen::Vector2d::Zero();
   double max_courant = 1.5;          ///< a step above this stops the run (DivergenceError)
   InterfaceKernel interface_kernel = InterfaceKernel::linear;
+  PressureSolver pressure_solver = PressureSolver::automatic;
   double interface_width = 1.0;      ///< width of the solid-fraction band, in local cell sizes (0.5 to 4)
   double marker_retraction = 0.3;    ///< markers: inward shift of the markers from the outline, in cells (0 to 1)
   int marker_passes = 3;             ///< markers: forcing passes per forcing (1 to 10)
