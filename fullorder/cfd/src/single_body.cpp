@@ -25,7 +25,7 @@ namespace {
 
 
 struct Series {
-  std::vector<double> t, cd, cl;
+  std::vector<double> t, cd, cl, cz;  // cz: 3D only
 };
 
 // Lift zero up-crossing times (linear interpolation) over the second half.
@@ -386,6 +386,7 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
     series.t.push_back(rows[r]);
     series.cd.push_back(rows[r + 4]);
     series.cl.push_back(rows[r + 5]);
+    if (three_d) series.cz.push_back(rows[r + 12]);
   }
 
   const base::InterruptGuard interrupt;
@@ -437,6 +438,7 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
     series.t.push_back(s.time());
     series.cd.push_back(cd);
     series.cl.push_back(cl);
+    if (three_d) series.cz.push_back(l.force_z / qa);
     if (write_fields && (k + 1) % sc.output.field_every_steps == 0) write_field_frame(folder.frame_path(k + 1), s, sc.effective_yaml);
     bar.update(k + 1, {{"t", s.time(), "s"}, {"Co", courant, ""}, {"Cd", cd, ""}, {"Cl", cl, ""}});
     if ((k + 1) % sc.output.checkpoint_every_steps == 0 && k + 1 < n_steps) save_checkpoint(k + 1);
@@ -475,10 +477,30 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
   // A complete run needs its checkpoints no more; an interrupted or diverged one keeps them.
   if (!summary.diverged && !summary.interrupted) folder.remove();
   if (sc.output.plots && !series.t.empty()) {
+    // The impulsive start's spike would set the scale and flatten what follows: each panel's
+    // axis spans the values after the first tenth of the run (the spike is drawn, clipped), and a
+    // dashed line marks the mean over the second half, the statistics' window.
     base::Figure fig;
     fig.title = sc.name + " (" + s.grid().describe() + ")";
-    fig.add_panel("t [s]", "C_d [-]").add_line("drag", series.t, series.cd);
-    fig.add_panel("t [s]", "C_l [-]").add_line("lift", series.t, series.cl);
+    const std::size_t settled = series.t.size() / 10, half = series.t.size() / 2;
+    auto add = [&](const std::string& y_label, const std::string& label, const std::vector<double>& y) {
+      base::Panel& p = fig.add_panel("t [s]", y_label);
+      p.add_line(label, series.t, y);
+      double lo = 1e300, hi = -1e300, mean = 0.0;
+      for (std::size_t k = settled; k < y.size(); ++k) {
+        lo = std::min(lo, y[k]);
+        hi = std::max(hi, y[k]);
+      }
+      for (std::size_t k = half; k < y.size(); ++k) mean += y[k] / static_cast<double>(y.size() - half);
+      const double pad = std::max(0.1 * (hi - lo), 1e-3 * std::max(std::fabs(lo), std::fabs(hi)) + 1e-12);
+      p.y_range = std::pair{lo - pad, hi + pad};
+      char text[64];
+      std::snprintf(text, sizeof text, "mean of the second half %.4g", mean);
+      p.add_line(text, {series.t[half], series.t.back()}, {mean, mean}, true);
+    };
+    add("C_d [-]", "drag (along the relative stream)", series.cd);
+    add("C_l [-]", three_d ? "side force (across the relative stream, horizontal)" : "lift (across the relative stream)", series.cl);
+    if (three_d) add("C_z [-]", "vertical force", series.cz);
     base::write_png(fig, out / "forces.png");
   }
   return summary;
