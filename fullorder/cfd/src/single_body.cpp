@@ -392,6 +392,7 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
   const base::InterruptGuard interrupt;
   const long n_steps = std::lround(sc.time.duration / sc.time.step);
   base::ProgressBar bar("fom " + sc.name, n_steps, control.progress);
+  bar.set_resumed_from(first_step);
   const auto t0 = std::chrono::steady_clock::now();
   long last_checkpoint = first_step;
   auto save_checkpoint = [&](long step) {
