@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -128,8 +129,12 @@ TEST(SingleBody, ThreeDimensionalSphereRunWritesTheThreeDColumnsAndFields) {
   base::h5::File fields = base::h5::File::open(out / "fields.h5", "overtake.cfd.fields", 1);
   const std::vector<std::string> frames = fields.group("fields").children();
   ASSERT_EQ(frames.size(), 2u);
-  for (const char* name : {"u", "v", "p", "solid", "k", "nu_t"})
+  for (const char* name : {"u", "v", "w", "p", "solid", "k", "nu_t"})
     EXPECT_EQ(fields.group("fields").group(frames[0]).read_doubles(name).size(), r.cells) << name;
+  // The start-up disturbance is horizontal, but the sphere turns the stream up and down around it.
+  const std::vector<double> w = fields.group("fields").group(frames[1]).read_doubles("w");
+  EXPECT_GT(*std::max_element(w.begin(), w.end()), 0.05);
+  EXPECT_LT(*std::min_element(w.begin(), w.end()), -0.05);
   const std::vector<double> z = fields.group("grid").read_doubles("z");
   EXPECT_GT(z.size(), 20u);
   EXPECT_TRUE(fs::exists(out / "fields.xmf"));

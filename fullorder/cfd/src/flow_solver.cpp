@@ -267,6 +267,15 @@ bool FlowSolver::inside_body(const Eigen::Vector2d& x) const {
   return false;
 }
 
+void FlowSolver::cell_w(std::vector<double>& wc) const {
+  const State& s = *s_;
+  wc.assign(static_cast<std::size_t>(s.nx * s.ny * s.nz), 0.0);
+  if (!s.three_d) return;
+  for (int k = 0; k < s.nz; ++k)
+    for (int j = 0; j < s.ny; ++j)
+      for (int i = 0; i < s.nx; ++i) wc[static_cast<std::size_t>(s.cell(i, j, k))] = 0.5 * (s.w(i, j, k) + s.w(i, j, k + 1));
+}
+
 void FlowSolver::cell_fields(std::vector<double>& uc, std::vector<double>& vc, std::vector<double>& pc,
                              std::vector<double>& solid) const {
   const State& s = *s_;

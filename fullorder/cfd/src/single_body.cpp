@@ -24,6 +24,11 @@ namespace overtake::cfd {
 namespace {
 
 
+// Every frame's fields; 3D frames add w, the last.
+const char* const kFieldNames[] = {"u", "v", "p", "solid", "k", "epsilon", "nu_t", "w"};
+const char* const kFieldUnits[] = {"m/s", "m/s", "Pa", "1", "m^2/s^2", "m^2/s^3", "m^2/s", "m/s"};
+std::size_t field_count(const Grid& g) { return g.nz() > 1 ? 8 : 7; }
+
 struct Series {
   std::vector<double> t, cd, cl, cz;  // cz: 3D only
 };
@@ -102,9 +107,11 @@ void write_xdmf(const std::filesystem::path& path, const std::string& h5_name, c
       x << "<DataItem Dimensions=\"" << g.nx() + 1 << "\" Format=\"HDF\">" << h5_name << ":/grid/x</DataItem>\n";
       x << "<DataItem Dimensions=\"" << g.ny() + 1 << "\" Format=\"HDF\">" << h5_name << ":/grid/y</DataItem>\n";
       x << "<DataItem Dimensions=\"" << g.nz() + 1 << "\" Format=\"HDF\">" << h5_name << ":/grid/z</DataItem>\n</Geometry>\n";
-      for (const char* f : {"u", "v", "p", "solid", "k", "epsilon", "nu_t"})
+      for (std::size_t a = 0; a < field_count(g); ++a) {
+        const char* f = kFieldNames[a];
         x << "<Attribute Name=\"" << f << "\" Center=\"Cell\"><DataItem Dimensions=\"" << g.nz() << " " << g.ny() << " " << g.nx()
           << "\" Format=\"HDF\">" << h5_name << ":/fields/" << name << "/" << f << "</DataItem></Attribute>\n";
+      }
       x << "</Grid>\n";
     }
     x << "</Grid>\n</Domain>\n</Xdmf>\n";
@@ -136,8 +143,6 @@ BodyState oscillation_pose(const base::SingleBodyOptions& b, double t) {
 
 constexpr const char* kCheckpointSchema = "overtake.single_body_checkpoint";
 constexpr const char* kFrameSchema = "overtake.cfd.field_frame";
-const char* const kFieldNames[] = {"u", "v", "p", "solid", "k", "epsilon", "nu_t"};
-const char* const kFieldUnits[] = {"m/s", "m/s", "Pa", "1", "m^2/s^2", "m^2/s^3", "m^2/s"};
 
 // What a single-body run carries past step `step`: the solver's history (the body state is in
 // it) and the force rows so far.
@@ -186,13 +191,14 @@ SingleBodyCheckpoint read_single_body_checkpoint(const std::filesystem::path& pa
 
 // One field frame: cell-centred u, v, p, solid fraction, k, epsilon, nu_t at the solver's time.
 void write_field_frame(const std::filesystem::path& path, const FlowSolver& s, const std::string& configuration) {
-  std::vector<double> uc, vc, pc, solid, kc, ec, nc;
+  std::vector<double> uc, vc, pc, solid, kc, ec, nc, wc;
   s.cell_fields(uc, vc, pc, solid);
   s.turbulence_fields(kc, ec, nc);
+  s.cell_w(wc);
   base::h5::File f = base::h5::File::create(path, {kFrameSchema, 1, configuration});
   f.set_attribute("time", s.time());
-  const std::vector<double>* data[] = {&uc, &vc, &pc, &solid, &kc, &ec, &nc};
-  for (std::size_t i = 0; i < std::size(kFieldNames); ++i) f.write(kFieldNames[i], std::span<const double>(*data[i]), kFieldUnits[i]);
+  const std::vector<double>* data[] = {&uc, &vc, &pc, &solid, &kc, &ec, &nc, &wc};
+  for (std::size_t i = 0; i < field_count(s.grid()); ++i) f.write(kFieldNames[i], std::span<const double>(*data[i]), kFieldUnits[i]);
   f.commit();
 }
 
@@ -218,7 +224,7 @@ std::vector<std::pair<std::string, double>> gather_field_frames(const std::files
       base::h5::Group fg = all.create_group(name);
       const double t = frame.attribute_double("time");
       fg.set_attribute("time", t);
-      for (std::size_t i = 0; i < std::size(kFieldNames); ++i)
+      for (std::size_t i = 0; i < field_count(grid); ++i)
         fg.write(kFieldNames[i], std::span<const double>(frame.read_doubles(kFieldNames[i])), kFieldUnits[i]);
       frames.emplace_back(name, t);
     }

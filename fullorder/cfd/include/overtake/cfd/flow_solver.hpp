@@ -237,6 +237,8 @@ class FlowSolver {
   bool inside_body(const Eigen::Vector2d& x) const;
   /// Cell-centre fields, row-major [nz][ny][nx]: u, v, p [Pa], solid fraction.
   void cell_fields(std::vector<double>& u, std::vector<double>& v, std::vector<double>& p, std::vector<double>& solid) const;
+  /// The vertical velocity at cell centres, row-major [nz][ny][nx] (zeros on a 2D grid).
+  void cell_w(std::vector<double>& w) const;
   /// Turbulence fields at cell centres, row-major [nz][ny][nx]: k [m^2/s^2], epsilon [m^2/s^3],
   /// nu_t [m^2/s] (zeros when laminar).
   void turbulence_fields(std::vector<double>& k, std::vector<double>& eps, std::vector<double>& nu_t) const;

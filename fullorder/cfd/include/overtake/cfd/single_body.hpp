@@ -3,7 +3,7 @@
 // Writes into the scenario's output folder:
 //   forces.h5   time series t, Fx, Fy, Mz, Cd, Cl, Cm, x, y (schema overtake.cfd.forces v1)
 //   forces.png  drag and lift coefficients against time
-//   fields.h5 + fields.xmf   u, v, p, solid fraction, k, epsilon, nu_t every
+//   fields.h5 + fields.xmf   u, v, (3D: w,) p, solid fraction, k, epsilon, nu_t every
 //                            output.field_every_steps (ParaView), gathered when the run ends
 //   <name>.checkpoints/      checkpoint-<step>.h5 every output.checkpoint_every_steps and at an
 //                            interrupt (the last output.keep_checkpoints kept), and the field
