@@ -115,7 +115,8 @@ void write_png(const Figure& figure, const std::filesystem::path& path) {
       std::vector<PLINT> colours, styles, opts;
       for (std::size_t li = 0; li < p.lines.size(); ++li) {
         const Line& l = p.lines[li];
-        const int colour = 2 + static_cast<int>(li % kPaletteSize);
+        const std::size_t slot = l.colour_of >= 0 && static_cast<std::size_t>(l.colour_of) < li ? static_cast<std::size_t>(l.colour_of) : li;
+        const int colour = 2 + static_cast<int>(slot % kPaletteSize);
         pls->col0(colour);
         pls->width(2.0);
         pls->lsty(l.dashed ? 2 : 1);
@@ -137,6 +138,7 @@ void write_png(const Figure& figure, const std::filesystem::path& path) {
         }
         flush();
         pls->lsty(1);
+        if (l.label.empty()) continue;
         labels.push_back(l.label);
         colours.push_back(colour);
         styles.push_back(l.dashed ? 2 : 1);

@@ -185,6 +185,8 @@ void read_cars(Section& root, OvertakingOptions& ot) {
         const double offset = gap + 0.5 * (ref.body.width + car.body.width);
         car.y = ref.y + (side == Side::left ? offset : -offset);
       }
+      // A replica moves the car away from the reference car by its offset (Scenario::replica).
+      car.y += (car.y >= ot.cars.front().y ? 1.0 : -1.0) * replica_gap_offset(ot.replica);
     }
     if (s.has("forced") != (ot.coupling == CouplingMode::forced)) {
       if (ot.coupling == CouplingMode::forced) s.fail("forced", "coupling is 'forced': every car needs a 'forced' motion section");
@@ -288,6 +290,11 @@ std::string to_string(CouplingMode mode) {
   return "?";
 }
 
+double replica_gap_offset(int k) {
+  const double step = 1.0e-3 * static_cast<double>((k + 1) / 2);
+  return k % 2 == 1 ? step : -step;
+}
+
 void read_body_dimensions(Section& b, BodyDimensions& body) {
   const Range length{0.0, 30.0, false, true};
   b.required("length", body.length, length);
@@ -343,6 +350,7 @@ Scenario parse_scenario(YamlDocument document, const std::vector<Override>& over
                                         {"one-way", CouplingMode::one_way},
                                         {"uncoupled", CouplingMode::uncoupled},
                                         {"forced", CouplingMode::forced}});
+      root.optional("replica", sc.overtaking.replica, Range::closed(0, 1000));
       read_road(root, sc.overtaking.road);
       read_wind(root, sc.overtaking.wind);
       read_cars(root, sc.overtaking);
@@ -371,10 +379,10 @@ YAML::Node without_later_defaults(const YAML::Node& effective) {
   static constexpr Later kLater[] = {
       {"time", "min_flow_substeps", "1"}, {"cfd", "interface_kernel", "linear"}, {"cfd", "interface_width_cells", "1"},
       {"cfd", "marker_retraction_cells", "0.3"}, {"cfd", "marker_passes", "3"}, {"cfd", "ground", "none"},
-      {"output", "surface_pressure_every_steps", "0"}};
+      {"output", "surface_pressure_every_steps", "0"}, {"", "replica", "0"}};
   YAML::Node n = YAML::Clone(effective);
   for (const Later& l : kLater) {
-    YAML::Node section = n[l.section];
+    YAML::Node section = *l.section ? n[l.section] : n;
     if (section && section.IsMap() && section[l.key] && section[l.key].IsScalar() && section[l.key].Scalar() == l.value) section.remove(l.key);
   }
   return n;
@@ -431,6 +439,13 @@ Study load_study(const std::filesystem::path& path, const std::vector<Override>&
   root.required("name", st.name);
   root.required_path("base", st.base_file);
   root.optional("parallel", st.parallel, Range::closed(0, 256));
+  // Replicas of every run (a run's own `replicas` wins): full-order ensembles (docs/verification.md).
+  int replicas = 1;
+  if (st.kind == StudyKind::campaign) {
+    root.optional("replicas", replicas, Range::closed(1, 100));
+  } else if (root.has("replicas")) {
+    root.fail("replicas", "replicas are for full-order campaigns: the ROM runs of a sweep are deterministic");
+  }
   // Overrides applied to every run before its own (e.g. the grid and time step of a campaign).
   std::vector<Override> common;
   if (root.has("set")) {
@@ -465,6 +480,7 @@ Study load_study(const std::filesystem::path& path, const std::vector<Override>&
     std::vector<std::size_t> idx(axes.size(), 0);
     while (true) {
       StudyRun run;
+      run.replica = replicas;  // the number of replicas until they are expanded below
       std::string name;
       for (std::size_t a = 0; a < axes.size(); ++a) {
         const YAML::Node& v = axes[a].second[idx[a]];
@@ -491,6 +507,8 @@ Study load_study(const std::filesystem::path& path, const std::vector<Override>&
       r.required("name", run.name);
       if (safe_token(run.name) != run.name)
         r.fail("name", "expected letters, digits, '-', '.' or single '_', got '" + run.name + "'");
+      run.replica = replicas;
+      if (st.kind == StudyKind::campaign) r.optional("replicas", run.replica, Range::closed(1, 100));
       r.child("set");  // a mapping of key paths to values; the values are checked per run
       r.finish();
       YAML::Node set = node["runs"][i]["set"];
@@ -502,6 +520,23 @@ Study load_study(const std::filesystem::path& path, const std::vector<Override>&
     }
   }
   if (runs.empty()) root.fail("", "a study needs a 'grid' or a 'runs' list (or both)");
+  {
+    std::vector<StudyRun> expanded;
+    for (StudyRun& run : runs) {
+      const int n = run.replica;
+      run.group = run.name;
+      run.replica = 0;
+      expanded.push_back(run);
+      for (int k = 1; k < n; ++k) {
+        StudyRun r = run;
+        r.name = run.name + "_r" + std::to_string(k);
+        r.replica = k;
+        r.overrides.push_back({"replica", YAML::Node(k), path.string() + ": replicas"});
+        expanded.push_back(std::move(r));
+      }
+    }
+    runs = std::move(expanded);
+  }
   if (st.kind == StudyKind::sweep) {
     for (Section& m : root.list("maps", false)) {
       SweepMap map;

@@ -3,10 +3,16 @@
 # 6-14 m/s, gap 0.75-1.75 m) and one outside it (17 m/s), on the training grid (medium).
 #   overtake campaign data/scenarios/verify_heldout.yaml --out DIR          (the full-order reruns)
 #   overtake verify --campaign data/scenarios/verify_heldout.yaml --rom data/rom/default.h5 --fom-dir DIR
+#
+# Each scenario is run three times, replicas 1 mm apart in car 2's initial gap (`replica: k`,
+# runs <name>, <name>_r1, <name>_r2): the 2D wake amplifies a millimetre into 9-36 % of the
+# loads' peak-to-peak, so the full-order answer is the ensemble's mean, and `overtake verify
+# --campaign` scores the ROM against it (docs/verification.md, "The full-order ensemble").
 kind: campaign
 name: heldout
 base: paper_overtaking.yaml
 parallel: 1
+replicas: 3
 set:
   cfd.grid: medium
   output.snapshot_every_steps: 10

@@ -86,3 +86,44 @@ TEST(Study, SweepMapsAndStudyErrors) {
                InputError);
   EXPECT_THROW(load_study(write_study("typo.yaml", "kind: campaign\nname: s\nruns: [{name: a, sett: {}}]\n")), InputError);
 }
+
+// Replicas (docs/verification.md, "The full-order ensemble"): each run and its reruns moved by a
+// millimetre or two, named <run>_r<k>, grouped under the run; replica 0 is the run itself, with
+// the configuration (and so the fingerprint) it had before replicas existed.
+TEST(Study, ReplicasExpandEachRunIntoAGroupOffsetByMillimetres) {
+  const fs::path p = write_study("replicas.yaml", R"(kind: campaign
+name: c
+replicas: 3
+runs:
+  - {name: a, set: {wind.speed: 8.0}}
+  - {name: b, replicas: 1, set: {wind.speed: 12.0}}
+)");
+  const Study st = load_study(p);
+  ASSERT_EQ(st.runs.size(), 4u);
+  const char* names[] = {"a", "a_r1", "a_r2", "b"};
+  const int replica[] = {0, 1, 2, 0};
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(st.runs[i].name, names[i]);
+    EXPECT_EQ(st.runs[i].group, i < 3 ? "a" : "b");
+    EXPECT_EQ(st.runs[i].replica, replica[i]);
+    ASSERT_TRUE(st.runs[i].scenario) << st.runs[i].error;
+    EXPECT_EQ(st.runs[i].scenario->overtaking.replica, replica[i]);
+  }
+  // Car 2 (left of car 1) moves away from it: +1 mm, then -1 mm.
+  const auto y2 = [&](std::size_t i) { return st.runs[i].scenario->overtaking.cars[1].y; };
+  EXPECT_NEAR(y2(1) - y2(0), 1.0e-3, 1e-12);
+  EXPECT_NEAR(y2(2) - y2(0), -1.0e-3, 1e-12);
+  EXPECT_DOUBLE_EQ(replica_gap_offset(3), 2.0e-3);
+  EXPECT_DOUBLE_EQ(replica_gap_offset(4), -2.0e-3);
+  // Replica 0 records no replica key; the others do.
+  EXPECT_EQ(st.runs[0].scenario->effective_yaml.find("replica"), std::string::npos);
+  EXPECT_NE(st.runs[1].scenario->effective_yaml.find("replica: 1"), std::string::npos);
+  // The ROM runs of a sweep are deterministic: replicas there are refused, by name.
+  try {
+    load_study(write_study("sweep_replicas.yaml", "kind: sweep\nname: s\nreplicas: 2\ngrid: {wind.speed: [5.0]}\n"));
+    FAIL() << "a sweep with replicas must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("replicas"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_study(write_study("zero.yaml", "kind: campaign\nname: s\nreplicas: 0\nruns: [{name: a, set: {}}]\n")), InputError);
+}

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 
 #include "overtake/base/error.hpp"
@@ -106,6 +107,67 @@ TEST(Lowpass, PassesSlowSignalsWithoutLagAndStopsFastOnes) {
   EXPECT_LT(amp, 2e-4);
 }
 
+// An ensemble of replicas whose chaotic parts cancel: three members carry the same slow signal plus
+// a 1.5 Hz swing at phases 0, 120 and 240 deg (they sum to zero). A ROM that gives the slow signal
+// is exact against the ensemble's mean, while against any single run, and one run against the mean
+// of the others, the swing remains.
+TEST(Ensemble, TheMeanOfReplicasIsScoredAndEachRunAgainstTheOthers) {
+  const double dt = 0.002, pi = std::numbers::pi;
+  auto member = [&](double phase) {
+    verify::History h;
+    h.closing_speed = 10.0;
+    h.wall_seconds = 100.0 + phase;
+    verify::CarHistory c;
+    c.name = "car1";
+    for (int k = 0; k < 1000; ++k) {
+      const double t = k * dt, xl = -3.0 + 2.0 * t;  // X/L from -3 to +1
+      const double slow = 200.0 * std::exp(-xl * xl), swing = 60.0 * std::sin(2.0 * pi * 1.5 * t + phase);
+      c.t.push_back(t);
+      c.xl.push_back(xl);
+      c.drag.push_back(300.0 + slow + swing);
+      c.side.push_back(-slow + swing);
+      c.yaw_moment.push_back(0.5 * slow - swing);
+      c.yaw.push_back(0.01 * t + 1e-4 * swing);
+      c.lateral.push_back(0.1 * t * t);
+    }
+    h.cars.push_back(c);
+    return h;
+  };
+  const std::vector<verify::History> members = {member(0.0), member(2.0 * pi / 3.0), member(4.0 * pi / 3.0)};
+  verify::History rom = member(0.0);
+  for (std::size_t k = 0; k < rom.cars[0].t.size(); ++k) {
+    const double xl = rom.cars[0].xl[k], slow = 200.0 * std::exp(-xl * xl);
+    rom.cars[0].drag[k] = 300.0 + slow;
+    rom.cars[0].side[k] = -slow;
+    rom.cars[0].yaw_moment[k] = 0.5 * slow;
+    rom.cars[0].yaw[k] = 0.01 * rom.cars[0].t[k];
+  }
+  const verify::History mean = verify::ensemble_mean(members);
+  EXPECT_NEAR(mean.wall_seconds, 100.0 + pi * 2.0 / 3.0, 1e-9);
+  for (std::size_t k = 0; k < mean.cars[0].t.size(); k += 97) {
+    EXPECT_NEAR(mean.cars[0].side[k], rom.cars[0].side[k], 1e-9) << k;
+    EXPECT_NEAR(mean.cars[0].drag[k], (members[0].cars[0].drag[k] + members[1].cars[0].drag[k] + members[2].cars[0].drag[k]) / 3.0, 1e-9);
+  }
+  verify::VerifyOptions o;
+  o.window_max = 1.0;
+  verify::VerifyResult r = verify::score(mean, rom, std::nullopt, dt, 5.0, o);
+  verify::score_ensemble(members, rom, dt, 5.0, o, r);
+  EXPECT_EQ(r.ensemble_size, 3);
+  const verify::CarScore& c = r.cars[0];
+  EXPECT_LT(c.side.rms, 1e-6);
+  EXPECT_LT(c.yaw_moment.rms, 1e-6);
+  // Against one run alone: the swing, RMS 60 / sqrt(2) over a peak-to-peak of about 200 + 2 x 60 (low-passed, 1.5 Hz passes).
+  EXPECT_GT(c.single_side.rms, 0.08);
+  EXPECT_LT(c.single_side.rms, 0.2);
+  // One run against the mean of the other two: its swing minus theirs (half of it, in anti-phase) = 1.5 x the swing.
+  EXPECT_GT(c.member_side.rms, 1.3 * c.single_side.rms);
+  EXPECT_LT(c.member_side.rms, 1.7 * c.single_side.rms);
+  // Members of another length are refused.
+  std::vector<verify::History> bad = members;
+  bad[2].cars[0].t.pop_back();
+  EXPECT_THROW(verify::ensemble_mean(bad), base::InputError);
+}
+
 // The four checks share one fixture (two full-order runs and a model trained on them), and ctest
 // runs every TEST in its own process: so they are sections of one test.
 TEST(Verify, EndToEndOnShortCoarseRuns) {
@@ -183,6 +245,15 @@ TEST(Verify, EndToEndOnShortCoarseRuns) {
     verify::score_replica(fh, verify::fom_history(other, sc), sc.time.step, 5.0, window(), r);
     for (const verify::CarScore& c : r.cars) EXPECT_GT(c.replica_side.rms, 0.01) << c.name;
     EXPECT_NE(verify::scenario_difference(other, sc).find("speed"), std::string::npos) << verify::scenario_difference(other, sc);
+    // A replica (`replica: k`, a millimetre's offset) is the same scenario: its run is accepted.
+    base::Scenario replica = base::load_scenario(sc.source_file, {{"cfd.grid", YAML::Node("coarse"), "test"},
+                                                                   {"time.duration", YAML::Node(2.2), "test"},
+                                                                   {"time.step", YAML::Node(0.004), "test"},
+                                                                   {"wind.speed", YAML::Node(8.0), "test"},
+                                                                   {"cars[1].x_over_L", YAML::Node(-4.0), "test"},
+                                                                   {"replica", YAML::Node(2), "test"}});
+    EXPECT_NEAR(replica.overtaking.cars[1].y - sc.overtaking.cars[1].y, -1.0e-3, 1e-12);
+    EXPECT_EQ(verify::scenario_difference(fom, replica), "");
   }
   {
     SCOPED_TRACE("AFullOrderResultOfAnotherScenarioIsRefused");
@@ -219,6 +290,18 @@ TEST(Verify, EndToEndOnShortCoarseRuns) {
     EXPECT_TRUE(fs::exists(dir / "report" / "verify_report.md"));
     EXPECT_TRUE(fs::exists(dir / "report" / "verify_report.json"));
     EXPECT_TRUE(fs::exists(dir / "report" / "forces_car1.png"));
+    // The same run given twice: an ensemble of two identical members, which differ by nothing.
+    const int twice = std::system((base_cmd + " --fom " + f.datasets[0].string() +
+                                  " --max-drag 9 --max-side 9 --max-yaw-moment 9 --max-peak-shift 9 --max-peak-yaw 9 --max-peak-lateral 9 > " + (dir / "twice.log").string() + " 2>&1").c_str());
+    ASSERT_TRUE(WIFEXITED(twice));
+    EXPECT_EQ(WEXITSTATUS(twice), 0);
+    {
+      std::ifstream in(dir / "report" / "verify_report.md");
+      const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      EXPECT_NE(md.find("The full-order ensemble"), std::string::npos);
+      EXPECT_NE(md.find("| car1 | side force |"), std::string::npos);
+      EXPECT_NE(md.find("| 0.0 % | 0.000 |"), std::string::npos) << "identical members differ by nothing";
+    }
     // Another scenario's result: bad input.
     const std::string other = std::string(OVERTAKE_BINARY) + " verify " + scenario_file.string() + " --rom " + f.model.string() + " --fom " +
                               f.datasets[1].string() + " --report " + (dir / "report2").string() + " --progress none > " +

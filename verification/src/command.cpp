@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <tuple>
 
 #include "overtake/base/error.hpp"
 #include "overtake/base/plot.hpp"
@@ -43,7 +44,7 @@ std::vector<double> in_view(const std::vector<double>& xl, std::vector<double> y
 }
 
 void plots(const History& fom, const History& rom, const std::optional<History>& qs, const fs::path& dir, const std::string& name,
-           double dt, const VerifyOptions& o, const std::optional<History>& replica = std::nullopt) {
+           double dt, const VerifyOptions& o, const std::optional<History>& replica, const std::vector<History>& members) {
   for (std::size_t i = 0; i < fom.cars.size(); ++i) {
     const CarHistory &f = fom.cars[i], &m = rom.cars[i];
     base::Figure fig;
@@ -56,12 +57,18 @@ void plots(const History& fom, const History& rom, const std::optional<History>&
                              Channel{"yaw moment Mz [N m]", &CarHistory::yaw_moment}}) {
       base::Panel& p = fig.add_panel("X/L [-]", ch.label);
       p.x_range = std::make_pair(o.window_min - 1.0, o.window_max + 0.5);
-      p.add_line("full order", f.xl, in_view(f.xl, base::lowpass(f.*ch.member, dt, o.lowpass_hz), o));
+      p.add_line(members.size() > 1 ? "full order (mean of " + std::to_string(members.size()) + " runs)" : std::string("full order"), f.xl,
+                 in_view(f.xl, base::lowpass(f.*ch.member, dt, o.lowpass_hz), o));
       p.add_line("ROM", m.xl, in_view(m.xl, base::lowpass(m.*ch.member, dt, o.lowpass_hz), o));
       if (qs) p.add_line("quasi-steady", qs->cars[i].xl, in_view(qs->cars[i].xl, base::lowpass(qs->cars[i].*ch.member, dt, o.lowpass_hz), o), true);
       if (replica)
         p.add_line("full-order replica", replica->cars[i].xl,
                    in_view(replica->cars[i].xl, base::lowpass(replica->cars[i].*ch.member, dt, o.lowpass_hz), o), true);
+      // The ensemble's members, thin and dashed in the colour of their mean (line 0), one legend entry.
+      for (std::size_t j = 0; members.size() > 1 && j < members.size(); ++j) {
+        const CarHistory& mj = members[j].cars[i];
+        p.add_line(j == 0 ? "single full-order runs" : "", mj.xl, in_view(mj.xl, base::lowpass(mj.*ch.member, dt, o.lowpass_hz), o), true).colour_of = 0;
+      }
     }
     base::write_png(fig, dir / ("forces_" + f.name + ".png"));
   }
@@ -131,6 +138,9 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
   md += std::string("**") + (r.passed() ? "PASS" : "FAIL") + "**";
   md += r.inside_envelope ? " - inside the model's training envelope.\n\n" : " - **outside the model's training envelope**.\n\n";
   for (const std::string& n : r.envelope_notes) md += "- envelope: " + n + "\n";
+  if (r.ensemble_size > 1)
+    md += "The full order is the mean of an ensemble of " + std::to_string(r.ensemble_size) +
+          " runs of the scenario (its replicas, section \"The full-order ensemble\"): every score below is against that mean.\n\n";
   md += "Forces after a " + fmt("%.0f", o.lowpass_hz) + " Hz zero-phase low-pass, over " + fmt("%.0f", o.window_min) + " <= X/L <= " +
         fmt("%.0f", o.window_max) + "; errors relative to the full-order peak-to-peak there (thresholds: drag " +
         fmt("%.0f %%", 100 * o.thresholds.drag) + ", side force " + fmt("%.0f %%", 100 * o.thresholds.side_force) + ", yaw moment " +
@@ -173,6 +183,24 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
     }
     md += "\n";
   }
+  if (r.ensemble_size > 1) {
+    md += "## The full-order ensemble\n\n" + std::to_string(r.ensemble_size) +
+          " full-order runs of the scenario, replicas differing only in a lateral offset of a millimetre or two (`replica: k`), "
+          "averaged step by step. Beside the ROM's error against their mean: the ROM against the first run alone (the "
+          "score of a single run), and each run against the mean of the others (root mean square over the runs): how far a "
+          "single full-order run scatters about the ensemble's answer.\n\n"
+          "| car | load | ROM vs mean | ROM vs run 1 alone | one run vs the mean of the others | its peak position scatter [X/L] |\n|---|---|---|---|---|---|\n";
+    for (const CarScore& c : r.cars) {
+      const std::array<std::tuple<const char*, const ForceScore*, const ForceScore*, const ForceScore*>, 3> rows = {
+          {{"drag", &c.drag, &c.single_drag, &c.member_drag},
+           {"side force", &c.side, &c.single_side, &c.member_side},
+           {"yaw moment", &c.yaw_moment, &c.single_yaw_moment, &c.member_yaw_moment}}};
+      for (const auto& [what, mean, single, member] : rows)
+        md += "| " + c.name + " | " + what + " | " + fmt("%.1f %%", 100 * mean->rms) + " | " + fmt("%.1f %%", 100 * single->rms) + " | " +
+              fmt("%.1f %%", 100 * member->rms) + " | " + fmt("%.3f", member->peak_position) + " |\n";
+    }
+    md += "\n";
+  }
   if (!r.baseline_available) md += "No quasi-steady baseline: a car has no calibrated single-car curve on this grid.\n\n";
   if (!r.passed()) {
     md += "## Beyond the thresholds\n\n";
@@ -181,7 +209,8 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
   base::write_text_file(dir / "verify_report.md", md);
 
   std::string js = "{\n  \"scenario\": \"" + r.scenario + "\",\n  \"passed\": " + (r.passed() ? "true" : "false") +
-                   ",\n  \"inside_envelope\": " + (r.inside_envelope ? "true" : "false") + ",\n  \"wall_time_ratio\": " + fmt("%.6g", r.wall_ratio) +
+                   ",\n  \"inside_envelope\": " + (r.inside_envelope ? "true" : "false") + ",\n  \"full_order_runs\": " +
+                   std::to_string(r.ensemble_size) + ",\n  \"wall_time_ratio\": " + fmt("%.6g", r.wall_ratio) +
                    ",\n  \"min_gap_fom\": " + fmt("%.6g", r.min_gap_fom) + ",\n  \"min_gap_rom\": " + fmt("%.6g", r.min_gap_rom) + ",\n  \"cars\": [\n";
   for (std::size_t i = 0; i < r.cars.size(); ++i) {
     const CarScore& c = r.cars[i];
@@ -193,6 +222,10 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
     if (r.replica_available)
       js += ", \"full_order_replica\": {\"drag\": " + json_force(c.replica_drag) + ", \"side\": " + json_force(c.replica_side) +
             ", \"yaw_moment\": " + json_force(c.replica_yaw_moment) + "}";
+    if (r.ensemble_size > 1)
+      js += ", \"single_run\": {\"drag\": " + json_force(c.single_drag) + ", \"side\": " + json_force(c.single_side) + ", \"yaw_moment\": " +
+            json_force(c.single_yaw_moment) + "}, \"member_vs_others\": {\"drag\": " + json_force(c.member_drag) + ", \"side\": " +
+            json_force(c.member_side) + ", \"yaw_moment\": " + json_force(c.member_yaw_moment) + "}";
     js += ", \"peak_yaw_error\": " + fmt("%.6g", c.peak_yaw_error) + ", \"peak_lateral_error\": " + fmt("%.6g", c.peak_lateral_error) + "}" +
           (i + 1 < r.cars.size() ? ",\n" : "\n");
   }
@@ -202,24 +235,53 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
   base::write_text_file(dir / "verify_report.json", js);
 }
 
-Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const fs::path& fom_file, const fs::path& out, const VerifyOptions& o,
-                   base::ProgressStyle progress, const std::optional<base::Scenario>& uncoupled = std::nullopt,
-                   const fs::path& uncoupled_file = {}, const fs::path& replica_file = {}) {
+// The full-order runs of `sc` (one, or the members of an ensemble), refused when not complete or
+// of another scenario; with their quasi-steady baselines (nullopt when one has none).
+struct FullOrder {
+  std::vector<History> members;
+  std::optional<History> mean_baseline;
+  std::string grid;
+  long steps = 0;
+  double time_step = 0.0;
+};
+FullOrder read_full_order(const std::vector<fs::path>& files, const base::Scenario& sc) {
+  FullOrder f;
+  std::vector<History> baselines;
+  bool baseline = true;
+  for (const fs::path& file : files) {
+    const base::SnapshotReader r(file);
+    if (r.run().status != "complete") throw base::InputError(file.string(), "status", "the full-order run is '" + r.run().status + "'");
+    check_same_scenario(r, sc);
+    f.members.push_back(fom_history(r, sc));
+    std::optional<History> q = quasi_steady_history(r, sc);
+    baseline = baseline && q.has_value();
+    if (q) baselines.push_back(std::move(*q));
+    if (f.grid.empty()) {
+      f.grid = r.run().grid;
+      f.steps = r.steps();
+      f.time_step = r.run().time_step;
+    }
+  }
+  if (baseline) f.mean_baseline = baselines.size() == 1 ? baselines.front() : ensemble_mean(baselines);
+  return f;
+}
+
+Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std::vector<fs::path>& fom_files, const fs::path& out,
+                   const VerifyOptions& o, base::ProgressStyle progress, const std::optional<base::Scenario>& uncoupled = std::nullopt,
+                   const std::vector<fs::path>& uncoupled_files = {}, const fs::path& replica_file = {}) {
   fs::create_directories(out);
-  fs::path fom_path = fom_file;
-  if (fom_path.empty()) {
+  std::vector<fs::path> fom_paths = fom_files;
+  if (fom_paths.empty()) {
     // Rerun the full-order model (the scenario's grid: the ROM's training grid unless overridden).
     base::Scenario fsc = sc;
     fsc.output.directory = out / "fom";
     const coupled::CoupledSummary s = coupled::run_coupled(fsc, {progress, 1});
     if (s.diverged || s.interrupted) throw base::FileError(s.dataset.string(), "the full-order rerun stopped: " + s.message);
-    fom_path = s.dataset;
+    fom_paths = {s.dataset};
   }
-  const base::SnapshotReader fom(fom_path);
-  if (fom.run().status != "complete") throw base::InputError(fom_path.string(), "status", "the full-order run is '" + fom.run().status + "'");
-  check_same_scenario(fom, sc);
-  const History fh = fom_history(fom, sc);
-  const std::optional<History> qs = quasi_steady_history(fom, sc);
+  const FullOrder fo = read_full_order(fom_paths, sc);
+  const History fh = fo.members.size() == 1 ? fo.members.front() : ensemble_mean(fo.members);
+  const std::optional<History>& qs = fo.mean_baseline;
 
   const auto t0 = std::chrono::steady_clock::now();
   // Envelope: inputs within 2 % of a trained range count as inside (training leaves out each
@@ -231,11 +293,12 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const fs::
   History rh = rom_history(study);
   rh.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (rh.cars.front().t.size() != fh.cars.front().t.size())
-    throw base::InputError(fom_path.string(), "/time", "the full-order run has " + std::to_string(fh.cars.front().t.size()) +
+    throw base::InputError(fom_paths.front().string(), "/time", "the full-order run has " + std::to_string(fh.cars.front().t.size()) +
                                                            " steps, the ROM run " + std::to_string(rh.cars.front().t.size()));
   Outcome oc;
   oc.result = score(fh, rh, qs, sc.time.step, sc.overtaking.cars.front().body.length, o);
   oc.result.scenario = sc.name;
+  if (fo.members.size() > 1) score_ensemble(fo.members, rh, sc.time.step, sc.overtaking.cars.front().body.length, o, oc.result);
   const runtime::StudySummary summary = study.summary();
   oc.result.inside_envelope = !summary.envelope.left();
   oc.result.envelope_notes = summary.envelope.describe();
@@ -244,9 +307,9 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const fs::
     // The full-order model against itself: a rerun with a perturbation that should not matter.
     const base::SnapshotReader rep(replica_file);
     if (rep.run().status != "complete") throw base::InputError(replica_file.string(), "status", "the replica run is '" + rep.run().status + "'");
-    if (rep.run().grid != fom.run().grid)
-      throw base::InputError(replica_file.string(), "grid", "the replica is on the '" + rep.run().grid + "' grid, the full-order run on '" + fom.run().grid + "'");
-    if (rep.cars().size() != fom.cars().size() || rep.steps() != fom.steps() || rep.run().time_step != fom.run().time_step)
+    if (rep.run().grid != fo.grid)
+      throw base::InputError(replica_file.string(), "grid", "the replica is on the '" + rep.run().grid + "' grid, the full-order run on '" + fo.grid + "'");
+    if (rep.cars().size() != fh.cars.size() || rep.steps() != fo.steps || rep.run().time_step != fo.time_step)
       throw base::InputError(replica_file.string(), "/cars", "the replica must have the full-order run's cars, time step and number of steps");
     qh = fom_history(rep, sc);
     score_replica(fh, *qh, sc.time.step, sc.overtaking.cars.front().body.length, o, oc.result);
@@ -256,9 +319,8 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const fs::
   }
   if (uncoupled) {
     // The reference study's central result: the difference between coupled and uncoupled forces.
-    const base::SnapshotReader ufom(uncoupled_file);
-    check_same_scenario(ufom, *uncoupled);
-    const History uf = fom_history(ufom, *uncoupled);
+    const FullOrder ufo = read_full_order(uncoupled_files, *uncoupled);
+    const History uf = ufo.members.size() == 1 ? ufo.members.front() : ensemble_mean(ufo.members);
     runtime::RomStudy ustudy(*uncoupled, model);
     ustudy.run();
     const History ur = rom_history(ustudy);
@@ -288,7 +350,7 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const fs::
     }
     base::write_png(fig, out / "coupling_effect.png");
   }
-  plots(fh, rh, qs, out, sc.name, sc.time.step, o, qh);
+  plots(fh, rh, qs, out, sc.name, sc.time.step, o, qh, fo.members);
   write_reports(oc.result, out, o);
   oc.report = out / "verify_report.md";
   return oc;
@@ -305,6 +367,11 @@ void print(const Outcome& oc) {
     for (const CarScore& c : r.cars)
       std::printf("  %-6s full-order replica (%s): drag %5.1f %%  side %5.1f %%  yaw moment %5.1f %%\n", c.name.c_str(), r.replica_difference.c_str(),
                   100 * c.replica_drag.rms, 100 * c.replica_side.rms, 100 * c.replica_yaw_moment.rms);
+  if (r.ensemble_size > 1)
+    for (const CarScore& c : r.cars)
+      std::printf("  %-6s against run 1 alone: drag %5.1f %%  side %5.1f %%  yaw moment %5.1f %%  | one run vs the mean of the other %d: %5.1f / %5.1f / %5.1f %%\n",
+                  c.name.c_str(), 100 * c.single_drag.rms, 100 * c.single_side.rms, 100 * c.single_yaw_moment.rms, r.ensemble_size - 1,
+                  100 * c.member_drag.rms, 100 * c.member_side.rms, 100 * c.member_yaw_moment.rms);
   for (const std::string& f : r.failures) std::printf("  beyond threshold: %s\n", f.c_str());
   std::printf("  report: %s\n", oc.report.c_str());
 }
@@ -315,19 +382,23 @@ base::Command add_verify_command(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("verify", "Cross-check the ROM against the full-order model on a scenario");
   auto file = std::make_shared<std::string>();
   auto rom = std::make_shared<std::string>();
-  auto fom = std::make_shared<std::string>();
+  auto fom = std::make_shared<std::vector<std::string>>();
   auto fom_dir = std::make_shared<std::string>();
   auto campaign = std::make_shared<std::string>();
-  auto uncoupled = std::make_shared<std::string>();
+  auto uncoupled = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>();
   auto common = std::make_shared<base::CommonOverrides>();
   auto options = std::make_shared<VerifyOptions>();
   auto progress = std::make_shared<base::ProgressStyle>(base::ProgressStyle::bar);
   cmd->add_option("scenario", *file, "Scenario file (kind overtaking)")->check(CLI::ExistingFile);
   cmd->add_option("--rom", *rom, "Reduced-order model file")->required();
-  cmd->add_option("--fom", *fom, "Existing full-order result (dataset) of the same scenario (else it is rerun)")->check(CLI::ExistingFile);
+  cmd->add_option("--fom", *fom,
+                  "Existing full-order result (dataset) of the same scenario (else it is rerun); given more than once, the runs of an "
+                  "ensemble (the scenario's replicas, `replica: k`): scored against their mean")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--uncoupled-fom", *uncoupled,
-                  "Full-order result of the same scenario run uncoupled: also score the ROM's coupling effect (two-way minus uncoupled)")
+                  "Full-order result of the same scenario run uncoupled: also score the ROM's coupling effect (two-way minus uncoupled); "
+                  "more than once: an ensemble, as --fom")
       ->check(CLI::ExistingFile);
   auto replica = std::make_shared<std::string>();
   cmd->add_option("--fom-replica", *replica,
@@ -358,20 +429,28 @@ base::Command add_verify_command(CLI::App& parent) {
             if (!campaign->empty()) {
               const base::Study st = base::load_study(*campaign, base::to_overrides(*common));
               const fs::path dir = out->empty() ? fs::path("out/verify") / st.name : fs::path(*out);
-              std::string table = "| scenario | envelope | car | drag | side force | yaw moment | QS side | QS yaw moment | peak yaw | peak lateral | verdict |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+              std::string table =
+                  "| scenario | full-order runs | envelope | car | drag | side force | yaw moment | QS side | QS yaw moment | peak yaw | peak lateral | verdict |\n"
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
               int failed = 0;
               for (const base::StudyRun& run : st.runs) {
                 if (!run.scenario) throw base::InputError(campaign->c_str(), "runs." + run.name, run.error);
-                fs::path f;
-                if (!fom_dir->empty()) {
-                  f = fs::path(*fom_dir) / run.name / (run.scenario->name + ".h5");
-                  if (!fs::exists(f)) throw base::InputError(*fom_dir, run.name, "no full-order dataset " + f.string() + " (run `overtake campaign` on the file first)");
+                if (run.replica != 0) continue;  // verified with its group, below
+                // The group's full-order runs: the run and its replicas (an ensemble, scored by its mean).
+                std::vector<fs::path> files;
+                for (const base::StudyRun& member : st.runs) {
+                  if (member.group != run.group || fom_dir->empty()) continue;
+                  if (!member.scenario) throw base::InputError(campaign->c_str(), "runs." + member.name, member.error);
+                  const fs::path f = fs::path(*fom_dir) / member.name / (member.scenario->name + ".h5");
+                  if (!fs::exists(f))
+                    throw base::InputError(*fom_dir, member.name, "no full-order dataset " + f.string() + " (run `overtake campaign` on the file first)");
+                  files.push_back(f);
                 }
-                const Outcome oc = verify_one(*run.scenario, model, f, dir / run.name, *options, *progress);
+                const Outcome oc = verify_one(*run.scenario, model, files, dir / run.name, *options, *progress);
                 print(oc);
                 if (!oc.result.passed()) ++failed;
                 for (const CarScore& c : oc.result.cars)
-                  table += "| " + run.name + " | " + (oc.result.inside_envelope ? "inside" : "**outside**") + " | " + c.name + " | " + fmt("%.1f %%", 100 * c.drag.rms) +
+                  table += "| " + run.name + " | " + std::to_string(oc.result.ensemble_size) + " | " + (oc.result.inside_envelope ? "inside" : "**outside**") + " | " + c.name + " | " + fmt("%.1f %%", 100 * c.drag.rms) +
                            " | " + fmt("%.1f %%", 100 * c.side.rms) + " | " + fmt("%.1f %%", 100 * c.yaw_moment.rms) + " | " + fmt("%.1f %%", 100 * c.qs_side.rms) +
                            " | " + fmt("%.1f %%", 100 * c.qs_yaw_moment.rms) + " | " + fmt("%+.1f %%", 100 * c.peak_yaw_error) + " | " +
                            fmt("%+.1f %%", 100 * c.peak_lateral_error) + " | " + (oc.result.passed() ? "pass" : "FAIL") + " |\n";
@@ -389,7 +468,8 @@ base::Command add_verify_command(CLI::App& parent) {
               ov.push_back({"coupling", YAML::Node("uncoupled"), "--uncoupled-fom"});
               unc = base::load_scenario(*file, ov);
             }
-            const Outcome oc = verify_one(sc, model, *fom, dir, *options, *progress, unc, *uncoupled, *replica);
+            const auto paths = [](const std::vector<std::string>& v) { return std::vector<fs::path>(v.begin(), v.end()); };
+            const Outcome oc = verify_one(sc, model, paths(*fom), dir, *options, *progress, unc, paths(*uncoupled), *replica);
             print(oc);
             return oc.result.passed() ? 0 : base::to_int(base::ExitCode::check_failed);
           }};

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -20,7 +21,8 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 
 YAML::Node comparable(const std::string& yaml_text) {
   YAML::Node n = base::without_later_defaults(YAML::Load(yaml_text));
-  for (const char* key : {"output", "name", "description"})
+  // A replica is the same scenario (its perturbation is far below anything that could matter).
+  for (const char* key : {"output", "name", "description", "replica"})
     if (n[key]) n.remove(key);
   return n;
 }
@@ -121,6 +123,80 @@ void score_replica(const History& fom, const History& replica, double dt, double
     score_loads(fom.cars[i], replica.cars[i], fom.closing_speed, dt, L, o, c.replica_drag, c.replica_side, c.replica_yaw_moment);
   }
   r.replica_available = true;
+}
+
+History ensemble_mean(const std::vector<History>& members) {
+  if (members.empty()) throw base::InputError("verify", "--fom", "an ensemble needs at least one full-order run");
+  const History& first = members.front();
+  for (std::size_t j = 1; j < members.size(); ++j) {
+    const History& m = members[j];
+    bool same = m.cars.size() == first.cars.size() && m.gap.size() == first.gap.size();
+    for (std::size_t i = 0; same && i < m.cars.size(); ++i) same = m.cars[i].name == first.cars[i].name && m.cars[i].t.size() == first.cars[i].t.size();
+    if (!same)
+      throw base::InputError("verify", "--fom", "ensemble member " + std::to_string(j + 1) + " has other cars or another number of steps than the first");
+  }
+  const double w = 1.0 / static_cast<double>(members.size());
+  auto mean_of = [&](auto get) {
+    std::vector<double> v(get(first).size(), 0.0);
+    for (const History& m : members) {
+      const std::vector<double>& x = get(m);
+      for (std::size_t k = 0; k < v.size(); ++k) v[k] += w * x[k];
+    }
+    return v;
+  };
+  History h;
+  h.closing_speed = first.closing_speed;
+  for (const History& m : members) h.wall_seconds += w * m.wall_seconds;
+  h.gap = mean_of([](const History& m) -> const std::vector<double>& { return m.gap; });
+  for (std::size_t i = 0; i < first.cars.size(); ++i) {
+    CarHistory c;
+    c.name = first.cars[i].name;
+    c.t = first.cars[i].t;
+    for (auto member : {&CarHistory::xl, &CarHistory::drag, &CarHistory::side, &CarHistory::yaw_moment, &CarHistory::yaw, &CarHistory::lateral})
+      c.*member = mean_of([&](const History& m) -> const std::vector<double>& { return m.cars[i].*member; });
+    h.cars.push_back(std::move(c));
+  }
+  return h;
+}
+
+void score_ensemble(const std::vector<History>& members, const History& rom, double dt, double L, const VerifyOptions& o, VerifyResult& r) {
+  OVERTAKE_CHECK(!members.empty() && r.cars.size() == members.front().cars.size(), "an ensemble of the scored cars, after score()");
+  r.ensemble_size = static_cast<int>(members.size());
+  const History& first = members.front();
+  for (std::size_t i = 0; i < first.cars.size(); ++i) {
+    CarScore& c = r.cars[i];
+    score_loads(first.cars[i], rom.cars.at(i), first.closing_speed, dt, L, o, c.single_drag, c.single_side, c.single_yaw_moment);
+  }
+  if (members.size() < 2) return;
+  // Each member against the mean of the others, accumulated per car and channel.
+  std::vector<std::array<ForceScore, 3>> sum(first.cars.size());
+  for (std::size_t j = 0; j < members.size(); ++j) {
+    std::vector<History> others;
+    for (std::size_t m = 0; m < members.size(); ++m)
+      if (m != j) others.push_back(members[m]);
+    const History rest = ensemble_mean(others);
+    for (std::size_t i = 0; i < first.cars.size(); ++i) {
+      std::array<ForceScore, 3> s;
+      score_loads(rest.cars[i], members[j].cars[i], first.closing_speed, dt, L, o, s[0], s[1], s[2]);
+      for (std::size_t ch = 0; ch < 3; ++ch) {
+        sum[i][ch].rms += s[ch].rms * s[ch].rms;
+        sum[i][ch].peak_value += s[ch].peak_value;
+        sum[i][ch].peak_position += std::fabs(s[ch].peak_position);
+        sum[i][ch].phase_lag += std::fabs(s[ch].phase_lag);
+      }
+    }
+  }
+  const double n = static_cast<double>(members.size());
+  for (std::size_t i = 0; i < first.cars.size(); ++i) {
+    CarScore& c = r.cars[i];
+    ForceScore* out[3] = {&c.member_drag, &c.member_side, &c.member_yaw_moment};
+    for (std::size_t ch = 0; ch < 3; ++ch) {
+      out[ch]->rms = std::sqrt(sum[i][ch].rms / n);
+      out[ch]->peak_value = sum[i][ch].peak_value / n;
+      out[ch]->peak_position = sum[i][ch].peak_position / n;
+      out[ch]->phase_lag = sum[i][ch].phase_lag / n;
+    }
+  }
 }
 
 void check_same_scenario(const base::SnapshotReader& r, const base::Scenario& sc) {

@@ -22,7 +22,9 @@ struct Line {
   bool dashed = false;
   bool markers = false;  ///< points instead of a line
   bool joined = false;   ///< with markers: the points joined by a line too
+  int colour_of = -1;    ///< >= 0: drawn in the colour of that earlier line of the panel (an ensemble's members)
 };
+// A line with an empty label gets no legend entry.
 
 /// Where a panel puts its legend (inside the axes); none: no legend (e.g. panels sharing one).
 enum class LegendPlace { top_right, top_left, bottom_right, bottom_left, none };

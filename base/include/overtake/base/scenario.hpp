@@ -159,7 +159,15 @@ struct OvertakingOptions {
   WindOptions wind;
   RoadOptions road;
   CouplingMode coupling = CouplingMode::two_way;
+  /// Replica index (`replica: k`, default 0): the same scenario rerun with every car but the first
+  /// moved sideways, away from it, by replica_gap_offset(k), a perturbation far below anything a
+  /// driver or a wind tunnel controls. An ensemble of replicas gives the full-order model's answer
+  /// to a scenario where its wake is chaotic (its mean) and how far single runs scatter about it.
+  int replica = 0;
 };
+
+/// Lateral offset of replica k [m]: 0, +1, -1, +2, -2 mm, ... for k = 0, 1, 2, 3, 4, ...
+double replica_gap_offset(int k);
 
 /// One body in a uniform stream (CFD validation cases).
 enum class BodyMotion { fixed, constant_velocity, oscillation };

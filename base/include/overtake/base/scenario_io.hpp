@@ -47,6 +47,10 @@ struct StudyRun {
   std::vector<Override> overrides;  ///< what differs from the base scenario
   std::optional<Scenario> scenario; ///< set when the run's scenario is valid
   std::string error;                ///< set when it is not
+  /// Replicas (a campaign's `replicas: N`): the run `group` rerun as `group`_r1 ... _r(N-1) with
+  /// `replica: k` (Scenario's OvertakingOptions::replica); replica 0 is `group` itself.
+  std::string group;
+  int replica = 0;
 };
 
 /// A risk map of a sweep: `metric` over the two varied key paths `x` and `y`.

@@ -82,6 +82,11 @@ struct CarScore {
   /// With a full-order replica (score_replica): the replica scored against the full-order run
   /// like the ROM, the full-order model's own reproducibility.
   ForceScore replica_drag, replica_side, replica_yaw_moment;
+  /// With an ensemble of full-order runs (score_ensemble): the ROM against its first member alone
+  /// (the score of a single run), and each member against the mean of the others (rms: the root
+  /// mean square over the members; peak_position: the mean of |.|): the scatter of single runs.
+  ForceScore single_drag, single_side, single_yaw_moment;
+  ForceScore member_drag, member_side, member_yaw_moment;
 };
 /// The coupling effect of one force channel: delta = (two-way - uncoupled), low-passed, over the
 /// window; the ROM's delta against the full order's.
@@ -105,6 +110,8 @@ struct VerifyResult {
   /// With a full-order replica: its file and how its scenario differs from the verified one.
   bool replica_available = false;
   std::string replica_file, replica_difference;
+  /// Full-order runs scored against: 1, or the members of an ensemble (their mean is the full order).
+  int ensemble_size = 1;
   std::vector<std::string> failures;            ///< one line per score beyond its threshold
   bool passed() const { return failures.empty(); }
 };
@@ -126,6 +133,17 @@ std::string scenario_difference(const base::SnapshotReader& dataset, const base:
 /// car's replica_* scores and replica_available. Informational (no threshold): an RMS error of the
 /// ROM near the replica's is as close as the full-order model reproduces itself.
 void score_replica(const History& fom, const History& replica, double dt, double L, const VerifyOptions& options, VerifyResult& result);
+
+/// The step-by-step mean of an ensemble of full-order histories of one scenario (its replicas,
+/// `replica: k`): loads, motion, X/L and gap; wall_seconds the members' mean. Where the 2D wake is
+/// chaotic, single runs scatter about this mean by more than a ROM's error (docs/verification.md);
+/// the mean is the full-order answer an ensemble gives. InputError when the members' cars or
+/// numbers of steps differ.
+History ensemble_mean(const std::vector<History>& members);
+/// After score() against ensemble_mean(members): the ROM against members[0] alone (single_*) and
+/// each member against the mean of the others (member_*); sets ensemble_size.
+void score_ensemble(const std::vector<History>& members, const History& rom, double dt, double L, const VerifyOptions& options,
+                    VerifyResult& result);
 
 /// The quasi-steady baseline along the full-order run (step 2); nullopt when a car has no
 /// calibrated curve on the dataset's grid.
