@@ -3,6 +3,8 @@
 // steering wheel), the driver, checkpoint/restart and the `overtake vehicle` command.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -165,6 +167,42 @@ TEST(VehicleDynamics, SideForceStepsGiveYawAndRollThatFollowTheForce) {
   // seen (same order; the roll axis height is set by the kinematics).
   EXPECT_LT(std::abs(roll[5]), 0.02);
   EXPECT_GT(std::abs(roll[5]), 1e-4);
+}
+
+// Each table at the 1 ms step against classical RK4 at 0.1 ms, on a 2000 N side-force step at
+// 0.5 s (2.5 s, fixed steering wheel) at 20 and 5 m/s. The bound is what no consumer of the model
+// could see: 1e-6 rad of yaw (6e-5 deg) and 10 um of lateral displacement, against peak yaw angles
+// of degrees and drifts of metres in the overtaking runs.
+TEST(VehicleDynamics, EveryIntegratorAtOneMillisecondAgreesWithRk4AtATenthOfIt) {
+  auto with = [](RungeKutta method, double max_step) {
+    VehicleSpec s = sedan();
+    s.integrator.method = method;
+    s.integrator.max_step = max_step;
+    return s;
+  };
+  for (double speed : {20.0, 5.0}) {
+    const VehicleSpec ref_spec = with(RungeKutta::rk4, 1e-4);
+    for (RungeKutta method : {RungeKutta::rk2, RungeKutta::rk3, RungeKutta::rk4}) {
+      const VehicleSpec spec = with(method, 1e-3);
+      Vehicle car(spec, at_speed(speed)), ref(ref_spec, at_speed(speed));
+      double max_yaw = 0.0, max_lateral = 0.0, peak_yaw = 0.0;
+      for (long n = 0; n < 2500; ++n) {
+        for (Vehicle* v : {&car, &ref}) {
+          v->set_aero_loads(step(1, 2000.0, 0.5, v->time()));
+          v->advance(1e-3);
+        }
+        max_yaw = std::max(max_yaw, std::abs(car.outputs().yaw - ref.outputs().yaw));
+        max_lateral = std::max(max_lateral, std::abs(car.outputs().lateral_displacement - ref.outputs().lateral_displacement));
+        peak_yaw = std::max(peak_yaw, std::abs(ref.outputs().yaw));
+      }
+      std::printf("%s at %.0f m/s: max |yaw error| %.3g rad (peak yaw %.3g rad), max |lateral error| %.3g m, %d RHS per step\n",
+                  car.stats().method.c_str(), speed, max_yaw, peak_yaw, max_lateral, car.stats().stages);
+      EXPECT_LT(max_yaw, 1e-6) << car.stats().method << " at " << speed << " m/s";
+      EXPECT_LT(max_lateral, 1e-5) << car.stats().method << " at " << speed << " m/s";
+      EXPECT_GT(peak_yaw, 1e-3);  // the step does yaw the car
+      EXPECT_EQ(car.stats().rhs_evaluations, car.stats().stages * car.stats().steps) << car.stats().method;  // no evaluation beyond the stages
+    }
+  }
 }
 
 TEST(VehicleDynamics, VerticalForceAtTheReferencePointPitchesAsFrontAndRearRatesPredict) {

@@ -110,6 +110,22 @@ ExplicitIntegrator::ExplicitIntegrator(int n, double* state, Rhs rhs, void* user
     stages_ = 4;
     table = ARKodeButcherTable_Create(4, 4, 0, const_cast<double*>(c), const_cast<double*>(A),
                                       const_cast<double*>(b), nullptr);
+  } else if (method_ == RungeKutta::rk2) {
+    // Heun's second-order method (the explicit trapezoidal rule): c = (0, 1), a21 = 1,
+    // b = (1/2, 1/2). Its last node is 1, so ERKStep copies the last stage instead of evaluating f
+    // at the end of the step: two evaluations per step. (Ralston's table, c_2 = 2/3, has a smaller
+    // error constant but costs a third evaluation at the end of every step, which the reset before
+    // the next step then discards.) Stability: every two-stage second-order table has
+    // R(z) = 1 + z + z^2/2; for the linearised sedan's eigenvalues at h = 1 ms (|h lambda| <= 0.11,
+    // the lightly damped wheel modes at -2 +- 101i 1/s) |R| = 0.998 against exp(-0.002) = 0.998, but
+    // R has no stability on the imaginary axis (|R(iy)| = sqrt(1 + y^4 / 4)): a vehicle with
+    // undamped fast modes needs rk3 (docs/vehicle.md).
+    const double A[4] = {0, 0, 1.0, 0};
+    const double c[2] = {0, 1.0};
+    const double b[2] = {0.5, 0.5};
+    stages_ = 2;
+    table = ARKodeButcherTable_Create(2, 2, 0, const_cast<double*>(c), const_cast<double*>(A),
+                                      const_cast<double*>(b), nullptr);
   } else {
     // Kutta's third-order method (Kutta 1901; Hairer, Norsett & Wanner, Solving ODEs I,
     // table II.1.1): c = (0, 1/2, 1), a21 = 1/2, a31 = -1, a32 = 2, b = (1/6, 2/3, 1/6).
@@ -139,8 +155,12 @@ ExplicitIntegrator::~ExplicitIntegrator() {
 }
 
 const char* ExplicitIntegrator::method() const {
-  return method_ == RungeKutta::rk4 ? "SUNDIALS ARKODE ERKStep, classical 4th-order Runge-Kutta, fixed step"
-                                    : "SUNDIALS ARKODE ERKStep, Kutta 3rd-order Runge-Kutta, fixed step";
+  switch (method_) {
+    case RungeKutta::rk2: return "SUNDIALS ARKODE ERKStep, Heun 2nd-order Runge-Kutta, fixed step";
+    case RungeKutta::rk4: return "SUNDIALS ARKODE ERKStep, classical 4th-order Runge-Kutta, fixed step";
+    case RungeKutta::rk3: break;
+  }
+  return "SUNDIALS ARKODE ERKStep, Kutta 3rd-order Runge-Kutta, fixed step";
 }
 
 void ExplicitIntegrator::check(int flag, const char* what) const {

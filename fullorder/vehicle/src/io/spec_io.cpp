@@ -169,7 +169,7 @@ VehicleSpec read_vehicle_spec(base::YamlDocument& doc) {
   {
     Section i = root.child_or_empty("integrator");
     i.optional("max_step", spec.integrator.max_step, Range{1e-5, 0.01, true, true});
-    i.optional_enum("method", spec.integrator.method, {{"rk3", RungeKutta::rk3}, {"rk4", RungeKutta::rk4}});
+    i.optional_enum("method", spec.integrator.method, {{"rk2", RungeKutta::rk2}, {"rk3", RungeKutta::rk3}, {"rk4", RungeKutta::rk4}});
     i.finish();
   }
   root.finish();

@@ -66,13 +66,14 @@ struct DriverSpec {
 
 /// Butcher table of the fixed-step explicit Runge-Kutta method (SUNDIALS ARKODE ERKStep).
 enum class RungeKutta {
+  rk2,  ///< Heun's second-order (explicit trapezoidal), 2 stages
   rk3,  ///< Kutta's third-order, 3 stages (default)
   rk4,  ///< classical fourth-order, 4 stages (Kutta 1901)
 };
 
 struct IntegratorSpec {
   double max_step = 1.0e-3;              ///< [s] fixed step; an exchange step is split into equal sub-steps
-  RungeKutta method = RungeKutta::rk3;   ///< YAML `method: rk3 | rk4`
+  RungeKutta method = RungeKutta::rk3;   ///< YAML `method: rk2 | rk3 | rk4`
 };
 
 struct VehicleSpec {
