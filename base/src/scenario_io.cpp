@@ -388,6 +388,13 @@ YAML::Node without_later_defaults(const YAML::Node& effective) {
   return n;
 }
 
+std::string comparable_configuration(const std::string& yaml_text) {
+  YAML::Node n = without_later_defaults(YAML::Load(yaml_text));
+  for (const char* key : {"output", "name", "description", "replica"})
+    if (n[key]) n.remove(key);
+  return YAML::Dump(n);
+}
+
 Scenario parse_scenario(const std::string& yaml_text, const std::string& display_name,
                         const std::filesystem::path& directory, const std::vector<Override>& overrides) {
   YamlDocument doc = YamlDocument::from_string(yaml_text, display_name);

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "overtake/base/error.hpp"
 #include "overtake/rom/model_file.hpp"
 #include "overtake/training/command.hpp"
 #include "overtake/training/synthetic.hpp"
@@ -97,6 +98,50 @@ TEST(Train, LeaveOneOutOnFourRuns) {
   EXPECT_NE(text.str().find("C_Mz rms"), std::string::npos);
   EXPECT_TRUE(fs::exists(r.report_path.parent_path() / "pod_energy.png"));
   EXPECT_TRUE(fs::exists(r.report_path.parent_path() / "heldout_0.png"));
+}
+
+// A replica (the same scenario, `replica: k`) is held out with its run: the fold that predicts a
+// run is trained without its replicas, or a replica would predict its sibling. Here the replica's
+// data are the run's own, so a fold that kept it would score the run near zero; the fold without
+// both is the one that {A, B} alone give A.
+TEST(Train, ReplicasAreHeldOutTogether) {
+  const Campaign& c = campaign();
+  SyntheticDatasetOptions o;
+  o.scenario = "wind8_gap8_r1";
+  o.crosswind_speed = 8.0;
+  o.lateral_spacing = 0.8;
+  o.time_step = 0.02;
+  o.snapshot_every_steps = 4;
+  o.nx = 16;
+  o.ny = 8;
+  o.n_stations = 24;
+  o.coefficient_noise = 0.002;
+  o.seed = 1;  // campaign()'s first run, datasets[0]
+  o.replica = 1;
+  const fs::path replica = c.dir / "wind8_gap8_r1.h5";
+  make_synthetic_dataset(o, replica);
+  TrainOptions t;
+  t.skip_start_seconds = 0.0;
+  t.truncation = EnergyFraction{0.9999};
+  t.write_report = false;
+  const TrainResult with = train({c.datasets[0], replica, c.datasets[3]}, c.dir / "with_replica.h5", t);
+  const TrainResult without = train({c.datasets[0], c.datasets[3]}, c.dir / "without_replica.h5", t);
+  ASSERT_EQ(with.cross_validation.size(), 6u);  // every run scored, its group held out
+  ASSERT_EQ(without.cross_validation.size(), 4u);
+  for (std::size_t car = 0; car < 2; ++car) {
+    const RunError& a = with.cross_validation[car];         // run A, fold without A and its replica
+    const RunError& a_r1 = with.cross_validation[2 + car];  // the replica, same fold
+    const RunError& alone = without.cross_validation[car];  // run A, fold of B alone
+    EXPECT_EQ(a.scenario, "wind8_gap8");
+    EXPECT_EQ(a_r1.scenario, "wind8_gap8_r1");
+    for (std::size_t q = 0; q < 3; ++q) {
+      EXPECT_NEAR(a.normalised[q], alone.normalised[q], 1e-12) << a.car << " " << q;
+      EXPECT_NEAR(a_r1.normalised[q], alone.normalised[q], 1e-12) << a.car << " " << q;
+    }
+    EXPECT_GT(a.normalised[1], 1e-3) << "held out, the run is predicted by B alone, not by its replica";
+  }
+  // All replicas of one scenario leave nothing to cross-validate against.
+  EXPECT_THROW(train({c.datasets[0], replica}, c.dir / "only_replicas.h5", t), base::InputError);
 }
 
 TEST(Train, CommandLineWithManifestAndStreaming) {

@@ -84,7 +84,8 @@ SyntheticTruth make_synthetic_dataset(const SyntheticDatasetOptions& o, const st
   run.reference_length = L;
   run.density = density;
   run.configuration = "synthetic:\n  crosswind_speed: " + std::to_string(o.crosswind_speed) +
-                      "\n  lateral_spacing: " + std::to_string(o.lateral_spacing) + "\n  seed: " + std::to_string(o.seed) + "\n";
+                      "\n  lateral_spacing: " + std::to_string(o.lateral_spacing) + "\n  seed: " + std::to_string(o.seed) + "\n" +
+                      (o.replica > 0 ? "replica: " + std::to_string(o.replica) + "\n" : std::string());
 
   // Sampling box: body frame, 1 m around the footprint; stations around the rectangular outline.
   const double x_front = body.front_to_reference, x_rear = body.front_to_reference - L, half_w = body.width / 2.0;

@@ -12,6 +12,7 @@
 
 #include "overtake/base/error.hpp"
 #include "overtake/base/plot.hpp"
+#include "overtake/base/scenario_io.hpp"
 #include "overtake/base/signal.hpp"
 #include "overtake/base/snapshots.hpp"
 #include "overtake/rom/model_file.hpp"
@@ -38,6 +39,10 @@ struct CarRun {
 struct Run {
   std::filesystem::path path;
   std::string scenario;
+  // Runs of one scenario, replicas included (base::comparable_configuration): they are held out
+  // together in cross-validation and in the remainder library's choice of reach, since a replica
+  // left in would predict its sibling. A run without a recorded configuration is its own group.
+  std::string group;
   std::unique_ptr<base::SnapshotReader> reader;
   std::vector<CarRun> cars;
   std::vector<double> time;
@@ -66,6 +71,7 @@ std::vector<Run> read_runs(const std::vector<std::filesystem::path>& paths, doub
     r.path = p;
     r.reader = std::make_unique<base::SnapshotReader>(p);
     r.scenario = r.reader->run().scenario;
+    r.group = r.reader->run().configuration.empty() ? "file:" + p.string() : base::comparable_configuration(r.reader->run().configuration);
     r.time = r.reader->time();
     const auto all_steps = static_cast<std::int64_t>(r.time.size());
     const std::int64_t keep = first_contact(*r.reader, all_steps);
@@ -214,7 +220,7 @@ Eigen::MatrixXd fit_map(const std::vector<rom::QuasiSteadyInputs>& in, const Eig
 rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vector<std::size_t>& which, std::size_t car,
                                     const Eigen::MatrixXd& map, const LibraryOptions& o, std::vector<std::string>& warnings) {
   struct Series {
-    std::string scenario;
+    std::string scenario, group;
     double dt = 0.0;
     std::vector<double> x;
     Eigen::MatrixXd features, coefficients;  // rows in time order
@@ -234,6 +240,7 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
     if (run.reader->run().coupling == "forced" || n < 2) continue;
     if (s.features.col(base::kHasPartner).minCoeff() < 0.5) continue;
     s.scenario = run.scenario;
+    s.group = run.group;
     s.dt = run.reader->run().time_step;
     for (Eigen::Index k = 0; k < n; ++k) s.x.push_back(s.features(k, base::kXOverL));
     const bool rising = s.x.back() > s.x.front();
@@ -300,8 +307,8 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
   }
   if (nr < 2 || o.reach >= 0.0) return l;
 
-  // Leave one run out: how well do its neighbours' remainders, at each reach, predict its loads
-  // (the map plus the blend, along its own features)? Scored as the verification scores: RMS over
+  // Leave one run out (with its replicas): how well do its neighbours' remainders, at each reach,
+  // predict its loads (the map plus the blend, along its own features)? Scored as the verification scores: RMS over
   // the range of C_D, C_S and C_Mz for -2 <= X/L <= 2 after a 3 Hz low-pass, mean over the runs.
   const std::array<double, 6> candidates{0.0, 0.25, 0.5, 1.0, 2.0, 4.0};
   const std::array<Eigen::Index, 3> cols{0, 1, 5};  // C_D, C_S, C_Mz
@@ -319,7 +326,8 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
     for (Eigen::Index i = 0; i < nr; ++i) {
       const Series& s = kept[static_cast<std::size_t>(i)];
       rom::RemainderLibrary without = l;
-      without.covered.row(i).setZero();
+      for (Eigen::Index j = 0; j < nr; ++j)
+        if (kept[static_cast<std::size_t>(j)].group == s.group) without.covered.row(j).setZero();
       without.reach = candidates[ci];
       const Eigen::Index n = s.features.rows();
       std::array<std::vector<double>, 3> pred;
@@ -719,19 +727,27 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
   result.modes_path = stem.string() + ".modes.h5";
   result.report_path = std::filesystem::path(stem.string() + "_report") / "report.md";
 
-  const std::size_t folds = o.cross_validation ? runs.size() : 0;
+  // Cross-validation folds: one per scenario, holding out the run with its replicas (Run::group).
+  std::vector<std::string> groups;
+  for (const Run& r : runs)
+    if (std::find(groups.begin(), groups.end(), r.group) == groups.end()) groups.push_back(r.group);
+  if (o.cross_validation && groups.size() < 2)
+    throw base::InputError(datasets.front().string(), "datasets",
+                           "cross-validation needs runs of at least 2 scenarios (these are all replicas of one; or --no-cross-validation)");
+  const std::size_t folds = o.cross_validation ? groups.size() : 0;
   base::ProgressBar bar("train", static_cast<std::int64_t>((folds + 1) * n_cars), o.progress);
   std::int64_t done = 0;
   std::vector<std::pair<std::size_t, std::vector<Prediction>>> predictions;
-  for (std::size_t held = 0; held < folds; ++held) {
-    std::vector<std::size_t> which;
-    for (std::size_t r = 0; r < runs.size(); ++r)
-      if (r != held) which.push_back(r);
+  for (std::size_t fold_index = 0; fold_index < folds; ++fold_index) {
+    std::vector<std::size_t> which, held_out;
+    for (std::size_t r = 0; r < runs.size(); ++r) (runs[r].group == groups[fold_index] ? held_out : which).push_back(r);
     const FoldModel fold = fit_fold(runs, which, o, pressure_scale, bar, done);
-    std::vector<Prediction> per_car(n_cars);
-    for (std::size_t c = 0; c < n_cars; ++c)
-      result.cross_validation.push_back(evaluate(fold.model, c, runs, held, fold.modes[c], pressure_scale, &per_car[c]));
-    predictions.emplace_back(held, std::move(per_car));
+    for (std::size_t held : held_out) {
+      std::vector<Prediction> per_car(n_cars);
+      for (std::size_t c = 0; c < n_cars; ++c)
+        result.cross_validation.push_back(evaluate(fold.model, c, runs, held, fold.modes[c], pressure_scale, &per_car[c]));
+      predictions.emplace_back(held, std::move(per_car));
+    }
   }
   std::vector<std::size_t> all(runs.size());
   for (std::size_t r = 0; r < runs.size(); ++r) all[r] = r;

@@ -1,5 +1,7 @@
 #include "overtake/verify/command.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -315,7 +317,16 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
     score_replica(fh, *qh, sc.time.step, sc.overtaking.cars.front().body.length, o, oc.result);
     oc.result.replica_file = replica_file.string();
     oc.result.replica_difference = scenario_difference(rep, sc);
-    if (oc.result.replica_difference.empty()) oc.result.replica_difference = "nothing (an identical rerun)";
+    if (oc.result.replica_difference.empty()) {
+      // The same scenario but perhaps another replica index (check_same_scenario ignores it).
+      const YAML::Node k = YAML::Load(rep.run().configuration)["replica"];
+      const int index = k && k.IsScalar() ? k.as<int>() : 0;
+      oc.result.replica_difference = index == sc.overtaking.replica
+                                         ? std::string("nothing (an identical rerun)")
+                                         : "its replica index (" + std::to_string(index) + ": the other cars " +
+                                               fmt("%+.0f", 1e3 * (base::replica_gap_offset(index) - base::replica_gap_offset(sc.overtaking.replica))) +
+                                               " mm farther out)";
+    }
   }
   if (uncoupled) {
     // The reference study's central result: the difference between coupled and uncoupled forces.

@@ -19,14 +19,6 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-YAML::Node comparable(const std::string& yaml_text) {
-  YAML::Node n = base::without_later_defaults(YAML::Load(yaml_text));
-  // A replica is the same scenario (its perturbation is far below anything that could matter).
-  for (const char* key : {"output", "name", "description", "replica"})
-    if (n[key]) n.remove(key);
-  return n;
-}
-
 // Drag, side force and yaw moment of `other` scored against the full-order car `fom` (score_force).
 void score_loads(const CarHistory& fom, const CarHistory& other, double closing_speed, double dt, double L, const VerifyOptions& o,
                  ForceScore& drag, ForceScore& side, ForceScore& yaw_moment) {
@@ -102,7 +94,7 @@ History rom_history(const runtime::RomStudy& s) {
 std::string scenario_difference(const base::SnapshotReader& r, const base::Scenario& sc) {
   if (r.run().grid != sc.cfd.grid) return "grid '" + r.run().grid + "' against '" + sc.cfd.grid + "'";
   if (r.run().configuration.empty()) throw base::InputError(r.path().string(), "/configuration", "the dataset records no scenario to compare");
-  const std::string a = YAML::Dump(comparable(r.run().configuration)), b = YAML::Dump(comparable(sc.effective_yaml));
+  const std::string a = base::comparable_configuration(r.run().configuration), b = base::comparable_configuration(sc.effective_yaml);
   if (a == b) return "";
   std::size_t pos = 0;
   while (pos < a.size() && pos < b.size() && a[pos] == b[pos]) ++pos;

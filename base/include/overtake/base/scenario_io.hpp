@@ -30,6 +30,10 @@ Scenario load_scenario(const std::filesystem::path& path, const std::vector<Over
 /// while they hold the value every earlier build used (e.g. time.min_flow_substeps: 1): what
 /// Scenario::effective_yaml records, and how a dataset's recorded configuration is compared.
 YAML::Node without_later_defaults(const YAML::Node& effective);
+/// What makes two runs the same scenario: a recorded configuration (effective YAML text) without
+/// its later defaults and without `output`, `name`, `description` and `replica` (a replica is the
+/// same scenario, perturbed far below anything that matters). Equal strings: the same scenario.
+std::string comparable_configuration(const std::string& yaml_text);
 /// Same, from YAML text (tests) reported as `display_name`, relative paths against `directory`.
 Scenario parse_scenario(const std::string& yaml_text, const std::string& display_name,
                         const std::filesystem::path& directory, const std::vector<Override>& overrides = {});

@@ -37,6 +37,9 @@ struct SyntheticDatasetOptions {
   double coefficient_noise = 0.0;  ///< std of white noise added to every coefficient
   double field_noise = 0.0;        ///< std of white noise added to u, v [m/s] and p / q
   std::uint32_t seed = 1;
+  /// Recorded in the configuration (`replica: k`) when > 0: a replica of the same scenario, which
+  /// the trainer groups with it (docs/rom.md). The data do not depend on it.
+  int replica = 0;
   /// The coupling mode the dataset records. The motion is prescribed either way; "forced" (the
   /// default) says so, and the trainer keeps such runs out of its remainder library.
   std::string coupling = "forced";
