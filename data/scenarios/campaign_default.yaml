@@ -12,8 +12,17 @@
 # the envelope.
 #   overtake campaign data/scenarios/campaign_default.yaml --out DIR      (resumable: re-run it)
 #   overtake train DIR/manifest.txt --out data/rom/default.h5
+#
+# Each run three times (replicas: 3; runs <name>, <name>_r1, <name>_r2 with car 2 1 mm farther out
+# or in): the 2D wake is chaotic, and a map fitted to three realizations of every scenario fits
+# their mean, while the remainder library blends a scenario's replicas into their mean remainder;
+# `overtake train` holds a scenario out together with its replicas (docs/rom.md). 42 runs, about
+# 14 minutes each on one core: about 5 hours on the two cores, resumable. The shipped default.h5
+# (session 3) was trained on the 14 replica-0 runs alone (they are the runs of before replicas
+# existed: replica 0 leaves the configuration as it was).
 kind: campaign
 name: default
+replicas: 3
 base: paper_overtaking.yaml
 parallel: 1
 set:
