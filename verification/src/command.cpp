@@ -441,8 +441,8 @@ base::Command add_verify_command(CLI::App& parent) {
               const base::Study st = base::load_study(*campaign, base::to_overrides(*common));
               const fs::path dir = out->empty() ? fs::path("out/verify") / st.name : fs::path(*out);
               std::string table =
-                  "| scenario | full-order runs | envelope | car | drag | side force | yaw moment | QS side | QS yaw moment | peak yaw | peak lateral | verdict |\n"
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+                  "| scenario | full-order runs | envelope | car | drag | side force | yaw moment | QS side | QS yaw moment | one run: side | one run: yaw moment | peak yaw | peak lateral | verdict |\n"
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
               int failed = 0;
               for (const base::StudyRun& run : st.runs) {
                 if (!run.scenario) throw base::InputError(campaign->c_str(), "runs." + run.name, run.error);
@@ -463,10 +463,16 @@ base::Command add_verify_command(CLI::App& parent) {
                 for (const CarScore& c : oc.result.cars)
                   table += "| " + run.name + " | " + std::to_string(oc.result.ensemble_size) + " | " + (oc.result.inside_envelope ? "inside" : "**outside**") + " | " + c.name + " | " + fmt("%.1f %%", 100 * c.drag.rms) +
                            " | " + fmt("%.1f %%", 100 * c.side.rms) + " | " + fmt("%.1f %%", 100 * c.yaw_moment.rms) + " | " + fmt("%.1f %%", 100 * c.qs_side.rms) +
-                           " | " + fmt("%.1f %%", 100 * c.qs_yaw_moment.rms) + " | " + fmt("%+.1f %%", 100 * c.peak_yaw_error) + " | " +
+                           " | " + fmt("%.1f %%", 100 * c.qs_yaw_moment.rms) + " | " +
+                           (oc.result.ensemble_size > 1 ? fmt("%.1f %%", 100 * c.member_side.rms) + " | " + fmt("%.1f %%", 100 * c.member_yaw_moment.rms)
+                                                        : std::string("- | -")) +
+                           " | " + fmt("%+.1f %%", 100 * c.peak_yaw_error) + " | " +
                            fmt("%+.1f %%", 100 * c.peak_lateral_error) + " | " + (oc.result.passed() ? "pass" : "FAIL") + " |\n";
               }
-              base::write_text_file(dir / "summary.md", "# overtake verify --campaign " + st.name + "\n\n" + table);
+              base::write_text_file(dir / "summary.md", "# overtake verify --campaign " + st.name + "\n\n" + table +
+                                                            "\nRMS errors over the full-order peak-to-peak (the mean of the scenario's runs when it has "
+                                                            "replicas); QS: the quasi-steady baseline; one run: a single full-order run against the "
+                                                            "mean of the others, the scatter of single runs.\n");
               std::printf("summary: %s\n", (dir / "summary.md").c_str());
               return failed == 0 ? 0 : base::to_int(base::ExitCode::check_failed);
             }
