@@ -34,6 +34,22 @@ class CampaignCleanup : public ::testing::Environment {
 };
 [[maybe_unused]] const auto* const cleanup = ::testing::AddGlobalTestEnvironment(new CampaignCleanup);
 
+// A small synthetic run named wind<w>_gap<10 x spacing>.
+SyntheticDatasetOptions small_dataset(double wind, double spacing, std::uint32_t seed) {
+  SyntheticDatasetOptions o;
+  o.scenario = "wind" + std::to_string(static_cast<int>(wind)) + "_gap" + std::to_string(static_cast<int>(spacing * 10));
+  o.crosswind_speed = wind;
+  o.lateral_spacing = spacing;
+  o.time_step = 0.02;
+  o.snapshot_every_steps = 4;
+  o.nx = 16;
+  o.ny = 8;
+  o.n_stations = 24;
+  o.coefficient_noise = 0.002;
+  o.seed = seed;
+  return o;
+}
+
 const Campaign& campaign() {
   static const Campaign c = [] {
     Campaign k;
@@ -42,17 +58,7 @@ const Campaign& campaign() {
     int i = 0;
     for (double wind : {8.0, 12.0})
       for (double spacing : {0.8, 1.4}) {
-        SyntheticDatasetOptions o;
-        o.scenario = "wind" + std::to_string(static_cast<int>(wind)) + "_gap" + std::to_string(static_cast<int>(spacing * 10));
-        o.crosswind_speed = wind;
-        o.lateral_spacing = spacing;
-        o.time_step = 0.02;
-        o.snapshot_every_steps = 4;
-        o.nx = 16;
-        o.ny = 8;
-        o.n_stations = 24;
-        o.coefficient_noise = 0.002;
-        o.seed = static_cast<std::uint32_t>(++i);
+        const SyntheticDatasetOptions o = small_dataset(wind, spacing, static_cast<std::uint32_t>(++i));
         k.datasets.push_back(k.dir / (o.scenario + ".h5"));
         make_synthetic_dataset(o, k.datasets.back());
       }
@@ -106,17 +112,8 @@ TEST(Train, LeaveOneOutOnFourRuns) {
 // both is the one that {A, B} alone give A.
 TEST(Train, ReplicasAreHeldOutTogether) {
   const Campaign& c = campaign();
-  SyntheticDatasetOptions o;
-  o.scenario = "wind8_gap8_r1";
-  o.crosswind_speed = 8.0;
-  o.lateral_spacing = 0.8;
-  o.time_step = 0.02;
-  o.snapshot_every_steps = 4;
-  o.nx = 16;
-  o.ny = 8;
-  o.n_stations = 24;
-  o.coefficient_noise = 0.002;
-  o.seed = 1;  // campaign()'s first run, datasets[0]
+  SyntheticDatasetOptions o = small_dataset(8.0, 0.8, 1);  // campaign()'s first run, datasets[0]
+  o.scenario += "_r1";
   o.replica = 1;
   const fs::path replica = c.dir / "wind8_gap8_r1.h5";
   make_synthetic_dataset(o, replica);
