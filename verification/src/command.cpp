@@ -186,12 +186,17 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
     md += "\n";
   }
   if (r.ensemble_size > 1) {
+    const double n = r.ensemble_size, floor_factor = std::sqrt(n - 1.0) / n;  // s / sqrt(N) from s sqrt(N / (N - 1))
     md += "## The full-order ensemble\n\n" + std::to_string(r.ensemble_size) +
           " full-order runs of the scenario, replicas differing only in a lateral offset of a millimetre or two (`replica: k`), "
           "averaged step by step. Beside the ROM's error against their mean: the ROM against the first run alone (the "
           "score of a single run), and each run against the mean of the others (root mean square over the runs): how far a "
-          "single full-order run scatters about the ensemble's answer.\n\n"
-          "| car | load | ROM vs mean | ROM vs run 1 alone | one run vs the mean of the others | its peak position scatter [X/L] |\n|---|---|---|---|---|---|\n";
+          "single full-order run scatters about the ensemble's answer. If the runs scatter independently about the "
+          "scenario's true mean with one spread s, a run against the mean of the other N - 1 differs by s sqrt(N / (N - 1)), "
+          "and the N-run mean itself is off the true mean by s / sqrt(N): an exact ROM would score about that here "
+          "(last column), the floor of this ensemble's verdict.\n\n"
+          "| car | load | ROM vs mean | ROM vs run 1 alone | one run vs the mean of the others | its peak position scatter [X/L] | "
+          "an exact ROM vs the mean (estimate) |\n|---|---|---|---|---|---|---|\n";
     for (const CarScore& c : r.cars) {
       const std::array<std::tuple<const char*, const ForceScore*, const ForceScore*, const ForceScore*>, 3> rows = {
           {{"drag", &c.drag, &c.single_drag, &c.member_drag},
@@ -199,7 +204,8 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
            {"yaw moment", &c.yaw_moment, &c.single_yaw_moment, &c.member_yaw_moment}}};
       for (const auto& [what, mean, single, member] : rows)
         md += "| " + c.name + " | " + what + " | " + fmt("%.1f %%", 100 * mean->rms) + " | " + fmt("%.1f %%", 100 * single->rms) + " | " +
-              fmt("%.1f %%", 100 * member->rms) + " | " + fmt("%.3f", member->peak_position) + " |\n";
+              fmt("%.1f %%", 100 * member->rms) + " | " + fmt("%.3f", member->peak_position) + " | " +
+              fmt("%.1f %%", 100 * member->rms * floor_factor) + " |\n";
     }
     md += "\n";
   }
