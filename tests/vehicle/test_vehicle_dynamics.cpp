@@ -116,7 +116,7 @@ TEST(VehicleDynamics, StraightRunWithoutLoadStaysStraight) {
   const IntegratorStats st = car.stats();
   EXPECT_EQ(st.exchanges, 10000);
   EXPECT_EQ(st.steps, 10000);
-  EXPECT_EQ(st.stages, 3);  // Kutta RK3 (the default table)
+  EXPECT_EQ(st.stages, 2);  // Heun RK2, the shipped sedan's table (the code's default is Kutta RK3)
   EXPECT_EQ(st.rhs_evaluations, st.stages * st.steps);  // no failed steps, no extra evaluations
   std::printf("integrator: %s, %ld steps, %ld RHS evaluations\n", st.method.c_str(), st.steps, st.rhs_evaluations);
 }
