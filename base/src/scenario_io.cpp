@@ -363,6 +363,8 @@ Scenario parse_scenario(YamlDocument document, const std::vector<Override>& over
       read_vehicle_only(root, sc.vehicle_only);
       break;
   }
+  if (sc.kind != ScenarioKind::overtaking && root.has("replica"))
+    root.fail("replica", "a replica moves the cars apart by millimetres: overtaking scenarios only (a campaign's 'replicas' too)");
   root.finish();
   sc.effective_yaml = to_yaml_text(without_later_defaults(root.effective()));
   return sc;

@@ -126,4 +126,13 @@ runs:
     EXPECT_NE(std::string(e.what()).find("replicas"), std::string::npos) << e.what();
   }
   EXPECT_THROW(load_study(write_study("zero.yaml", "kind: campaign\nname: s\nreplicas: 0\nruns: [{name: a, set: {}}]\n")), InputError);
+  // A single body has no cars to move apart: its replicas carry a clear error (the run itself is valid).
+  const fs::path single = p.parent_path() / "single_replicas.yaml";
+  std::ofstream(single) << "kind: campaign\nname: s\nbase: " << (kScenarios / "cylinder_re100.yaml").string()
+                        << "\nreplicas: 2\nruns: [{name: a, set: {}}]\n";
+  const Study sb = load_study(single);
+  ASSERT_EQ(sb.runs.size(), 2u);
+  EXPECT_TRUE(sb.runs[0].scenario) << sb.runs[0].error;
+  EXPECT_FALSE(sb.runs[1].scenario);
+  EXPECT_NE(sb.runs[1].error.find("overtaking scenarios only"), std::string::npos) << sb.runs[1].error;
 }
