@@ -485,11 +485,11 @@ Study load_study(const std::filesystem::path& path, const std::vector<Override>&
     root.child_optional("grid");
   }
   std::vector<StudyRun> runs;
+  std::vector<int> replicas_of;  // per run, before they are expanded below
   if (!axes.empty()) {
     std::vector<std::size_t> idx(axes.size(), 0);
     while (true) {
       StudyRun run;
-      run.replica = replicas;  // the number of replicas until they are expanded below
       std::string name;
       for (std::size_t a = 0; a < axes.size(); ++a) {
         const YAML::Node& v = axes[a].second[idx[a]];
@@ -498,6 +498,7 @@ Study load_study(const std::filesystem::path& path, const std::vector<Override>&
       }
       run.name = name;
       runs.push_back(run);
+      replicas_of.push_back(replicas);
       std::size_t a = axes.size();
       while (a > 0) {
         --a;
@@ -516,8 +517,9 @@ Study load_study(const std::filesystem::path& path, const std::vector<Override>&
       r.required("name", run.name);
       if (safe_token(run.name) != run.name)
         r.fail("name", "expected letters, digits, '-', '.' or single '_', got '" + run.name + "'");
-      run.replica = replicas;
-      if (st.kind == StudyKind::campaign) r.optional("replicas", run.replica, Range::closed(1, 100));
+      int n = replicas;
+      if (st.kind == StudyKind::campaign) r.optional("replicas", n, Range::closed(1, 100));
+      replicas_of.push_back(n);
       r.child("set");  // a mapping of key paths to values; the values are checked per run
       r.finish();
       YAML::Node set = node["runs"][i]["set"];
@@ -531,12 +533,11 @@ Study load_study(const std::filesystem::path& path, const std::vector<Override>&
   if (runs.empty()) root.fail("", "a study needs a 'grid' or a 'runs' list (or both)");
   {
     std::vector<StudyRun> expanded;
-    for (StudyRun& run : runs) {
-      const int n = run.replica;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      StudyRun& run = runs[i];
       run.group = run.name;
-      run.replica = 0;
       expanded.push_back(run);
-      for (int k = 1; k < n; ++k) {
+      for (int k = 1; k < replicas_of[i]; ++k) {
         StudyRun r = run;
         r.name = run.name + "_r" + std::to_string(k);
         r.replica = k;

@@ -244,9 +244,11 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
 }
 
 // The full-order runs of `sc` (one, or the members of an ensemble), refused when not complete or
-// of another scenario; with their quasi-steady baselines (nullopt when one has none).
+// of another scenario; their mean (the run itself when there is one: ensemble_mean of one member
+// is that member) and the mean of their quasi-steady baselines (nullopt when one has none).
 struct FullOrder {
   std::vector<History> members;
+  History mean;
   std::optional<History> mean_baseline;
   std::string grid;
   long steps = 0;
@@ -270,7 +272,8 @@ FullOrder read_full_order(const std::vector<fs::path>& files, const base::Scenar
       f.time_step = r.run().time_step;
     }
   }
-  if (baseline) f.mean_baseline = baselines.size() == 1 ? baselines.front() : ensemble_mean(baselines);
+  f.mean = ensemble_mean(f.members);
+  if (baseline) f.mean_baseline = ensemble_mean(baselines);
   return f;
 }
 
@@ -288,7 +291,7 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
     fom_paths = {s.dataset};
   }
   const FullOrder fo = read_full_order(fom_paths, sc);
-  const History fh = fo.members.size() == 1 ? fo.members.front() : ensemble_mean(fo.members);
+  const History& fh = fo.mean;
   const std::optional<History>& qs = fo.mean_baseline;
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -337,7 +340,7 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
   if (uncoupled) {
     // The reference study's central result: the difference between coupled and uncoupled forces.
     const FullOrder ufo = read_full_order(uncoupled_files, *uncoupled);
-    const History uf = ufo.members.size() == 1 ? ufo.members.front() : ensemble_mean(ufo.members);
+    const History& uf = ufo.mean;
     runtime::RomStudy ustudy(*uncoupled, model);
     ustudy.run();
     const History ur = rom_history(ustudy);
