@@ -45,8 +45,9 @@ base::Scenario tiny(const std::string& name, int every = 2, int keep = 2, double
   return base::load_scenario(kScenario, o);
 }
 
-coupled::CoupledSummary run(const base::Scenario& sc, bool resume = false, long stop_after = 0, long diverge_in = 0) {
-  coupled::CoupledControl c{base::ProgressStyle::none, 1};
+coupled::CoupledSummary run(const base::Scenario& sc, bool resume = false, long stop_after = 0, long diverge_in = 0,
+                            base::ProgressStyle progress = base::ProgressStyle::none) {
+  coupled::CoupledControl c{progress, 1};
   c.resume = resume;
   c.stop_after_steps = stop_after;
   c.diverge_in_step = diverge_in;
@@ -117,8 +118,24 @@ TEST(Checkpoint, StoppedAndResumedRunWritesTheUninterruptedDatasetBitForBit) {
   EXPECT_EQ(base::SnapshotReader(first.dataset).steps(), 5);
   EXPECT_EQ(names_in(checkpoint_folder(sc), "checkpoint-").back(), "checkpoint-000000005.h5");
 
-  const coupled::CoupledSummary second = run(sc, true);
+  testing::internal::CaptureStderr();
+  const coupled::CoupledSummary second = run(sc, true, 0, 0, base::ProgressStyle::json);
+  const std::string progress = testing::internal::GetCapturedStderr();
   EXPECT_EQ(second.resumed_from, 5);
+  // The resumed run's ETA comes from its own rate: (total - done) steps at elapsed / (done - 5)
+  // seconds each, not at elapsed / done (which would count the 5 steps before the stop as free).
+  const std::size_t line_at = progress.find("{\"task\"");
+  ASSERT_NE(line_at, std::string::npos) << progress;
+  const std::string line = progress.substr(line_at, progress.find('\n', line_at) - line_at);
+  auto field = [&](const std::string& name) {
+    const std::size_t at = line.find("\"" + name + "\":");
+    EXPECT_NE(at, std::string::npos) << name << " in " << line;
+    return at == std::string::npos ? 0.0 : std::stod(line.substr(at + name.size() + 3));
+  };
+  const double done = field("done"), total = field("total"), elapsed = field("elapsed_s"), eta = field("eta_s");
+  ASSERT_GT(done, 5.0) << line;
+  ASSERT_GT(elapsed, 0.0) << line;
+  EXPECT_NEAR(eta, elapsed / (done - 5.0) * (total - done), 0.05 * eta + 1e-4) << line;
   EXPECT_FALSE(second.diverged || second.interrupted) << second.message;
   EXPECT_EQ(second.steps, 8);
   EXPECT_EQ(base::SnapshotReader(second.dataset).run().status, "complete");

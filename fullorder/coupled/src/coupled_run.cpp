@@ -261,6 +261,7 @@ CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& contr
 
   const base::InterruptGuard interrupt;
   base::ProgressBar bar("fom " + sc.name, n_steps, control.progress);
+  bar.set_resumed_from(first_step);  // the ETA from this process's rate, not from steps done before it
   const auto t0 = std::chrono::steady_clock::now();
   double courant = 0.0;
   int substeps = std::max(4, sc.time.min_flow_substeps);  // the impulsive start
