@@ -14,6 +14,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(BUILD_TESTING "Build the GoogleTest suites" ON)
 option(BUILD_BENCHMARKS "Build the Google Benchmark executables in bench/" OFF)
 option(OVERTAKE_WERROR "Treat warnings as errors (on in CI)" OFF)
+# The release build of scripts/run-study and the benchmarks turn this on: AVX2 and the rest of
+# the building CPU's instruction set make the two-car runtime step 13-25 % faster here
+# (docs/benchmarks.md). Off by default: such binaries run only on CPUs like the one that built
+# them (a cluster's login node may not be one), and the test build stays portable.
+option(OVERTAKE_NATIVE "Compile for the building machine's CPU (-march=native)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
@@ -29,6 +34,15 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)          # OpenMP::OpenMP_CXX
 find_package(PkgConfig REQUIRED)
 # Debian's plplot CMake export references Tcl libraries it does not install: use pkg-config.
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)   # PkgConfig::PLPLOT
+
+if(OVERTAKE_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native OVERTAKE_HAS_MARCH_NATIVE)
+  if(NOT OVERTAKE_HAS_MARCH_NATIVE)
+    message(FATAL_ERROR "OVERTAKE_NATIVE=ON: the compiler ${CMAKE_CXX_COMPILER} does not accept -march=native")
+  endif()
+  add_compile_options(-march=native)   # our targets only: the dependencies are Debian's builds
+endif()
 
 include(OvertakeModule)
 include(OvertakeVersion)

@@ -1,5 +1,7 @@
 #include "overtake/base/relative_state.hpp"
 
+#include "overtake/base/elementary.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -32,7 +34,8 @@ void prescribed_motion(const CarOptions& c, CouplingMode mode, double t, CarPlan
 }
 
 std::array<Eigen::Vector2d, 4> footprint(const CarPlanarState& car) {
-  const double c = std::cos(car.yaw), s = std::sin(car.yaw);
+  double s, c;
+  numerics::sin_cos(car.yaw, s, c);  // the runtime evaluates this ten times per step
   const double front = car.body.front_to_reference;
   const double rear = car.body.length - car.body.front_to_reference;
   const double half = 0.5 * car.body.width;
@@ -64,15 +67,22 @@ bool separated_on_axes(const std::array<Eigen::Vector2d, 4>& a, const std::array
   return false;
 }
 
-void y_extent(const CarPlanarState& car, double& lo, double& hi) {
-  lo = std::numeric_limits<double>::infinity();
-  hi = -lo;
-  for (const auto& p : footprint(car)) {
-    lo = std::min(lo, p.y());
-    hi = std::max(hi, p.y());
-  }
-}
 }  // namespace
+
+FootprintExtent footprint_extent(const CarPlanarState& car) {
+  // A corner is (x + c lx - s ly, y + s lx + c ly) with lx in {front, -rear}, ly in {half, -half}:
+  // each coordinate is a sum of a term in lx and one in ly, so its extremes are the sums of the
+  // terms' extremes, rounded as footprint() rounds them (negating a product is exact).
+  double s, c;
+  numerics::sin_cos(car.yaw, s, c);
+  const double front = car.body.front_to_reference;
+  const double rear = car.body.length - car.body.front_to_reference;
+  const double half = 0.5 * car.body.width;
+  const double xf = c * front, xr = c * -rear, yf = s * front, yr = s * -rear;
+  const double xs = std::abs(s * half), ys = std::abs(c * half);
+  return {car.x + std::min(xf, xr) - xs, car.x + std::max(xf, xr) + xs, car.y + std::min(yf, yr) - ys,
+          car.y + std::max(yf, yr) + ys};
+}
 
 bool footprints_overlap(const CarPlanarState& a, const CarPlanarState& b) {
   const auto fa = footprint(a), fb = footprint(b);
@@ -84,15 +94,14 @@ double x_over_L(const CarPlanarState& reference, const CarPlanarState& other, do
 }
 
 double lateral_gap(const CarPlanarState& a, const CarPlanarState& b) {
-  double alo, ahi, blo, bhi;
-  y_extent(a, alo, ahi);
-  y_extent(b, blo, bhi);
-  return b.y >= a.y ? blo - ahi : alo - bhi;
+  const FootprintExtent ea = footprint_extent(a), eb = footprint_extent(b);
+  return b.y >= a.y ? eb.lo_y - ea.hi_y : ea.lo_y - eb.hi_y;
 }
 
 ApparentWind apparent_wind(const CarPlanarState& car, const Eigen::Vector2d& wind_ground, double density) {
   const Eigen::Vector2d rel_ground = wind_ground - Eigen::Vector2d(car.vx, car.vy);
-  const double c = std::cos(car.yaw), s = std::sin(car.yaw);
+  double s, c;
+  numerics::sin_cos(car.yaw, s, c);
   ApparentWind w;
   w.air_velocity_body = Eigen::Vector2d(c * rel_ground.x() + s * rel_ground.y(), -s * rel_ground.x() + c * rel_ground.y());
   w.speed = w.air_velocity_body.norm();

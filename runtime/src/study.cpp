@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "overtake/base/elementary.hpp"
 #include "overtake/base/error.hpp"
 #include "overtake/vehicle/io/run_io.hpp"
 #include "overtake/vehicle/io/spec_io.hpp"
@@ -21,7 +22,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // for its diagnostics, which would cost a third of a vehicle step; the test compares the two.
 void from_vehicle_state(const std::array<double, vehicle::Vehicle::kStateSize>& y, base::CarPlanarState& s, double& roll, double& pitch) {
   const double phi = y[3], theta = y[4], psi = y[5], u = y[6], v = y[7], w = y[8];
-  const double cf = std::cos(phi), sf = std::sin(phi), ct = std::cos(theta), st = std::sin(theta), cp = std::cos(psi), sp = std::sin(psi);
+  double sf, cf, st, ct, sp, cp;
+  numerics::sin_cos(phi, sf, cf);
+  numerics::sin_cos(theta, st, ct);
+  numerics::sin_cos(psi, sp, cp);
   s.x = y[0];
   s.y = y[1];
   s.yaw = psi;
@@ -41,25 +45,11 @@ void copy_kinematics(const base::CarPlanarState& from, base::CarPlanarState& to)
   to.yaw_rate = from.yaw_rate;
 }
 
-struct Extent {
-  double lo_x, hi_x, lo_y, hi_y;
-};
-Extent extent(const base::CarPlanarState& c) {
-  Extent e{kInf, -kInf, kInf, -kInf};
-  for (const Eigen::Vector2d& p : base::footprint(c)) {
-    e.lo_x = std::min(e.lo_x, p.x());
-    e.hi_x = std::max(e.hi_x, p.x());
-    e.lo_y = std::min(e.lo_y, p.y());
-    e.hi_y = std::max(e.hi_y, p.y());
-  }
-  return e;
-}
-
-// Footprint clearance of two cars (StudySummary::min_clearance).
-double clearance(const base::CarPlanarState& a, const base::CarPlanarState& b) {
-  const Extent ea = extent(a), eb = extent(b);
+// Footprint clearance of two cars (StudySummary::min_clearance), from their extents.
+double clearance(const base::CarPlanarState& a, const base::CarPlanarState& b, const base::FootprintExtent& ea,
+                 const base::FootprintExtent& eb) {
   const double dx = std::max(ea.lo_x - eb.hi_x, eb.lo_x - ea.hi_x);
-  const double dy = base::lateral_gap(a, b);
+  const double dy = b.y >= a.y ? eb.lo_y - ea.hi_y : ea.lo_y - eb.hi_y;  // base::lateral_gap
   if (dx <= 0.0) return dy;
   return std::hypot(dx, std::max(dy, 0.0));
 }
@@ -128,6 +118,7 @@ RomStudy::RomStudy(const base::Scenario& scenario, const rom::Model& model, cons
   cars_.resize(n);
   seen_.resize(n);
   moved_.resize(n);
+  extents_.resize(n);
   outside_.assign(n, {});
   for (std::size_t i = 0; i < n; ++i) {
     Car& c = cars_[i];
@@ -251,26 +242,26 @@ void RomStudy::record(double t1) {
   const std::size_t n = cars_.size();
   const base::RoadOptions& road = scenario_.overtaking.road;
   double pair_min = kInf, edge_min = kInf;
+  for (std::size_t i = 0; i < n; ++i) extents_[i] = base::footprint_extent(moved_[i]);
   for (std::size_t i = 0; i < n; ++i) {
     const base::CarPlanarState& s = moved_[i];
     const double lateral = s.y - cars_[i].options->y;
     if (std::fabs(s.yaw) > peak_yaw_.value) peak_yaw_ = {std::fabs(s.yaw), t1, i, i};
     if (std::fabs(s.yaw_rate) > peak_rate_.value) peak_rate_ = {std::fabs(s.yaw_rate), t1, i, i};
     if (std::fabs(lateral) > peak_lateral_.value) peak_lateral_ = {std::fabs(lateral), t1, i, i};
-    for (const Eigen::Vector2d& p : base::footprint(s)) {
-      const double right = p.y() - road.right_edge_y, left = road.left_edge_y() - p.y();
-      edge_min = std::min(edge_min, std::min(right, left));
-      if (right < min_edge_.value) {
-        min_edge_ = {right, t1, i, i};
-        min_edge_right_ = true;
-      }
-      if (left < min_edge_.value) {
-        min_edge_ = {left, t1, i, i};
-        min_edge_right_ = false;
-      }
+    // The footprint's lowest corner is nearest the right edge, its highest the left one.
+    const double right = extents_[i].lo_y - road.right_edge_y, left = road.left_edge_y() - extents_[i].hi_y;
+    edge_min = std::min(edge_min, std::min(right, left));
+    if (right < min_edge_.value) {
+      min_edge_ = {right, t1, i, i};
+      min_edge_right_ = true;
+    }
+    if (left < min_edge_.value) {
+      min_edge_ = {left, t1, i, i};
+      min_edge_right_ = false;
     }
     for (std::size_t j = i + 1; j < n; ++j) {
-      const double d = clearance(s, moved_[j]);
+      const double d = clearance(s, moved_[j], extents_[i], extents_[j]);
       pair_min = std::min(pair_min, d);
       if (d < min_clearance_.value) min_clearance_ = {d, t1, i, j};
     }

@@ -2,6 +2,7 @@ overtake_test(foundation
   SOURCES
     test_cli.cpp
     test_conventions.cpp
+    test_elementary.cpp
     test_hdf5.cpp
     test_plot_progress.cpp
     test_relative_state.cpp

@@ -1,6 +1,7 @@
 // X/L, lateral gap and apparent wind: closed forms from docs/conventions.md.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -65,6 +66,24 @@ TEST(RelativeState, FootprintOverlap) {
   EXPECT_FALSE(footprints_overlap(car(0, 0, 0), car(0, 1.9, 0)));
   EXPECT_FALSE(footprints_overlap(car(0, 0, 0), car(5.1, 0, 0)));
   EXPECT_TRUE(footprints_overlap(car(0, 0, 0), car(0, 1.9, 0, 20 * kDeg)));
+}
+
+TEST(RelativeState, FootprintExtentIsTheCornersExtremesToTheLastBit) {
+  // Yaw angles on the series path (|yaw| <= 0.5), beyond it, backwards and at the quadrants.
+  for (const double yaw : {0.0, 0.03, -0.2, 0.5, -0.7, 1.5, std::numbers::pi / 2, 2.9, -std::numbers::pi, 4.0}) {
+    CarPlanarState c = car(12.3, -0.85, 20.0, yaw);
+    c.body.front_to_reference = 1.9;  // a reference point off the footprint's centre
+    const FootprintExtent e = footprint_extent(c);
+    double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
+    for (const Eigen::Vector2d& p : footprint(c)) {
+      lo_x = std::min(lo_x, p.x()), hi_x = std::max(hi_x, p.x());
+      lo_y = std::min(lo_y, p.y()), hi_y = std::max(hi_y, p.y());
+    }
+    EXPECT_EQ(e.lo_x, lo_x) << "yaw " << yaw;
+    EXPECT_EQ(e.hi_x, hi_x) << "yaw " << yaw;
+    EXPECT_EQ(e.lo_y, lo_y) << "yaw " << yaw;
+    EXPECT_EQ(e.hi_y, hi_y) << "yaw " << yaw;
+  }
 }
 
 TEST(RelativeState, FeaturesUseTheNearestPartner) {

@@ -1,7 +1,6 @@
 overtake_test(vehicle
   SOURCES
     test_allocation.cpp
-    test_elementary.cpp
     test_magic_formula.cpp
     test_spec_io.cpp
     test_suspension.cpp

@@ -38,6 +38,14 @@ void prescribed_motion(const CarOptions& car, CouplingMode mode, double t, CarPl
 std::array<Eigen::Vector2d, 4> footprint(const CarPlanarState& car);
 bool footprints_overlap(const CarPlanarState& a, const CarPlanarState& b);
 
+/// The footprint's axis-aligned bounding box in the ground frame [m]: the extremes of the four
+/// corners of footprint(), to the last bit, from one sine and cosine and no corner array (the
+/// runtime needs it ten times per step: lateral gaps, clearances, lane edges).
+struct FootprintExtent {
+  double lo_x, hi_x, lo_y, hi_y;
+};
+FootprintExtent footprint_extent(const CarPlanarState& car);
+
 /// X/L = (x_other - x_reference) / L: negative while `other` is behind `reference`.
 double x_over_L(const CarPlanarState& reference, const CarPlanarState& other, double L);
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "overtake/base/error.hpp"
-#include "overtake/vehicle/numerics/elementary.hpp"
+#include "overtake/base/elementary.hpp"
 
 namespace overtake::vehicle::detail {
 namespace {
@@ -277,7 +277,8 @@ void Model::derivatives(const double* y, double* yd, Diagnostics* diag, bool ste
   }
 
   // --- kinematics: position and Euler-angle rates
-  const double sps = std::sin(y[5]), cps = std::cos(y[5]);
+  double sps, cps;
+  numerics::sin_cos(y[5], sps, cps);  // the library's sin and cos beyond |yaw| = 0.5
   // R = Rz(psi) Ry(theta) Rx(phi): body -> ground.
   Mat3 R;
   R << cps * cth, cps * sth * sphi - sps * cphi, cps * sth * cphi + sps * sphi,  //

@@ -13,7 +13,7 @@
 #include <numbers>
 
 #include "overtake/base/error.hpp"
-#include "overtake/vehicle/numerics/elementary.hpp"
+#include "overtake/base/elementary.hpp"
 #include "overtake/vehicle/tire/tir_file.hpp"
 
 namespace overtake::vehicle::tire {

@@ -143,6 +143,7 @@ class RomStudy {
   std::vector<Car> cars_;
   std::vector<base::CarPlanarState> seen_;  // poses the aerodynamics sees
   std::vector<base::CarPlanarState> moved_; // motion of the cars
+  std::vector<base::FootprintExtent> extents_;  // their footprints' bounding boxes, per step (record)
   std::vector<std::string> columns_, units_;
   std::vector<double> series_;
   // Envelope and extremes, indexed by car (pairs: i * n + j).

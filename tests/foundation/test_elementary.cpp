@@ -1,15 +1,15 @@
-// numerics::atan and numerics::sin_cos against the C library over their whole range: the model's
-// right-hand side uses them in place of std::atan, std::sin and std::cos, so they must agree to
-// rounding (at most one unit in the last place).
+// numerics::atan and numerics::sin_cos against the C library over their whole range: the vehicle
+// model's right-hand side and the runtime's car geometry use them in place of std::atan, std::sin
+// and std::cos, so they must agree to rounding (at most one unit in the last place).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <random>
 
-#include "overtake/vehicle/numerics/elementary.hpp"
+#include "overtake/base/elementary.hpp"
 
-using namespace overtake::vehicle;
+namespace numerics = overtake::numerics;
 
 namespace {
 /// Distance in units in the last place between two finite doubles of the same sign.

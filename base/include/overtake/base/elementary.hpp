@@ -1,16 +1,17 @@
-// Elementary functions for the vehicle model's right-hand side, inlined and cheaper than the C
-// library's general versions, at double precision (no change of the physics beyond rounding).
+// Elementary functions for the hot loops (the vehicle model's right-hand side, the runtime's
+// geometry of the cars), inlined and cheaper than the C library's general versions, at double
+// precision (no change of the physics beyond rounding).
 //
 // The right-hand side is evaluated 3000 times per simulated second per car and calls atan about
 // 36 times, sin/cos about 20 times per evaluation (tires and wheel orientation); the library calls
 // were a sixth of its instructions (callgrind, docs/vehicle.md). The functions below return the
-// correctly rounded value or a neighbour: tests/vehicle/test_elementary.cpp measures the maximum
+// correctly rounded value or a neighbour: tests/foundation/test_elementary.cpp measures the maximum
 // error against the library over the whole range.
 #pragma once
 
 #include <cmath>
 
-namespace overtake::vehicle::numerics {
+namespace overtake::numerics {
 
 /// Arc tangent [rad] of x, in (-pi/2, pi/2), to double precision: relative error <= 2.2e-16
 /// (measured against std::atan in the test: at most one unit in the last place).
@@ -88,4 +89,4 @@ inline double sin(double x) { return std::abs(x) <= 0.5 ? sin_series(x, x * x) :
 /// cos(x) [rad] with the series of sin_cos for |x| <= 0.5, std::cos beyond.
 inline double cos(double x) { return std::abs(x) <= 0.5 ? cos_series(x * x) : std::cos(x); }
 
-}  // namespace overtake::vehicle::numerics
+}  // namespace overtake::numerics
