@@ -1,7 +1,8 @@
-// POD: a known low-rank field and its energy; truncation rules; the streaming SVD against the
-// in-memory one.
+// POD: a known low-rank field and its energy; truncation rules; the streaming and the randomized
+// SVD against the exact in-memory one.
 #include <gtest/gtest.h>
 
+#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <cmath>
 #include <numbers>
@@ -100,6 +101,52 @@ TEST(Pod, StreamingAgreesWithInMemory) {
   }
   // Energy truncation refers to the whole data in both.
   EXPECT_EQ(streaming_pod(source, EnergyFraction{0.999}, o).rank(), pod(f.X, EnergyFraction{0.999}).rank());
+}
+
+// A slowly decaying spectrum like a campaign's fields (s_k = 1/k, 300 modes: the first six hold
+// 91 % of the energy): the randomized SVD with the trainer's settings (32 + 10 columns, three
+// power iterations) finds the leading modes of the exact one; the energy truncation refers to the
+// whole data; the same data gives the same modes.
+TEST(Pod, RandomizedAgreesWithExactOnASlowlyDecayingSpectrum) {
+  const Eigen::Index m = 900, n = 700, modes = 300;
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> normal;
+  auto random_orthonormal = [&](Eigen::Index rows) {
+    Eigen::MatrixXd g(rows, modes);
+    for (Eigen::Index j = 0; j < modes; ++j)
+      for (Eigen::Index i = 0; i < rows; ++i) g(i, j) = normal(rng);
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(g);
+    return Eigen::MatrixXd(qr.householderQ() * Eigen::MatrixXd::Identity(rows, modes));
+  };
+  const Eigen::MatrixXd U = random_orthonormal(m), V = random_orthonormal(n);
+  Eigen::VectorXd sigma(modes);
+  for (Eigen::Index k = 0; k < modes; ++k) sigma(k) = 1.0 / static_cast<double>(k + 1);
+  Eigen::MatrixXd X = U * sigma.asDiagonal() * V.transpose();
+  X.colwise() += Eigen::VectorXd::LinSpaced(m, 1.0, 2.0);  // a mean to remove
+
+  RandomizedOptions o;  // the trainer's: rank 32, oversampling 10, 3 power iterations
+  EXPECT_TRUE(randomized_pays(m, n, o));
+  EXPECT_FALSE(randomized_pays(300, 150, o)) << "small data takes the exact SVD";
+  const PodBasis exact = pod(X, Rank{6});
+  const PodBasis fast = randomized_pod(X, Rank{6}, o);
+  ASSERT_EQ(fast.rank(), 6);
+  EXPECT_EQ(fast.singular_values.size(), 42);
+  EXPECT_NEAR(fast.total_energy, exact.total_energy, 1e-12 * exact.total_energy);
+  EXPECT_LT((fast.mean - exact.mean).norm(), 1e-12);
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_NEAR(fast.singular_values(k), exact.singular_values(k), 1e-8 * exact.singular_values(k)) << "mode " << k;
+    EXPECT_GT(std::abs(fast.modes.col(k).dot(exact.modes.col(k))), 1.0 - 1e-6) << "mode " << k;
+  }
+  // 90 % of the energy: six modes in both (s_1..s_6 hold 90.9 %, s_1..s_5 89.2 %).
+  EXPECT_EQ(randomized_pod(X, EnergyFraction{0.9}, o).rank(), 6);
+  EXPECT_EQ(pod(X, EnergyFraction{0.9}).rank(), 6);
+  // Without power iterations the sixth mode is visibly worse: they are what makes it agree.
+  RandomizedOptions plain = o;
+  plain.power_iterations = 0;
+  const PodBasis rough = randomized_pod(X, Rank{6}, plain);
+  EXPECT_LT(std::abs(rough.modes.col(5).dot(exact.modes.col(5))), 1.0 - 1e-5);
+  // Repeatable: a fixed seed.
+  EXPECT_EQ(randomized_pod(X, Rank{6}, o).modes, fast.modes);
 }
 
 }  // namespace

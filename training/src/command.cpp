@@ -28,6 +28,15 @@ base::Command add_train_command(CLI::App& parent) {
                 ->check(CLI::Range(0.0, 1.0));
   r->excludes(e);
   cmd->add_option("--memory-budget", *memory, "Stream the SVD within this many GiB (0: in memory)")->check(CLI::NonNegativeNumber);
+  auto svd = std::make_shared<SvdMethod>(SvdMethod::automatic);
+  const std::map<std::string, SvdMethod> svd_names{
+      {"auto", SvdMethod::automatic}, {"exact", SvdMethod::exact}, {"randomized", SvdMethod::randomized}};
+  cmd->add_option("--svd", *svd,
+                  "In-memory SVD of the POD: exact (every singular value; minutes for a campaign's fields), randomized "
+                  "(the leading 32 modes from a Gaussian sketch, Halko-Martinsson-Tropp) or auto (randomized where the "
+                  "sketch is at most a quarter of the data's smaller side)")
+      ->transform(CLI::CheckedTransformer(svd_names, CLI::ignore_case))
+      ->default_str("auto");
   cmd->add_flag("--no-cross-validation", *no_cv, "Skip leave-one-scenario-out cross-validation");
   auto skip = std::make_shared<double>(TrainOptions{}.skip_start_seconds);
   cmd->add_option("--skip-start", *skip, "Leave out the first SECONDS of every run (the full-order start-up)")
@@ -49,6 +58,7 @@ base::Command add_train_command(CLI::App& parent) {
               if (*rank > 0) o.truncation = Rank{*rank};
               else if (*energy > 0.0) o.truncation = EnergyFraction{*energy};
               o.memory_budget_gib = *memory;
+              o.svd = *svd;
               o.cross_validation = !*no_cv;
               o.skip_start_seconds = *skip;
               o.progress = *progress;

@@ -4,6 +4,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
 
 #include "overtake/base/error.hpp"
@@ -49,6 +50,46 @@ PodBasis pod(const Eigen::MatrixXd& snapshots, const Truncation& rule) {
   b.total_energy = centred.squaredNorm();
   const int r = truncation_rank(b.singular_values, rule, b.total_energy);
   b.modes = svd.matrixU().leftCols(r);
+  return b;
+}
+
+namespace {
+/// Orthonormal basis of the columns of Y (thin Householder Q).
+Eigen::MatrixXd orthonormal_columns(const Eigen::MatrixXd& Y) {
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(Y);
+  return qr.householderQ() * Eigen::MatrixXd::Identity(Y.rows(), Y.cols());
+}
+}  // namespace
+
+bool randomized_pays(Eigen::Index m, Eigen::Index n, const RandomizedOptions& options) {
+  return 4 * static_cast<Eigen::Index>(options.rank + options.oversampling) <= std::min(m, n);
+}
+
+PodBasis randomized_pod(Eigen::MatrixXd A, const Truncation& rule, const RandomizedOptions& options) {
+  OVERTAKE_CHECK(A.cols() >= 1 && A.rows() >= 1, "POD needs at least one snapshot");
+  if (options.rank < 1 || options.oversampling < 0 || options.power_iterations < 0)
+    throw base::InputError("", "randomized SVD", "expected rank >= 1, oversampling >= 0 and power iterations >= 0");
+  PodBasis b;
+  b.mean = A.rowwise().mean();
+  A.colwise() -= b.mean;
+  b.total_energy = A.squaredNorm();
+  const Eigen::Index l = std::min<Eigen::Index>(options.rank + options.oversampling, std::min(A.rows(), A.cols()));
+  // Gaussian test matrix from a fixed seed (libstdc++'s normal_distribution is deterministic).
+  std::mt19937_64 rng(options.seed);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd omega(A.cols(), l);
+  for (Eigen::Index j = 0; j < l; ++j)
+    for (Eigen::Index i = 0; i < A.cols(); ++i) omega(i, j) = normal(rng);
+  Eigen::MatrixXd Q = orthonormal_columns(A * omega);
+  for (int it = 0; it < options.power_iterations; ++it) {
+    const Eigen::MatrixXd Z = orthonormal_columns(A.transpose() * Q);
+    Q = orthonormal_columns(A * Z);
+  }
+  const Eigen::MatrixXd B = Q.transpose() * A;  // l x n
+  Eigen::BDCSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeThinU);
+  b.singular_values = svd.singularValues();
+  const int r = std::min<int>(truncation_rank(b.singular_values, rule, b.total_energy), options.rank);
+  b.modes = Q * svd.matrixU().leftCols(r);
   return b;
 }
 

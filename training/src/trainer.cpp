@@ -180,6 +180,10 @@ PodBasis pod_of(SnapshotColumns& source, const TrainOptions& o, bool may_stream)
   }
   Eigen::MatrixXd X(source.rows(), source.columns());
   for (Eigen::Index j = 0; j < X.cols(); ++j) source.read(j, X.col(j));
+  RandomizedOptions ro = o.randomized;
+  ro.rank = o.max_streaming_rank;
+  if (o.svd == SvdMethod::randomized || (o.svd == SvdMethod::automatic && randomized_pays(X.rows(), X.cols(), ro)))
+    return randomized_pod(std::move(X), o.truncation, ro);
   return pod(X, o.truncation);
 }
 
@@ -553,6 +557,9 @@ std::string settings_yaml(const TrainOptions& o, const std::vector<Run>& runs) {
   else y << "  truncation: {energy_fraction: " << std::get<EnergyFraction>(o.truncation).value << "}\n";
   y << "  memory_budget_gib: " << o.memory_budget_gib << "\n"
     << "  max_streaming_rank: " << o.max_streaming_rank << "\n"
+    << "  svd: {method: " << (o.svd == SvdMethod::exact ? "exact" : o.svd == SvdMethod::randomized ? "randomized" : "auto")
+    << ", oversampling: " << o.randomized.oversampling << ", power_iterations: " << o.randomized.power_iterations
+    << ", seed: " << o.randomized.seed << "}\n"
     << "  cross_validation: " << (o.cross_validation ? "true" : "false") << "\n"
     << "  max_mapped_modes: " << o.max_mapped_modes << "\n"
     << "  field_vector: \"[u; v; p / (rho U_ref)], mask applied\"\n"
@@ -627,7 +634,11 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
   for (const rom::CarModel& m : final_model.model.cars) {
     for (int which = 0; which < 2; ++which) {
       const Eigen::VectorXd& s = which == 0 ? m.field_singular_values : m.surface_singular_values;
-      const double total = s.squaredNorm();
+      // The data's whole energy, from the kept modes' share of it: a randomized SVD computes only
+      // the leading singular values, so their sum is not the total.
+      const Eigen::Index kept = std::min<Eigen::Index>(which == 0 ? m.field_amplitude_map.rows() : m.surface_amplitude_map.rows(), s.size());
+      const double share = which == 0 ? m.field_energy : m.surface_energy;
+      const double total = std::max(s.squaredNorm(), share > 0.0 && kept > 0 ? s.head(kept).squaredNorm() / share : 0.0);
       std::vector<double> x, y;
       double sum = 0.0;
       for (Eigen::Index i = 0; i < s.size(); ++i) {
@@ -641,6 +652,14 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
        << " | " << m.surface_dofs << " | " << m.surface_amplitude_map.rows() << " | " << fixed(m.surface_energy, 6) << " |\n";
   }
   base::write_png(energy, dir / "pod_energy.png");
+  md << "\nSVD: " << (o.svd == SvdMethod::exact ? "exact (BDCSVD), every singular value"
+                      : o.svd == SvdMethod::randomized ? "randomized (Halko, Martinsson & Tropp 2011)"
+                                                       : "auto: randomized (Halko, Martinsson & Tropp 2011) where its sketch of " +
+                                                             std::to_string(o.max_streaming_rank + o.randomized.oversampling) +
+                                                             " columns is at most a quarter of min(dofs, snapshots), exact (BDCSVD) elsewhere")
+     << "; a randomized SVD finds the first " << o.max_streaming_rank << " singular values (sketch of "
+     << o.max_streaming_rank + o.randomized.oversampling << " columns, " << o.randomized.power_iterations
+     << " power iterations), the energy fractions refer to the data's whole energy.\n";
   md << "\n![POD energy decay](pod_energy.png)\n\n## Remainder beyond the map\n\n";
   if (o.remainder == RemainderModel::none)
     md << "None (`--remainder none`): the quasi-steady map alone gives the coefficients; the cars' own motion enters "

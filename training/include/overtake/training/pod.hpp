@@ -1,6 +1,15 @@
 // Proper orthogonal decomposition of snapshot matrices (columns = snapshots), mean removed.
 //
-// In memory: thin SVD of the centred matrix by Eigen's BDCSVD (divide and conquer).
+// In memory, exact: thin SVD of the centred matrix by Eigen's BDCSVD (divide and conquer), every
+// singular value. Its cost, about 4 m^2 n for m rows and n >= m snapshots, is minutes for a
+// campaign's fields (5292 rows x 10 000 snapshots).
+// In memory, randomized (N. Halko, P. G. Martinsson, J. A. Tropp, "Finding structure with
+// randomness", SIAM Review 53(2), 2011, algorithms 4.4 and 5.1): the leading l = k + p singular
+// triplets from a Gaussian sketch Y = A Omega (n x l), q power iterations re-orthonormalised at
+// every half step (Q = orth(A orth(A^T Q))), B = Q^T A (l x n) and the SVD of B. Cost about
+// (4q + 4) m n l; the error of the j-th mode shrinks like (s_{l+1} / s_j)^(2q+1). The total energy
+// ||A||_F^2 is exact, so an energy-fraction truncation refers to the whole data; the singular
+// values beyond l are not computed.
 // Streaming: Brand's incremental SVD (M. Brand, "Fast low-rank modifications of the thin singular
 // value decomposition", Linear Algebra Appl. 415, 2006), fed chunk by chunk from a ColumnSource
 // (e.g. a snapshot dataset on disk) so that memory stays within a budget:
@@ -49,6 +58,21 @@ struct PodBasis {
 
 /// POD of the columns of `snapshots` (in memory).
 PodBasis pod(const Eigen::MatrixXd& snapshots, const Truncation& rule);
+
+struct RandomizedOptions {
+  int rank = 32;              ///< k: modes wanted (upper bound on the result)
+  int oversampling = 10;      ///< p: extra sketch columns
+  int power_iterations = 3;   ///< q
+  unsigned long long seed = 20110101;  ///< of the Gaussian sketch: the same data gives the same modes
+};
+
+/// Randomized POD of the columns of `snapshots` (in memory; centred in place, hence by value):
+/// at most min(k + p, m, n) singular values, the exact total energy.
+PodBasis randomized_pod(Eigen::MatrixXd snapshots, const Truncation& rule, const RandomizedOptions& options);
+
+/// True when the randomized POD's sketch is at most a quarter of the smaller dimension of an
+/// m x n snapshot matrix; below that the exact SVD is cheap and used instead (method `auto`).
+bool randomized_pays(Eigen::Index m, Eigen::Index n, const RandomizedOptions& options);
 
 /// Columns read one at a time from somewhere (a file, a generator).
 class ColumnSource {

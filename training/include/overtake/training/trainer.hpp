@@ -42,10 +42,19 @@ struct LibraryOptions {
   double cutoff_hz = 10.0;   ///< zero-phase low-pass of the remainders before tabulation [Hz]
 };
 
+/// The in-memory SVD of the POD (pod.hpp).
+enum class SvdMethod {
+  automatic,   ///< randomized where its sketch is at most a quarter of min(rows, snapshots), else exact
+  exact,       ///< BDCSVD, every singular value
+  randomized,  ///< Halko-Martinsson-Tropp sketch of rank max_streaming_rank + oversampling
+};
+
 struct TrainOptions {
   Truncation truncation = EnergyFraction{0.999};  ///< POD truncation (fields and surface pressure)
   double memory_budget_gib = 0.0;  ///< > 0: stream the field SVD within this budget [GiB]; 0: in memory
-  int max_streaming_rank = 32;     ///< modes carried by the streaming SVD
+  int max_streaming_rank = 32;     ///< modes carried by the streaming SVD, and modes the randomized one finds
+  SvdMethod svd = SvdMethod::automatic;
+  RandomizedOptions randomized;    ///< its rank is max_streaming_rank
   bool cross_validation = true;
   int max_mapped_modes = 6;        ///< POD amplitudes that get a quasi-steady map (the first ones)
   double reference_speed = 20.0;   ///< U_ref of the pressure scaling in the field vector [m/s]
