@@ -34,7 +34,16 @@ struct CarRun {
   // start-up transient (through the load ramp), and a ROM run from the same start should too.
   Eigen::MatrixXd startup_features;
   Eigen::MatrixXd startup_coefficients;
+  // The snapshots decoded once, as SnapshotColumns delivers them (field columns masked and
+  // pressure-scaled, surface columns), when train() finds that the campaign's fit in
+  // kSnapshotCacheBytes: cross-validation reads every run's snapshots four times per fold (field
+  // and surface POD, their amplitudes), and HDF5's per-snapshot reads were a fifth of a training.
+  bool cached = false;
+  mutable bool filled = false;
+  mutable Eigen::MatrixXd field_cache, surface_cache;  // [3 cells (u; v; p unscaled), n], [stations, n]
 };
+
+constexpr double kSnapshotCacheBytes = 4.0 * 1073741824.0;
 
 struct Run {
   std::filesystem::path path;
@@ -142,18 +151,30 @@ class SnapshotColumns final : public ColumnSource {
   Eigen::Index columns() const override { return static_cast<Eigen::Index>(index_.size()); }
   void read(Eigen::Index j, Eigen::Ref<Eigen::VectorXd> out) override {
     const auto [r, k] = index_[static_cast<std::size_t>(j)];
-    runs_[r].reader->read_snapshot(car_, k + runs_[r].cars[car_].snapshot_offset, buffer_);
-    if (kind_ == Kind::surface) {
-      for (Eigen::Index i = 0; i < rows_; ++i) out(i) = buffer_.surface_pressure[static_cast<std::size_t>(i)];
+    const CarRun& cr = runs_[r].cars[car_];
+    const double scale = kind_ == Kind::field ? pressure_scale_ : 1.0;
+    if (!cr.cached) {
+      runs_[r].reader->read_snapshot(car_, k + cr.snapshot_offset, buffer_);
+      decode(out, kind_, scale);
       return;
     }
-    for (Eigen::Index i = 0; i < cells_; ++i) {
-      const auto s = static_cast<std::size_t>(i);
-      const double m = buffer_.mask[s] ? 1.0 : 0.0;
-      out(i) = m * buffer_.u[s];
-      out(cells_ + i) = m * buffer_.v[s];
-      out(2 * cells_ + i) = m * buffer_.p[s] * pressure_scale_;
+    if (!cr.filled) {  // both kinds at once, the field's pressure unscaled
+      const auto n = static_cast<Eigen::Index>(cr.snapshot_steps.size());
+      cr.field_cache.resize(3 * cells_, n);
+      cr.surface_cache.resize(static_cast<Eigen::Index>(runs_[r].reader->cars()[car_].stations.rows()), n);
+      for (Eigen::Index c = 0; c < n; ++c) {
+        runs_[r].reader->read_snapshot(car_, c + cr.snapshot_offset, buffer_);
+        decode(cr.field_cache.col(c), Kind::field, 1.0);
+        decode(cr.surface_cache.col(c), Kind::surface, 1.0);
+      }
+      cr.filled = true;
     }
+    if (kind_ == Kind::surface) {
+      out = cr.surface_cache.col(k);
+      return;
+    }
+    out = cr.field_cache.col(k);
+    out.tail(cells_) *= scale;
   }
   /// (run, step row) of column j.
   std::pair<std::size_t, std::int64_t> step_of(Eigen::Index j) const {
@@ -162,6 +183,20 @@ class SnapshotColumns final : public ColumnSource {
   }
 
  private:
+  /// The column of `kind` from the snapshot in buffer_.
+  void decode(Eigen::Ref<Eigen::VectorXd> out, Kind kind, double scale) const {
+    if (kind == Kind::surface) {
+      for (Eigen::Index i = 0; i < out.size(); ++i) out(i) = buffer_.surface_pressure[static_cast<std::size_t>(i)];
+      return;
+    }
+    for (Eigen::Index i = 0; i < cells_; ++i) {
+      const auto s = static_cast<std::size_t>(i);
+      const double m = buffer_.mask[s] ? 1.0 : 0.0;
+      out(i) = m * buffer_.u[s];
+      out(cells_ + i) = m * buffer_.v[s];
+      out(2 * cells_ + i) = m * buffer_.p[s] * scale;
+    }
+  }
   const std::vector<Run>& runs_;
   std::size_t car_;
   Kind kind_;
@@ -738,6 +773,16 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
   std::vector<Run> runs = read_runs(datasets, o.skip_start_seconds, read_warnings);
   const double pressure_scale = 1.0 / (runs.front().reader->run().density * o.reference_speed);
   const std::size_t n_cars = runs.front().cars.size();
+  // Keep the decoded snapshots in memory when they fit (not when the SVD is asked to stream
+  // within a memory budget): every fold reads them again.
+  double snapshot_bytes = 0.0;
+  for (const Run& r : runs)
+    for (std::size_t c = 0; c < r.cars.size(); ++c)
+      snapshot_bytes += 8.0 * static_cast<double>(r.cars[c].snapshot_steps.size()) *
+                        static_cast<double>(3 * r.reader->cars()[c].box.cells() + r.reader->cars()[c].stations.rows());
+  if (o.memory_budget_gib <= 0.0 && snapshot_bytes <= kSnapshotCacheBytes)
+    for (Run& r : runs)
+      for (CarRun& c : r.cars) c.cached = true;
 
   TrainResult result;
   result.model_path = model_path;
