@@ -104,6 +104,24 @@ TEST(Train, LeaveOneOutOnFourRuns) {
   EXPECT_NE(text.str().find("C_Mz rms"), std::string::npos);
   EXPECT_TRUE(fs::exists(r.report_path.parent_path() / "pod_energy.png"));
   EXPECT_TRUE(fs::exists(r.report_path.parent_path() / "heldout_0.png"));
+
+  // The folds fitted two at a time give the same model and the same cross-validation, in order.
+  TrainOptions two = o;
+  two.threads = 2;
+  const TrainResult r2 = train(c.datasets, c.dir / "model_two_threads.h5", two);
+  ASSERT_EQ(r2.cross_validation.size(), r.cross_validation.size());
+  for (std::size_t i = 0; i < r.cross_validation.size(); ++i) {
+    EXPECT_EQ(r2.cross_validation[i].scenario, r.cross_validation[i].scenario);
+    EXPECT_EQ(r2.cross_validation[i].car, r.cross_validation[i].car);
+    EXPECT_EQ(r2.cross_validation[i].rms, r.cross_validation[i].rms) << i;
+    EXPECT_EQ(r2.cross_validation[i].field_error, r.cross_validation[i].field_error) << i;
+  }
+  const rom::Model m2 = rom::read_model(c.dir / "model_two_threads.h5");
+  for (std::size_t car = 0; car < 2; ++car) {
+    EXPECT_EQ(m2.cars[car].coefficient_map, m.cars[car].coefficient_map) << car;
+    EXPECT_EQ(m2.cars[car].field_amplitude_map, m.cars[car].field_amplitude_map) << car;
+    EXPECT_EQ(m2.cars[car].field_singular_values, m.cars[car].field_singular_values) << car;
+  }
 }
 
 // A replica (the same scenario, `replica: k`) is held out with its run: the fold that predicts a

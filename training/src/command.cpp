@@ -1,9 +1,11 @@
 #include "overtake/training/command.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <thread>
 
 #include "overtake/base/error.hpp"
 #include "overtake/base/snapshots.hpp"
@@ -38,6 +40,12 @@ base::Command add_train_command(CLI::App& parent) {
       ->transform(CLI::CheckedTransformer(svd_names, CLI::ignore_case))
       ->default_str("auto");
   cmd->add_flag("--no-cross-validation", *no_cv, "Skip leave-one-scenario-out cross-validation");
+  auto threads = std::make_shared<int>(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  cmd->add_option("--threads", *threads,
+                  "Cross-validation folds fitted at once (default: every core; the model does not depend on it; one "
+                  "at a time when the snapshots do not fit the 4 GiB cache)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   auto skip = std::make_shared<double>(TrainOptions{}.skip_start_seconds);
   cmd->add_option("--skip-start", *skip, "Leave out the first SECONDS of every run (the full-order start-up)")
       ->check(CLI::NonNegativeNumber)
@@ -59,6 +67,7 @@ base::Command add_train_command(CLI::App& parent) {
               else if (*energy > 0.0) o.truncation = EnergyFraction{*energy};
               o.memory_budget_gib = *memory;
               o.svd = *svd;
+              o.threads = *threads;
               o.cross_validation = !*no_cv;
               o.skip_start_seconds = *skip;
               o.progress = *progress;

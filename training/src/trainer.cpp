@@ -3,12 +3,17 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "overtake/base/error.hpp"
 #include "overtake/base/plot.hpp"
@@ -623,7 +628,7 @@ struct FoldModel {
 };
 
 FoldModel fit_fold(const std::vector<Run>& runs, const std::vector<std::size_t>& which, const TrainOptions& o, double pressure_scale,
-                   base::ProgressBar& bar, std::int64_t& done) {
+                   const std::function<void()>& car_done) {
   FoldModel f;
   f.model.time_step = runs[which.front()].reader->run().time_step;
   f.model.reference_length = runs[which.front()].reader->run().reference_length;
@@ -632,7 +637,7 @@ FoldModel fit_fold(const std::vector<Run>& runs, const std::vector<std::size_t>&
     f.model.cars.push_back(std::move(fit.model));
     f.modes.push_back(std::move(fit.modes));
     f.warnings.insert(f.warnings.end(), fit.warnings.begin(), fit.warnings.end());
-    bar.update(++done);
+    car_done();
   }
   return f;
 }
@@ -801,21 +806,75 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
   const std::size_t folds = o.cross_validation ? groups.size() : 0;
   base::ProgressBar bar("train", static_cast<std::int64_t>((folds + 1) * n_cars), o.progress);
   std::int64_t done = 0;
-  std::vector<std::pair<std::size_t, std::vector<Prediction>>> predictions;
-  for (std::size_t fold_index = 0; fold_index < folds; ++fold_index) {
+  std::mutex bar_mutex;
+  const std::function<void()> car_done = [&] {
+    const std::lock_guard<std::mutex> lock(bar_mutex);
+    bar.update(++done);
+  };
+  std::vector<std::size_t> all(runs.size());
+  for (std::size_t r = 0; r < runs.size(); ++r) all[r] = r;
+
+  // The folds and the final fit are independent jobs. On several threads the snapshot cache is
+  // filled first, on this thread, so that no two threads read HDF5 (Debian's serial build is not
+  // thread-safe) and no two fill the same run's cache; without the cache the jobs run one by one.
+  // Each job writes its own slot and the slots are merged in fold order: the model, the report
+  // and the cross-validation table do not depend on the thread count.
+  bool all_cached = true;
+  for (const Run& r : runs)
+    for (const CarRun& c : r.cars) all_cached = all_cached && c.cached;
+  const std::size_t threads = all_cached ? std::clamp<std::size_t>(static_cast<std::size_t>(std::max(o.threads, 1)), 1, folds + 1) : 1;
+  if (threads > 1)
+    for (std::size_t c = 0; c < n_cars; ++c) {
+      SnapshotColumns every(runs, all, c, SnapshotColumns::Kind::field, pressure_scale);
+      Eigen::VectorXd column(every.rows());
+      for (Eigen::Index j = 0; j < every.columns(); ++j) every.read(j, column);
+    }
+  struct FoldResult {
+    std::vector<RunError> errors;
+    std::vector<std::pair<std::size_t, std::vector<Prediction>>> predictions;
+  };
+  std::vector<FoldResult> fold_results(folds);
+  FoldModel final_model;
+  auto job = [&](std::size_t index) {
+    if (index == folds) {
+      final_model = fit_fold(runs, all, o, pressure_scale, car_done);
+      return;
+    }
     std::vector<std::size_t> which, held_out;
-    for (std::size_t r = 0; r < runs.size(); ++r) (runs[r].group == groups[fold_index] ? held_out : which).push_back(r);
-    const FoldModel fold = fit_fold(runs, which, o, pressure_scale, bar, done);
+    for (std::size_t r = 0; r < runs.size(); ++r) (runs[r].group == groups[index] ? held_out : which).push_back(r);
+    const FoldModel fold = fit_fold(runs, which, o, pressure_scale, car_done);
+    FoldResult& out = fold_results[index];
     for (std::size_t held : held_out) {
       std::vector<Prediction> per_car(n_cars);
       for (std::size_t c = 0; c < n_cars; ++c)
-        result.cross_validation.push_back(evaluate(fold.model, c, runs, held, fold.modes[c], pressure_scale, &per_car[c]));
-      predictions.emplace_back(held, std::move(per_car));
+        out.errors.push_back(evaluate(fold.model, c, runs, held, fold.modes[c], pressure_scale, &per_car[c]));
+      out.predictions.emplace_back(held, std::move(per_car));
     }
+  };
+  if (threads == 1) {
+    for (std::size_t i = 0; i <= folds; ++i) job(i);
+  } else {
+    std::atomic<std::size_t> next{0};
+    std::vector<std::exception_ptr> failures(threads);
+    std::vector<std::thread> pool;
+    for (std::size_t t = 0; t < threads; ++t)
+      pool.emplace_back([&, t] {
+        try {
+          for (std::size_t i = next++; i <= folds; i = next++) job(i);
+        } catch (...) {
+          failures[t] = std::current_exception();
+          next = folds + 1;  // the others stop after their current job
+        }
+      });
+    for (std::thread& th : pool) th.join();
+    for (const std::exception_ptr& f : failures)
+      if (f) std::rethrow_exception(f);
   }
-  std::vector<std::size_t> all(runs.size());
-  for (std::size_t r = 0; r < runs.size(); ++r) all[r] = r;
-  FoldModel final_model = fit_fold(runs, all, o, pressure_scale, bar, done);
+  std::vector<std::pair<std::size_t, std::vector<Prediction>>> predictions;
+  for (FoldResult& f : fold_results) {
+    result.cross_validation.insert(result.cross_validation.end(), f.errors.begin(), f.errors.end());
+    for (auto& p : f.predictions) predictions.push_back(std::move(p));
+  }
   bar.finish();
   final_model.model.settings = settings_yaml(o, runs);
   for (const Run& r : runs) {

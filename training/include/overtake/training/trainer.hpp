@@ -56,6 +56,8 @@ struct TrainOptions {
   SvdMethod svd = SvdMethod::automatic;
   RandomizedOptions randomized;    ///< its rank is max_streaming_rank
   bool cross_validation = true;
+  /// Cross-validation folds fitted at once (with the final fit): the result does not depend on it.
+  int threads = 1;
   int max_mapped_modes = 6;        ///< POD amplitudes that get a quasi-steady map (the first ones)
   double reference_speed = 20.0;   ///< U_ref of the pressure scaling in the field vector [m/s]
   /// Leading part of every run left out [s]: the full-order runs start impulsively and ramp their
