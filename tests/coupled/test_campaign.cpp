@@ -11,9 +11,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
+#include "overtake/base/error.hpp"
 #include "overtake/base/snapshots.hpp"
 #include "overtake/coupled/campaign.hpp"
 
@@ -103,12 +105,34 @@ TEST(Campaign, ARunThatLeftACheckpointIsResumed) {
                           " --progress none --threads 1 --stop-after-steps 3 > /dev/null 2>&1";
   EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 130);
   o.slurm = false;
+  // --status reads where the run stands and changes nothing.
+  fs::remove(o.out / "campaign.csv");
+  coupled::CampaignOptions status = o;
+  status.status_only = true;
+  const coupled::CampaignResult before = coupled::run_campaign(file, status);
+  ASSERT_EQ(before.runs.size(), 1u);
+  EXPECT_EQ(before.runs[0].status, "checkpoint") << before.runs[0].message;
+  EXPECT_EQ(before.runs[0].steps_done, 3);
+  EXPECT_EQ(before.runs[0].steps_total, 10);
+  EXPECT_FALSE(fs::exists(o.out / "campaign.csv")) << "--status wrote the campaign table";
+  coupled::CampaignOptions nowhere = status;
+  nowhere.out = dir / "never_run";
+  EXPECT_THROW(coupled::run_campaign(file, nowhere), base::InputError);
+  EXPECT_FALSE(fs::exists(nowhere.out));
+
   const coupled::CampaignResult r = coupled::run_campaign(file, o);
   ASSERT_EQ(r.runs.size(), 1u);
   EXPECT_EQ(r.runs[0].status, "complete") << r.runs[0].message;
   EXPECT_TRUE(r.runs[0].resumed);
   EXPECT_NE(read_text(run / "log.txt").find("resumed from the checkpoint at step 3"), std::string::npos) << read_text(run / "log.txt");
   EXPECT_EQ(base::SnapshotReader(r.runs[0].dataset).steps(), 10);
+  // Complete now, with the pace of its last attempt: the dataset's wall time over steps 4-10.
+  const coupled::CampaignResult after = coupled::run_campaign(file, status);
+  EXPECT_EQ(after.runs[0].status, "complete");
+  EXPECT_EQ(after.runs[0].steps_done, 10);
+  const std::optional<double> wall = base::SnapshotReader(r.runs[0].dataset).run().wall_seconds;
+  ASSERT_TRUE(wall.has_value());
+  EXPECT_DOUBLE_EQ(after.runs[0].seconds_per_step, *wall / 7.0);
 }
 
 TEST(Campaign, RunsSingleBodyScenariosAndSkipsThemWhenComplete) {

@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -12,6 +14,7 @@
 #include <map>
 #include <thread>
 
+#include "overtake/base/checkpoint_folder.hpp"
 #include "overtake/base/error.hpp"
 #include "overtake/base/hdf5.hpp"
 #include "overtake/base/interrupt.hpp"
@@ -48,6 +51,49 @@ bool has_checkpoint(const std::filesystem::path& run_dir, const std::string& sce
   return false;
 }
 
+// The step the last attempt of a run resumed from, from its log ("<name>: resumed from the
+// checkpoint at step K", written by overtake fom); 0 when it ran in one go.
+long resumed_from_in_log(const std::filesystem::path& log) {
+  std::ifstream in(log);
+  const std::string marker = "resumed from the checkpoint at step ";
+  long step = 0;
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t at = line.find(marker);
+    if (at != std::string::npos) step = std::atol(line.c_str() + at + marker.size());
+  }
+  return step;
+}
+
+// Where a run stands, for `overtake campaign --status`: reads its folder, writes nothing.
+void fill_status(CampaignRunResult& r, const base::Scenario& sc, const std::filesystem::path& dir) {
+  r.steps_total = std::lround(sc.time.duration / sc.time.step);
+  const std::string st = dataset_status(r.dataset, sc.kind);
+  if (st == "complete") {
+    r.status = "complete";
+    r.steps_done = r.steps_total;
+    if (sc.kind == base::ScenarioKind::overtaking) {
+      try {
+        const std::optional<double> wall = base::SnapshotReader(r.dataset).run().wall_seconds;
+        const long attempt = r.steps_total - resumed_from_in_log(dir / "log.txt");
+        if (wall && attempt > 0) {
+          r.wall_seconds = *wall;
+          r.seconds_per_step = *wall / static_cast<double>(attempt);
+        }
+      } catch (const std::exception&) {
+      }
+    }
+    return;
+  }
+  const auto checkpoints = base::CheckpointFolder(dir / (sc.name + ".checkpoints"), 1).checkpoints();
+  if (!checkpoints.empty()) {
+    r.status = "checkpoint";
+    r.steps_done = checkpoints.back().first;
+    r.message = "resumes from step " + std::to_string(r.steps_done) + " of " + std::to_string(r.steps_total);
+    return;
+  }
+  r.status = st.empty() ? "not started" : st;  // e.g. running, before its first checkpoint
+}
+
 struct Child {
   pid_t pid = -1;
   std::size_t run = 0;
@@ -61,7 +107,9 @@ CampaignResult run_campaign(const std::filesystem::path& campaign_file, const Ca
   if (study.kind != base::StudyKind::campaign)
     throw base::InputError(campaign_file.string(), "kind", "overtake campaign needs kind 'campaign'");
   if (options.out.empty()) throw base::InputError("command line", "--out", "a campaign needs an output folder");
-  std::filesystem::create_directories(options.out);
+  if (options.status_only && !std::filesystem::is_directory(options.out))
+    throw base::InputError("command line", "--out", "no campaign folder " + options.out.string() + " (nothing has run there)");
+  if (!options.status_only) std::filesystem::create_directories(options.out);
   const std::filesystem::path exe = options.executable.empty() ? std::filesystem::read_symlink("/proc/self/exe") : options.executable;
 
   CampaignResult result;
@@ -88,9 +136,13 @@ CampaignResult run_campaign(const std::filesystem::path& campaign_file, const Ca
     }
     kinds[i] = kind;
     const std::filesystem::path dir = options.out / run.name;
-    std::filesystem::create_directories(dir);
     // An overtaking run writes its snapshot dataset, a single body its force file (fullorder/cfd/single_body.hpp).
     r.dataset = kind == base::ScenarioKind::single_body ? dir / "forces.h5" : dir / (run.scenario->name + ".h5");
+    if (options.status_only) {
+      fill_status(r, *run.scenario, dir);
+      continue;
+    }
+    std::filesystem::create_directories(dir);
     base::write_text_file(dir / "scenario.yaml", "# effective scenario of campaign run '" + run.name + "' (" + campaign_file.string() + ")\n" +
                                                 run.scenario->effective_yaml);
     if (dataset_status(r.dataset, kind) == "complete") {
@@ -102,6 +154,8 @@ CampaignResult run_campaign(const std::filesystem::path& campaign_file, const Ca
     r.resumed = resume[i];
     pending.push_back(i);
   }
+
+  if (options.status_only) return result;
 
   if (options.slurm) {
     std::string script = "#!/bin/bash\n# Slurm job array for campaign " + study.name + " (" + campaign_file.string() +

@@ -1,11 +1,14 @@
 #include "overtake/coupled/command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <vector>
 #include <memory>
+#include <thread>
+#include <vector>
 
 #include "overtake/base/hdf5.hpp"
+#include "overtake/base/progress.hpp"
 #include "overtake/base/snapshots.hpp"
 #include "overtake/cfd/single_body.hpp"
 #include "overtake/coupled/campaign.hpp"
@@ -160,6 +163,40 @@ base::Command add_fom_command(CLI::App& parent) {
           }};
 }
 
+namespace {
+
+// `overtake campaign --status`: one row per run, then the totals and the time left.
+void print_campaign_status(const CampaignResult& r, int parallel) {
+  std::printf("%-40s %-12s %15s %10s  %s\n", "run", "status", "steps", "s/step", "message");
+  long done = 0, total = 0, complete = 0;
+  double paced_seconds = 0.0, paced_steps = 0.0;
+  for (const CampaignRunResult& run : r.runs) {
+    char steps[32] = "", pace[16] = "";
+    if (run.steps_total > 0) std::snprintf(steps, sizeof steps, "%ld/%ld", run.steps_done, run.steps_total);
+    if (run.seconds_per_step > 0.0) std::snprintf(pace, sizeof pace, "%.3f", run.seconds_per_step);
+    std::printf("%-40s %-12s %15s %10s  %s\n", run.name.c_str(), run.status.c_str(), steps, pace, run.message.c_str());
+    done += run.steps_done;
+    total += run.steps_total;
+    if (run.status == "complete") ++complete;
+    if (run.seconds_per_step > 0.0) {
+      paced_seconds += run.seconds_per_step * static_cast<double>(run.steps_total);
+      paced_steps += static_cast<double>(run.steps_total);
+    }
+  }
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const int at_once = parallel > 0 ? parallel : static_cast<int>(cores);
+  std::printf("%ld of %zu runs complete; %ld of %ld exchange steps done (%.1f %%)", complete, r.runs.size(), done, total,
+              total > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 0.0);
+  if (paced_steps > 0.0 && done < total) {
+    const double left = static_cast<double>(total - done) * paced_seconds / paced_steps / at_once;
+    std::printf("; about %s left with %d at once, at the complete runs' %.3f s per step", base::format_duration(left).c_str(), at_once,
+                paced_seconds / paced_steps);
+  }
+  std::printf("\n");
+}
+
+}  // namespace
+
 base::Command add_campaign_command(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("campaign", "Many full-order runs from a campaign file, in parallel, resumable");
   auto file = std::make_shared<std::string>();
@@ -169,12 +206,23 @@ base::Command add_campaign_command(CLI::App& parent) {
   cmd->add_option("campaign", *file, "Campaign file (kind campaign)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", *out, "Dataset folder (outside the repository)")->required();
   cmd->add_option("--parallel", *parallel, "Runs at once (0: number of cores)")->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--slurm", *slurm, "Write a Slurm job array script for the runs instead of running them here");
-  return {cmd, [file, out, parallel, slurm]() -> int {
+  auto* slurm_flag = cmd->add_flag("--slurm", *slurm, "Write a Slurm job array script for the runs instead of running them here");
+  auto status = std::make_shared<bool>(false);
+  cmd->add_flag("--status", *status,
+                "Report where each run stands (complete, its last checkpoint, not started) and the time left at the "
+                "complete runs' pace; runs nothing and writes nothing (safe beside a running campaign)")
+      ->excludes(slurm_flag);
+  return {cmd, [file, out, parallel, slurm, status]() -> int {
             CampaignOptions o;
             o.out = *out;
             o.parallel = *parallel;
             o.slurm = *slurm;
+            o.status_only = *status;
+            if (o.status_only) {
+              const CampaignResult r = run_campaign(*file, o);
+              print_campaign_status(r, o.parallel);
+              return 0;
+            }
             const CampaignResult r = run_campaign(*file, o);
             std::printf("%-40s %-12s %6s %10s  %s\n", "run", "status", "exit", "wall [s]", "dataset / message");
             for (const CampaignRunResult& run : r.runs)

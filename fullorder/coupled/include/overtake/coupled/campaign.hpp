@@ -24,6 +24,9 @@ struct CampaignOptions {
   bool slurm = false;                 ///< write the Slurm job array instead of running
   std::filesystem::path executable;   ///< the overtake binary to run (default /proc/self/exe)
   int threads_per_run = 1;            ///< OpenMP threads of each run
+  /// Report where each run stands (complete, the step of its last checkpoint, not started) and an
+  /// estimate of the time left, and change nothing: no run, no folder, no manifest.
+  bool status_only = false;
 };
 
 struct CampaignRunResult {
@@ -34,6 +37,11 @@ struct CampaignRunResult {
   double wall_seconds = 0.0;
   std::string message;
   bool resumed = false;  ///< continued from a checkpoint of an earlier attempt
+  long steps_done = 0;   ///< status_only: exchange steps done (complete: all; else the last checkpoint's)
+  long steps_total = 0;  ///< status_only: the scenario's exchange steps
+  /// status_only, complete runs: wall seconds per step of their last attempt (the dataset's wall
+  /// time over the steps after the checkpoint it resumed from, from log.txt); 0 when unknown.
+  double seconds_per_step = 0.0;
 };
 
 struct CampaignResult {
