@@ -94,8 +94,7 @@ double x_over_L(const CarPlanarState& reference, const CarPlanarState& other, do
 }
 
 double lateral_gap(const CarPlanarState& a, const CarPlanarState& b) {
-  const FootprintExtent ea = footprint_extent(a), eb = footprint_extent(b);
-  return b.y >= a.y ? eb.lo_y - ea.hi_y : ea.lo_y - eb.hi_y;
+  return lateral_gap(a, b, footprint_extent(a), footprint_extent(b));
 }
 
 ApparentWind apparent_wind(const CarPlanarState& car, const Eigen::Vector2d& wind_ground, double density) {

@@ -49,7 +49,7 @@ void copy_kinematics(const base::CarPlanarState& from, base::CarPlanarState& to)
 double clearance(const base::CarPlanarState& a, const base::CarPlanarState& b, const base::FootprintExtent& ea,
                  const base::FootprintExtent& eb) {
   const double dx = std::max(ea.lo_x - eb.hi_x, eb.lo_x - ea.hi_x);
-  const double dy = b.y >= a.y ? eb.lo_y - ea.hi_y : ea.lo_y - eb.hi_y;  // base::lateral_gap
+  const double dy = base::lateral_gap(a, b, ea, eb);
   if (dx <= 0.0) return dy;
   return std::hypot(dx, std::max(dy, 0.0));
 }

@@ -163,23 +163,19 @@ class SnapshotColumns final : public ColumnSource {
       decode(out, kind_, scale);
       return;
     }
-    if (!cr.filled) {  // both kinds at once, the field's pressure unscaled
-      const auto n = static_cast<Eigen::Index>(cr.snapshot_steps.size());
-      cr.field_cache.resize(3 * cells_, n);
-      cr.surface_cache.resize(static_cast<Eigen::Index>(runs_[r].reader->cars()[car_].stations.rows()), n);
-      for (Eigen::Index c = 0; c < n; ++c) {
-        runs_[r].reader->read_snapshot(car_, c + cr.snapshot_offset, buffer_);
-        decode(cr.field_cache.col(c), Kind::field, 1.0);
-        decode(cr.surface_cache.col(c), Kind::surface, 1.0);
-      }
-      cr.filled = true;
-    }
+    fill(r);
     if (kind_ == Kind::surface) {
       out = cr.surface_cache.col(k);
       return;
     }
     out = cr.field_cache.col(k);
     out.tail(cells_) *= scale;
+  }
+  /// Decodes every cached run of these columns now (each run's HDF5 read once), so that later
+  /// reads touch memory only and may come from several threads.
+  void fill_cache() {
+    for (const auto& [r, k] : index_)
+      if (runs_[r].cars[car_].cached) fill(r);
   }
   /// (run, step row) of column j.
   std::pair<std::size_t, std::int64_t> step_of(Eigen::Index j) const {
@@ -188,6 +184,20 @@ class SnapshotColumns final : public ColumnSource {
   }
 
  private:
+  /// Run r's cache of this car, both kinds at once (the field's pressure unscaled), unless filled.
+  void fill(std::size_t r) {
+    const CarRun& cr = runs_[r].cars[car_];
+    if (cr.filled) return;
+    const auto n = static_cast<Eigen::Index>(cr.snapshot_steps.size());
+    cr.field_cache.resize(3 * cells_, n);
+    cr.surface_cache.resize(static_cast<Eigen::Index>(runs_[r].reader->cars()[car_].stations.rows()), n);
+    for (Eigen::Index c = 0; c < n; ++c) {
+      runs_[r].reader->read_snapshot(car_, c + cr.snapshot_offset, buffer_);
+      decode(cr.field_cache.col(c), Kind::field, 1.0);
+      decode(cr.surface_cache.col(c), Kind::surface, 1.0);
+    }
+    cr.filled = true;
+  }
   /// The column of `kind` from the snapshot in buffer_.
   void decode(Eigen::Ref<Eigen::VectorXd> out, Kind kind, double scale) const {
     if (kind == Kind::surface) {
@@ -824,11 +834,7 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
     for (const CarRun& c : r.cars) all_cached = all_cached && c.cached;
   const std::size_t threads = all_cached ? std::clamp<std::size_t>(static_cast<std::size_t>(std::max(o.threads, 1)), 1, folds + 1) : 1;
   if (threads > 1)
-    for (std::size_t c = 0; c < n_cars; ++c) {
-      SnapshotColumns every(runs, all, c, SnapshotColumns::Kind::field, pressure_scale);
-      Eigen::VectorXd column(every.rows());
-      for (Eigen::Index j = 0; j < every.columns(); ++j) every.read(j, column);
-    }
+    for (std::size_t c = 0; c < n_cars; ++c) SnapshotColumns(runs, all, c, SnapshotColumns::Kind::field, pressure_scale).fill_cache();
   struct FoldResult {
     std::vector<RunError> errors;
     std::vector<std::pair<std::size_t, std::vector<Prediction>>> predictions;

@@ -52,6 +52,13 @@ double x_over_L(const CarPlanarState& reference, const CarPlanarState& other, do
 /// Lateral gap between the facing sides of two footprints, along ground y [m]: the distance
 /// between the y-extents of the two rectangles (negative when they overlap in y).
 double lateral_gap(const CarPlanarState& a, const CarPlanarState& b);
+/// The same from the footprints' extents, for a caller that has them already (the runtime computes
+/// them once per car and step); inline, since it runs for every pair of cars and every step.
+inline double lateral_gap(const CarPlanarState& a, const CarPlanarState& b, const FootprintExtent& ea,
+                          const FootprintExtent& eb) {
+  // b on a's left (ground +y): from a's left side to b's right side; else the mirror.
+  return b.y >= a.y ? eb.lo_y - ea.hi_y : ea.lo_y - eb.hi_y;
+}
 
 /// The wind as the car meets it.
 struct ApparentWind {
