@@ -669,8 +669,11 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
   md << "# ROM training report\n\n"
      << "Model: `" << result.model_path.filename().string() << "` (modes: `" << result.modes_path.filename().string() << "`), "
      << runs.size() << " datasets, trained in " << fixed(result.seconds, 1) << " s.\n\n"
-     << "Forces come from a fitted map (quasi-steady Ceres map of the coefficients plus a DMDc remainder driven by the "
-        "cars' lateral motion), not from integrating reduced surface pressure; the errors below are that map's.\n\n";
+     << "Forces come from a fitted map (the quasi-steady Ceres map of the coefficients"
+     << (o.remainder == RemainderModel::library ? ", plus the library of the training runs' remainders over X/L"
+         : o.remainder == RemainderModel::dmdc  ? ", plus a DMDc remainder driven by the cars' lateral motion"
+                                                : ", alone")
+     << "), not from integrating reduced surface pressure; the errors below are that map's.\n\n";
   md << "## Settings\n\n```yaml\n" << result.model.settings << "```\n\n";
 
   // Singular-value energy decay of the final model.
