@@ -13,6 +13,8 @@
 #include <fstream>
 #include <map>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "overtake/base/checkpoint_folder.hpp"
 #include "overtake/base/error.hpp"
@@ -39,16 +41,11 @@ std::string dataset_status(const std::filesystem::path& dataset, base::ScenarioK
   }
 }
 
-// Whether a run left checkpoints (<dir>/<scenario>.checkpoints/checkpoint-*.h5) to resume from.
-bool has_checkpoint(const std::filesystem::path& run_dir, const std::string& scenario_name) {
-  const std::filesystem::path dir = run_dir / (scenario_name + ".checkpoints");
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) return false;
-  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("checkpoint-", 0) == 0 && entry.path().extension() == ".h5") return true;
-  }
-  return false;
+// The checkpoints a run left (<dir>/<scenario>.checkpoints/checkpoint-<step>.h5), as `overtake fom
+// --resume` reads them: (step, path), ascending; empty when there are none. Reads only.
+std::vector<std::pair<long, std::filesystem::path>> checkpoints_of(const std::filesystem::path& run_dir,
+                                                                   const std::string& scenario_name) {
+  return base::CheckpointFolder(run_dir / (scenario_name + ".checkpoints"), 1).checkpoints();
 }
 
 // The step the last attempt of a run resumed from, from its log ("<name>: resumed from the
@@ -84,7 +81,7 @@ void fill_status(CampaignRunResult& r, const base::Scenario& sc, const std::file
     }
     return;
   }
-  const auto checkpoints = base::CheckpointFolder(dir / (sc.name + ".checkpoints"), 1).checkpoints();
+  const auto checkpoints = checkpoints_of(dir, sc.name);
   if (!checkpoints.empty()) {
     r.status = "checkpoint";
     r.steps_done = checkpoints.back().first;
@@ -150,7 +147,7 @@ CampaignResult run_campaign(const std::filesystem::path& campaign_file, const Ca
       r.message = "already complete";
       continue;
     }
-    resume[i] = has_checkpoint(dir, run.scenario->name);
+    resume[i] = !checkpoints_of(dir, run.scenario->name).empty();
     r.resumed = resume[i];
     pending.push_back(i);
   }
