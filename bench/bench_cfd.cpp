@@ -1,7 +1,7 @@
 // bench_cfd: cell updates per second (cells x time steps / wall seconds) of the 2D solver.
 //   Cylinder/<cells per D>/<threads>: laminar Re = 100 cylinder on the single_body grid preset.
-//   CarGrid/<preset>/<threads>: the reference overtaking scenario's grid (0 coarse, 1 medium,
-//     2 default), RNG k-epsilon, both sedans moving through it at their speeds relative to the
+//   CarGrid/<preset>/<threads>/<pressure>: the reference overtaking scenario's grid (0 coarse,
+//     1 medium, 2 default), pressure 0 automatic, 1 CHOLMOD, 2 diagonalization, RNG k-epsilon, both sedans moving through it at their speeds relative to the
 //     grid frame (the bodies re-placed every step, as in a coupled run), flow steps of 1 ms on the
 //     coarse and medium grids and 0.5 ms on the default one (a coupled run there sub-cycles the
 //     1 ms exchange into 2-3 flow steps for the Courant number).
@@ -11,6 +11,7 @@
 // Run: build/bench/bin/bench_cfd --benchmark_min_time=5 [--benchmark_format=json]
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "overtake/base/scenario_io.hpp"
@@ -78,6 +79,8 @@ void CarGrid(benchmark::State& state) {
   grid_sc.cfd.grid = preset;
   cfd::FlowOptions o = cfd::scenario_flow_options(grid_sc, static_cast<int>(state.range(1)));
   if (preset == "default") o.dt = 0.5 * sc.time.step;
+  if (state.range(2) == 1) o.pressure_solver = cfd::PressureSolver::cholmod;
+  if (state.range(2) == 2) o.pressure_solver = cfd::PressureSolver::diagonalization;
   o.freestream = base::CrosswindField(ot.wind).velocity(0.0, 0.0, 0.0) - Eigen::Vector2d(frame_speed, 0.0);
   cfd::FlowSolver s(cfd::overtaking_grid(ot, preset, sc.time.duration, frame_speed), o);
   const double L = ot.cars.front().body.length;
@@ -98,6 +101,7 @@ void CarGrid(benchmark::State& state) {
     s.step();
   };
   for (int k = 0; k < 20; ++k) advance();  // past the impulsive start
+  const double pressure_before = s.pressure_solve_seconds();
   long steps = 0;
   for (auto _ : state) {
     advance();
@@ -105,12 +109,21 @@ void CarGrid(benchmark::State& state) {
   }
   const double cells = static_cast<double>(s.grid().cells());
   state.counters["cells"] = cells;
+  state.counters["nx"] = static_cast<double>(s.grid().nx());
+  state.counters["ny"] = static_cast<double>(s.grid().ny());
+  // The pressure solves' share (serial whatever the thread count).
+  state.counters["pressure_ms_per_step"] = 1e3 * (s.pressure_solve_seconds() - pressure_before) / static_cast<double>(std::max(1L, steps));
   state.counters["cell_updates_per_s"] = benchmark::Counter(cells * static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 
 }  // namespace
 
-BENCHMARK(CarGrid)->Args({1, 1})->Args({2, 1})->Args({2, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(CarGrid)
+    ->Args({1, 1, 0})
+    ->Args({2, 1, 0})
+    ->Args({2, 2, 0})
+    ->Args({2, 1, 2})
+    ->Args({2, 2, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Sphere)
     ->Args({8, 1, 0})
     ->Args({8, 1, 1})

@@ -51,6 +51,10 @@ void read_cfd(Section& root, CfdOptions& cfd) {
   s->optional("marker_retraction_cells", cfd.marker_retraction_cells, Range::closed(0.0, 1.0));
   s->optional("marker_passes", cfd.marker_passes, Range::closed(1, 10));
   s->optional_enum<Ground>("ground", cfd.ground, {{"none", Ground::none}, {"wall", Ground::wall}, {"moving", Ground::moving}});
+  s->optional_enum<PressureSolverChoice>("pressure_solver", cfd.pressure_solver,
+                                         {{"automatic", PressureSolverChoice::automatic},
+                                          {"cholmod", PressureSolverChoice::cholmod},
+                                          {"diagonalization", PressureSolverChoice::diagonalization}});
   s->finish();
 }
 
@@ -381,6 +385,7 @@ YAML::Node without_later_defaults(const YAML::Node& effective) {
   static constexpr Later kLater[] = {
       {"time", "min_flow_substeps", "1"}, {"cfd", "interface_kernel", "linear"}, {"cfd", "interface_width_cells", "1"},
       {"cfd", "marker_retraction_cells", "0.3"}, {"cfd", "marker_passes", "3"}, {"cfd", "ground", "none"},
+      {"cfd", "pressure_solver", "automatic"},
       {"output", "surface_pressure_every_steps", "0"}, {"", "replica", "0"}};
   YAML::Node n = YAML::Clone(effective);
   for (const Later& l : kLater) {

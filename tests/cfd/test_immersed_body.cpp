@@ -1,7 +1,11 @@
 // Immersed bodies: boundary typing from the freestream, free-stream preservation, and forces.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
+#include <vector>
 
 #include "overtake/cfd/flow_solver.hpp"
 
@@ -69,34 +73,92 @@ TEST(ImmersedBody, StokesLikeDragPointsDownstreamAndSymmetricBodyHasNoLift) {
   }
 }
 
+namespace {
+
+/// A circle moving through a stretched grid at an angle to the stream for `steps` steps: its
+/// loads every step and the final u field.
+std::vector<double> moving_circle(int threads, PressureSolver solver = PressureSolver::automatic,
+                                  Eigen::Vector2d freestream = Eigen::Vector2d(1.0, 0.2), int steps = 40,
+                                  std::optional<std::array<BoundaryKind, 4>> boundaries = std::nullopt) {
+  FlowOptions o;
+  o.boundaries = boundaries;
+  o.density = 1.0;
+  o.viscosity = 0.01;
+  o.dt = 0.01;
+  o.freestream = freestream;
+  o.threads = threads;
+  o.pressure_solver = solver;
+  AxisSpec sx{-6, 12, -1, 3, 0.08, 1.1, 1.0}, sy{-6, 6, -1, 1, 0.08, 1.1, 1.0};
+  FlowSolver s(make_grid_2d(Axis::stretched(sx), Axis::stretched(sy)), o);
+  BodyState b;
+  b.velocity = Eigen::Vector2d(-0.3, 0.0);  // a moving body: the solid fractions change every step
+  s.add_body(Outline::circle(1.0, 128), b);
+  s.initialize_uniform(o.freestream);
+  std::vector<double> history;
+  for (int k = 0; k < steps; ++k) {
+    b.position += b.velocity * o.dt;
+    s.set_body_state(0, b);
+    s.step();
+    history.push_back(s.loads(0).force.x());
+    history.push_back(s.loads(0).force.y());
+    history.push_back(s.loads(0).moment);
+  }
+  const auto& u = s.face_u();
+  history.insert(history.end(), u.begin(), u.end());
+  return history;
+}
+
+}  // namespace
+
 TEST(Threads, OneAndTwoThreadsGiveBitwiseIdenticalResults) {
-  auto run = [](int threads) {
-    FlowOptions o;
-    o.density = 1.0;
-    o.viscosity = 0.01;
-    o.dt = 0.01;
-    o.freestream = Eigen::Vector2d(1.0, 0.2);
-    o.threads = threads;
-    AxisSpec sx{-6, 12, -1, 3, 0.08, 1.1, 1.0}, sy{-6, 6, -1, 1, 0.08, 1.1, 1.0};
-    FlowSolver s(make_grid_2d(Axis::stretched(sx), Axis::stretched(sy)), o);
-    BodyState b;
-    b.velocity = Eigen::Vector2d(-0.3, 0.0);  // a moving body: the solid fractions change every step
-    s.add_body(Outline::circle(1.0, 128), b);
-    s.initialize_uniform(o.freestream);
-    std::vector<double> history;
-    for (int k = 0; k < 40; ++k) {
-      b.position += b.velocity * o.dt;
-      s.set_body_state(0, b);
-      s.step();
-      history.push_back(s.loads(0).force.x());
-      history.push_back(s.loads(0).force.y());
-      history.push_back(s.loads(0).moment);
-    }
-    const auto& u = s.face_u();
-    history.insert(history.end(), u.begin(), u.end());
-    return history;
-  };
-  const std::vector<double> one = run(1), two = run(2);
+  const std::vector<double> one = moving_circle(1), two = moving_circle(2);
   ASSERT_EQ(one.size(), two.size());
   for (std::size_t k = 0; k < one.size(); ++k) ASSERT_EQ(one[k], two[k]) << "entry " << k;
+}
+
+// The 2D default with an outflow side: the y eigen-transform and tridiagonal lines along x give
+// CHOLMOD's solution to round-off, with the Dirichlet (outflow) side where the elimination along
+// x starts, where it ends, or on y only; with x periodic the full diagonalization does.
+TEST(Pressure, SeparableSolversEqualCholmodToRoundOff) {
+  using B = BoundaryKind;
+  struct Case {
+    const char* what;
+    Eigen::Vector2d stream;
+    std::optional<std::array<B, 4>> boundaries;
+  };
+  const Case cases[] = {{"lines, outflow at x max and y max", {1.0, 0.2}, std::nullopt},
+                        {"lines, outflow at x min and y max", {-1.0, 0.2}, std::nullopt},
+                        {"lines, outflow at x max only", {1.0, 0.0}, std::nullopt},
+                        {"lines, outflow at y max only", {0.0, 1.0}, std::nullopt},
+                        {"full diagonalization, x periodic", {0.3, 1.0}, std::array<B, 4>{B::periodic, B::periodic, B::inflow, B::outflow}}};
+  for (const Case& c : cases) {
+    const std::vector<double> separable = moving_circle(1, PressureSolver::diagonalization, c.stream, 10, c.boundaries);
+    const std::vector<double> cholmod = moving_circle(1, PressureSolver::cholmod, c.stream, 10, c.boundaries);
+    ASSERT_EQ(separable.size(), cholmod.size());
+    double scale = 0.0, diff = 0.0;
+    for (std::size_t k = 0; k < cholmod.size(); ++k) {
+      scale = std::max(scale, std::fabs(cholmod[k]));
+      diff = std::max(diff, std::fabs(separable[k] - cholmod[k]));
+    }
+    std::printf("%s: largest difference from CHOLMOD %.2e of %.3g\n", c.what, diff, scale);
+    EXPECT_LT(diff, 1e-10 * scale) << c.what;
+    EXPECT_GT(diff, 0.0) << c.what;  // a different solver: not the same bits
+  }
+  // The default is the separable solver where there is an outflow side.
+  EXPECT_EQ(moving_circle(1, PressureSolver::automatic, {1.0, 0.2}, 5), moving_circle(1, PressureSolver::diagonalization, {1.0, 0.2}, 5));
+}
+
+// A closed box (periodic all round) has no Dirichlet side: the automatic choice falls back to
+// CHOLMOD with a pinned cell, and the diagonalization is refused.
+TEST(Pressure, ClosedDomainFallsBackToCholmodAndDiagonalizationIsRefused) {
+  FlowOptions o;
+  o.dt = 0.01;
+  o.boundaries = std::array<BoundaryKind, 4>{BoundaryKind::periodic, BoundaryKind::periodic, BoundaryKind::periodic, BoundaryKind::periodic};
+  const Grid grid = make_grid_2d(Axis::uniform(0.0, 1.0, 16), Axis::uniform(0.0, 1.0, 16));
+  FlowSolver automatic(grid, o);
+  automatic.initialize_uniform(Eigen::Vector2d(0.5, 0.25));
+  const StepReport r = automatic.step();
+  EXPECT_LT(r.max_divergence, 1e-10);
+  o.pressure_solver = PressureSolver::diagonalization;
+  EXPECT_THROW(FlowSolver(grid, o), std::invalid_argument);
 }

@@ -210,20 +210,33 @@ class CholeskySolver {
 /// lambda_y + lambda_z)) (S_x^T (x) S_y^T (x) S_z^T). Each transform is a dense product along one
 /// axis of the cell array (i fastest), done in fixed blocks of lines so that the result does not
 /// depend on the number of threads. Cost per solve: 4 n (n_x + n_y + n_z) flops.
+///
+/// With `lines_along_x` (x not periodic) only y and z are transformed: in their eigenbasis every
+/// mode m is the tridiagonal system (D_x + mu_m M_x) p_m = b_m, mu_m = lambda_y + lambda_z, solved
+/// by elimination along x with factors kept from the set-up (the matrix decomposition method,
+/// Buzbee, Golub & Nielson 1970, SIAM J. Numer. Anal. 7, 627). Cost per solve: 4 n (n_y + n_z)
+/// flops plus 5 n for the lines; on the reference overtaking grid (942 x 296) a quarter of the
+/// full diagonalization's.
 class SeparableSolver {
  public:
   /// The 1D operators (symmetric, n_a x n_a) and cell sizes of each axis (one or two axes in 2D:
-  /// z absent). Every sum of eigenvalues must be positive (a Dirichlet side somewhere).
-  void factorize(std::vector<Eigen::MatrixXd> operators, std::vector<Eigen::VectorXd> sizes);
+  /// z absent). Every sum of eigenvalues must be positive (a Dirichlet side somewhere). With
+  /// `lines_along_x`, the x operator must be tridiagonal (not periodic).
+  void factorize(std::vector<Eigen::MatrixXd> operators, std::vector<Eigen::VectorXd> sizes, bool lines_along_x);
   void solve(std::vector<double>& bx);
   double factor_seconds = 0.0;
   double solve_seconds = 0.0;
 
  private:
   void transform(std::size_t axis, bool forward);  // work_ -> work_
+  void solve_lines();                              // work_ in place: every mode's tridiagonal system along x
   std::vector<int> n_;
-  std::vector<Eigen::MatrixXd> s_;   // S_a
-  std::vector<double> inverse_;      // 1 / (sum of eigenvalues), per cell
+  std::vector<Eigen::MatrixXd> s_;   // S_a (axis 0's left empty with lines_along_x)
+  std::vector<double> inverse_;      // 1 / (sum of eigenvalues), per cell (full diagonalization)
+  bool lines_ = false;
+  std::vector<double> upper_;        // lines: D_x(i, i + 1), shared by every mode
+  std::vector<double> lower_;        // lines: per mode and cell, the elimination multiplier l_i
+  std::vector<double> pivot_;        // lines: per mode and cell, 1 / (the eliminated diagonal)
   std::vector<double> work_, swap_;
 };
 

@@ -55,7 +55,7 @@ void FlowSolver::State::assemble_pressure_operator() {
   rhs.assign(static_cast<std::size_t>(n), 0.0);
   const bool outflow = std::find(bc.begin(), bc.end(), BoundaryKind::outflow) != bc.end();
   use_separable = options.pressure_solver == PressureSolver::diagonalization ||
-                  (options.pressure_solver == PressureSolver::automatic && three_d && outflow);
+                  (options.pressure_solver == PressureSolver::automatic && outflow && (three_d || !periodic_x));
   if (use_separable) {
     if (!outflow)
       throw std::invalid_argument("the diagonalization pressure solver needs an outflow side (without one the operator is singular): use cholmod");
@@ -69,7 +69,7 @@ void FlowSolver::State::assemble_pressure_operator() {
     add(ax, periodic_x, bc[x_min] == BoundaryKind::outflow, bc[x_max] == BoundaryKind::outflow);
     add(ay, periodic_y, bc[y_min] == BoundaryKind::outflow, bc[y_max] == BoundaryKind::outflow);
     if (three_d) add(az, periodic_z, false, false);
-    separable.factorize(std::move(ops), std::move(sizes));
+    separable.factorize(std::move(ops), std::move(sizes), /*lines_along_x=*/!periodic_x);
     return;
   }
   std::vector<int> rows, cols;

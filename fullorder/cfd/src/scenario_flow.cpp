@@ -20,6 +20,11 @@ FlowOptions scenario_flow_options(const base::Scenario& sc, int threads) {
   fo.interface_width = sc.cfd.interface_width_cells;
   fo.marker_retraction = sc.cfd.marker_retraction_cells;
   fo.marker_passes = sc.cfd.marker_passes;
+  switch (sc.cfd.pressure_solver) {
+    case base::PressureSolverChoice::automatic: fo.pressure_solver = PressureSolver::automatic; break;
+    case base::PressureSolverChoice::cholmod: fo.pressure_solver = PressureSolver::cholmod; break;
+    case base::PressureSolverChoice::diagonalization: fo.pressure_solver = PressureSolver::diagonalization; break;
+  }
   return fo;
 }
 

@@ -6,8 +6,12 @@
 // because every face's coefficient is (its area) / (the centre gap across it) and the area is the
 // product of the other two axes' cell sizes. The 1D generalized eigenproblems D_a s = lambda M_a s
 // (dense, n_a of at most a few hundred) are solved once per grid; a solve is then three
-// transforms, a division and three transforms back.
+// transforms, a division and three transforms back. With lines along x, x is not transformed:
+// each mode of the y (and z) transforms is a tridiagonal system along x, eliminated with the
+// factors of the set-up.
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <utility>
 
 #include <Eigen/Eigenvalues>
@@ -22,37 +26,73 @@ namespace {
 constexpr int kBlock = 64;
 }  // namespace
 
-void SeparableSolver::factorize(std::vector<Eigen::MatrixXd> operators, std::vector<Eigen::VectorXd> sizes) {
+void SeparableSolver::factorize(std::vector<Eigen::MatrixXd> operators, std::vector<Eigen::VectorXd> sizes, bool lines_along_x) {
   const auto t0 = std::chrono::steady_clock::now();
   OVERTAKE_CHECK(operators.size() == sizes.size() && (operators.size() == 2 || operators.size() == 3),
                  "a separable operator has two or three axes");
   n_.clear();
   s_.clear();
+  lines_ = lines_along_x;
   std::vector<Eigen::VectorXd> lambda;
   for (std::size_t a = 0; a < operators.size(); ++a) {
     const Eigen::MatrixXd& d = operators[a];
+    n_.push_back(static_cast<int>(d.rows()));
+    if (a == 0 && lines_) {  // solved along its lines, not transformed
+      s_.emplace_back();
+      lambda.emplace_back();
+      continue;
+    }
     const Eigen::VectorXd root = sizes[a].cwiseSqrt().cwiseInverse();  // M^-1/2
     // M^-1/2 D M^-1/2 = W Lambda W^T, S = M^-1/2 W: S^T M S = I and S^T D S = Lambda.
     const Eigen::MatrixXd sym = root.asDiagonal() * d * root.asDiagonal();
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (sym + sym.transpose()));
     OVERTAKE_CHECK(eig.info() == Eigen::Success, "the pressure operator's 1D eigenproblem failed");
-    n_.push_back(static_cast<int>(d.rows()));
     s_.push_back(root.asDiagonal() * eig.eigenvectors());
     lambda.push_back(eig.eigenvalues());
   }
   const int nx = n_[0], ny = n_[1], nz = n_.size() == 3 ? n_[2] : 1;
   const auto n = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) * static_cast<std::size_t>(nz);
-  inverse_.resize(n);
-  double smallest = 1e300, largest = 0.0;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const double sum = lambda[0][i] + lambda[1][j] + (n_.size() == 3 ? lambda[2][k] : 0.0);
-        smallest = std::min(smallest, sum);
-        largest = std::max(largest, sum);
-        inverse_[static_cast<std::size_t>(i + nx * (j + ny * k))] = 1.0 / sum;
+  if (lines_) {
+    // Mode m = j + ny k: (D_x + mu M_x) with mu = lambda_y[j] + lambda_z[k], eliminated from
+    // i = 0: l_i = D(i, i-1) / d_(i-1), d_i = D(i, i) + mu h_i - l_i D(i-1, i).
+    const Eigen::MatrixXd& d = operators[0];
+    const Eigen::VectorXd& h = sizes[0];
+    for (int i = 0; i < nx; ++i)
+      for (int j = 0; j < nx; ++j)
+        OVERTAKE_CHECK(std::abs(i - j) <= 1 || d(i, j) == 0.0, "lines along x need a tridiagonal x operator (x not periodic)");
+    upper_.assign(static_cast<std::size_t>(nx), 0.0);
+    for (int i = 0; i + 1 < nx; ++i) upper_[static_cast<std::size_t>(i)] = d(i, i + 1);
+    lower_.assign(n, 0.0);
+    pivot_.assign(n, 0.0);
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j) {
+        const double mu = lambda[1][j] + (nz > 1 ? lambda[2][k] : 0.0);
+        const std::size_t m = static_cast<std::size_t>(j + ny * k) * static_cast<std::size_t>(nx);
+        double previous = 0.0;
+        for (int i = 0; i < nx; ++i) {
+          const double diagonal = d(i, i) + mu * h[i];
+          const double l = i == 0 ? 0.0 : d(i, i - 1) / previous;
+          const double eliminated = diagonal - (i == 0 ? 0.0 : l * upper_[static_cast<std::size_t>(i - 1)]);
+          OVERTAKE_CHECK(eliminated > 1e-12 * diagonal, "the separable pressure operator is singular (no Dirichlet side)");
+          lower_[m + static_cast<std::size_t>(i)] = l;
+          pivot_[m + static_cast<std::size_t>(i)] = 1.0 / eliminated;
+          previous = eliminated;
+        }
       }
-  OVERTAKE_CHECK(smallest > 1e-12 * largest, "the separable pressure operator is singular (no Dirichlet side)");
+    inverse_.clear();
+  } else {
+    inverse_.resize(n);
+    double smallest = 1e300, largest = 0.0;
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const double sum = lambda[0][i] + lambda[1][j] + (n_.size() == 3 ? lambda[2][k] : 0.0);
+          smallest = std::min(smallest, sum);
+          largest = std::max(largest, sum);
+          inverse_[static_cast<std::size_t>(i + nx * (j + ny * k))] = 1.0 / sum;
+        }
+    OVERTAKE_CHECK(smallest > 1e-12 * largest, "the separable pressure operator is singular (no Dirichlet side)");
+  }
   work_.assign(n, 0.0);
   swap_.assign(n, 0.0);
   factor_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -75,11 +115,14 @@ void SeparableSolver::transform(std::size_t axis, bool forward) {
       else out.noalias() = s * in;
     }
   } else if (axis == 1) {
-    // Each z plane is an (nx, ny) array: out = in S (forward) or in S^T.
+    // Each z plane is an (nx, ny) array, taken in blocks of rows: out = in S (forward) or in S^T.
+    const int row_blocks = (nx + kBlock - 1) / kBlock, blocks = nz * row_blocks;
 #pragma omp parallel for schedule(static)
-    for (int k = 0; k < nz; ++k) {
-      Eigen::Map<const Matrix> in(work_.data() + static_cast<std::size_t>(k) * nx * ny, nx, ny);
-      Eigen::Map<Matrix> out(swap_.data() + static_cast<std::size_t>(k) * nx * ny, nx, ny);
+    for (int b = 0; b < blocks; ++b) {
+      const int k = b / row_blocks, first = (b % row_blocks) * kBlock, count = std::min(kBlock, nx - first);
+      const std::size_t offset = static_cast<std::size_t>(k) * nx * ny + static_cast<std::size_t>(first);
+      Eigen::Map<const Matrix, 0, Stride> in(work_.data() + offset, count, ny, Stride(nx));
+      Eigen::Map<Matrix, 0, Stride> out(swap_.data() + offset, count, ny, Stride(nx));
       if (forward) out.noalias() = in * s;
       else out.noalias() = in * s.transpose();
     }
@@ -98,15 +141,34 @@ void SeparableSolver::transform(std::size_t axis, bool forward) {
   std::swap(work_, swap_);
 }
 
+void SeparableSolver::solve_lines() {
+  const int nx = n_[0], modes = n_[1] * (n_.size() == 3 ? n_[2] : 1);
+#pragma omp parallel for schedule(static)
+  for (int m = 0; m < modes; ++m) {
+    const std::size_t first = static_cast<std::size_t>(m) * static_cast<std::size_t>(nx);
+    double* x = work_.data() + first;
+    const double* l = lower_.data() + first;
+    const double* p = pivot_.data() + first;
+    for (int i = 1; i < nx; ++i) x[i] -= l[i] * x[i - 1];
+    x[nx - 1] *= p[nx - 1];
+    for (int i = nx - 2; i >= 0; --i) x[i] = (x[i] - upper_[static_cast<std::size_t>(i)] * x[i + 1]) * p[i];
+  }
+}
+
 void SeparableSolver::solve(std::vector<double>& bx) {
   const auto t0 = std::chrono::steady_clock::now();
   OVERTAKE_CHECK(bx.size() == work_.size(), "pressure right-hand side has the wrong size");
   std::copy(bx.begin(), bx.end(), work_.begin());
-  for (std::size_t a = 0; a < n_.size(); ++a) transform(a, true);
-  const auto n = static_cast<std::ptrdiff_t>(work_.size());
+  const std::size_t first = lines_ ? 1 : 0;  // the axes transformed
+  for (std::size_t a = first; a < n_.size(); ++a) transform(a, true);
+  if (lines_) {
+    solve_lines();
+  } else {
+    const auto n = static_cast<std::ptrdiff_t>(work_.size());
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t c = 0; c < n; ++c) work_[static_cast<std::size_t>(c)] *= inverse_[static_cast<std::size_t>(c)];
-  for (std::size_t a = n_.size(); a-- > 0;) transform(a, false);
+    for (std::ptrdiff_t c = 0; c < n; ++c) work_[static_cast<std::size_t>(c)] *= inverse_[static_cast<std::size_t>(c)];
+  }
+  for (std::size_t a = n_.size(); a-- > first;) transform(a, false);
   std::copy(work_.begin(), work_.end(), bx.begin());
   solve_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

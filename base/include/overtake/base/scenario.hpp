@@ -42,6 +42,9 @@ struct TimeOptions {
 /// Full-order CFD settings (the CFD module maps the preset names to grids).
 enum class TurbulenceModel { rng_k_epsilon, laminar };
 enum class InterfaceKernel { linear, smooth, area, markers };  ///< immersed-surface forcing (docs/cfd.md)
+/// How the pressure equation is solved (docs/cfd.md, phase 4): automatic (the separable solver
+/// where a side is an outflow, CHOLMOD in a closed domain), cholmod or diagonalization.
+enum class PressureSolverChoice { automatic, cholmod, diagonalization };
 /// 3D: the plane z = 0 below the bodies. none: free stream (slip top and bottom); wall: a no-slip
 /// ground at rest in the ground frame (under a body moving through still air: the road; under a
 /// fixed body in a stream: a wind tunnel's fixed floor); moving: a no-slip ground moving with the
@@ -59,6 +62,7 @@ struct CfdOptions {
   double marker_retraction_cells = 0.3;       ///< markers: inward shift of the markers from the outline [cells]
   int marker_passes = 3;                      ///< markers: multi-direct forcing passes per forcing
   Ground ground = Ground::none;               ///< 3D only: the plane z = 0
+  PressureSolverChoice pressure_solver = PressureSolverChoice::automatic;
 };
 
 /// Lane geometry, for the clearance to the lane edges. y positions in the ground frame [m].

@@ -46,13 +46,16 @@ enum class ConvectionScheme {
 /// Turbulence closure.
 /// How the pressure equation is solved. Both are direct: the operator is set up once per grid.
 enum class PressureSolver {
-  /// diagonalization on 3D grids with an outflow side, CHOLMOD otherwise (2D results stay those
-  /// of CHOLMOD, bit for bit)
+  /// diagonalization on every grid with an outflow side (2D and 3D; lines along x unless x is
+  /// periodic), CHOLMOD otherwise (a closed domain: one cell pinned)
   automatic,
   cholmod,          ///< sparse Cholesky factor (SuiteSparse CHOLMOD), any grid and boundaries
-  /// the tensor-product grid's operator is separable: its 1D eigenvectors along each axis turn it
-  /// diagonal (Lynch, Rice & Thomas 1964, "direct solution of partial difference equations by
-  /// tensor product methods"); needs an outflow side (a Dirichlet condition)
+  /// the tensor-product grid's operator is separable: its 1D eigenvectors along y (and z) turn
+  /// it into one tridiagonal system along x per mode (Buzbee, Golub & Nielson 1970, the matrix
+  /// decomposition method), or, with x periodic, the eigenvectors of every axis turn it diagonal
+  /// (Lynch, Rice & Thomas 1964); needs an outflow side (a Dirichlet condition). Agrees with
+  /// CHOLMOD to round-off; on the reference overtaking grid a solve takes a third of CHOLMOD's
+  /// time and runs on every thread
   diagonalization,
 };
 
