@@ -16,6 +16,7 @@
 #include <sstream>
 #include <thread>
 
+#include "overtake/base/checkpoint_folder.hpp"
 #include "overtake/base/error.hpp"
 #include "overtake/base/hdf5.hpp"
 #include "overtake/base/scenario_io.hpp"
@@ -54,7 +55,7 @@ coupled::CoupledSummary run(const base::Scenario& sc, bool resume = false, long 
   return coupled::run_coupled(sc, c);
 }
 
-fs::path checkpoint_folder(const base::Scenario& sc) { return sc.output.directory / (sc.name + ".checkpoints"); }
+fs::path checkpoint_folder(const base::Scenario& sc) { return base::checkpoint_folder_path(sc.output.directory, sc.name); }
 
 std::vector<std::string> names_in(const fs::path& dir, const std::string& prefix) {
   std::vector<std::string> out;

@@ -427,7 +427,7 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
   const std::size_t n_columns = columns.size();
 
   // Checkpoints and field frames (see the top of single_body.hpp).
-  const base::CheckpointFolder folder(out / (sc.name + ".checkpoints"), sc.output.keep_checkpoints);
+  const base::CheckpointFolder folder(base::checkpoint_folder_path(out, sc.name), sc.output.keep_checkpoints);
   std::vector<double> rows;  // the force rows so far, n_columns per step
   std::vector<double> cp_rows;  // the surface-pressure samples so far: t, then C_p per station
   long first_step = 0;

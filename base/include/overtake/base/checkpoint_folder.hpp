@@ -17,6 +17,12 @@
 
 namespace overtake::base {
 
+/// Where a run named `name` writing into `output` keeps its checkpoints: <output>/<name>.checkpoints
+/// (the one spelling of that rule: the runs, `overtake fom --resume` and the campaign use it).
+inline std::filesystem::path checkpoint_folder_path(const std::filesystem::path& output, const std::string& name) {
+  return output / (name + ".checkpoints");
+}
+
 /// FNV-1a (64 bit) of `text` in hex: a short fingerprint of a configuration for messages.
 std::string configuration_fingerprint(const std::string& text);
 
