@@ -114,6 +114,8 @@ TEST(Campaign, ARunThatLeftACheckpointIsResumed) {
   EXPECT_EQ(before.runs[0].status, "checkpoint") << before.runs[0].message;
   EXPECT_EQ(before.runs[0].steps_done, 3);
   EXPECT_EQ(before.runs[0].steps_total, 10);
+  // ... and says that the run stopped (here by --stop-after-steps; a diverged run the same way).
+  EXPECT_NE(before.runs[0].message.find("interrupted after step 3"), std::string::npos) << before.runs[0].message;
   EXPECT_FALSE(fs::exists(o.out / "campaign.csv")) << "--status wrote the campaign table";
   coupled::CampaignOptions nowhere = status;
   nowhere.out = dir / "never_run";

@@ -9,9 +9,11 @@
 #include <cstdlib>
 #include <chrono>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -29,23 +31,40 @@ namespace overtake::coupled {
 
 namespace {
 
-// The status a run left in its output: the dataset's (overtaking) or the force file's
-// (single_body) "status" attribute; "" when there is none yet.
-std::string dataset_status(const std::filesystem::path& dataset, base::ScenarioKind kind) {
-  if (!std::filesystem::exists(dataset)) return "";
+// What a run left in its output: the dataset's (overtaking) or the force file's (single_body)
+// "status" attribute ("" when there is none yet, "unreadable" when the file cannot be read), and
+// from a dataset its wall time and the steps it holds. One open of the file.
+struct LeftBehind {
+  std::string status;
+  std::optional<double> wall_seconds;
+  std::int64_t steps = 0;
+};
+
+LeftBehind left_behind(const std::filesystem::path& dataset, base::ScenarioKind kind) {
+  LeftBehind l;
+  if (!std::filesystem::exists(dataset)) return l;
   try {
-    if (kind == base::ScenarioKind::single_body) return base::h5::File::open_any(dataset).attribute_string("status");
-    return base::SnapshotReader(dataset).run().status;
+    if (kind == base::ScenarioKind::single_body) {
+      l.status = base::h5::File::open_any(dataset).attribute_string("status");
+    } else {
+      const base::SnapshotReader reader(dataset);
+      l.status = reader.run().status;
+      l.wall_seconds = reader.run().wall_seconds;
+      l.steps = reader.steps();
+    }
   } catch (const std::exception&) {
-    return "unreadable";
+    l.status = "unreadable";
   }
+  return l;
 }
+
+std::string dataset_status(const std::filesystem::path& dataset, base::ScenarioKind kind) { return left_behind(dataset, kind).status; }
 
 // The checkpoints a run left (<dir>/<scenario>.checkpoints/checkpoint-<step>.h5), as `overtake fom
 // --resume` reads them: (step, path), ascending; empty when there are none. Reads only.
 std::vector<std::pair<long, std::filesystem::path>> checkpoints_of(const std::filesystem::path& run_dir,
                                                                    const std::string& scenario_name) {
-  return base::CheckpointFolder(run_dir / (scenario_name + ".checkpoints"), 1).checkpoints();
+  return base::CheckpointFolder(base::checkpoint_folder_path(run_dir, scenario_name), 1).checkpoints();
 }
 
 // The step the last attempt of a run resumed from, from its log ("<name>: resumed from the
@@ -64,20 +83,14 @@ long resumed_from_in_log(const std::filesystem::path& log) {
 // Where a run stands, for `overtake campaign --status`: reads its folder, writes nothing.
 void fill_status(CampaignRunResult& r, const base::Scenario& sc, const std::filesystem::path& dir) {
   r.steps_total = std::lround(sc.time.duration / sc.time.step);
-  const std::string st = dataset_status(r.dataset, sc.kind);
-  if (st == "complete") {
+  const LeftBehind left = left_behind(r.dataset, sc.kind);
+  if (left.status == "complete") {
     r.status = "complete";
     r.steps_done = r.steps_total;
-    if (sc.kind == base::ScenarioKind::overtaking) {
-      try {
-        const std::optional<double> wall = base::SnapshotReader(r.dataset).run().wall_seconds;
-        const long attempt = r.steps_total - resumed_from_in_log(dir / "log.txt");
-        if (wall && attempt > 0) {
-          r.wall_seconds = *wall;
-          r.seconds_per_step = *wall / static_cast<double>(attempt);
-        }
-      } catch (const std::exception&) {
-      }
+    const long attempt = r.steps_total - resumed_from_in_log(dir / "log.txt");
+    if (left.wall_seconds && attempt > 0) {
+      r.wall_seconds = *left.wall_seconds;
+      r.seconds_per_step = *left.wall_seconds / static_cast<double>(attempt);
     }
     return;
   }
@@ -86,9 +99,13 @@ void fill_status(CampaignRunResult& r, const base::Scenario& sc, const std::file
     r.status = "checkpoint";
     r.steps_done = checkpoints.back().first;
     r.message = "resumes from step " + std::to_string(r.steps_done) + " of " + std::to_string(r.steps_total);
+    // A run that stopped on its own says so (its dataset's status): a rerun resumes it, and a
+    // diverged one may diverge again (see its log).
+    if (left.status == "diverged" || left.status == "interrupted" || left.status == "failed")
+      r.message = left.status + " after step " + std::to_string(left.steps) + " (" + (dir / "log.txt").string() + "); " + r.message;
     return;
   }
-  r.status = st.empty() ? "not started" : st;  // e.g. running, before its first checkpoint
+  r.status = left.status.empty() ? "not started" : left.status;  // e.g. running, before its first checkpoint
 }
 
 struct Child {
