@@ -32,6 +32,7 @@ void read_time(Section& root, TimeOptions& time) {
   s.optional("step", time.step, Range{0.0, 1.0, false, true});
   s.required("duration", time.duration, Range{0.0, 1.0e5, false, true});
   s.optional("min_flow_substeps", time.min_flow_substeps, Range::closed(1, 16));
+  s.optional("end_at_contact", time.end_at_contact);
   s.finish();
   if (time.step > time.duration) s.fail("step", "the time step is longer than the duration");
 }
@@ -383,7 +384,7 @@ YAML::Node without_later_defaults(const YAML::Node& effective) {
     const char* value;  // as the effective configuration writes it
   };
   static constexpr Later kLater[] = {
-      {"time", "min_flow_substeps", "1"}, {"cfd", "interface_kernel", "linear"}, {"cfd", "interface_width_cells", "1"},
+      {"time", "min_flow_substeps", "1"}, {"time", "end_at_contact", "false"}, {"cfd", "interface_kernel", "linear"}, {"cfd", "interface_width_cells", "1"},
       {"cfd", "marker_retraction_cells", "0.3"}, {"cfd", "marker_passes", "3"}, {"cfd", "ground", "none"},
       {"cfd", "pressure_solver", "automatic"},
       {"output", "surface_pressure_every_steps", "0"}, {"", "replica", "0"}};

@@ -3,7 +3,8 @@
 # paths, 1 ms exchange step), 14 runs:
 #   - crosswind 6 / 10 / 14 m/s x lateral gap 0.75 / 1.25 / 1.75 m (car 1's apparent yaw angle
 #     16.7 / 26.6 / 35.0 deg at 20 m/s);
-#   - the crosswind from the other side (toward -y, the reference study's warning: it closes the gap);
+#   - the crosswind from the other side (toward -y, the reference study's warning: it closes the gap;
+#     these runs end when the cars touch, time.end_at_contact, since there is no contact model);
 #   - another speed pair (25 and 35 m/s);
 #   - two forced-motion runs (prescribed sway and yaw about the straight paths), from which the ROM
 #     learns how the cars' own motion changes their forces.
@@ -37,11 +38,13 @@ runs:
       wind.speed: 10.0
       wind.blows_toward_deg: -90
       cars[1].gap: 1.25
+      time.end_at_contact: true
   - name: opposite_w6_gap1.25
     set:
       wind.speed: 6.0
       wind.blows_toward_deg: -90
       cars[1].gap: 1.25
+      time.end_at_contact: true
   - name: speeds25-35_w10_gap1.25
     set:
       cars[0].speed: 25.0

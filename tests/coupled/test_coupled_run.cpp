@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "overtake/base/scenario_io.hpp"
@@ -107,6 +108,21 @@ TEST(Coupled, ContactBetweenTheCarsIsReportedWithItsTime) {
   EXPECT_NEAR(r.contact_time, 0.2216, 0.0041);  // within one exchange step
   EXPECT_EQ(r.contact_cars, "car1 and car2");
   EXPECT_LT(r.min_clearance, 0.0);
+  EXPECT_FALSE(r.ended_at_contact);
+  // time.end_at_contact: the same run, complete at the step of contact, its rows the first run's.
+  base::Scenario ending = sc;
+  ending.time.end_at_contact = true;
+  ending.output.directory = out / "ending";
+  const coupled::CoupledSummary e = coupled::run_coupled(ending, {base::ProgressStyle::none, 1});
+  ASSERT_FALSE(e.diverged) << e.message;
+  EXPECT_TRUE(e.ended_at_contact);
+  EXPECT_DOUBLE_EQ(e.contact_time, r.contact_time);
+  EXPECT_EQ(e.steps, std::lround(r.contact_time / 0.004));
+  const base::SnapshotReader ended(e.dataset), whole(r.dataset);
+  EXPECT_EQ(ended.run().status, "complete");
+  ASSERT_EQ(ended.steps(), e.steps);
+  const Eigen::MatrixXd loads_whole = whole.loads(1);
+  EXPECT_EQ(ended.loads(1), loads_whole.topRows(e.steps));
   // Without the sway toward car 1 they never touch.
   const base::Scenario apart = base::load_scenario(
       kScenario, {{"cfd.grid", YAML::Node("coarse"), "test"},

@@ -7,6 +7,7 @@
 #include <thread>
 #include <vector>
 
+#include "overtake/base/checkpoint_folder.hpp"
 #include "overtake/base/hdf5.hpp"
 #include "overtake/base/progress.hpp"
 #include "overtake/base/snapshots.hpp"
@@ -82,7 +83,7 @@ base::Command add_fom_command(CLI::App& parent) {
               throw base::InputError(*file, "kind", "overtake fom runs 'overtaking' or 'single_body' scenarios; use overtake vehicle");
             if (sc.kind == base::ScenarioKind::overtaking) {
               const std::filesystem::path dataset = sc.output.directory / (sc.name + ".h5");
-              const std::filesystem::path checkpoints = sc.output.directory / (sc.name + ".checkpoints");
+              const std::filesystem::path checkpoints = base::checkpoint_folder_path(sc.output.directory, sc.name);
               if (*resume && !std::filesystem::exists(checkpoints) && std::filesystem::exists(dataset)) {
                 std::string status;
                 try {
@@ -119,7 +120,9 @@ base::Command add_fom_command(CLI::App& parent) {
                           r.realtime_factor);
               std::printf("flow steps per exchange %.2f; minimum lateral clearance %.3f m\ndataset: %s\n", r.mean_substeps, r.min_clearance,
                           r.dataset.c_str());
-              if (!std::isnan(r.contact_time))
+              if (r.ended_at_contact)
+                std::printf("cars %s touch at t = %.3f s: the run ended there (time.end_at_contact)\n", r.contact_cars.c_str(), r.contact_time);
+              else if (!std::isnan(r.contact_time))
                 std::printf("cars %s touch at t = %.3f s: the steps after it are not aerodynamics (no contact model)\n",
                             r.contact_cars.c_str(), r.contact_time);
               if (r.diverged) {
@@ -133,7 +136,7 @@ base::Command add_fom_command(CLI::App& parent) {
               if (!compare->empty()) print_comparison(r.dataset, *compare, *window);
               return 0;
             }
-            const std::filesystem::path checkpoints = sc.output.directory / (sc.name + ".checkpoints");
+            const std::filesystem::path checkpoints = base::checkpoint_folder_path(sc.output.directory, sc.name);
             if (*resume && !std::filesystem::exists(checkpoints) && single_body_complete(sc.output.directory / "forces.h5")) {
               std::printf("%s: nothing to resume, the run is complete\nforces: %s\n", sc.name.c_str(),
                           (sc.output.directory / "forces.h5").c_str());

@@ -237,7 +237,7 @@ CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& contr
   summary.dataset = out / (sc.name + ".h5");
   summary.cells = flow.grid().cells();
   // Checkpoints, and the dataset written as segments between them (checkpoint.hpp).
-  const CheckpointFolder folder(out / (sc.name + ".checkpoints"), sc.output.keep_checkpoints);
+  const CheckpointFolder folder(base::checkpoint_folder_path(out, sc.name), sc.output.keep_checkpoints);
   std::optional<CoupledCheckpoint> resumed;
   if (control.resume) {
     if (const auto latest = folder.latest()) resumed = read_checkpoint(*latest, sc.effective_yaml, flow.grid().describe());
@@ -403,15 +403,19 @@ CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& contr
       c.lateral.push_back(c.moved.y - c.options->y);
     }
     if (moved.size() >= 2) summary.min_clearance = std::min(summary.min_clearance, base::lateral_gap(moved[0], moved[1]));
-    // Contact: the first step at which two cars' footprints overlap, said once on stderr.
+    // Contact: the first step at which two cars' footprints overlap, said once on stderr; with
+    // time.end_at_contact the run ends with this step.
+    bool contact_now = false;
     for (std::size_t i = 0; i < moved.size() && std::isnan(summary.contact_time); ++i)
       for (std::size_t j = i + 1; j < moved.size(); ++j)
         if (base::footprints_overlap(moved[i], moved[j])) {
           summary.contact_time = t1;
           summary.contact_cars = cars[i].options->name + " and " + cars[j].options->name;
-          std::fprintf(stderr, "\n%s: cars %s touch at t = %.3f s (X/L = %.2f); the solver has no contact model: from here on the "
-                               "bodies overlap and the flow is not aerodynamics\n",
-                       sc.name.c_str(), summary.contact_cars.c_str(), t1, base::x_over_L(moved[i], moved[j], L));
+          contact_now = true;
+          std::fprintf(stderr, "\n%s: cars %s touch at t = %.3f s (X/L = %.2f); %s\n", sc.name.c_str(), summary.contact_cars.c_str(), t1,
+                       base::x_over_L(moved[i], moved[j], L),
+                       sc.time.end_at_contact ? "the run ends here (time.end_at_contact)"
+                                              : "the solver has no contact model: from here on the bodies overlap and the flow is not aerodynamics");
           break;
         }
     writer.append_step(t1, rows);
@@ -461,6 +465,10 @@ CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& contr
     bar.update(n + 1, {{"t", t1, "s"}, {"X/L", xl_now, ""}, {"Co", courant, ""}, {"sub", static_cast<double>(substeps), ""},
                        {"RTF", elapsed > 0 ? t1 / elapsed : 0.0, ""}});
     summary.steps = n + 1;
+    if (contact_now && sc.time.end_at_contact) {
+      summary.ended_at_contact = true;
+      break;
+    }
     if ((n + 1) % sc.output.checkpoint_every_steps == 0 && n + 1 < n_steps) save_checkpoint(n + 1);
   }
   bar.finish();

@@ -37,6 +37,10 @@ struct TimeOptions {
   /// Flow steps per exchange step at least (coupled runs; more when the Courant number asks):
   /// a finer flow step at the same exchange step, to tell the exchange lag from the flow's time error.
   int min_flow_substeps = 1;
+  /// Overtaking runs: end the run (complete, shorter than `duration`) at the first step at which
+  /// two cars' footprints overlap. Nothing after contact is aerodynamics (no contact model), and
+  /// the overlapping bodies can make the flow diverge.
+  bool end_at_contact = false;
 };
 
 /// Full-order CFD settings (the CFD module maps the preset names to grids).

@@ -56,6 +56,7 @@ struct CoupledSummary {
   /// time is aerodynamics (overtake train leaves those steps out).
   double contact_time = std::numeric_limits<double>::quiet_NaN();
   std::string contact_cars;           ///< the two cars' names, "a and b"
+  bool ended_at_contact = false;      ///< time.end_at_contact ended the run at contact_time (complete, shorter)
   bool diverged = false;
   bool interrupted = false;
   long resumed_from = 0;              ///< exchange step of the checkpoint the run resumed from (0: none)
