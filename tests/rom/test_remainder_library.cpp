@@ -2,6 +2,8 @@
 // runs, fading far from them, nothing outside its X/L range; in the model file and its step.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <unistd.h>
 
@@ -63,6 +65,31 @@ TEST(RemainderLibrary, ExactOnARunBlendedBetweenFadingAway) {
   own.reach = 0.0;
   EXPECT_GT(at(own, 0.5, 1.5, 0.3)[0], 1.99);
   EXPECT_EQ(at(own, 0.5, 1.0, 0.3)[0], 0.0);
+}
+
+// Where a run's coverage ends the blend does not jump: the run leaves over 0.1 X/L (one grid step
+// here) at either end of its coverage; at the grid's boundary nothing changes.
+TEST(RemainderLibrary, ARunLeavesTheBlendContinuously) {
+  RemainderLibrary l = two_runs();
+  l.covered.row(1).setZero();
+  l.covered.row(1).segment(3, 12).setOnes();  // run 1 covers X/L -0.7 .. 0.4 (points 3-14)
+  const double gap = 1.0;                     // midway: both runs weigh the same
+  double largest_step = 0.0, previous = at(l, -0.9, gap, 0.3)[0];
+  for (double x = -0.9 + 1e-3; x < 0.7; x += 1e-3) {
+    const double now = at(l, x, gap, 0.3)[0];
+    largest_step = std::max(largest_step, std::abs(now - previous));
+    previous = now;
+  }
+  // The blend moves between 1.5 exp(-1/2) (both runs) and 1.0 exp(-1/2) (run 0 alone) over 0.1
+  // X/L, 100 samples: steps of about 0.3 / 100 (a run dropping out at once: 0.3 in one step).
+  EXPECT_LT(largest_step, 0.02);
+  EXPECT_NEAR(at(l, 0.2, gap, 0.3)[0], 1.5 * std::exp(-0.5), 1e-12);   // inside: untouched
+  EXPECT_NEAR(at(l, -0.55, gap, 0.3)[0], 1.5 * std::exp(-0.5), 1e-12);
+  EXPECT_NEAR(at(l, 0.45, gap, 0.3)[0], 1.0 * std::exp(-0.5), 1e-12);  // past its end: run 0 alone
+  EXPECT_NEAR(at(l, -0.75, gap, 0.3)[0], 1.0 * std::exp(-0.5), 1e-12);
+  // Run 0 covers the whole grid: no taper at the grid's boundary.
+  EXPECT_NEAR(at(l, 1.0, 0.5, 0.3)[0], 1.0, 1e-12);
+  EXPECT_NEAR(at(l, -1.0, 0.5, 0.3)[0], 1.0, 1e-12);
 }
 
 TEST(RemainderLibrary, InTheModelFileAndItsStep) {
