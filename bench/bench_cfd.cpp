@@ -120,10 +120,11 @@ void CarGrid(benchmark::State& state) {
 
 BENCHMARK(CarGrid)
     ->Args({1, 1, 0})
+    ->Args({1, 1, 1})
     ->Args({2, 1, 0})
+    ->Args({2, 1, 1})
     ->Args({2, 2, 0})
-    ->Args({2, 1, 2})
-    ->Args({2, 2, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({2, 2, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Sphere)
     ->Args({8, 1, 0})
     ->Args({8, 1, 1})
