@@ -111,7 +111,7 @@ void CarGrid(benchmark::State& state) {
   state.counters["cells"] = cells;
   state.counters["nx"] = static_cast<double>(s.grid().nx());
   state.counters["ny"] = static_cast<double>(s.grid().ny());
-  // The pressure solves' share (serial whatever the thread count).
+  // The pressure solves' share of a step (CHOLMOD's is serial, the separable solver's threaded).
   state.counters["pressure_ms_per_step"] = 1e3 * (s.pressure_solve_seconds() - pressure_before) / static_cast<double>(std::max(1L, steps));
   state.counters["cell_updates_per_s"] = benchmark::Counter(cells * static_cast<double>(steps), benchmark::Counter::kIsRate);
 }

@@ -15,9 +15,9 @@
 //
 // with s_g and s_beta the campaign's spacing (one step between runs is d = 1), e a small nugget and
 // R the reach: far from every run the remainder fades and the map alone remains; R = 0 keeps the
-// library to the training scenarios themselves. A run leaves the blend gradually over the last 0.1
-// X/L of its coverage (its weight and its share of the fade taper to zero there), so the blend is
-// continuous in X/L where runs end. Keyed on the start, not on the current state, so
+// library to the training scenarios themselves. A run enters and leaves the blend gradually over
+// 0.1 X/L at the ends of its coverage (its weight and its share of the fade taper to zero there;
+// not at the grid's boundary), so the blend is continuous in X/L where runs end. Keyed on the start, not on the current state, so
 // that a rerun of a training scenario finds its own run at d = 0 however its motion differs. The
 // trainer picks R by leave-one-run-out (how far the runs' features carry over to their
 // neighbours); measured: docs/rom.md. Car pairs only (has_partner).
