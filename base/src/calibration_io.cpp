@@ -109,6 +109,22 @@ void write_calibration_2d(const Calibration2D& c, const std::filesystem::path& f
   write_text_file(file, text);
 }
 
+std::string calibration_key(const std::string& preset, double plan_view_relaxation_rate) {
+  if (!(plan_view_relaxation_rate > 0.0)) return preset;
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%g", plan_view_relaxation_rate);
+  return preset + "+relaxation" + rate;
+}
+
+std::string calibration_key_of_run(const std::string& preset, const std::string& configuration_yaml) {
+  double rate = 0.0;
+  if (!configuration_yaml.empty()) {
+    const YAML::Node n = YAML::Load(configuration_yaml);
+    if (n["cfd"] && n["cfd"]["plan_view_relaxation_rate"]) rate = n["cfd"]["plan_view_relaxation_rate"].as<double>();
+  }
+  return calibration_key(preset, rate);
+}
+
 TwoDToThreeD factors_for(const BodyDimensions& body, const std::string& preset, bool required) {
   TwoDToThreeD f;
   if (body.calibration_file.empty()) {

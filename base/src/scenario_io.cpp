@@ -56,6 +56,11 @@ void read_cfd(Section& root, CfdOptions& cfd) {
                                          {{"automatic", PressureSolverChoice::automatic},
                                           {"cholmod", PressureSolverChoice::cholmod},
                                           {"diagonalization", PressureSolverChoice::diagonalization}});
+  s->optional("plan_view_relaxation_rate", cfd.plan_view_relaxation_rate, Range::closed(0.0, 1000.0));
+  if (cfd.plan_view_relaxation_rate > 0.0 && cfd.dimension != 2)
+    s->fail("plan_view_relaxation_rate", "a plan-view (cfd.dimension 2) model term: a 3D run has the flow over and under the car itself");
+  if (cfd.plan_view_relaxation_rate > 0.0 && cfd.interface_kernel == InterfaceKernel::markers)
+    s->fail("plan_view_relaxation_rate", "needs a solid-fraction interface kernel (linear, smooth or area), not markers");
   s->finish();
 }
 
@@ -386,7 +391,7 @@ YAML::Node without_later_defaults(const YAML::Node& effective) {
   static constexpr Later kLater[] = {
       {"time", "min_flow_substeps", "1"}, {"time", "end_at_contact", "false"}, {"cfd", "interface_kernel", "linear"}, {"cfd", "interface_width_cells", "1"},
       {"cfd", "marker_retraction_cells", "0.3"}, {"cfd", "marker_passes", "3"}, {"cfd", "ground", "none"},
-      {"cfd", "pressure_solver", "automatic"},
+      {"cfd", "pressure_solver", "automatic"}, {"cfd", "plan_view_relaxation_rate", "0"},
       {"output", "surface_pressure_every_steps", "0"}, {"", "replica", "0"}};
   YAML::Node n = YAML::Clone(effective);
   for (const Later& l : kLater) {

@@ -16,13 +16,14 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-FlowSolver make_solver(int n, double dt, double nu, ConvectionScheme scheme) {
+FlowSolver make_solver(int n, double dt, double nu, ConvectionScheme scheme, double relaxation = 0.0) {
   Grid g = make_grid_2d(Axis::uniform(0.0, 2 * kPi, static_cast<std::size_t>(n)), Axis::uniform(0.0, 2 * kPi, static_cast<std::size_t>(n)));
   FlowOptions o;
   o.density = 1.0;
   o.viscosity = nu;
   o.dt = dt;
   o.convection = scheme;
+  o.plan_view_relaxation = relaxation;
   o.boundaries = std::array<BoundaryKind, 4>{BoundaryKind::periodic, BoundaryKind::periodic, BoundaryKind::periodic, BoundaryKind::periodic};
   FlowSolver s(std::move(g), o);
   s.initialize([](const Eigen::Vector2d& x) { return Eigen::Vector2d(-std::cos(x.x()) * std::sin(x.y()), std::sin(x.x()) * std::cos(x.y())); });
@@ -34,10 +35,11 @@ void run_to(FlowSolver& s, double t_end) {
   for (long k = 0; k < n; ++k) s.step();
 }
 
-// RMS error of the face velocities against the exact solution at time t.
-double rms_error(const FlowSolver& s, double t, double nu) {
+// RMS error of the face velocities against the exact solution at time t (with a relaxation
+// toward the freestream, here at rest, at rate lambda: F = exp(-(2 nu + lambda) t)).
+double rms_error(const FlowSolver& s, double t, double nu, double lambda = 0.0) {
   const Grid& g = s.grid();
-  const double F = std::exp(-2.0 * nu * t);
+  const double F = std::exp(-(2.0 * nu + lambda) * t);
   const auto& u = s.face_u();
   const auto& v = s.face_v();
   double sum = 0.0;
@@ -116,6 +118,36 @@ TEST(TaylorGreen, LimitedSchemeIsBoundedAndConverges) {
   EXPECT_LT(tvd[1], tvd[0]);
   EXPECT_LT(tvd[2], 0.5 * upwind[2]);
   EXPECT_GT(std::log2(tvd[1] / tvd[2]), 1.2);
+}
+
+// The plan view's relaxation toward the freestream (FlowOptions::plan_view_relaxation) is linear,
+// and the Taylor-Green vortex stays an exact solution with it: the amplitude decays at 2 nu +
+// lambda. The relaxed run must follow that decay as closely as the plain run follows its own (the
+// two exact answers differ by 1 - exp(-lambda t) = 63 % of the amplitude here).
+TEST(TaylorGreen, PlanViewRelaxationDecaysTheVortexAtItsRate) {
+  const double nu = 0.05, t_end = 0.5, dt = 2.5e-3, lambda = 2.0;
+  FlowSolver plain = make_solver(32, dt, nu, ConvectionScheme::central);
+  FlowSolver relaxed = make_solver(32, dt, nu, ConvectionScheme::central, lambda);
+  run_to(plain, t_end);
+  run_to(relaxed, t_end);
+  const double e_plain = rms_error(plain, t_end, nu), e_relaxed = rms_error(relaxed, t_end, nu, lambda);
+  const double e_unrelaxed_answer = rms_error(relaxed, t_end, nu);  // against the answer without the relaxation
+  std::printf("Taylor-Green relaxed at %.1f /s: error %.3e (plain run %.3e; against the plain answer %.3e)\n", lambda, e_relaxed, e_plain,
+              e_unrelaxed_answer);
+  EXPECT_LT(e_relaxed, 1.5 * e_plain);
+  EXPECT_LT(e_relaxed, 0.01 * e_unrelaxed_answer);
+}
+
+TEST(TaylorGreen, PlanViewRelaxationIsRefusedWhereItDoesNotApply) {
+  Grid g = make_grid_2d(Axis::uniform(0.0, 1.0, 8), Axis::uniform(0.0, 1.0, 8));
+  FlowOptions o;
+  o.plan_view_relaxation = -1.0;
+  EXPECT_THROW(FlowSolver(g, o), std::invalid_argument);
+  o.plan_view_relaxation = 5.0;
+  o.interface_kernel = InterfaceKernel::markers;
+  EXPECT_THROW(FlowSolver(g, o), std::invalid_argument);
+  o.interface_kernel = InterfaceKernel::linear;
+  EXPECT_NO_THROW(FlowSolver(g, o));
 }
 
 TEST(TaylorGreen, DivergenceFreeAfterEveryStep) {

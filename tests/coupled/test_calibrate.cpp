@@ -63,7 +63,15 @@ TEST(Calibration, FitRecoversTheHeightsAndLeverOfAnExactlyScaledCurve) {
     samples.push_back(s);
   }
   coupled::CalibrateOptions o;
+  // `overtake calibrate --update`: an earlier file's other grids are kept, its stale entry for the
+  // grid fitted now is replaced.
+  base::GridCalibration kept, stale;
+  kept.drag_height = kept.side_height = kept.yaw_moment_height = 0.5;
+  stale.drag_height = stale.side_height = stale.yaw_moment_height = 9.0;
+  o.keep_grids = {{"coarse", kept}, {"medium", stale}};
   const base::Calibration2D c = coupled::fit_calibration(samples, ref, o);
+  ASSERT_EQ(c.grids.count("coarse"), 1u);
+  EXPECT_DOUBLE_EQ(c.grids.at("coarse").side_height, 0.5);
   ASSERT_EQ(c.grids.count("medium"), 1u);
   const base::GridCalibration& g = c.grids.at("medium");
   EXPECT_NEAR(g.drag_height, hx, 1e-12);
@@ -222,6 +230,34 @@ TEST(Calibration, FileRoundTripsAndAMissingGridIsAClearError) {
   EXPECT_THROW(base::load_calibration_2d(dir / "bad.yaml"), base::InputError);
   body.calibration_file.clear();
   EXPECT_FALSE(base::factors_for(body, "coarse").calibrated);
+}
+
+// The plan-view relaxation changes the section's loads: its factors sit under a key of their own,
+// which a run's recorded configuration gives back, so a relaxed run never takes the plain grid's.
+TEST(Calibration, ARelaxedPlanViewHasFactorsOfItsOwn) {
+  EXPECT_EQ(base::calibration_key("medium", 0.0), "medium");
+  EXPECT_EQ(base::calibration_key("medium", 5.0), "medium+relaxation5");
+  EXPECT_EQ(base::calibration_key("default", 2.5), "default+relaxation2.5");
+  EXPECT_EQ(base::calibration_key_of_run("medium", "cfd:\n  grid: medium\n  plan_view_relaxation_rate: 5\n"), "medium+relaxation5");
+  EXPECT_EQ(base::calibration_key_of_run("medium", "cfd:\n  grid: medium\n"), "medium");
+  EXPECT_EQ(base::calibration_key_of_run("medium", ""), "medium");
+
+  const fs::path dir = temp_dir("relaxed_key");
+  base::Calibration2D c;
+  base::GridCalibration g;
+  g.drag_height = 0.3;
+  g.side_height = 0.16;
+  g.yaw_moment_height = 0.16;
+  c.grids["medium"] = g;
+  base::write_calibration_2d(c, dir / "cal.yaml");
+  base::BodyDimensions body;
+  body.calibration_file = dir / "cal.yaml";
+  try {
+    base::factors_for(body, base::calibration_key("medium", 5.0));
+    FAIL() << "a relaxed run must not take the plain grid's factors";
+  } catch (const base::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("medium+relaxation5"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Calibration, TheShippedSedanIsCalibratedOnTheCampaignGrids) {

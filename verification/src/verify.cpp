@@ -208,7 +208,7 @@ std::optional<History> quasi_steady_history(const base::SnapshotReader& r, const
     const base::BodyDimensions& body = sc.overtaking.cars[i].body;
     if (body.calibration_file.empty()) return std::nullopt;
     const base::Calibration2D cal = base::load_calibration_2d(body.calibration_file);
-    const auto it = cal.grids.find(r.run().grid);
+    const auto it = cal.grids.find(base::calibration_key(r.run().grid, sc.cfd.plan_view_relaxation_rate));
     if (it == cal.grids.end() || it->second.curve.size() < 2) return std::nullopt;
     base::Aero3DReference curve;
     curve.points = it->second.curve;

@@ -29,6 +29,10 @@ FlowSolver::FlowSolver(Grid grid, FlowOptions options) : s_(std::make_unique<Sta
     if (options.interface_kernel != InterfaceKernel::linear && options.interface_kernel != InterfaceKernel::smooth)
       throw std::invalid_argument("3D bodies are forced with the solid fraction (interface kernel linear or smooth) so far");
   }
+  if (!(options.plan_view_relaxation >= 0.0 && options.plan_view_relaxation <= 1000.0))
+    throw std::invalid_argument("plan-view relaxation rate " + std::to_string(options.plan_view_relaxation) + " 1/s: expected 0 to 1000");
+  if (options.plan_view_relaxation > 0.0 && (s.three_d || options.interface_kernel == InterfaceKernel::markers))
+    throw std::invalid_argument("the plan-view relaxation is for 2D grids with a solid-fraction interface kernel (not 3D, not markers)");
   if (!(options.interface_width >= 0.5 && options.interface_width <= 4.0))
     throw std::invalid_argument("interface width " + std::to_string(options.interface_width) + " cells: expected 0.5 to 4");
   if (!(options.marker_retraction >= 0.0 && options.marker_retraction <= 1.0))

@@ -296,6 +296,7 @@ struct FlowSolver::State {
   /// Multi-direct forcing at the markers of b: adds the force on the fluid to `force`, `moment`.
   void marker_forcing(Body& b, double bdt, Eigen::Vector2d& force, double& moment);
   void explicit_terms(PaddedField& uu, PaddedField& vv, PaddedField& ww, PaddedField& e_u, PaddedField& e_v, PaddedField& e_w);
+  void plan_view_relaxation(const PaddedField& uu, const PaddedField& vv, PaddedField& e_u, PaddedField& e_v);
   void diffusion_terms(PaddedField& uu, PaddedField& vv, PaddedField& ww);
   void implicit_diffusion(PaddedField& delta_u, PaddedField& delta_v, PaddedField& delta_w, double b);
   void fill_viscosity_ghosts();

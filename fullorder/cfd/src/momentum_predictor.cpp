@@ -136,6 +136,7 @@ void FlowSolver::State::explicit_terms(PaddedField& uu, PaddedField& vv, PaddedF
         e_v(i, j, k) = -conv;
       }
     }
+  if (options.plan_view_relaxation > 0.0) plan_view_relaxation(uu, vv, e_u, e_v);
   if (!three_d) return;
 
   // w-momentum on z-faces (3D).
@@ -185,6 +186,30 @@ void FlowSolver::State::explicit_terms(PaddedField& uu, PaddedField& vv, PaddedF
         e_w(i, j, k) = -conv;
       }
     }
+}
+
+// The plan view's relaxation toward the freestream (FlowOptions::plan_view_relaxation),
+//   E += -lambda (1 - alpha) (u - U_inf),
+// added to the explicit terms, so extrapolated and corrected like convection (explicit: stable
+// for lambda dt well below 1; lambda = 10 /s at dt = 1 ms is 0.01). Weighted by the fluid
+// fraction 1 - alpha of the forced faces: inside a body the direct forcing sets the velocity, and
+// a relaxation there would enter the body's load through the forcing.
+void FlowSolver::State::plan_view_relaxation(const PaddedField& uu, const PaddedField& vv, PaddedField& e_u, PaddedField& e_v) {
+  const double lambda = options.plan_view_relaxation;
+  const double ux = options.freestream.x(), uy = options.freestream.y();
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i <= nx; ++i)
+      if (u_unknown(i)) e_u(i, j, 0) -= lambda * (uu(i, j, 0) - ux);
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j <= ny; ++j) {
+    if (!v_unknown(j)) continue;
+    for (int i = 0; i < nx; ++i) e_v(i, j, 0) -= lambda * (vv(i, j, 0) - uy);
+  }
+  for (const Body& b : bodies) {
+    for (const ForcedFace& f : b.u_faces) e_u.a[f.index] += f.alpha * lambda * (uu.a[f.index] - ux);
+    for (const ForcedFace& f : b.v_faces) e_v.a[f.index] += f.alpha * lambda * (vv.a[f.index] - uy);
+  }
 }
 
 void FlowSolver::State::momentum_predictor(double beta, bool bdf2, bool corrector) {

@@ -25,6 +25,7 @@ FlowOptions scenario_flow_options(const base::Scenario& sc, int threads) {
     case base::PressureSolverChoice::cholmod: fo.pressure_solver = PressureSolver::cholmod; break;
     case base::PressureSolverChoice::diagonalization: fo.pressure_solver = PressureSolver::diagonalization; break;
   }
+  fo.plan_view_relaxation = sc.cfd.plan_view_relaxation_rate;
   return fo;
 }
 

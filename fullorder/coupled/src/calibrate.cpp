@@ -145,7 +145,7 @@ CarAloneSample car_alone_sample(const std::filesystem::path& dataset, double ski
     throw base::InputError(dataset.string(), "time", "fewer than 10 steps after the " + std::to_string(skip_seconds) + " s start-up");
   CarAloneSample s;
   s.dataset = dataset;
-  s.grid = run.grid;
+  s.grid = base::calibration_key_of_run(run.grid, run.configuration);  // "medium", or "medium+relaxation5"
   s.outline = body.outline_file.filename().string();
   s.wheelbase = body.wheelbase;
   s.yaw_deg = mean_std(yaw).mean;
@@ -247,6 +247,7 @@ base::Calibration2D fit_calibration(const std::vector<CarAloneSample>& input, co
       g.curve.push_back({s.yaw_deg, g.drag_height * s.drag, g.side_height * s.side, yaw_moment(s.yaw_moment, s.side)});
     c.grids.emplace(grid, std::move(g));
   }
+  for (const auto& [grid, g] : options.keep_grids) c.grids.emplace(grid, g);  // emplace: a grid fitted now is not replaced
 
   if (!options.plots.empty()) {
     std::filesystem::create_directories(options.plots);
@@ -311,7 +312,11 @@ base::Command add_calibrate_command(CLI::App& parent) {
       ->capture_default_str()
       ->check(CLI::Range(0.01, 5.0));
   cmd->add_option("--plots", *plots, "Folder for the yaw-curve plot (default: beside --out)");
-  return {cmd, [inputs, reference, out, options, plots]() -> int {
+  auto update = std::make_shared<bool>(false);
+  cmd->add_flag("--update", *update,
+                "Keep the grids of the existing --out file that these runs do not calibrate (e.g. add the relaxed medium grid "
+                "without the other grids' runs)");
+  return {cmd, [inputs, reference, out, options, plots, update]() -> int {
             const base::Aero3DReference ref = base::load_aero_3d_reference(*reference);
             if (ref.status != "measured")
               std::fprintf(stderr, "overtake calibrate: warning: %s is a '%s' table, not a measurement of this shape\n", reference->c_str(),
@@ -329,6 +334,13 @@ base::Command add_calibrate_command(CLI::App& parent) {
                 std::printf("  3D %-8s yaw %7.2f deg  C_D  %.4f +- %.4f  C_S  %.4f +- %.4f  C_Mz  %.4f +- %.4f  (not fitted)\n", s.grid.c_str(),
                             s.yaw_deg, s.drag, s.drag_std, s.side, s.side_std, s.yaw_moment, s.yaw_moment_std);
             CalibrateOptions o = *options;
+            if (*update && std::filesystem::exists(*out)) {
+              const base::Calibration2D before = base::load_calibration_2d(*out);
+              if (before.reference != std::filesystem::path(*reference).filename().string())
+                std::fprintf(stderr, "overtake calibrate: warning: %s was fitted to %s, these runs to %s\n", out->c_str(), before.reference.c_str(),
+                             reference->c_str());
+              o.keep_grids = before.grids;
+            }
             o.plots = plots->empty() ? std::filesystem::path(*out).parent_path() : std::filesystem::path(*plots);
             if (o.plots.empty()) o.plots = ".";
             const base::Calibration2D c = fit_calibration(samples, ref, o);

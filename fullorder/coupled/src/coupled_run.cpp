@@ -156,7 +156,7 @@ CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& contr
   for (const auto& c : ot.cars) {
     // Prescribed motion (uncoupled, forced): the factors only scale what is recorded.
     const bool prescribed_motion = ot.coupling == base::CouplingMode::uncoupled || ot.coupling == base::CouplingMode::forced;
-    factors.push_back(base::factors_for(c.body, sc.cfd.grid, !prescribed_motion));
+    factors.push_back(base::factors_for(c.body, base::calibration_key(sc.cfd.grid, sc.cfd.plan_view_relaxation_rate), !prescribed_motion));
     if (!factors.back().calibrated)
       std::fprintf(stderr, "overtake fom: warning: car '%s': %s (body.calibration_2d in %s): its loads are the raw 2D loads per metre of "
                    "height\n", c.name.c_str(), factors.back().source.c_str(), c.vehicle_file.c_str());

@@ -67,6 +67,13 @@ Calibration2D load_calibration_2d(const std::filesystem::path& file);
 /// Writes one atomically (temporary name, then rename).
 void write_calibration_2d(const Calibration2D& calibration, const std::filesystem::path& file);
 
+/// Where a grid's factors sit in a calibration file: the grid preset, and with the plan-view
+/// relaxation (cfd.plan_view_relaxation_rate) its rate after a '+': "medium", "medium+relaxation5".
+/// The relaxation changes a section's loads as much as a grid does, so it has factors of its own.
+std::string calibration_key(const std::string& preset, double plan_view_relaxation_rate);
+/// The same of a dataset: its grid and the rate in its recorded configuration (absent: 0).
+std::string calibration_key_of_run(const std::string& preset, const std::string& configuration_yaml);
+
 /// The factors of `body` on grid `preset`: from its `body.calibration_2d` file, or unit heights
 /// (uncalibrated) when the body has none. A file without that grid is an InputError listing the
 /// grids it has, unless `required` is false: runs whose motion is prescribed (uncoupled, forced)

@@ -67,6 +67,9 @@ struct CfdOptions {
   int marker_passes = 3;                      ///< markers: multi-direct forcing passes per forcing
   Ground ground = Ground::none;               ///< 3D only: the plane z = 0
   PressureSolverChoice pressure_solver = PressureSolverChoice::automatic;
+  /// 2D only: rate [1/s] of the fluid's relaxation toward the freestream (the plan view's exchange
+  /// with the flow over the roof and under the floor; docs/cfd.md). 0: none.
+  double plan_view_relaxation_rate = 0.0;
 };
 
 /// Lane geometry, for the clearance to the lane edges. y positions in the ground frame [m].

@@ -114,6 +114,11 @@ struct FlowOptions {
   Turbulence turbulence = Turbulence::laminar;
   double inflow_turbulence_intensity = 0.01;  ///< I: k_in = 1.5 (I |U_inf|)^2
   double inflow_length_scale = 0.5;           ///< l [m]: eps_in = C_mu^(3/4) k_in^(3/2) / l
+  /// Plan view only: rate lambda [1/s] of a relaxation of the fluid's velocity toward the
+  /// freestream, -lambda (1 - alpha) (u - U_inf) in the momentum equation (momentum_predictor.cpp):
+  /// the exchange of a mid-height section with the flow over the roof and under the floor that a
+  /// plan view lacks. 0 (the default): none. Solid-fraction kernels only.
+  double plan_view_relaxation = 0.0;
 };
 
 /// Rigid-body state of an immersed body in the grid frame (z up; yaw counter-clockwise).

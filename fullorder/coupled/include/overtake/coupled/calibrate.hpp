@@ -20,6 +20,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,9 @@ struct CalibrateOptions {
   double fit_range_deg = 15.0;    ///< |yaw| range of the fit [deg]
   double roll_centre_height = 0.8;///< z_cp [m] written into the file (not fitted: a plan view has no roll moment)
   std::filesystem::path plots;    ///< folder for yaw_curves.png and .csv; empty: none
+  /// Grids kept from an earlier file (`overtake calibrate --update`): written and drawn beside the
+  /// fitted ones, unless these runs fit the same grid again.
+  std::map<std::string, base::GridCalibration> keep_grids;
 };
 
 /// One car-alone run: time means of its per-metre coefficients [1/m] at its mean yaw angle
