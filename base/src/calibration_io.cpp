@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 
 #include "overtake/base/calibration.hpp"
 #include "overtake/base/error.hpp"
@@ -57,7 +58,26 @@ Calibration2D load_calibration_2d(const std::filesystem::path& file) {
   root.optional("fit_range_deg", c.fit_range_deg, Range{0.0, 90.0, false, true});
   root.required("roll_centre_height", c.roll_centre_height, Range{0.0, 5.0, false, true});
   Section grids = root.child("grids");
-  for (const std::string& preset : kPresets) {
+  // Keys: a grid preset, or a preset with the plan-view relaxation (calibration_key): "medium+relaxation5".
+  std::vector<std::string> keys;
+  const YAML::Node grid_nodes = doc.node()["grids"];
+  if (grid_nodes.IsMap())
+    for (const auto& kv : grid_nodes) keys.push_back(kv.first.as<std::string>());
+  for (const std::string& key : keys) {
+    const std::string preset = key.substr(0, key.find('+'));
+    bool known = std::find(std::begin(kPresets), std::end(kPresets), preset) != std::end(kPresets);
+    if (known && preset.size() < key.size()) {
+      const std::string rest = key.substr(preset.size());
+      char* end = nullptr;
+      const double rate = rest.rfind("+relaxation", 0) == 0 ? std::strtod(rest.c_str() + 11, &end) : 0.0;
+      known = rate > 0.0 && end && *end == '\0' && calibration_key(preset, rate) == key;
+    }
+    if (!known)
+      grids.fail(key, "expected a grid preset (coarse, medium, default, fine), optionally with its plan-view relaxation rate "
+                      "('medium+relaxation5')");
+  }
+  for (const std::string& key : keys) {
+    const std::string& preset = key;
     std::optional<Section> g = grids.child_optional(preset);
     if (!g) continue;
     GridCalibration gc;
@@ -92,10 +112,7 @@ void write_calibration_2d(const Calibration2D& c, const std::filesystem::path& f
   char buf[256];
   std::snprintf(buf, sizeof buf, "fit_range_deg: %.6g\nroll_centre_height: %.6g\ngrids:\n", c.fit_range_deg, c.roll_centre_height);
   text += buf;
-  for (const std::string& preset : kPresets) {
-    auto it = c.grids.find(preset);
-    if (it == c.grids.end()) continue;
-    const GridCalibration& g = it->second;
+  for (const auto& [preset, g] : c.grids) {
     std::snprintf(buf, sizeof buf,
                   "  %s:\n    drag_height: %.6f\n    side_height: %.6f\n    yaw_moment_height: %.6f\n    yaw_moment_lever: %.6f\n"
                   "    drag_rms: %.4f\n    side_rms: %.4f\n    yaw_moment_rms: %.4f\n",

@@ -28,26 +28,6 @@ grids:
       - {yaw_deg: 20.0000, drag: 0.522868, side: 0.419611, yaw_moment: 0.153521}
       - {yaw_deg: 25.0001, drag: 0.500126, side: 0.483198, yaw_moment: 0.174383}
       - {yaw_deg: 30.0000, drag: 0.395007, side: 0.698173, yaw_moment: 0.228099}
-  medium:
-    drag_height: 0.346158
-    side_height: 0.176699
-    yaw_moment_height: 0.176699
-    yaw_moment_lever: 0.863009
-    drag_rms: 0.1106
-    side_rms: 0.3975
-    yaw_moment_rms: 0.3934
-    curve:
-      - {yaw_deg: -30.0000, drag: 0.560472, side: -0.583627, yaw_moment: -0.194838}
-      - {yaw_deg: -20.0000, drag: 0.580751, side: -0.290038, yaw_moment: -0.119131}
-      - {yaw_deg: -9.9999, drag: 0.332793, side: -0.157923, yaw_moment: -0.047951}
-      - {yaw_deg: -5.0001, drag: 0.331314, side: -0.282254, yaw_moment: -0.084385}
-      - {yaw_deg: 0.0000, drag: 0.225139, side: 0.000520, yaw_moment: -0.000294}
-      - {yaw_deg: 5.0001, drag: 0.331235, side: 0.282589, yaw_moment: 0.084414}
-      - {yaw_deg: 9.9999, drag: 0.332912, side: 0.158208, yaw_moment: 0.048059}
-      - {yaw_deg: 15.0000, drag: 0.412496, side: 0.376227, yaw_moment: 0.122049}
-      - {yaw_deg: 20.0000, drag: 0.581245, side: 0.284015, yaw_moment: 0.117800}
-      - {yaw_deg: 25.0001, drag: 0.582097, side: 0.454126, yaw_moment: 0.163839}
-      - {yaw_deg: 30.0000, drag: 0.557197, side: 0.576879, yaw_moment: 0.192611}
   default:
     drag_height: 0.313258
     side_height: 0.128806
@@ -68,3 +48,43 @@ grids:
       - {yaw_deg: 20.0000, drag: 0.521090, side: 0.346786, yaw_moment: 0.118273}
       - {yaw_deg: 25.0001, drag: 0.473047, side: 0.619976, yaw_moment: 0.181420}
       - {yaw_deg: 30.0000, drag: 0.512484, side: 0.475735, yaw_moment: 0.155874}
+  medium:
+    drag_height: 0.346158
+    side_height: 0.176699
+    yaw_moment_height: 0.176699
+    yaw_moment_lever: 0.863009
+    drag_rms: 0.1106
+    side_rms: 0.3975
+    yaw_moment_rms: 0.3934
+    curve:
+      - {yaw_deg: -30.0000, drag: 0.560472, side: -0.583627, yaw_moment: -0.194838}
+      - {yaw_deg: -20.0000, drag: 0.580751, side: -0.290038, yaw_moment: -0.119131}
+      - {yaw_deg: -9.9999, drag: 0.332793, side: -0.157923, yaw_moment: -0.047951}
+      - {yaw_deg: -5.0001, drag: 0.331314, side: -0.282254, yaw_moment: -0.084385}
+      - {yaw_deg: 0.0000, drag: 0.225139, side: 0.000520, yaw_moment: -0.000294}
+      - {yaw_deg: 5.0001, drag: 0.331235, side: 0.282589, yaw_moment: 0.084414}
+      - {yaw_deg: 9.9999, drag: 0.332912, side: 0.158208, yaw_moment: 0.048059}
+      - {yaw_deg: 15.0000, drag: 0.412496, side: 0.376227, yaw_moment: 0.122049}
+      - {yaw_deg: 20.0000, drag: 0.581245, side: 0.284015, yaw_moment: 0.117800}
+      - {yaw_deg: 25.0001, drag: 0.582097, side: 0.454126, yaw_moment: 0.163839}
+      - {yaw_deg: 30.0000, drag: 0.557197, side: 0.576879, yaw_moment: 0.192611}
+  medium+relaxation5:
+    drag_height: 0.169510
+    side_height: 0.144966
+    yaw_moment_height: 0.144966
+    yaw_moment_lever: 0.319076
+    drag_rms: 0.0613
+    side_rms: 0.0031
+    yaw_moment_rms: 0.0066
+    curve:
+      - {yaw_deg: -30.0000, drag: 0.230501, side: -0.860071, yaw_moment: -0.210471}
+      - {yaw_deg: -20.0000, drag: 0.260857, side: -0.663100, yaw_moment: -0.183685}
+      - {yaw_deg: -9.9999, drag: 0.305922, side: -0.349059, yaw_moment: -0.104531}
+      - {yaw_deg: -5.0001, drag: 0.319592, side: -0.176301, yaw_moment: -0.053509}
+      - {yaw_deg: 0.0000, drag: 0.323921, side: 0.000381, yaw_moment: 0.000040}
+      - {yaw_deg: 5.0001, drag: 0.319600, side: 0.176650, yaw_moment: 0.053459}
+      - {yaw_deg: 9.9999, drag: 0.305930, side: 0.349444, yaw_moment: 0.104473}
+      - {yaw_deg: 15.0000, drag: 0.284459, side: 0.513577, yaw_moment: 0.149319}
+      - {yaw_deg: 20.0000, drag: 0.260850, side: 0.663592, yaw_moment: 0.183609}
+      - {yaw_deg: 25.0001, drag: 0.241026, side: 0.781043, yaw_moment: 0.203072}
+      - {yaw_deg: 30.0000, drag: 0.230484, side: 0.860604, yaw_moment: 0.210372}

@@ -258,12 +258,27 @@ TEST(Calibration, ARelaxedPlanViewHasFactorsOfItsOwn) {
   } catch (const base::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("medium+relaxation5"), std::string::npos) << e.what();
   }
+  // Its own entry round-trips through the file beside the plain one.
+  g.side_height = 0.145;
+  c.grids["medium+relaxation5"] = g;
+  base::write_calibration_2d(c, dir / "cal.yaml");
+  EXPECT_NEAR(base::factors_for(body, "medium+relaxation5").side_height, 0.145, 1e-9);
+  EXPECT_NEAR(base::factors_for(body, "medium").side_height, 0.16, 1e-9);
+  // A key that is neither a preset nor a preset with a rate is refused, naming it.
+  std::ofstream(dir / "bad_key.yaml") << "type: calibration_2d3d\nroll_centre_height: 0.8\ngrids:\n  medium+wind: {drag_height: 0.3, side_height: 0.1, yaw_moment_height: 0.1}\n";
+  try {
+    base::load_calibration_2d(dir / "bad_key.yaml");
+    FAIL() << "an unknown grid key must be refused";
+  } catch (const base::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("medium+wind"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad_key.yaml"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Calibration, TheShippedSedanIsCalibratedOnTheCampaignGrids) {
   const base::BodyDimensions body = base::load_body_dimensions(fs::path(OVERTAKE_SOURCE_DIR) / "data/vehicles/sedan.yaml");
   ASSERT_FALSE(body.calibration_file.empty());
-  for (const char* grid : {"coarse", "medium", "default"}) {  // tests, training campaigns, the reference grid
+  for (const char* grid : {"coarse", "medium", "default", "medium+relaxation5"}) {  // tests, training campaigns, the reference grid
     const base::TwoDToThreeD f = base::factors_for(body, grid);
     EXPECT_TRUE(f.calibrated) << grid;
     // A 2D section over-predicts the 3D loads per metre: the heights are below the car's 1.45 m.
