@@ -111,6 +111,37 @@ TEST(Lowpass, PassesSlowSignalsWithoutLagAndStopsFastOnes) {
 // a 1.5 Hz swing at phases 0, 120 and 240 deg (they sum to zero). A ROM that gives the slow signal
 // is exact against the ensemble's mean, while against any single run, and one run against the mean
 // of the others, the swing remains.
+// A peak's position is the middle of the stretch within 1 % of the peak-to-peak of the extreme:
+// a sharp peak is located at its top, a plateau at its middle, not where an arg-max lands on it;
+// an extreme whose stretch reaches the window's edge is flagged (not a peak of the window).
+TEST(Verify, PeakPositionIsTheMiddleOfThePeakNotAnArgMaxOnAPlateau) {
+  const double dt = 0.001;
+  std::vector<double> xl, bump, shifted, plateau_up, plateau_down;
+  for (int k = 0; k <= 6000; ++k) {
+    const double x = -3.0 + 0.001 * k;  // X/L -3 ... 3
+    xl.push_back(x);
+    bump.push_back(std::exp(-std::pow((x - 0.2) / 0.4, 2)));
+    shifted.push_back(std::exp(-std::pow((x - 0.25) / 0.4, 2)));
+    // A rise to a plateau over 1 ... 2 that creeps up by 0.3 % (full order) or down by 0.3 % (other).
+    const double rise = 0.5 * (1.0 + std::tanh((x - 0.3) / 0.25));
+    plateau_up.push_back(rise + 0.003 * std::max(0.0, x - 1.0));
+    plateau_down.push_back(rise - 0.003 * std::max(0.0, x - 1.0));
+  }
+  verify::VerifyOptions o;
+  o.lowpass_hz = 50.0;  // leave the shapes as they are
+  const verify::ForceScore sharp = verify::score_force(xl, bump, xl, shifted, dt, 10.0, 5.0, o);
+  EXPECT_NEAR(sharp.fom_peak_xl, 0.2, 0.02);
+  EXPECT_NEAR(sharp.peak_position, 0.05, 0.01);
+  EXPECT_FALSE(sharp.fom_peak_at_edge);
+  const verify::ForceScore flat = verify::score_force(xl, plateau_up, xl, plateau_down, dt, 10.0, 5.0, o);
+  // The arg-maxes sit at the two ends of the plateau (2.0 and about 1.0); the middles agree.
+  EXPECT_GT(flat.fom_peak_xl, 1.2);
+  EXPECT_LT(flat.fom_peak_xl, 2.0);
+  EXPECT_LT(std::fabs(flat.peak_position), 0.1);
+  // That plateau reaches the window's edge: not a peak of the window, so not held to the threshold.
+  EXPECT_TRUE(flat.fom_peak_at_edge);
+}
+
 TEST(Ensemble, TheMeanOfReplicasIsScoredAndEachRunAgainstTheOthers) {
   const double dt = 0.002, pi = std::numbers::pi;
   auto member = [&](double phase) {

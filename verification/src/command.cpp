@@ -125,14 +125,16 @@ void plots(const History& fom, const History& rom, const std::optional<History>&
 
 std::string force_row(const char* what, const ForceScore& s, const ForceScore& q, bool qs) {
   std::string row = std::string("| ") + what + " | " + fmt("%.1f %%", 100.0 * s.rms) + " | " + fmt("%+.1f %%", 100.0 * s.peak_value) + " | " +
-                    fmt("%+.3f", s.peak_position) + " (at " + fmt("%.2f", s.fom_peak_xl) + ") | " + fmt("%+.3f s", s.phase_lag) + " | ";
+                    fmt("%+.3f", s.peak_position) + " (at " + fmt("%.2f", s.fom_peak_xl) + ")" +
+                    (s.fom_peak_at_edge ? " at the window's edge: no peak, not scored" : "") + " | " + fmt("%+.3f s", s.phase_lag) + " | ";
   row += qs ? fmt("%.1f %%", 100.0 * q.rms) + " | " + fmt("%+.3f", q.peak_position) + " | " + (s.rms > 0 ? fmt("%.1f", q.rms / s.rms) : "-") : "- | - | -";
   return row + " |\n";
 }
 
 std::string json_force(const ForceScore& s) {
   return "{\"rms\": " + fmt("%.6g", s.rms) + ", \"peak_value\": " + fmt("%.6g", s.peak_value) + ", \"peak_position\": " + fmt("%.6g", s.peak_position) +
-         ", \"phase_lag_s\": " + fmt("%.6g", s.phase_lag) + ", \"fom_peak_x_over_L\": " + fmt("%.6g", s.fom_peak_xl) + "}";
+         ", \"phase_lag_s\": " + fmt("%.6g", s.phase_lag) + ", \"fom_peak_x_over_L\": " + fmt("%.6g", s.fom_peak_xl) +
+         ", \"fom_peak_at_window_edge\": " + (s.fom_peak_at_edge ? "true" : "false") + "}";
 }
 
 void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptions& o) {

@@ -255,8 +255,30 @@ ForceScore score_force(const std::vector<double>& xl_fom, const std::vector<doub
   for (std::size_t k : idx)
     if (sign * b[k] > sign * b[ko]) ko = k;
   s.peak_value = (b[ko] - a[kf]) / p2p;
-  s.fom_peak_xl = xl_fom[kf];
-  s.other_peak_xl = xl_other[ko];
+  // A peak's position: the middle of the stretch of the window around the extreme where the load
+  // stays within 1 % of the peak-to-peak of it. A sharp peak: its top; a plateau (car 2's drag
+  // levelling off after it has passed): its middle, where an arg-max would wander along it.
+  bool at_edge = false;
+  auto centre = [&](const std::vector<double>& y, std::size_t at, const std::vector<double>& xl) {
+    const double band = 0.01 * p2p;
+    std::size_t first = 0, last = idx.size() - 1;
+    const auto pos = static_cast<std::size_t>(std::find(idx.begin(), idx.end(), at) - idx.begin());
+    for (std::size_t m = pos; m-- > 0;)
+      if (std::fabs(y[idx[m]] - y[at]) > band) {
+        first = m + 1;
+        break;
+      }
+    for (std::size_t m = pos + 1; m < idx.size(); ++m)
+      if (std::fabs(y[idx[m]] - y[at]) > band) {
+        last = m - 1;
+        break;
+      }
+    at_edge = first == 0 || last == idx.size() - 1;
+    return 0.5 * (xl[idx[first]] + xl[idx[last]]);
+  };
+  s.fom_peak_xl = centre(a, kf, xl_fom);
+  s.fom_peak_at_edge = at_edge;
+  s.other_peak_xl = centre(b, ko, xl_other);
   s.peak_position = s.other_peak_xl - s.fom_peak_xl;
   s.phase_lag = closing_speed > 0.0 ? s.peak_position * L / closing_speed : 0.0;
   return s;
@@ -291,9 +313,13 @@ VerifyResult score(const History& fom, const History& rom, const std::optional<H
     check("drag RMS error", c.drag.rms, th.drag);
     check("side force RMS error", c.side.rms, th.side_force);
     check("yaw moment RMS error", c.yaw_moment.rms, th.yaw_moment);
-    check("drag peak position [X/L]", c.drag.peak_position, th.peak_position);
-    check("side force peak position [X/L]", c.side.peak_position, th.peak_position);
-    check("yaw moment peak position [X/L]", c.yaw_moment.peak_position, th.peak_position);
+    // A full-order extreme at the window's edge is not a peak: its position is not held to the threshold.
+    auto check_peak = [&](const char* what, const ForceScore& s) {
+      if (!s.fom_peak_at_edge) check(what, s.peak_position, th.peak_position);
+    };
+    check_peak("drag peak position [X/L]", c.drag);
+    check_peak("side force peak position [X/L]", c.side);
+    check_peak("yaw moment peak position [X/L]", c.yaw_moment);
     check("peak yaw angle error", c.peak_yaw_error, th.peak_yaw);
     check("peak lateral displacement error", c.peak_lateral_error, th.peak_lateral);
     r.cars.push_back(c);

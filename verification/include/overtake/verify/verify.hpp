@@ -67,9 +67,12 @@ struct History {
 struct ForceScore {
   double rms = 0.0;            ///< RMS error / full-order peak-to-peak
   double peak_value = 0.0;     ///< (other - full order) at the peaks / peak-to-peak
-  double peak_position = 0.0;  ///< other - full order [X/L]
+  double peak_position = 0.0;  ///< other - full order [X/L]; a peak's position is the middle of the stretch within 1 % of the peak-to-peak of its extreme
   double phase_lag = 0.0;      ///< peak_position x L / closing speed [s]; > 0: the other peaks later
   double fom_peak_xl = 0.0, other_peak_xl = 0.0;
+  /// The full-order extreme reaches the window's edge (a load still rising or levelling off there):
+  /// it is not a peak of the window, and its position is reported but not held to the threshold.
+  bool fom_peak_at_edge = false;
 };
 struct CarScore {
   std::string name;
