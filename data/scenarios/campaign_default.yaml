@@ -12,22 +12,21 @@
 # reference scenario itself (10 m/s, 1.0 m), 8 m/s at 1.5 m, 12 m/s at 1.0 m; and 17 m/s, outside
 # the envelope.
 #   overtake campaign data/scenarios/campaign_default.yaml --out DIR      (resumable: re-run it)
-#   overtake train DIR/manifest.txt --out data/rom/default.h5
+#   overtake train DIR/manifest.txt --out data/rom/default.h5 --skip-start 1.5
 #
-# Each run three times (replicas: 3; runs <name>, <name>_r1, <name>_r2 with car 2 1 mm farther out
-# or in): the 2D wake is chaotic, and a map fitted to three realizations of every scenario fits
-# their mean, while the remainder library blends a scenario's replicas into their mean remainder;
-# `overtake train` holds a scenario out together with its replicas (docs/rom.md). 42 runs, about
-# 14 minutes each on one core: about 5 hours on the two cores, resumable. The shipped default.h5
-# (session 3) was trained on the 14 replica-0 runs alone (they are the runs of before replicas
-# existed: replica 0 leaves the configuration as it was).
+# The plan view relaxed toward the freestream (cfd.plan_view_relaxation_rate: 5, docs/cfd.md "The
+# plan-view relaxation", since session 14): without it the 2D wake was chaotic (replicas 1 mm
+# apart differed by 9-108 % of the loads' peak-to-peak), so the campaign ran every scenario three
+# times (42 runs) and fitted their mean; with it a 1 mm replica agrees to below 0.05 %, and each
+# scenario runs once: 14 runs, 4-8 minutes each on one core, 42 minutes two at a time, resumable.
 kind: campaign
 name: default
-replicas: 3
+replicas: 1
 base: paper_overtaking.yaml
 parallel: 1
 set:
   cfd.grid: medium
+  cfd.plan_view_relaxation_rate: 5
   output.snapshot_every_steps: 10
 grid:
   wind.speed: [6.0, 10.0, 14.0]

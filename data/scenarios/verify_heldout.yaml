@@ -4,17 +4,17 @@
 #   overtake campaign data/scenarios/verify_heldout.yaml --out DIR          (the full-order reruns)
 #   overtake verify --campaign data/scenarios/verify_heldout.yaml --rom data/rom/default.h5 --fom-dir DIR
 #
-# Each scenario is run three times, replicas 1 mm apart in car 2's initial gap (`replica: k`,
-# runs <name>, <name>_r1, <name>_r2): the 2D wake amplifies a millimetre into 9-36 % of the
-# loads' peak-to-peak, so the full-order answer is the ensemble's mean, and `overtake verify
-# --campaign` scores the ROM against it (docs/verification.md, "The full-order ensemble").
+# Once each (since session 14): the full-order model's plan view is relaxed toward the freestream
+# (cfd.plan_view_relaxation_rate: 5, as the training campaign), and a 1 mm replica agrees with its
+# run to below 0.05 %; before, the wake was chaotic and each scenario ran three times (docs/verification.md).
 kind: campaign
 name: heldout
 base: paper_overtaking.yaml
 parallel: 1
-replicas: 3
+replicas: 1
 set:
   cfd.grid: medium
+  cfd.plan_view_relaxation_rate: 5
   output.snapshot_every_steps: 10
 runs:
   - name: reference_w10_gap1.0
