@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <string_view>
 
 #include "overtake/base/calibration.hpp"
 #include "overtake/base/error.hpp"
@@ -12,6 +13,8 @@ namespace overtake::base {
 namespace {
 
 const std::vector<std::string> kPresets = {"coarse", "medium", "default", "fine"};
+// Between a preset and its plan-view relaxation rate in a calibration key (calibration_key).
+constexpr std::string_view kRelaxationTag = "+relaxation";
 
 YawCurvePoint read_point(Section& s) {
   YawCurvePoint p;
@@ -69,7 +72,7 @@ Calibration2D load_calibration_2d(const std::filesystem::path& file) {
     if (known && preset.size() < key.size()) {
       const std::string rest = key.substr(preset.size());
       char* end = nullptr;
-      const double rate = rest.rfind("+relaxation", 0) == 0 ? std::strtod(rest.c_str() + 11, &end) : 0.0;
+      const double rate = rest.rfind(kRelaxationTag, 0) == 0 ? std::strtod(rest.c_str() + kRelaxationTag.size(), &end) : 0.0;
       known = rate > 0.0 && end && *end == '\0' && calibration_key(preset, rate) == key;
     }
     if (!known)
@@ -77,8 +80,7 @@ Calibration2D load_calibration_2d(const std::filesystem::path& file) {
                       "('medium+relaxation5')");
   }
   for (const std::string& key : keys) {
-    const std::string& preset = key;
-    std::optional<Section> g = grids.child_optional(preset);
+    std::optional<Section> g = grids.child_optional(key);
     if (!g) continue;
     GridCalibration gc;
     const Range height{0.0, 10.0, false, true};
@@ -91,7 +93,7 @@ Calibration2D load_calibration_2d(const std::filesystem::path& file) {
     g->optional("yaw_moment_rms", gc.yaw_moment_rms, Range::non_negative());
     gc.curve = read_points(*g, "curve", false);
     g->finish();
-    c.grids.emplace(preset, std::move(gc));
+    c.grids.emplace(key, std::move(gc));
   }
   grids.finish();
   if (c.grids.empty()) grids.fail("", "no grid preset (expected one or more of coarse, medium, default, fine)");
@@ -130,7 +132,7 @@ std::string calibration_key(const std::string& preset, double plan_view_relaxati
   if (!(plan_view_relaxation_rate > 0.0)) return preset;
   char rate[32];
   std::snprintf(rate, sizeof rate, "%g", plan_view_relaxation_rate);
-  return preset + "+relaxation" + rate;
+  return preset + std::string(kRelaxationTag) + rate;
 }
 
 std::string calibration_key_of_run(const std::string& preset, const std::string& configuration_yaml) {

@@ -247,38 +247,34 @@ ForceScore score_force(const std::vector<double>& xl_fom, const std::vector<doub
   mean /= static_cast<double>(idx.size());
   const double p2p = std::max(hi - lo, 1e-12);
   s.rms = std::sqrt(sq / static_cast<double>(idx.size())) / p2p;
-  std::size_t kf = idx[0];
-  for (std::size_t k : idx)
-    if (std::fabs(a[k] - mean) > std::fabs(a[kf] - mean)) kf = k;
-  const double sign = a[kf] >= mean ? 1.0 : -1.0;
-  std::size_t ko = idx[0];
-  for (std::size_t k : idx)
-    if (sign * b[k] > sign * b[ko]) ko = k;
-  s.peak_value = (b[ko] - a[kf]) / p2p;
+  // The extremes as positions in the window (idx[pf], idx[po]).
+  std::size_t pf = 0;
+  for (std::size_t m = 1; m < idx.size(); ++m)
+    if (std::fabs(a[idx[m]] - mean) > std::fabs(a[idx[pf]] - mean)) pf = m;
+  const double sign = a[idx[pf]] >= mean ? 1.0 : -1.0;
+  std::size_t po = 0;
+  for (std::size_t m = 1; m < idx.size(); ++m)
+    if (sign * b[idx[m]] > sign * b[idx[po]]) po = m;
+  s.peak_value = (b[idx[po]] - a[idx[pf]]) / p2p;
   // A peak's position: the middle of the stretch of the window around the extreme where the load
   // stays within 1 % of the peak-to-peak of it. A sharp peak: its top; a plateau (car 2's drag
-  // levelling off after it has passed): its middle, where an arg-max would wander along it.
-  bool at_edge = false;
-  auto centre = [&](const std::vector<double>& y, std::size_t at, const std::vector<double>& xl) {
-    const double band = 0.01 * p2p;
-    std::size_t first = 0, last = idx.size() - 1;
-    const auto pos = static_cast<std::size_t>(std::find(idx.begin(), idx.end(), at) - idx.begin());
-    for (std::size_t m = pos; m-- > 0;)
-      if (std::fabs(y[idx[m]] - y[at]) > band) {
-        first = m + 1;
-        break;
-      }
-    for (std::size_t m = pos + 1; m < idx.size(); ++m)
-      if (std::fabs(y[idx[m]] - y[at]) > band) {
-        last = m - 1;
-        break;
-      }
-    at_edge = first == 0 || last == idx.size() - 1;
-    return 0.5 * (xl[idx[first]] + xl[idx[last]]);
+  // levelling off after it has passed): its middle, where an arg-max would wander along it. A
+  // stretch that reaches the window's edge is not a peak of the window.
+  struct Peak {
+    double xl;
+    bool at_edge;
   };
-  s.fom_peak_xl = centre(a, kf, xl_fom);
-  s.fom_peak_at_edge = at_edge;
-  s.other_peak_xl = centre(b, ko, xl_other);
+  auto centre = [&](const std::vector<double>& y, std::size_t pos, const std::vector<double>& xl) {
+    const double top = y[idx[pos]], band = 0.01 * p2p;
+    std::size_t first = pos, last = pos;
+    while (first > 0 && std::fabs(y[idx[first - 1]] - top) <= band) --first;
+    while (last + 1 < idx.size() && std::fabs(y[idx[last + 1]] - top) <= band) ++last;
+    return Peak{0.5 * (xl[idx[first]] + xl[idx[last]]), first == 0 || last + 1 == idx.size()};
+  };
+  const Peak fom_peak = centre(a, pf, xl_fom);
+  s.fom_peak_xl = fom_peak.xl;
+  s.fom_peak_at_edge = fom_peak.at_edge;
+  s.other_peak_xl = centre(b, po, xl_other).xl;
   s.peak_position = s.other_peak_xl - s.fom_peak_xl;
   s.phase_lag = closing_speed > 0.0 ? s.peak_position * L / closing_speed : 0.0;
   return s;
