@@ -1,13 +1,17 @@
 # The training campaign of the default ROM (data/rom/default.h5, data/README.md): full-order
 # two-way runs around the reference scenario on the medium grid (0.1 m cells along the cars'
-# paths, 1 ms exchange step), 14 runs:
+# paths, 1 ms exchange step), 19 runs:
 #   - crosswind 6 / 10 / 14 m/s x lateral gap 0.75 / 1.25 / 1.75 m (car 1's apparent yaw angle
 #     16.7 / 26.6 / 35.0 deg at 20 m/s);
 #   - the crosswind from the other side (toward -y, the reference study's warning: it closes the gap;
 #     these runs end when the cars touch, time.end_at_contact, since there is no contact model);
 #   - another speed pair (25 and 35 m/s);
 #   - two forced-motion runs (prescribed sway and yaw about the straight paths), from which the ROM
-#     learns how the cars' own motion changes their forces.
+#     learns how the cars' own motion changes their forces;
+#   - five uncoupled runs (straight paths, the grid's corners and centre): in a two-way run the gap
+#     grows with X/L as the cars drift (by 2-3 m at X/L = 1.5), so gap and position change together
+#     and the map cannot tell their effects apart; at a fixed gap it can (session 15, docs/rom.md).
+#     Like the forced runs they teach the map only.
 # Held out for verification, fixed before training (data/scenarios/verify_heldout.yaml): the
 # reference scenario itself (10 m/s, 1.0 m), 8 m/s at 1.5 m, 12 m/s at 1.0 m; and 17 m/s, outside
 # the envelope.
@@ -18,7 +22,7 @@
 # plan-view relaxation", since session 14): without it the 2D wake was chaotic (replicas 1 mm
 # apart differed by 9-108 % of the loads' peak-to-peak), so the campaign ran every scenario three
 # times (42 runs) and fitted their mean; with it a 1 mm replica agrees to below 0.05 %, and each
-# scenario runs once: 14 runs, 4-8 minutes each on one core, 42 minutes two at a time, resumable.
+# scenario runs once: 19 runs, 4-8 minutes each on one core, about an hour two at a time, resumable.
 kind: campaign
 name: default
 replicas: 1
@@ -64,3 +68,28 @@ runs:
       cars[1].gap: 0.75
       cars[0].forced: {sway_amplitude: 0.05, sway_frequency: 1.5, yaw_amplitude_deg: 1.5, yaw_frequency: 0.6, phase_deg: 45}
       cars[1].forced: {sway_amplitude: 0.05, sway_frequency: 0.7, yaw_amplitude_deg: 1.5, yaw_frequency: 1.4}
+  - name: uncoupled_w6_gap0.75
+    set:
+      coupling: uncoupled
+      wind.speed: 6.0
+      cars[1].gap: 0.75
+  - name: uncoupled_w6_gap1.75
+    set:
+      coupling: uncoupled
+      wind.speed: 6.0
+      cars[1].gap: 1.75
+  - name: uncoupled_w10_gap1.25
+    set:
+      coupling: uncoupled
+      wind.speed: 10.0
+      cars[1].gap: 1.25
+  - name: uncoupled_w14_gap0.75
+    set:
+      coupling: uncoupled
+      wind.speed: 14.0
+      cars[1].gap: 0.75
+  - name: uncoupled_w14_gap1.75
+    set:
+      coupling: uncoupled
+      wind.speed: 14.0
+      cars[1].gap: 1.75

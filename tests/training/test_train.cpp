@@ -261,5 +261,35 @@ TEST(Train, RowsAfterTheCarsTouchAreLeftOut) {
   EXPECT_GT(last, -1.5);
 }
 
+// Runs whose flow saw prescribed paths (forced, uncoupled, one-way) teach the quasi-steady map but
+// not the remainder library: an uncoupled run starts where the two-way run of its scenario starts,
+// and the library, keyed on the start, would blend the two. The same data recorded as two-way do
+// enter it.
+TEST(Train, RunsOnPrescribedPathsTeachTheMapOnly) {
+  const Campaign& c = campaign();
+  std::vector<fs::path> datasets = c.datasets;
+  const std::vector<std::string> modes = {"uncoupled", "one-way", "two-way"};
+  for (const std::string& mode : modes) {
+    SyntheticDatasetOptions so = small_dataset(10.0, 1.1, 21);
+    so.scenario = "straight_" + mode;
+    so.coupling = mode;
+    datasets.push_back(c.dir / (so.scenario + ".h5"));
+    make_synthetic_dataset(so, datasets.back());
+  }
+  TrainOptions o;
+  o.skip_start_seconds = 0.0;
+  o.cross_validation = false;
+  o.write_report = false;
+  train(datasets, c.dir / "prescribed_model.h5", o);
+  const rom::Model m = rom::read_model(c.dir / "prescribed_model.h5");
+  ASSERT_EQ(m.sources.size(), datasets.size());  // every run was read (and fitted by the map)
+  for (const rom::CarModel& car : m.cars) {
+    const auto has = [&](const std::string& run) { return std::find(car.library.runs.begin(), car.library.runs.end(), run) != car.library.runs.end(); };
+    EXPECT_FALSE(has("straight_uncoupled")) << car.name;
+    EXPECT_FALSE(has("straight_one-way")) << car.name;
+    EXPECT_TRUE(has("straight_two-way")) << car.name;
+  }
+}
+
 }  // namespace
 }  // namespace overtake::training

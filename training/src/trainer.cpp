@@ -268,9 +268,11 @@ Eigen::MatrixXd fit_map(const std::vector<rom::QuasiSteadyInputs>& in, const Eig
 
 // The remainder library (rom/remainder_library.hpp) of one car slot from the runs `which`: each
 // run's remainder C - Q(f) (start-up included), low-passed, resampled over X/L, keyed on the run's
-// start. Forced-motion runs are left out (their remainder holds the response to a motion no other
-// scenario has), and so are runs without a partner or whose X/L does not move monotonically. The
-// reach is chosen by leave-one-run-out among o.reach and the candidates below.
+// start. Runs whose flow saw prescribed paths (forced, uncoupled, one-way) are left out: a forced
+// run's remainder holds the response to a motion no other scenario has, and an uncoupled run starts
+// where the two-way run of its scenario starts, so the blend, keyed on the start, would average the
+// two. So are runs without a partner or whose X/L does not move monotonically. The reach is chosen
+// by leave-one-run-out among o.reach and the candidates below.
 rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vector<std::size_t>& which, std::size_t car,
                                     const Eigen::MatrixXd& map, const LibraryOptions& o, std::vector<std::string>& warnings) {
   struct Series {
@@ -291,7 +293,7 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
     s.coefficients.resize(n, cr.coefficients.cols());
     s.features << cr.startup_features, cr.features;
     s.coefficients << cr.startup_coefficients, cr.coefficients;
-    if (run.reader->run().coupling == "forced" || n < 2) continue;
+    if (run.reader->run().coupling != base::to_string(base::CouplingMode::two_way) || n < 2) continue;
     if (s.features.col(base::kHasPartner).minCoeff() < 0.5) continue;
     s.scenario = run.scenario;
     s.group = run.group;
@@ -621,7 +623,7 @@ std::string settings_yaml(const TrainOptions& o, const std::vector<Run>& runs) {
     y << "  library: {dx: " << o.library.dx << ", gap_scale: " << o.library.gap_scale << ", yaw_scale: " << o.library.yaw_scale
       << ", nugget: " << o.library.nugget << ", reach: "
       << (o.library.reach >= 0.0 ? std::to_string(o.library.reach) : std::string("leave-one-run-out")) << ", cutoff_hz: " << o.library.cutoff_hz
-      << ", forced_runs: map only}\n";
+      << ", prescribed_path_runs: map only}\n";
   if (o.remainder == RemainderModel::dmdc)
     y << "  dmdc: {state: coefficient remainder (6), inputs: [own_lateral_velocity/apparent_speed, partner_lateral_velocity/apparent_speed],"
       << " unstable: " << (o.eigenvalues.policy == UnstablePolicy::remove ? "remove" : "project_inside_unit_circle")
@@ -721,7 +723,7 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
     for (const rom::CarModel& m : final_model.model.cars)
       md << "- " << m.name << ": remainder library of " << m.library.runs.size() << " runs over X/L " << fixed(m.library.x0, 2)
          << " to " << fixed(m.library.x0 + static_cast<double>(m.library.points - 1) * m.library.dx, 2) << " (" << m.library.points
-         << " points), low-passed at " << fixed(m.library.cutoff_hz, 1) << " Hz; forced-motion runs teach the map only; reach R = "
+         << " points), low-passed at " << fixed(m.library.cutoff_hz, 1) << " Hz; forced, uncoupled and one-way runs teach the map only; reach R = "
          << fixed(m.library.reach, 2) << "\n";
   if (o.remainder == RemainderModel::library) {
     md << "\nLeave-one-run-out choice of the reach (mean RMS error / range of C_D, C_S, C_Mz over -2 <= X/L <= 2 after a 3 Hz "

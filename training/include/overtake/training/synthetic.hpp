@@ -41,7 +41,8 @@ struct SyntheticDatasetOptions {
   /// the trainer groups with it (docs/rom.md). The data do not depend on it.
   int replica = 0;
   /// The coupling mode the dataset records. The motion is prescribed either way; "forced" (the
-  /// default) says so, and the trainer keeps such runs out of its remainder library.
+  /// default), "uncoupled" or "one-way" say so, and the trainer keeps such runs out of its
+  /// remainder library.
   std::string coupling = "forced";
 };
 

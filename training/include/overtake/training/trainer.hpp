@@ -27,7 +27,8 @@ namespace overtake::training {
 /// What carries the remainder r = C - Q(f) that the quasi-steady map leaves.
 enum class RemainderModel {
   library,  ///< the training runs' remainders over X/L, blended at the current gap and apparent yaw
-            ///< (rom/remainder_library.hpp); forced-motion runs teach the map only
+            ///< (rom/remainder_library.hpp); runs on prescribed paths (forced, uncoupled,
+            ///< one-way) teach the map only
   dmdc,     ///< a DMD with control driven by the cars' lateral velocities (r_{k+1} = A r_k + B u_k)
   none,     ///< no remainder: the quasi-steady map alone
 };
