@@ -97,7 +97,7 @@ base::AeroCoefficients Model::step(std::size_t car, const base::CarFeatures& f, 
       state.start_gap = f.lateral_gap;
       state.start_yaw = f.apparent_yaw;
     }
-    m.library.add_to(in.x_over_L, state.start_gap, state.start_yaw, c);
+    m.library.add_to(in.x_over_L, state.start_gap, state.start_yaw, in.lateral_gap, c);
   }
   if (state.amplitudes) {
     for (Eigen::Index i = 0; i < state.field_amplitudes.size(); ++i) state.field_amplitudes(i) = row_eval(m.field_amplitude_map, i);

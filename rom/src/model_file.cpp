@@ -58,7 +58,12 @@ void write_library(h5::Group& car, const RemainderLibrary& l) {
   g.set_attribute("nugget", l.nugget);
   g.set_attribute("reach", l.reach);
   g.set_attribute("cutoff_hz", l.cutoff_hz);
-  g.set_attribute("form", std::string("rom/include/overtake/rom/remainder_library.hpp: inverse-distance blend over the runs' start (gap, apparent yaw) at X/L"));
+  g.set_attribute("form", std::string(l.drift_scale > 0.0 ? "rom/include/overtake/rom/remainder_library.hpp: inverse-distance blend over the runs' start (gap, apparent yaw) and the gap's drift since the start, at X/L"
+                                                          : "rom/include/overtake/rom/remainder_library.hpp: inverse-distance blend over the runs' start (gap, apparent yaw) at X/L"));
+  if (l.drift_scale > 0.0) {
+    g.set_attribute("drift_scale", l.drift_scale);
+    g.write("drift", l.drift, "m");
+  }
   g.write_strings("runs", l.runs);
   write_vector(g, "gap0", l.gap0, "m");
   write_vector(g, "yaw0", l.yaw0, "rad");
@@ -103,6 +108,13 @@ RemainderLibrary read_library(const h5::Group& car) {
   if (g.exists("reach_scores")) l.reach_scores = read_checked(g, "reach_scores", -1, 2);
   l.covered = read_checked(g, "covered", n, l.points);
   l.values = read_checked(g, "values", 6 * n, l.points);
+  // The drift key (session 15); a library without it is keyed on the start alone.
+  if (g.has_attribute("drift_scale")) {
+    l.drift_scale = g.attribute_double("drift_scale");
+    positive(l.drift_scale, "drift_scale");
+    l.drift = read_checked(g, "drift", n, l.points);
+    if (!l.drift.allFinite()) throw base::FileError(g.file(), "'" + g.path() + "/drift' holds non-finite values (corrupt model file?)");
+  }
   return l;
 }
 

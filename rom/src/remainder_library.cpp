@@ -39,7 +39,7 @@ double coverage_taper(const Eigen::MatrixXd& covered, Eigen::Index i, Eigen::Ind
 }
 }  // namespace
 
-void RemainderLibrary::add_to(double x_over_L, double gap_start, double yaw_start, std::array<double, 6>& c) const {
+void RemainderLibrary::add_to(double x_over_L, double gap_start, double yaw_start, double gap, std::array<double, 6>& c) const {
   if (runs.empty() || points < 2 || !(dx > 0.0)) return;
   const double s = (x_over_L - x0) / dx;
   if (!(s >= 0.0) || s > static_cast<double>(points - 1)) return;  // outside the grid (or NaN)
@@ -56,10 +56,15 @@ void RemainderLibrary::add_to(double x_over_L, double gap_start, double yaw_star
     const double taper = coverage_taper(covered, i, k, s, taper_points, window);
     const double dg = (gap_start - gap0(i)) / gap_scale;
     const double dy = (yaw_start - yaw0(i)) / yaw_scale;
-    const double d2 = dg * dg + dy * dy;
+    const double d2_start = dg * dg + dy * dy;
+    double d2 = d2_start;
+    if (drift_scale > 0.0) {
+      const double dd = ((gap - gap_start) - ((1.0 - t) * drift(i, k) + t * drift(i, k + 1))) / drift_scale;
+      d2 += dd * dd;
+    }
     d2_min = std::min(d2_min, d2 + kTaperDistance2 * (1.0 - taper));
     most_taper = std::max(most_taper, taper);
-    if (d2 < 1e-12) own_taper = std::max(own_taper, taper);
+    if (d2_start < 1e-12) own_taper = std::max(own_taper, taper);
     const double w = taper / (d2 + nugget * nugget);
     sum_w += w;
     for (Eigen::Index j = 0; j < 6; ++j)

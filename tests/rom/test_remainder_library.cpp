@@ -36,7 +36,7 @@ RemainderLibrary two_runs() {
 
 std::array<double, 6> at(const RemainderLibrary& l, double x, double gap, double yaw) {
   std::array<double, 6> c{};
-  l.add_to(x, gap, yaw, c);
+  l.add_to(x, gap, yaw, gap, c);  // keyed on the start alone (drift_scale 0): the current gap is not read
   return c;
 }
 
@@ -92,6 +92,40 @@ TEST(RemainderLibrary, ARunLeavesTheBlendContinuously) {
   EXPECT_NEAR(at(l, -1.0, 0.5, 0.3)[0], 1.0, 1e-12);
 }
 
+// Keyed on the gap's drift too (session 15): two runs from the same start, a two-way one whose gap
+// grows by 2 m from X/L -1 to 1 and a straight one (uncoupled) that keeps it; remainders 1 and 2.
+// A study that drifts as the two-way run did gets the two-way run's remainder, one on the straight
+// path the straight run's; keyed on the start alone both got their mean.
+TEST(RemainderLibrary, TheGapsDriftTellsTwoWayFromStraightPaths) {
+  RemainderLibrary l = two_runs();
+  l.runs = {"two-way", "uncoupled"};
+  l.gap0 = Eigen::Vector2d(1.0, 1.0);
+  l.covered = Eigen::MatrixXd::Ones(2, l.points);
+  l.drift_scale = 0.5;
+  l.drift = Eigen::MatrixXd::Zero(2, l.points);
+  for (Eigen::Index k = 0; k < l.points; ++k) l.drift(0, k) = static_cast<double>(k) * 0.1;  // 0 .. 2 m
+  auto blend = [&](const RemainderLibrary& lib, double x, double gap) {
+    std::array<double, 6> c{};
+    lib.add_to(x, 1.0, 0.3, gap, c);
+    return c[0];
+  };
+  // At X/L 0.5 the two-way run has drifted 1.5 m: d = 3 scaled steps between the two runs there.
+  const double w_far = 1.0 / (9.0 + l.nugget * l.nugget), w_own = 1.0 / (l.nugget * l.nugget);
+  EXPECT_NEAR(blend(l, 0.5, 2.5), (w_own * 1.0 + w_far * 2.0) / (w_own + w_far), 1e-12);
+  EXPECT_NEAR(blend(l, 0.5, 1.0), (w_own * 2.0 + w_far * 1.0) / (w_own + w_far), 1e-12);
+  EXPECT_LT(blend(l, 0.5, 2.5), 1.01);
+  EXPECT_GT(blend(l, 0.5, 1.0), 1.99);
+  // At the start both runs are where the study is: their mean, as without the drift key.
+  EXPECT_NEAR(blend(l, -1.0, 1.0), 1.5, 1e-12);
+  RemainderLibrary start_only = l;
+  start_only.drift_scale = 0.0;
+  EXPECT_NEAR(blend(start_only, 0.5, 2.5), 1.5, 1e-12);
+  EXPECT_NEAR(blend(start_only, 0.5, 1.0), 1.5, 1e-12);
+  // A study drifting 0.75 m by X/L 0.5, halfway between the two: 1.5 scaled steps from each, so
+  // their mean, faded by exp(-1.5^2 / 2) at reach 1.
+  EXPECT_NEAR(blend(l, 0.5, 1.75), 1.5 * std::exp(-1.125), 1e-12);
+}
+
 TEST(RemainderLibrary, InTheModelFileAndItsStep) {
   const fs::path dir = fs::temp_directory_path() / ("overtake_test_library_" + std::to_string(::getpid()));
   fs::create_directories(dir);
@@ -135,10 +169,30 @@ TEST(RemainderLibrary, InTheModelFileAndItsStep) {
   RomState s = back.make_state(0);
   const base::AeroCoefficients c = back.step(0, f, s);
   EXPECT_NEAR(c.side, 2.0, 3e-3);
-  f.lateral_gap = 1.5;  // the cars drift apart: the key stays the start
+  f.lateral_gap = 1.5;  // the cars drift apart: without a drift key the key stays the start
   EXPECT_EQ(back.step(0, f, s).side, c.side);
   f.has_partner = false;
   EXPECT_EQ(back.step(0, f, s).side, 0.0);
+
+  // A library keyed on the drift as well keeps its table and scale through the file, and the step
+  // reads the current gap: the same start, drifted as run "far" is tabulated, blends toward it.
+  Model drifting = m;
+  RemainderLibrary& dl = drifting.cars[0].library;
+  dl.gap0 = Eigen::Vector2d(0.5, 0.5);
+  dl.covered = Eigen::MatrixXd::Ones(2, dl.points);
+  dl.drift_scale = 0.5;
+  dl.drift = Eigen::MatrixXd::Zero(2, dl.points);
+  dl.drift.row(1).setConstant(1.0);
+  write_model(drifting, dir / "drift.h5");
+  const Model dback = read_model(dir / "drift.h5");
+  EXPECT_EQ(dback.cars[0].library.drift_scale, 0.5);
+  EXPECT_EQ(dback.cars[0].library.drift, dl.drift);
+  f.has_partner = true;
+  f.lateral_gap = 0.5;
+  RomState ds = dback.make_state(0);
+  EXPECT_NEAR(dback.step(0, f, ds).side, 2.0, 3e-3);  // run "near" (remainder 2 on C_S), no drift
+  f.lateral_gap = 1.5;                                 // drifted 1 m: run "far" (remainder 4)
+  EXPECT_NEAR(dback.step(0, f, ds).side, 4.0, 6e-3);
 
   // A library whose tables disagree with its run list is a corrupt file, named as such.
   Model bad = m;

@@ -261,35 +261,41 @@ TEST(Train, RowsAfterTheCarsTouchAreLeftOut) {
   EXPECT_GT(last, -1.5);
 }
 
-// Runs whose flow saw prescribed paths (forced, uncoupled, one-way) teach the quasi-steady map but
-// not the remainder library: an uncoupled run starts where the two-way run of its scenario starts,
-// and the library, keyed on the start, would blend the two. The same data recorded as two-way do
-// enter it.
-TEST(Train, RunsOnPrescribedPathsTeachTheMapOnly) {
+// Which runs the remainder library takes: two-way runs always, forced-motion runs never (the
+// campaign's four synthetic runs are "forced"), and runs on straight prescribed paths (uncoupled,
+// one-way) when it is keyed on the gap's drift (the default): keyed on the start alone they would
+// blend with the two-way run of the same start, so then they teach the map only.
+TEST(Train, WhichRunsTheRemainderLibraryTakes) {
   const Campaign& c = campaign();
   std::vector<fs::path> datasets = c.datasets;
-  const std::vector<std::string> modes = {"uncoupled", "one-way", "two-way"};
-  for (const std::string& mode : modes) {
+  for (const std::string mode : {"uncoupled", "one-way", "two-way"}) {
     SyntheticDatasetOptions so = small_dataset(10.0, 1.1, 21);
     so.scenario = "straight_" + mode;
     so.coupling = mode;
     datasets.push_back(c.dir / (so.scenario + ".h5"));
     make_synthetic_dataset(so, datasets.back());
   }
-  TrainOptions o;
-  o.skip_start_seconds = 0.0;
-  o.cross_validation = false;
-  o.write_report = false;
-  train(datasets, c.dir / "prescribed_model.h5", o);
-  const rom::Model m = rom::read_model(c.dir / "prescribed_model.h5");
-  ASSERT_EQ(m.sources.size(), datasets.size());  // every run was read (and fitted by the map)
-  for (const rom::CarModel& car : m.cars) {
-    const auto has = [&](const std::string& run) { return std::find(car.library.runs.begin(), car.library.runs.end(), run) != car.library.runs.end(); };
-    EXPECT_FALSE(has("straight_uncoupled")) << car.name;
-    EXPECT_FALSE(has("straight_one-way")) << car.name;
-    EXPECT_TRUE(has("straight_two-way")) << car.name;
+  for (const double drift_scale : {0.5, 0.0}) {
+    TrainOptions o;
+    o.skip_start_seconds = 0.0;
+    o.cross_validation = false;
+    o.write_report = false;
+    o.library.drift_scale = drift_scale;
+    train(datasets, c.dir / "library_runs_model.h5", o);
+    const rom::Model m = rom::read_model(c.dir / "library_runs_model.h5");
+    ASSERT_EQ(m.sources.size(), datasets.size());  // every run was read (and fitted by the map)
+    for (const rom::CarModel& car : m.cars) {
+      const auto has = [&](const std::string& run) { return std::find(car.library.runs.begin(), car.library.runs.end(), run) != car.library.runs.end(); };
+      EXPECT_EQ(car.library.drift_scale, drift_scale);
+      EXPECT_EQ(has("straight_uncoupled"), drift_scale > 0.0) << car.name << ", drift scale " << drift_scale;
+      EXPECT_EQ(has("straight_one-way"), drift_scale > 0.0) << car.name << ", drift scale " << drift_scale;
+      EXPECT_TRUE(has("straight_two-way")) << car.name;
+      for (const fs::path& d : c.datasets) EXPECT_FALSE(has(d.stem().string())) << d.stem() << " (forced)";
+      if (drift_scale > 0.0) {
+        EXPECT_EQ(car.library.drift.rows(), static_cast<Eigen::Index>(car.library.runs.size()));
+      }
+    }
   }
 }
-
 }  // namespace
 }  // namespace overtake::training

@@ -55,10 +55,17 @@ base::Command add_train_command(CLI::App& parent) {
       {"library", RemainderModel::library}, {"dmdc", RemainderModel::dmdc}, {"none", RemainderModel::none}};
   cmd->add_option("--remainder", *remainder,
                   "What carries the loads the quasi-steady map leaves: library (the training runs' remainders over X/L, "
-                  "blended at the current gap and apparent yaw), dmdc (DMD with control driven by the cars' lateral "
-                  "velocities) or none (the map alone)")
+                  "blended by the start's gap and apparent yaw and the gap's drift since), dmdc (DMD with control driven "
+                  "by the cars' lateral velocities) or none (the map alone)")
       ->transform(CLI::CheckedTransformer(remainder_names, CLI::ignore_case))
       ->default_str("library");
+  auto drift = std::make_shared<double>(LibraryOptions{}.drift_scale);
+  cmd->add_option("--library-drift-scale", *drift,
+                  "METRES of the lateral gap's drift since the start that count as one step between runs in the library's "
+                  "blend; 0 keys it on the start alone (the models before session 15), and then uncoupled and one-way "
+                  "runs teach the map only")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   base::add_progress_option(*cmd, *progress);
   return {cmd, [=]() -> int {
             try {
@@ -72,6 +79,7 @@ base::Command add_train_command(CLI::App& parent) {
               o.skip_start_seconds = *skip;
               o.progress = *progress;
               o.remainder = *remainder;
+              o.library.drift_scale = *drift;
               const TrainResult res = train(base::expand_dataset_inputs(*inputs), *out, o);
               std::printf("overtake train: model %s (%zu cars, %zu datasets) in %.1f s\n", res.model_path.string().c_str(),
                           res.model.cars.size(), res.model.sources.size(), res.seconds);

@@ -268,11 +268,18 @@ Eigen::MatrixXd fit_map(const std::vector<rom::QuasiSteadyInputs>& in, const Eig
 
 // The remainder library (rom/remainder_library.hpp) of one car slot from the runs `which`: each
 // run's remainder C - Q(f) (start-up included), low-passed, resampled over X/L, keyed on the run's
-// start. Runs whose flow saw prescribed paths (forced, uncoupled, one-way) are left out: a forced
-// run's remainder holds the response to a motion no other scenario has, and an uncoupled run starts
-// where the two-way run of its scenario starts, so the blend, keyed on the start, would average the
-// two. So are runs without a partner or whose X/L does not move monotonically. The reach is chosen
-// by leave-one-run-out among o.reach and the candidates below.
+// start and its gap's drift since. Forced-motion runs are left out (their remainder holds the
+// response to a motion no other scenario has); so are runs on straight prescribed paths (uncoupled,
+// one-way) when the library is keyed on the start alone (o.drift_scale = 0): such a run starts where
+// the two-way run of its scenario starts, and the blend would average the two. So are runs without
+// a partner or whose X/L does not move monotonically. The reach is chosen by leave-one-run-out
+// among o.reach and the candidates below.
+bool enters_library(const std::string& coupling, const LibraryOptions& o) {
+  if (coupling == base::to_string(base::CouplingMode::two_way)) return true;
+  if (coupling == base::to_string(base::CouplingMode::forced)) return false;
+  return o.drift_scale > 0.0;  // uncoupled, one-way: the flow saw the straight paths
+}
+
 rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vector<std::size_t>& which, std::size_t car,
                                     const Eigen::MatrixXd& map, const LibraryOptions& o, std::vector<std::string>& warnings) {
   struct Series {
@@ -282,6 +289,7 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
     Eigen::MatrixXd features, coefficients;  // rows in time order
     Eigen::MatrixXd q;                       // the map Q(f) along the features [n, 6], time order
     std::array<std::vector<double>, 6> r;    // remainders, in increasing X/L
+    std::vector<double> drift;               // gap minus the gap at the first step, in increasing X/L
   };
   std::vector<Series> kept;
   for (std::size_t ri : which) {
@@ -293,7 +301,7 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
     s.coefficients.resize(n, cr.coefficients.cols());
     s.features << cr.startup_features, cr.features;
     s.coefficients << cr.startup_coefficients, cr.coefficients;
-    if (run.reader->run().coupling != base::to_string(base::CouplingMode::two_way) || n < 2) continue;
+    if (!enters_library(run.reader->run().coupling, o) || n < 2) continue;
     if (s.features.col(base::kHasPartner).minCoeff() < 0.5) continue;
     s.scenario = run.scenario;
     s.group = run.group;
@@ -326,7 +334,11 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
       s.r[c] = base::lowpass(r, s.dt, o.cutoff_hz);
       if (!rising) std::reverse(s.r[c].begin(), s.r[c].end());
     }
-    if (!rising) std::reverse(s.x.begin(), s.x.end());
+    for (Eigen::Index k = 0; k < n; ++k) s.drift.push_back(s.features(k, base::kLateralGap) - s.features(0, base::kLateralGap));
+    if (!rising) {
+      std::reverse(s.drift.begin(), s.drift.end());
+      std::reverse(s.x.begin(), s.x.end());
+    }
     kept.push_back(std::move(s));
   }
   rom::RemainderLibrary l;
@@ -342,6 +354,7 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
   l.gap_scale = o.gap_scale;
   l.yaw_scale = o.yaw_scale;
   l.nugget = o.nugget;
+  l.drift_scale = o.drift_scale;
   l.reach = o.reach >= 0.0 ? o.reach : 0.0;
   l.cutoff_hz = o.cutoff_hz;
   const auto nr = static_cast<Eigen::Index>(kept.size());
@@ -349,6 +362,7 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
   l.yaw0.resize(nr);
   l.covered = Eigen::MatrixXd::Zero(nr, l.points);
   l.values = Eigen::MatrixXd::Zero(6 * nr, l.points);
+  if (l.drift_scale > 0.0) l.drift = Eigen::MatrixXd::Zero(nr, l.points);
   for (Eigen::Index i = 0; i < nr; ++i) {
     const Series& s = kept[static_cast<std::size_t>(i)];
     l.runs.push_back(s.scenario);
@@ -359,6 +373,7 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
       if (x < s.x.front() || x > s.x.back()) continue;
       l.covered(i, k) = 1.0;
       for (Eigen::Index c = 0; c < 6; ++c) l.values(6 * i + c, k) = base::interpolate(s.x, s.r[static_cast<std::size_t>(c)], x);
+      if (l.drift_scale > 0.0) l.drift(i, k) = base::interpolate(s.x, s.drift, x);
     }
   }
   if (nr < 2 || o.reach >= 0.0) return l;
@@ -390,7 +405,7 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
       for (Eigen::Index k = 0; k < n; ++k) {
         std::array<double, 6> c{};
         for (Eigen::Index j = 0; j < 6; ++j) c[static_cast<std::size_t>(j)] = s.q(k, j);
-        without.add_to(s.features(k, base::kXOverL), l.gap0(i), l.yaw0(i), c);
+        without.add_to(s.features(k, base::kXOverL), l.gap0(i), l.yaw0(i), s.features(k, base::kLateralGap), c);
         for (std::size_t q = 0; q < 3; ++q) pred[q].push_back(c[static_cast<std::size_t>(cols[q])]);
       }
       for (std::size_t q = 0; q < 3; ++q) {
@@ -621,9 +636,9 @@ std::string settings_yaml(const TrainOptions& o, const std::vector<Run>& runs) {
     << "  remainder: " << remainder_name(o.remainder) << "\n";
   if (o.remainder == RemainderModel::library)
     y << "  library: {dx: " << o.library.dx << ", gap_scale: " << o.library.gap_scale << ", yaw_scale: " << o.library.yaw_scale
-      << ", nugget: " << o.library.nugget << ", reach: "
+      << ", nugget: " << o.library.nugget << ", drift_scale: " << o.library.drift_scale << ", reach: "
       << (o.library.reach >= 0.0 ? std::to_string(o.library.reach) : std::string("leave-one-run-out")) << ", cutoff_hz: " << o.library.cutoff_hz
-      << ", prescribed_path_runs: map only}\n";
+      << (o.library.drift_scale > 0.0 ? ", forced_runs: map only}\n" : ", forced_uncoupled_one-way_runs: map only}\n");
   if (o.remainder == RemainderModel::dmdc)
     y << "  dmdc: {state: coefficient remainder (6), inputs: [own_lateral_velocity/apparent_speed, partner_lateral_velocity/apparent_speed],"
       << " unstable: " << (o.eigenvalues.policy == UnstablePolicy::remove ? "remove" : "project_inside_unit_circle")
@@ -723,7 +738,7 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
     for (const rom::CarModel& m : final_model.model.cars)
       md << "- " << m.name << ": remainder library of " << m.library.runs.size() << " runs over X/L " << fixed(m.library.x0, 2)
          << " to " << fixed(m.library.x0 + static_cast<double>(m.library.points - 1) * m.library.dx, 2) << " (" << m.library.points
-         << " points), low-passed at " << fixed(m.library.cutoff_hz, 1) << " Hz; forced, uncoupled and one-way runs teach the map only; reach R = "
+         << " points), low-passed at " << fixed(m.library.cutoff_hz, 1) << (o.library.drift_scale > 0.0 ? " Hz, keyed on the start and the gap's drift since (scale " + fixed(o.library.drift_scale, 2) + " m); forced-motion runs teach the map only; reach R = " : std::string(" Hz, keyed on the start; forced, uncoupled and one-way runs teach the map only; reach R = "))
          << fixed(m.library.reach, 2) << "\n";
   if (o.remainder == RemainderModel::library) {
     md << "\nLeave-one-run-out choice of the reach (mean RMS error / range of C_D, C_S, C_Mz over -2 <= X/L <= 2 after a 3 Hz "

@@ -6,20 +6,26 @@
 // make (a wake vortex meeting car 2 at X/L = -1.3, a second side-force dip), and they move with the
 // scenario in a way no low-order formula captures. The full-order runs hold them; the library
 // interpolates them over the scenarios, a parametric ROM in the sense of Amsallem & Farhat (2008)
-// with the run's start (lateral gap g0, apparent yaw beta0 of each car) as its parameters. At X/L = x,
-// for every run i that passed x:
+// with the run's start (lateral gap g0, apparent yaw beta0 of each car) and the gap's change since
+// the start as its parameters. At X/L = x, for every run i that passed x:
 //
 //   d_i^2 = ((g0 - g0_i) / s_g)^2 + ((beta0 - beta0_i) / s_beta)^2           (scaled distance)
+//         + ((dg(x) - dg_i(x)) / s_d)^2                                       (drift, s_d > 0)
 //   w_i   = 1 / (d_i^2 + e^2)                                                (inverse distance)
 //   r(x)  = exp(-d_min^2 / (2 R^2)) * sum_i w_i r_i(x) / sum_i w_i
 //
 // with s_g and s_beta the campaign's spacing (one step between runs is d = 1), e a small nugget and
 // R the reach: far from every run the remainder fades and the map alone remains; R = 0 keeps the
-// library to the training scenarios themselves. A run enters and leaves the blend gradually over
-// 0.1 X/L at the ends of its coverage (its weight and its share of the fade taper to zero there;
-// not at the grid's boundary), so the blend is continuous in X/L where runs end. Keyed on the start, not on the current state, so
-// that a rerun of a training scenario finds its own run at d = 0 however its motion differs. The
-// trainer picks R by leave-one-run-out (how far the runs' features carry over to their
+// library to the training scenarios' starts. dg(x) = g(x) - g0 is how far the gap has drifted since
+// the start (the cars' own motion: 2-3 m by X/L = 1.5 in a two-way run, none on straight paths):
+// with s_d > 0 a two-way study blends the two-way runs and a study on straight paths (uncoupled,
+// one-way) the straight-path runs of the same start, where keyed on the start alone (s_d = 0, the
+// models before session 15) both got the two-way runs' remainders. A run enters and leaves the
+// blend gradually over 0.1 X/L at the ends of its coverage (its weight and its share of the fade
+// taper to zero there; not at the grid's boundary), so the blend is continuous in X/L where runs
+// end. The start, not the current gap, is the main key so that a rerun of a training scenario
+// finds its own run nearest however its motion differs (a few centimetres of drift against s_d).
+// The trainer picks R by leave-one-run-out (how far the runs' features carry over to their
 // neighbours); measured: docs/rom.md. Car pairs only (has_partner).
 #pragma once
 
@@ -43,6 +49,10 @@ struct RemainderLibrary {
   std::vector<std::string> runs;  ///< scenario of each run
   Eigen::VectorXd gap0;      ///< [runs] g0_i: the run's lateral gap at its first step [m]
   Eigen::VectorXd yaw0;      ///< [runs] beta0_i: its apparent yaw at its first step [rad]
+  /// s_d [m]: the scale of the gap's drift since the start in the distance; 0: the blend is keyed
+  /// on the start alone (models written before session 15).
+  double drift_scale = 0.0;
+  Eigen::MatrixXd drift;     ///< [runs, points] dg_i(x) = g_i(x) - g0_i [m] (empty when drift_scale is 0)
   Eigen::MatrixXd covered;   ///< [runs, points] 1 where run i passed x, else 0
   Eigen::MatrixXd values;    ///< [6 runs, points]: row 6 i + c is coefficient c of run i
   /// Leave-one-run-out score of each reach tried by the trainer: [candidates, 2] (R, mean RMS error
@@ -50,9 +60,9 @@ struct RemainderLibrary {
   Eigen::MatrixXd reach_scores;
 
   bool empty() const { return runs.empty(); }
-  /// Adds the blended remainder at X/L for a study that started at (gap0, yaw0) to c[0..5].
-  /// Allocates nothing.
-  void add_to(double x_over_L, double gap0, double yaw0, std::array<double, 6>& c) const;
+  /// Adds the blended remainder at X/L for a study that started at (gap0, yaw0) and whose gap is
+  /// `gap` now to c[0..5]. Allocates nothing.
+  void add_to(double x_over_L, double gap0, double yaw0, double gap, std::array<double, 6>& c) const;
 };
 
 }  // namespace overtake::rom

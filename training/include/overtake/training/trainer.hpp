@@ -26,9 +26,9 @@ namespace overtake::training {
 
 /// What carries the remainder r = C - Q(f) that the quasi-steady map leaves.
 enum class RemainderModel {
-  library,  ///< the training runs' remainders over X/L, blended at the current gap and apparent yaw
-            ///< (rom/remainder_library.hpp); runs on prescribed paths (forced, uncoupled,
-            ///< one-way) teach the map only
+  library,  ///< the training runs' remainders over X/L, blended at the start's gap and apparent yaw
+            ///< and the gap's drift since (rom/remainder_library.hpp); forced-motion runs teach
+            ///< the map only
   dmdc,     ///< a DMD with control driven by the cars' lateral velocities (r_{k+1} = A r_k + B u_k)
   none,     ///< no remainder: the quasi-steady map alone
 };
@@ -39,6 +39,9 @@ struct LibraryOptions {
   double gap_scale = 0.5;    ///< [m]: the campaign's spacing step
   double yaw_scale = 0.15;   ///< [rad]: about the apparent-yaw step of 4 m/s of crosswind at 20 m/s
   double nugget = 0.05;
+  /// s_d [m] of the gap's drift since the start; 0: keyed on the start alone, and runs on
+  /// prescribed straight paths (uncoupled, one-way) teach the map only.
+  double drift_scale = 0.5;
   double reach = -1.0;       ///< R [-]; < 0: chosen by leave-one-run-out among 0, 0.25, 0.5, 1, 2, 4
   double cutoff_hz = 10.0;   ///< zero-phase low-pass of the remainders before tabulation [Hz]
 };
