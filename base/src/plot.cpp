@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -18,7 +19,7 @@ Line& Panel::add_line(std::string label, std::vector<double> x, std::vector<doub
 }
 
 Panel& Figure::add_panel(std::string x_label, std::string y_label, std::string panel_title) {
-  panels.push_back(Panel{std::move(x_label), std::move(y_label), std::move(panel_title), {}, false, {}, {}, LegendPlace::top_right});
+  panels.push_back(Panel{std::move(x_label), std::move(y_label), std::move(panel_title), {}, false, {}, {}, LegendPlace::best});
   return panels.back();
 }
 
@@ -74,6 +75,41 @@ std::pair<double, double> padded(double lo, double hi) {
 }
 
 }  // namespace
+
+LegendPlace legend_corner(const Panel& panel, double x0, double x1, double y0, double y1, double width, double height) {
+  constexpr std::array<LegendPlace, 4> corners{LegendPlace::top_right, LegendPlace::top_left, LegendPlace::bottom_right,
+                                               LegendPlace::bottom_left};
+  std::array<std::size_t, 4> covered{};
+  if (!(x1 > x0) || !(y1 > y0)) return corners[0];
+  auto count = [&](double x, double y) {
+    const double u = (x - x0) / (x1 - x0), v = (y - y0) / (y1 - y0);  // axes fractions, v up
+    const bool right = u >= 1.0 - width, left = u <= width, top = v >= 1.0 - height, bottom = v <= height;
+    if (top && right) ++covered[0];
+    if (top && left) ++covered[1];
+    if (bottom && right) ++covered[2];
+    if (bottom && left) ++covered[3];
+  };
+  for (const Line& l : panel.lines) {
+    bool have = false;
+    double px = 0.0, py = 0.0;
+    for (std::size_t i = 0; i < std::min(l.x.size(), l.y.size()); ++i) {
+      if (!std::isfinite(l.x[i]) || !std::isfinite(l.y[i]) || (panel.log_y && l.y[i] <= 0.0)) {
+        have = false;
+        continue;
+      }
+      const double x = l.x[i], y = panel.log_y ? std::log10(l.y[i]) : l.y[i];
+      count(x, y);
+      if (have) count(0.5 * (x + px), 0.5 * (y + py));
+      px = x;
+      py = y;
+      have = true;
+    }
+  }
+  std::size_t best = 0;
+  for (std::size_t c = 1; c < corners.size(); ++c)
+    if (covered[c] < covered[best]) best = c;
+  return corners[best];
+}
 
 void write_png(const Figure& figure, const std::filesystem::path& path) {
   OVERTAKE_CHECK(!figure.panels.empty(), "a figure needs at least one panel");
@@ -145,8 +181,13 @@ void write_png(const Figure& figure, const std::filesystem::path& path) {
         opts.push_back(l.markers ? (l.joined ? PL_LEGEND_SYMBOL | PL_LEGEND_LINE : PL_LEGEND_SYMBOL) : PL_LEGEND_LINE);
       }
       if (!labels.empty() && p.legend != LegendPlace::none) {
-        const PLINT place = (p.legend == LegendPlace::top_right || p.legend == LegendPlace::top_left ? PL_POSITION_TOP : PL_POSITION_BOTTOM) |
-                            (p.legend == LegendPlace::top_right || p.legend == LegendPlace::bottom_right ? PL_POSITION_RIGHT : PL_POSITION_LEFT) |
+        // The legend's size as a fraction of the axes: about a quarter of the width, a line of
+        // text per entry (measured on the figures' 1100 x 330 panels).
+        const LegendPlace at = p.legend == LegendPlace::best
+                                   ? legend_corner(p, x0, x1, y0, y1, 0.27, 0.05 + 0.09 * static_cast<double>(labels.size()))
+                                   : p.legend;
+        const PLINT place = (at == LegendPlace::top_right || at == LegendPlace::top_left ? PL_POSITION_TOP : PL_POSITION_BOTTOM) |
+                            (at == LegendPlace::top_right || at == LegendPlace::bottom_right ? PL_POSITION_RIGHT : PL_POSITION_LEFT) |
                             PL_POSITION_INSIDE;
         std::vector<const char*> texts;
         for (const auto& s : labels) texts.push_back(s.c_str());

@@ -49,6 +49,27 @@ TEST(Plot, WritesAPngWithSeveralPanels) {
   for (const auto& e : fs::directory_iterator(out.parent_path())) EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos);
 }
 
+// The legend goes where the lines are not: a curve that rises to the right leaves the top left and
+// the bottom right free (top left first), one that falls leaves the top right.
+TEST(Plot, TheLegendTakesTheCornerTheLinesLeaveFree) {
+  std::vector<double> x, up, down;
+  for (int i = 0; i <= 100; ++i) {
+    x.push_back(0.01 * i);
+    up.push_back(x.back() * x.back());
+    down.push_back(1.0 - x.back() * x.back());
+  }
+  Panel p;
+  p.add_line("rising", x, up);
+  EXPECT_EQ(legend_corner(p, 0.0, 1.0, 0.0, 1.0, 0.27, 0.25), LegendPlace::top_left);
+  Panel q;
+  q.add_line("falling", x, down);
+  EXPECT_EQ(legend_corner(q, 0.0, 1.0, 0.0, 1.0, 0.27, 0.25), LegendPlace::top_right);
+  // Nothing in any corner: the first, top right.
+  Panel r;
+  r.add_line("flat", x, std::vector<double>(x.size(), 0.5));
+  EXPECT_EQ(legend_corner(r, 0.0, 1.0, 0.0, 1.0, 0.27, 0.25), LegendPlace::top_right);
+}
+
 TEST(Plot, WritesAColourMap) {
   ColourMap m{"risk", "wind speed [m/s]", "direction [deg]", "clearance [m]", {0, 5, 10}, {-90, 90}, {1, 0.9, 0.7, 1.1, 1.0, 0.8}};
   const fs::path out = scratch("map.png");

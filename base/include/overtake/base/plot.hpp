@@ -26,8 +26,9 @@ struct Line {
 };
 // A line with an empty label gets no legend entry.
 
-/// Where a panel puts its legend (inside the axes); none: no legend (e.g. panels sharing one).
-enum class LegendPlace { top_right, top_left, bottom_right, bottom_left, none };
+/// Where a panel puts its legend (inside the axes); best: the corner that covers the fewest of the
+/// panel's points (legend_corner); none: no legend (e.g. panels sharing one).
+enum class LegendPlace { best, top_right, top_left, bottom_right, bottom_left, none };
 
 struct Panel {
   std::string x_label;
@@ -37,9 +38,15 @@ struct Panel {
   bool log_y = false;
   std::optional<std::pair<double, double>> x_range;
   std::optional<std::pair<double, double>> y_range;
-  LegendPlace legend = LegendPlace::top_right;
+  LegendPlace legend = LegendPlace::best;
   Line& add_line(std::string label, std::vector<double> x, std::vector<double> y, bool dashed = false);
 };
+
+/// The corner for a legend `width` x `height` (fractions of the axes) over the axes
+/// [x0, x1] x [y0, y1] (log10 of y on a log panel) that covers the fewest of the panel's points
+/// (the midpoints of its segments counted too); ties in the order top right, top left, bottom
+/// right, bottom left.
+LegendPlace legend_corner(const Panel& panel, double x0, double x1, double y0, double y1, double width, double height);
 
 /// A filled map of `value[iy * nx + ix]` over a regular grid (risk maps).
 struct ColourMap {
