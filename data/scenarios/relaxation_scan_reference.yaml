@@ -1,5 +1,5 @@
-# The reference scenario (two-way, 10 m/s crosswind, 1.0 m gap, medium grid) at plan-view
-# relaxation rates 3 and 8 /s, beside the 5 /s run of verify_heldout.yaml: how the reference
+# The reference scenario (two-way and uncoupled, 10 m/s crosswind, 1.0 m gap, medium grid) at plan-view
+# relaxation rates 3 and 8 /s, beside the 5 /s runs of verify_heldout.yaml and verify_coupling.yaml: how the reference
 # study's findings (REFERENCES.md: car 1's drag peak near X/L = 0, its side force lowest near -0.6)
 # and the loads move with the rate (docs/cfd.md, "The plan-view relaxation"). Needs the factors of
 # relaxation_scan.yaml first.
@@ -17,3 +17,7 @@ runs:
     set: {cfd.plan_view_relaxation_rate: 3, wind.speed: 10.0}
   - name: reference_relax8
     set: {cfd.plan_view_relaxation_rate: 8, wind.speed: 10.0}
+  - name: reference_relax3_uncoupled
+    set: {cfd.plan_view_relaxation_rate: 3, wind.speed: 10.0, coupling: uncoupled}
+  - name: reference_relax8_uncoupled
+    set: {cfd.plan_view_relaxation_rate: 8, wind.speed: 10.0, coupling: uncoupled}
