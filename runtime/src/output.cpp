@@ -51,6 +51,13 @@ std::string summary_text(const StudySummary& s) {
   out += format_extremum("peak lateral displacement", s.peak_lateral_displacement, 1.0, "m");
   out += format_extremum("min clearance between cars", s.min_clearance, 1.0, "m");
   out += format_extremum("min clearance to lane edges", s.min_edge_clearance, 1.0, "m");
+  if (!std::isnan(s.contact_time)) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "warning: cars %s touch at t = %.3f s; %s\n", s.contact_cars.c_str(), s.contact_time,
+                  s.ended_at_contact ? "the study ended there (time.end_at_contact)"
+                                     : "there is no contact model: from there on the loads are not aerodynamics");
+    out += buf;
+  }
   if (s.envelope.left()) {
     out += "warning: the run left the model's training envelope on " + std::to_string(s.envelope.steps_any_outside) + " of " +
            std::to_string(s.envelope.steps) + " steps (results there are extrapolated):\n";
@@ -111,6 +118,9 @@ RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, co
     put("peak_lateral_displacement", s.peak_lateral_displacement, "m");
     put("min_clearance", s.min_clearance, "m");
     put("min_edge_clearance", s.min_edge_clearance, "m");
+    sum.set_attribute("contact_time", s.contact_time);  // NaN: the cars never touched
+    sum.set_attribute("contact_cars", s.contact_cars);
+    sum.set_attribute("ended_at_contact", static_cast<std::int64_t>(s.ended_at_contact ? 1 : 0));
     }
     f.commit();
   }

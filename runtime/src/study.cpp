@@ -264,6 +264,14 @@ void RomStudy::record(double t1) {
       const double d = clearance(s, moved_[j], extents_[i], extents_[j]);
       pair_min = std::min(pair_min, d);
       if (d < min_clearance_.value) min_clearance_ = {d, t1, i, j};
+      // Contact as the full-order model detects it (its first step; it ends the study there with
+      // time.end_at_contact, as it ends a full-order run).
+      if (std::isnan(contact_time_) && base::footprints_overlap(s, moved_[j])) {
+        contact_time_ = t1;
+        contact_a_ = i;
+        contact_b_ = j;
+        ended_at_contact_ = scenario_.time.end_at_contact;
+      }
     }
   }
   if (series_.empty()) return;
@@ -319,6 +327,9 @@ StudySummary RomStudy::summary() const {
   s.min_clearance = {min_clearance_.value, min_clearance_.time,
                      cars_.size() > 1 ? name(min_clearance_.a) + "-" + name(min_clearance_.b) : std::string()};
   s.min_edge_clearance = {min_edge_.value, min_edge_.time, name(min_edge_.a) + (min_edge_right_ ? " right edge" : " left edge")};
+  s.contact_time = contact_time_;
+  if (!std::isnan(contact_time_)) s.contact_cars = name(contact_a_) + " and " + name(contact_b_);
+  s.ended_at_contact = ended_at_contact_;
   s.envelope.steps = step_;
   s.envelope.steps_any_outside = steps_any_outside_;
   s.envelope.steps_outside = outside_;

@@ -7,6 +7,7 @@
 #include "counting_allocator.hpp"
 
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -138,6 +139,38 @@ TEST(Runtime, CouplingModes) {
     if (std::string(mode) == "uncoupled") EXPECT_EQ(s.peak_lateral_displacement.value, 0.0);
     else EXPECT_GT(s.peak_lateral_displacement.value, 0.0) << mode;
   }
+}
+
+// Cars on paths that overlap (car 2 1.5 m left of car 1, which is 1.85 m wide, from X/L = -1.6) touch once
+// alongside: the study says when; with time.end_at_contact it ends at that step, as the full-order
+// run does (base::footprints_overlap for both).
+TEST(Runtime, ContactIsReportedAndEndsTheStudyWhenAsked) {
+  std::string yaml = scenario_yaml(10.0, "uncoupled", 2, 1.0);
+  const std::string path = "x_over_L: -6.0, gap: 1.0, side: left";
+  ASSERT_NE(yaml.find(path), std::string::npos);
+  yaml.replace(yaml.find(path), path.size(), "x_over_L: -1.6, y: 1.5");
+  RomStudy on(base::parse_scenario(yaml, "test.yaml", work_dir()), model());
+  on.run();
+  const StudySummary s = on.summary();
+  ASSERT_FALSE(std::isnan(s.contact_time)) << "the cars never touched";
+  EXPECT_EQ(s.contact_cars, "car1 and car2");
+  EXPECT_FALSE(s.ended_at_contact);
+  EXPECT_EQ(on.steps_done(), on.total_steps());
+  EXPECT_LT(s.min_clearance.value, 0.0);
+  EXPECT_NE(summary_text(s).find("touch at t = "), std::string::npos) << summary_text(s);
+
+  const std::string time = "duration: 1";
+  ASSERT_NE(yaml.find(time), std::string::npos);
+  yaml.insert(yaml.find(time) + time.size(), ", end_at_contact: true");
+  RomStudy ending(base::parse_scenario(yaml, "test.yaml", work_dir()), model());
+  ending.run();
+  const StudySummary e = ending.summary();
+  EXPECT_TRUE(e.ended_at_contact);
+  EXPECT_TRUE(ending.finished());
+  EXPECT_EQ(e.contact_time, s.contact_time);
+  EXPECT_EQ(ending.steps_done(), std::lround(s.contact_time / kStep));  // the step of contact is the last
+  EXPECT_LT(ending.steps_done(), on.steps_done());
+  EXPECT_NE(summary_text(e).find("the study ended there"), std::string::npos) << summary_text(e);
 }
 
 TEST(Runtime, SweepRowsEqualRunsOneByOne) {

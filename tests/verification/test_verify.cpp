@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <numbers>
+#include <optional>
 
 #include "overtake/base/error.hpp"
 #include "overtake/base/scenario_io.hpp"
@@ -140,6 +141,55 @@ TEST(Verify, PeakPositionIsTheMiddleOfThePeakNotAnArgMaxOnAPlateau) {
   EXPECT_LT(std::fabs(flat.peak_position), 0.1);
   // That plateau reaches the window's edge: not a peak of the window, so not held to the threshold.
   EXPECT_TRUE(flat.fom_peak_at_edge);
+}
+
+// A scenario with time.end_at_contact ends in each model at its own step of contact: the two are
+// scored over the steps both ran, and the note says which ended where. Without it, or against an
+// ensemble, unequal lengths are refused.
+TEST(Verify, RunsEndedAtContactAreComparedOverTheStepsBothRan) {
+  auto history = [](std::size_t steps) {
+    verify::History h;
+    h.cars.resize(2);
+    for (verify::CarHistory& c : h.cars)
+      for (std::size_t k = 0; k < steps; ++k) {
+        const double t = 0.001 * static_cast<double>(k + 1);
+        for (std::vector<double>* v : {&c.drag, &c.side, &c.yaw_moment, &c.yaw, &c.lateral}) v->push_back(t);
+        c.t.push_back(t);
+        c.xl.push_back(-6.0 + 2.0 * t);
+      }
+    h.gap.assign(steps, 1.0);
+    return h;
+  };
+  verify::History fom = history(2500), rom = history(4000);
+  std::optional<verify::History> baseline = history(2500);
+  const std::string note = verify::match_lengths(fom, rom, baseline, true, 1, "fom.h5");
+  EXPECT_NE(note.find("the full-order run ended when the cars touched"), std::string::npos) << note;
+  EXPECT_NE(note.find("t = 2.500 s, X/L = -1.00"), std::string::npos) << note;
+  for (const verify::History* h : {&fom, &rom, &*baseline}) {
+    EXPECT_EQ(h->gap.size(), 2500u);
+    for (const verify::CarHistory& c : h->cars)
+      for (const std::vector<double>* v : {&c.t, &c.xl, &c.drag, &c.side, &c.yaw_moment, &c.yaw, &c.lateral}) EXPECT_EQ(v->size(), 2500u);
+  }
+  EXPECT_EQ(rom.cars[1].t.back(), fom.cars[1].t.back());
+  // The ROM's cars touching first: the full-order run is cut.
+  verify::History long_fom = history(3000), short_rom = history(2000);
+  std::optional<verify::History> none;
+  EXPECT_NE(verify::match_lengths(long_fom, short_rom, none, true, 1, "fom.h5").find("the ROM study ended"), std::string::npos);
+  EXPECT_EQ(long_fom.cars[0].t.size(), 2000u);
+  // Equal lengths: nothing to say.
+  verify::History a = history(10), b = history(10);
+  EXPECT_EQ(verify::match_lengths(a, b, none, true, 1, "fom.h5"), "");
+  // Without time.end_at_contact, or against an ensemble: refused, naming the file.
+  for (const auto& [contact, runs] : {std::pair<bool, std::size_t>{false, 1}, std::pair<bool, std::size_t>{true, 3}}) {
+    verify::History f = history(2500), r = history(4000);
+    try {
+      (void)verify::match_lengths(f, r, none, contact, runs, "fom.h5");
+      FAIL() << "unequal lengths accepted";
+    } catch (const base::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("fom.h5"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("2500 steps, the ROM run 4000"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Ensemble, TheMeanOfReplicasIsScoredAndEachRunAgainstTheOthers) {

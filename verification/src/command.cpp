@@ -142,6 +142,7 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
   md += std::string("**") + (r.passed() ? "PASS" : "FAIL") + "**";
   md += r.inside_envelope ? " - inside the model's training envelope.\n\n" : " - **outside the model's training envelope**.\n\n";
   for (const std::string& n : r.envelope_notes) md += "- envelope: " + n + "\n";
+  for (const std::string& n : r.notes) md += "- note: " + n + "\n";
   if (r.ensemble_size > 1)
     md += "The full order is the mean of an ensemble of " + std::to_string(r.ensemble_size) +
           " runs of the scenario (its replicas, section \"The full-order ensemble\"): every score below is against that mean.\n\n";
@@ -239,7 +240,9 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
     js += ", \"peak_yaw_error\": " + fmt("%.6g", c.peak_yaw_error) + ", \"peak_lateral_error\": " + fmt("%.6g", c.peak_lateral_error) + "}" +
           (i + 1 < r.cars.size() ? ",\n" : "\n");
   }
-  js += "  ],\n  \"failures\": [";
+  js += "  ],\n  \"notes\": [";
+  for (std::size_t i = 0; i < r.notes.size(); ++i) js += (i ? ", \"" : "\"") + r.notes[i] + "\"";
+  js += "],\n  \"failures\": [";
   for (std::size_t i = 0; i < r.failures.size(); ++i) js += (i ? ", \"" : "\"") + r.failures[i] + "\"";
   js += "]\n}\n";
   base::write_text_file(dir / "verify_report.json", js);
@@ -293,8 +296,8 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
     fom_paths = {s.dataset};
   }
   const FullOrder fo = read_full_order(fom_paths, sc);
-  const History& fh = fo.mean;
-  const std::optional<History>& qs = fo.mean_baseline;
+  History fh = fo.mean;
+  std::optional<History> qs = fo.mean_baseline;
 
   const auto t0 = std::chrono::steady_clock::now();
   // Envelope: inputs within 2 % of a trained range count as inside (training leaves out each
@@ -305,14 +308,14 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
   study.run();
   History rh = rom_history(study);
   rh.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (rh.cars.front().t.size() != fh.cars.front().t.size())
-    throw base::InputError(fom_paths.front().string(), "/time", "the full-order run has " + std::to_string(fh.cars.front().t.size()) +
-                                                           " steps, the ROM run " + std::to_string(rh.cars.front().t.size()));
+  const runtime::StudySummary summary = study.summary();
+  std::string cut_note = match_lengths(fh, rh, qs, sc.time.end_at_contact, fo.members.size(), fom_paths.front().string());
+  if (!cut_note.empty() && !std::isnan(summary.contact_time)) cut_note += "; the ROM's cars touch at t = " + fmt("%.3f s", summary.contact_time);
   Outcome oc;
   oc.result = score(fh, rh, qs, sc.time.step, sc.overtaking.cars.front().body.length, o);
   oc.result.scenario = sc.name;
   if (fo.members.size() > 1) score_ensemble(fo.members, rh, sc.time.step, sc.overtaking.cars.front().body.length, o, oc.result);
-  const runtime::StudySummary summary = study.summary();
+  if (!cut_note.empty()) oc.result.notes.push_back(cut_note);
   oc.result.inside_envelope = !summary.envelope.left();
   oc.result.envelope_notes = summary.envelope.describe();
   std::optional<History> qh;

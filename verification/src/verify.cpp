@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "overtake/base/calibration.hpp"
@@ -115,6 +116,33 @@ void score_replica(const History& fom, const History& replica, double dt, double
     score_loads(fom.cars[i], replica.cars[i], fom.closing_speed, dt, L, o, c.replica_drag, c.replica_side, c.replica_yaw_moment);
   }
   r.replica_available = true;
+}
+
+void keep_first_steps(History& h, std::size_t steps) {
+  auto cut = [steps](std::vector<double>& v) {
+    if (v.size() > steps) v.resize(steps);
+  };
+  for (CarHistory& c : h.cars)
+    for (std::vector<double>* v : {&c.t, &c.xl, &c.drag, &c.side, &c.yaw_moment, &c.yaw, &c.lateral}) cut(*v);
+  cut(h.gap);
+}
+
+std::string match_lengths(History& fom, History& rom, std::optional<History>& baseline, bool end_at_contact, std::size_t fom_runs,
+                          const std::string& fom_file) {
+  const std::size_t n_fom = fom.cars.front().t.size(), n_rom = rom.cars.front().t.size();
+  if (n_fom == n_rom) return "";
+  if (!end_at_contact || fom_runs != 1)
+    throw base::InputError(fom_file, "/time", "the full-order run has " + std::to_string(n_fom) + " steps, the ROM run " + std::to_string(n_rom) +
+                                                  (end_at_contact ? " (an ensemble is not cut at contact)" : ""));
+  const std::size_t n = std::min(n_fom, n_rom);
+  const CarHistory& last = (n_fom < n_rom ? fom : rom).cars.front();
+  char buf[160];
+  std::snprintf(buf, sizeof buf, " ended when the cars touched (time.end_at_contact) at t = %.3f s, X/L = %.2f: scored over the %zu steps both ran",
+                last.t.back(), last.xl.back(), n);
+  keep_first_steps(fom, n);
+  keep_first_steps(rom, n);
+  if (baseline) keep_first_steps(*baseline, n);
+  return std::string(n_fom < n_rom ? "the full-order run" : "the ROM study") + buf + " (the window is cut there)";
 }
 
 History ensemble_mean(const std::vector<History>& members) {

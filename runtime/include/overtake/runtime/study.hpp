@@ -19,6 +19,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -86,6 +87,12 @@ struct StudySummary {
   /// their ground-frame bounding boxes otherwise. +inf with one car.
   Extremum min_clearance;
   Extremum min_edge_clearance;         ///< min distance of a footprint corner inside a road edge [m]
+  /// The first step at which two cars' footprints overlap (base::footprints_overlap, the full-order
+  /// model's test): its time [s] (NaN: none) and the cars ("car1 and car2"). The model has no
+  /// contact either: past it the loads are not aerodynamics.
+  double contact_time = std::numeric_limits<double>::quiet_NaN();
+  std::string contact_cars;
+  bool ended_at_contact = false;  ///< time.end_at_contact ended the study at contact_time
   EnvelopeReport envelope;
 };
 
@@ -103,7 +110,8 @@ class RomStudy {
   void step();
   /// All remaining steps.
   void run();
-  bool finished() const { return step_ >= total_steps_; }
+  /// After the last step, or at the step the cars touched when the scenario has time.end_at_contact.
+  bool finished() const { return ended_at_contact_ || step_ >= total_steps_; }
   long steps_done() const { return step_; }
   long total_steps() const { return total_steps_; }
   double time_step() const { return dt_; }
@@ -156,6 +164,9 @@ class RomStudy {
   };
   Running peak_yaw_, peak_rate_, peak_lateral_, min_clearance_, min_edge_;
   bool min_edge_right_ = true;
+  double contact_time_ = std::numeric_limits<double>::quiet_NaN();
+  std::size_t contact_a_ = 0, contact_b_ = 0;
+  bool ended_at_contact_ = false;
 };
 
 }  // namespace overtake::runtime

@@ -105,6 +105,9 @@ struct VerifyResult {
   double min_gap_fom = 0.0, min_gap_rom = 0.0;  ///< [m]
   bool inside_envelope = true;
   std::vector<std::string> envelope_notes;
+  /// Where the comparison was cut short (a scenario with time.end_at_contact whose cars touched:
+  /// each model ends at its own step of contact, and the two are compared over the steps both ran).
+  std::vector<std::string> notes;
   double wall_ratio = 0.0;                      ///< full-order wall time / ROM wall time
   double fom_wall_seconds = 0.0, rom_wall_seconds = 0.0;
   bool baseline_available = false;
@@ -136,6 +139,16 @@ std::string scenario_difference(const base::SnapshotReader& dataset, const base:
 /// car's replica_* scores and replica_available. Informational (no threshold): an RMS error of the
 /// ROM near the replica's is as close as the full-order model reproduces itself.
 void score_replica(const History& fom, const History& replica, double dt, double L, const VerifyOptions& options, VerifyResult& result);
+
+/// The first `steps` rows of every history of `h` (loads, motion, X/L, gap); longer ones only.
+void keep_first_steps(History& h, std::size_t steps);
+/// The full-order and ROM histories of one scenario brought to one length. Equal: nothing to do
+/// (returns ""). Unequal with time.end_at_contact and a single full-order run: each model ended
+/// the scenario at its own step of contact, so all three (the baseline too) are cut to the steps
+/// both ran, and the returned note says which ended and where. Otherwise InputError naming
+/// `fom_file`.
+std::string match_lengths(History& fom, History& rom, std::optional<History>& baseline, bool end_at_contact, std::size_t fom_runs,
+                          const std::string& fom_file);
 
 /// The step-by-step mean of an ensemble of full-order histories of one scenario (its replicas,
 /// `replica: k`): loads, motion, X/L and gap; wall_seconds the members' mean. Where the 2D wake is
