@@ -68,6 +68,26 @@ grids:
       - {yaw_deg: 20.0000, drag: 0.581245, side: 0.284015, yaw_moment: 0.117800}
       - {yaw_deg: 25.0001, drag: 0.582097, side: 0.454126, yaw_moment: 0.163839}
       - {yaw_deg: 30.0000, drag: 0.557197, side: 0.576879, yaw_moment: 0.192611}
+  medium+relaxation3:
+    drag_height: 0.238351
+    side_height: 0.155021
+    yaw_moment_height: 0.155021
+    yaw_moment_lever: 0.306515
+    drag_rms: 0.0688
+    side_rms: 0.0011
+    yaw_moment_rms: 0.0168
+    curve:
+      - {yaw_deg: -30.0000, drag: 0.296549, side: -0.724174, yaw_moment: -0.170138}
+      - {yaw_deg: -20.0000, drag: 0.290053, side: -0.599241, yaw_moment: -0.153282}
+      - {yaw_deg: -9.9999, drag: 0.302798, side: -0.349622, yaw_moment: -0.103759}
+      - {yaw_deg: -5.0001, drag: 0.320606, side: -0.175386, yaw_moment: -0.055004}
+      - {yaw_deg: 0.0000, drag: 0.326963, side: 0.000348, yaw_moment: 0.000075}
+      - {yaw_deg: 5.0001, drag: 0.320611, side: 0.175604, yaw_moment: 0.054986}
+      - {yaw_deg: 9.9999, drag: 0.302798, side: 0.349875, yaw_moment: 0.103735}
+      - {yaw_deg: 15.0000, drag: 0.286155, side: 0.504195, yaw_moment: 0.137380}
+      - {yaw_deg: 20.0000, drag: 0.290039, side: 0.599623, yaw_moment: 0.153235}
+      - {yaw_deg: 25.0001, drag: 0.297380, side: 0.666702, yaw_moment: 0.163662}
+      - {yaw_deg: 30.0000, drag: 0.296515, side: 0.724684, yaw_moment: 0.170042}
   medium+relaxation5:
     drag_height: 0.169510
     side_height: 0.144966
@@ -88,3 +108,23 @@ grids:
       - {yaw_deg: 20.0000, drag: 0.260850, side: 0.663592, yaw_moment: 0.183609}
       - {yaw_deg: 25.0001, drag: 0.241026, side: 0.781043, yaw_moment: 0.203072}
       - {yaw_deg: 30.0000, drag: 0.230484, side: 0.860604, yaw_moment: 0.210372}
+  medium+relaxation8:
+    drag_height: 0.119389
+    side_height: 0.127041
+    yaw_moment_height: 0.127041
+    yaw_moment_lever: 0.392018
+    drag_rms: 0.0568
+    side_rms: 0.0035
+    yaw_moment_rms: 0.0044
+    curve:
+      - {yaw_deg: -30.0000, drag: 0.218766, side: -0.905056, yaw_moment: -0.247814}
+      - {yaw_deg: -20.0000, drag: 0.268890, side: -0.661707, yaw_moment: -0.193786}
+      - {yaw_deg: -9.9999, drag: 0.307812, side: -0.348900, yaw_moment: -0.104713}
+      - {yaw_deg: -5.0001, drag: 0.318856, side: -0.176415, yaw_moment: -0.053196}
+      - {yaw_deg: 0.0000, drag: 0.322223, side: 0.000434, yaw_moment: 0.000017}
+      - {yaw_deg: 5.0001, drag: 0.318867, side: 0.176906, yaw_moment: 0.053113}
+      - {yaw_deg: 9.9999, drag: 0.307829, side: 0.349414, yaw_moment: 0.104624}
+      - {yaw_deg: 15.0000, drag: 0.290835, side: 0.512283, yaw_moment: 0.152285}
+      - {yaw_deg: 20.0000, drag: 0.268905, side: 0.662217, yaw_moment: 0.193691}
+      - {yaw_deg: 25.0001, drag: 0.244196, side: 0.795697, yaw_moment: 0.226629}
+      - {yaw_deg: 30.0000, drag: 0.218774, side: 0.905558, yaw_moment: 0.247716}
