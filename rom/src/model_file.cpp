@@ -58,8 +58,8 @@ void write_library(h5::Group& car, const RemainderLibrary& l) {
   g.set_attribute("nugget", l.nugget);
   g.set_attribute("reach", l.reach);
   g.set_attribute("cutoff_hz", l.cutoff_hz);
-  g.set_attribute("form", std::string(l.drift_scale > 0.0 ? "rom/include/overtake/rom/remainder_library.hpp: inverse-distance blend over the runs' start (gap, apparent yaw) and the gap's drift since the start, at X/L"
-                                                          : "rom/include/overtake/rom/remainder_library.hpp: inverse-distance blend over the runs' start (gap, apparent yaw) at X/L"));
+  const std::string form = "rom/include/overtake/rom/remainder_library.hpp: inverse-distance blend over the runs' start (gap, apparent yaw)";
+  g.set_attribute("form", form + (l.drift_scale > 0.0 ? " and the gap's drift since the start, at X/L" : " at X/L"));
   if (l.drift_scale > 0.0) {
     g.set_attribute("drift_scale", l.drift_scale);
     g.write("drift", l.drift, "m");

@@ -734,12 +734,17 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
   if (o.remainder == RemainderModel::none)
     md << "None (`--remainder none`): the quasi-steady map alone gives the coefficients; the cars' own motion enters "
           "through the apparent yaw angle it reads.\n";
-  if (o.remainder == RemainderModel::library)
+  if (o.remainder == RemainderModel::library) {
+    const std::string key = o.library.drift_scale > 0.0
+                                ? "keyed on the start and the gap's drift since (scale " + fixed(o.library.drift_scale, 2) +
+                                      " m); forced-motion runs teach the map only"
+                                : std::string("keyed on the start; forced, uncoupled and one-way runs teach the map only");
     for (const rom::CarModel& m : final_model.model.cars)
       md << "- " << m.name << ": remainder library of " << m.library.runs.size() << " runs over X/L " << fixed(m.library.x0, 2)
          << " to " << fixed(m.library.x0 + static_cast<double>(m.library.points - 1) * m.library.dx, 2) << " (" << m.library.points
-         << " points), low-passed at " << fixed(m.library.cutoff_hz, 1) << (o.library.drift_scale > 0.0 ? " Hz, keyed on the start and the gap's drift since (scale " + fixed(o.library.drift_scale, 2) + " m); forced-motion runs teach the map only; reach R = " : std::string(" Hz, keyed on the start; forced, uncoupled and one-way runs teach the map only; reach R = "))
-         << fixed(m.library.reach, 2) << "\n";
+         << " points), low-passed at " << fixed(m.library.cutoff_hz, 1) << " Hz, " << key << "; reach R = " << fixed(m.library.reach, 2)
+         << "\n";
+  }
   if (o.remainder == RemainderModel::library) {
     md << "\nLeave-one-run-out choice of the reach (mean RMS error / range of C_D, C_S, C_Mz over -2 <= X/L <= 2 after a 3 Hz "
           "low-pass, each run predicted from the others; R = 0: the training scenarios only, the map alone elsewhere):\n\n| car |";
