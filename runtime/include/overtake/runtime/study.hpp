@@ -16,10 +16,10 @@
 #include <array>
 #include <cstddef>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
-#include <limits>
 #include <string>
 #include <vector>
 
