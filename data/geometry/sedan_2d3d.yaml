@@ -48,6 +48,26 @@ grids:
       - {yaw_deg: 20.0000, drag: 0.521090, side: 0.346786, yaw_moment: 0.118273}
       - {yaw_deg: 25.0001, drag: 0.473047, side: 0.619976, yaw_moment: 0.181420}
       - {yaw_deg: 30.0000, drag: 0.512484, side: 0.475735, yaw_moment: 0.155874}
+  default+relaxation5:
+    drag_height: 0.210326
+    side_height: 0.142783
+    yaw_moment_height: 0.142783
+    yaw_moment_lever: 0.307261
+    drag_rms: 0.0684
+    side_rms: 0.0025
+    yaw_moment_rms: 0.0080
+    curve:
+      - {yaw_deg: -30.0000, drag: 0.228886, side: -0.862927, yaw_moment: -0.197766}
+      - {yaw_deg: -20.0000, drag: 0.250366, side: -0.670227, yaw_moment: -0.178729}
+      - {yaw_deg: -9.9999, drag: 0.303000, side: -0.349372, yaw_moment: -0.104401}
+      - {yaw_deg: -5.0001, drag: 0.320461, side: -0.176240, yaw_moment: -0.053687}
+      - {yaw_deg: 0.0000, drag: 0.326926, side: 0.000212, yaw_moment: 0.000065}
+      - {yaw_deg: 5.0001, drag: 0.320461, side: 0.176240, yaw_moment: 0.053687}
+      - {yaw_deg: 9.9999, drag: 0.303000, side: 0.349372, yaw_moment: 0.104400}
+      - {yaw_deg: 15.0000, drag: 0.278571, side: 0.516476, yaw_moment: 0.147885}
+      - {yaw_deg: 20.0000, drag: 0.250366, side: 0.670228, yaw_moment: 0.178728}
+      - {yaw_deg: 25.0001, drag: 0.231147, side: 0.790014, yaw_moment: 0.193978}
+      - {yaw_deg: 30.0000, drag: 0.228890, side: 0.862925, yaw_moment: 0.197763}
   medium:
     drag_height: 0.346158
     side_height: 0.176699
