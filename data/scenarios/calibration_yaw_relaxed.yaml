@@ -1,8 +1,8 @@
 # The sedan alone over yaw on the medium grid with the plan-view relaxation of the training
 # campaign (cfd.plan_view_relaxation_rate: 5, docs/cfd.md "The plan-view relaxation"): the same
 # eleven angles as calibration_yaw.yaml (W = 20 tan(psi), psi from -30 to 30 deg), whose factors
-# and car-alone curve sit in the calibration file under "medium+relaxation5" (and, once its runs
-# are complete, "default+relaxation5": about 12 minutes per angle on an idle core):
+# and car-alone curve sit in the calibration file under "medium+relaxation5" (2 min per angle on
+# a free core) and "default+relaxation5" (7 min per angle; session 15):
 #   overtake campaign data/scenarios/calibration_yaw_relaxed.yaml --out DIR --parallel 2
 #   overtake calibrate DIR/manifest.txt --reference data/aero/sedan_3d_yaw.yaml \
 #       --out data/geometry/sedan_2d3d.yaml --update          # keeps the other grids' factors
