@@ -265,8 +265,9 @@ void RomStudy::record(double t1) {
       pair_min = std::min(pair_min, d);
       if (d < min_clearance_.value) min_clearance_ = {d, t1, i, j};
       // Contact as the full-order model detects it (its first step; it ends the study there with
-      // time.end_at_contact, as it ends a full-order run).
-      if (std::isnan(contact_time_) && base::footprints_overlap(s, moved_[j])) {
+      // time.end_at_contact, as it ends a full-order run). A positive clearance means the bounding
+      // boxes are apart, so the footprints are too: the separating-axis test only runs when not.
+      if (std::isnan(contact_time_) && d <= 0.0 && base::footprints_overlap(s, moved_[j])) {
         contact_time_ = t1;
         contact_a_ = i;
         contact_b_ = j;

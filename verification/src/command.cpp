@@ -295,9 +295,9 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
     if (s.diverged || s.interrupted) throw base::FileError(s.dataset.string(), "the full-order rerun stopped: " + s.message);
     fom_paths = {s.dataset};
   }
-  const FullOrder fo = read_full_order(fom_paths, sc);
-  History fh = fo.mean;
-  std::optional<History> qs = fo.mean_baseline;
+  FullOrder fo = read_full_order(fom_paths, sc);
+  History& fh = fo.mean;  // cut in place when the runs ended at contact (match_lengths)
+  std::optional<History>& qs = fo.mean_baseline;
 
   const auto t0 = std::chrono::steady_clock::now();
   // Envelope: inputs within 2 % of a trained range count as inside (training leaves out each
@@ -310,7 +310,9 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
   rh.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const runtime::StudySummary summary = study.summary();
   std::string cut_note = match_lengths(fh, rh, qs, sc.time.end_at_contact, fo.members.size(), fom_paths.front().string());
-  if (!cut_note.empty() && !std::isnan(summary.contact_time)) cut_note += "; the ROM's cars touch at t = " + fmt("%.3f s", summary.contact_time);
+  // The ROM's own contact, when it came after the cut (when it made the cut, the note has it).
+  if (!cut_note.empty() && summary.contact_time > rh.cars.front().t.back() + 0.5 * sc.time.step)
+    cut_note += "; the ROM's cars touch at t = " + fmt("%.3f s", summary.contact_time);
   Outcome oc;
   oc.result = score(fh, rh, qs, sc.time.step, sc.overtaking.cars.front().body.length, o);
   oc.result.scenario = sc.name;
