@@ -55,24 +55,27 @@ include(OvertakeVersion)
 #   base      <- every module: scenario schema and parser, HDF5 layer, conventions, relative state
 #   vehicle   -> base                      (fullorder/vehicle)
 #   cfd       -> base                      (fullorder/cfd)
-#   coupled   -> base, vehicle, cfd        (fullorder/coupled)
+#   exchange  -> base, vehicle             (the one car-exchange loop, any aerodynamic model)
+#   coupled   -> base, vehicle, cfd, exchange   (fullorder/coupled)
 #   rom       -> base
 #   training  -> base, rom
-#   runtime   -> base, rom, vehicle        (never the CFD)
+#   runtime   -> base, rom, vehicle, exchange   (never the CFD)
 #   verify    -> base, runtime, coupled
 #   overtake (executable) -> all
 overtake_allow(base)
 overtake_allow(vehicle  base)
 overtake_allow(cfd      base)
-overtake_allow(coupled  base vehicle cfd)
+overtake_allow(exchange base vehicle)
+overtake_allow(coupled  base vehicle cfd exchange)
 overtake_allow(rom      base)
 overtake_allow(training base rom)
-overtake_allow(runtime  base rom vehicle)
+overtake_allow(runtime  base rom vehicle exchange)
 overtake_allow(verify   base runtime coupled)
 
 add_subdirectory(base)
 add_subdirectory(fullorder/vehicle)
 add_subdirectory(fullorder/cfd)
+add_subdirectory(exchange)
 add_subdirectory(fullorder/coupled)
 add_subdirectory(rom)
 add_subdirectory(training)

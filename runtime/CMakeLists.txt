@@ -5,4 +5,4 @@ overtake_module(runtime
     src/output.cpp
     src/study.cpp
     src/sweep.cpp
-  DEPENDS base rom vehicle)
+  DEPENDS base rom vehicle exchange)

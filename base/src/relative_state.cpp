@@ -1,6 +1,7 @@
 #include "overtake/base/relative_state.hpp"
 
 #include "overtake/base/elementary.hpp"
+#include "overtake/base/error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -137,6 +138,37 @@ CarFeatures car_features(std::span<const CarPlanarState> cars, std::size_t self,
     f.partner_lateral_velocity = other.vy;
     f.speed_difference = other.vx - me.vx;
   }
+  return f;
+}
+
+FeatureRow to_feature_row(const CarFeatures& f) {
+  return {f.x_over_L,
+          f.lateral_gap,
+          f.own_yaw,
+          f.partner_yaw,
+          f.own_lateral_velocity,
+          f.partner_lateral_velocity,
+          f.apparent_speed,
+          f.apparent_yaw,
+          f.speed_difference,
+          f.dynamic_pressure,
+          f.has_partner ? 1.0 : 0.0};
+}
+
+CarFeatures from_feature_row(std::span<const double> row) {
+  OVERTAKE_CHECK(row.size() >= kFeatureCount, "a feature row has 11 columns");
+  CarFeatures f;
+  f.x_over_L = row[kXOverL];
+  f.lateral_gap = row[kLateralGap];
+  f.own_yaw = row[kOwnYaw];
+  f.partner_yaw = row[kPartnerYaw];
+  f.own_lateral_velocity = row[kOwnLateralVelocity];
+  f.partner_lateral_velocity = row[kPartnerLateralVelocity];
+  f.apparent_speed = row[kApparentSpeed];
+  f.apparent_yaw = row[kApparentYaw];
+  f.speed_difference = row[kSpeedDifference];
+  f.dynamic_pressure = row[kDynamicPressure];
+  f.has_partner = row[kHasPartner] > 0.5;
   return f;
 }
 

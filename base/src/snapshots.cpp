@@ -113,37 +113,6 @@ std::vector<double> as_doubles(const std::vector<std::int64_t>& v) { return {v.b
 
 }  // namespace
 
-FeatureRow to_feature_row(const CarFeatures& f) {
-  return {f.x_over_L,
-          f.lateral_gap,
-          f.own_yaw,
-          f.partner_yaw,
-          f.own_lateral_velocity,
-          f.partner_lateral_velocity,
-          f.apparent_speed,
-          f.apparent_yaw,
-          f.speed_difference,
-          f.dynamic_pressure,
-          f.has_partner ? 1.0 : 0.0};
-}
-
-CarFeatures from_feature_row(std::span<const double> row) {
-  OVERTAKE_CHECK(row.size() >= kFeatureCount, "a feature row has 11 columns");
-  CarFeatures f;
-  f.x_over_L = row[kXOverL];
-  f.lateral_gap = row[kLateralGap];
-  f.own_yaw = row[kOwnYaw];
-  f.partner_yaw = row[kPartnerYaw];
-  f.own_lateral_velocity = row[kOwnLateralVelocity];
-  f.partner_lateral_velocity = row[kPartnerLateralVelocity];
-  f.apparent_speed = row[kApparentSpeed];
-  f.apparent_yaw = row[kApparentYaw];
-  f.speed_difference = row[kSpeedDifference];
-  f.dynamic_pressure = row[kDynamicPressure];
-  f.has_partner = row[kHasPartner] > 0.5;
-  return f;
-}
-
 std::size_t SnapshotBox::cells() const {
   std::size_t n = 1;
   for (auto s : shape) n *= static_cast<std::size_t>(s);

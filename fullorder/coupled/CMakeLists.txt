@@ -7,4 +7,5 @@ overtake_module(coupled
     src/checkpoint.cpp
     src/command.cpp
     src/coupled_run.cpp
-  DEPENDS base vehicle cfd)
+    src/plan_view_flow.cpp
+  DEPENDS base vehicle cfd exchange)

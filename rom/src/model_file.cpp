@@ -6,6 +6,7 @@
 
 #include "overtake/base/error.hpp"
 #include "overtake/base/hdf5.hpp"
+#include "overtake/base/snapshots.hpp"
 
 namespace overtake::rom {
 

@@ -268,6 +268,31 @@ TEST(VehicleDynamics, LongitudinalForceAtHubHeightPitchesTheNose) {
   EXPECT_GT(std::abs(change[0] + change[1]), 1e-3 * std::abs(change[0]));
 }
 
+// pose() is what the exchange reads every step; it must give outputs()'s numbers without the
+// model evaluation, to the last bit (the full-order record and the runtime both read it).
+TEST(VehicleDynamics, PoseIsTheOutputsPositionAttitudeAndRates) {
+  VehicleOptions o = at_speed(25.0);
+  o.driver.steering_wheel_angle_rad = 0.3;
+  Vehicle car(sedan(), o);
+  for (const double duration : {0.0, 0.4, 1.1}) {
+    if (duration > 0.0) run(car, duration, [](double t) { return step(1, 2500.0, 0.05, t); });
+    const VehicleOutputs out = car.outputs();
+    const base::CarPose p = car.pose();
+    EXPECT_TRUE(car.state_finite());
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(p.position[k], out.position[k]) << "position " << k << " at " << car.time();
+      EXPECT_EQ(p.velocity[k], out.velocity[k]) << "velocity " << k << " at " << car.time();
+    }
+    EXPECT_EQ(p.roll, out.roll);
+    EXPECT_EQ(p.pitch, out.pitch);
+    EXPECT_EQ(p.yaw, out.yaw);
+    EXPECT_EQ(p.roll_rate, out.roll_rate);
+    EXPECT_EQ(p.pitch_rate, out.pitch_rate);
+    EXPECT_EQ(p.yaw_rate, out.yaw_rate);
+  }
+  EXPECT_GT(std::fabs(car.pose().yaw), 0.01);  // the car turned: the rotation was exercised
+}
+
 TEST(VehicleDynamics, CheckpointRestartReproducesTheContinuousRun) {
   auto load = [](double t) { return step(1, 1500.0, 0.1, t); };
   Vehicle a(sedan(), at_speed(25.0));

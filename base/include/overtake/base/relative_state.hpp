@@ -24,6 +24,39 @@ struct CarPlanarState {
   BodyDimensions body;
 };
 
+/// The full pose and rates of a car body, ground frame (ISO 8855): what the vehicle model gives
+/// and what a 3D aerodynamic model places. The planar state is its projection (planar_of).
+struct CarPose {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< reference point, ground frame [m]
+  double roll = 0.0;                                   ///< Euler angles Z-Y-X: roll, left side up [rad]
+  double pitch = 0.0;                                  ///< nose down [rad]
+  double yaw = 0.0;                                    ///< nose left [rad]
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< of the reference point, ground frame [m/s]
+  double roll_rate = 0.0;                              ///< body rates p, q, r [rad/s]
+  double pitch_rate = 0.0;
+  double yaw_rate = 0.0;
+};
+
+/// Sets the pose fields of `planar` (x, y, yaw, vx, vy, yaw rate) from `pose`; its body is left alone.
+inline void planar_of(const CarPose& pose, CarPlanarState& planar) {
+  planar.x = pose.position.x();
+  planar.y = pose.position.y();
+  planar.yaw = pose.yaw;
+  planar.vx = pose.velocity.x();
+  planar.vy = pose.velocity.y();
+  planar.yaw_rate = pose.yaw_rate;
+}
+
+/// The pose of a car on its planar path: reference point at `height` above the road, level.
+inline CarPose pose_of(const CarPlanarState& planar, double height) {
+  CarPose p;
+  p.position = Eigen::Vector3d(planar.x, planar.y, height);
+  p.yaw = planar.yaw;
+  p.velocity = Eigen::Vector3d(planar.vx, planar.vy, 0.0);
+  p.yaw_rate = planar.yaw_rate;
+  return p;
+}
+
 /// The state at the start of a scenario: straight ahead at the car's speed.
 CarPlanarState initial_planar_state(const CarOptions& car);
 
@@ -90,5 +123,33 @@ struct CarFeatures {
 /// length that X/L is measured in (cars[0]'s body length).
 CarFeatures car_features(std::span<const CarPlanarState> cars, std::size_t self, const Eigen::Vector2d& wind_at_self,
                          double density, double L);
+
+/// The features as a row: the columns of a dataset's `/cars/<name>/features` and of the ROM's
+/// inputs, in this order.
+inline constexpr std::size_t kFeatureCount = 11;
+inline constexpr std::array<const char*, kFeatureCount> kFeatureColumns = {
+    "x_over_L",        "lateral_gap",          "own_yaw",        "partner_yaw",      "own_lateral_velocity",
+    "partner_lateral_velocity", "apparent_speed", "apparent_yaw", "speed_difference", "dynamic_pressure",
+    "has_partner"};
+inline constexpr std::array<const char*, kFeatureCount> kFeatureUnits = {"-",   "m",   "rad", "rad", "m/s", "m/s",
+                                                                         "m/s", "rad", "m/s", "Pa",  "-"};
+/// Indices into a feature row.
+enum FeatureIndex : std::size_t {
+  kXOverL = 0,
+  kLateralGap,
+  kOwnYaw,
+  kPartnerYaw,
+  kOwnLateralVelocity,
+  kPartnerLateralVelocity,
+  kApparentSpeed,
+  kApparentYaw,
+  kSpeedDifference,
+  kDynamicPressure,
+  kHasPartner
+};
+using FeatureRow = std::array<double, kFeatureCount>;
+FeatureRow to_feature_row(const CarFeatures& f);
+CarFeatures from_feature_row(std::span<const double> row);
+
 
 }  // namespace overtake::base

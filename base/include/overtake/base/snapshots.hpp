@@ -29,32 +29,6 @@ namespace overtake::base {
 inline constexpr const char* kSnapshotSchema = "overtake.snapshots";
 inline constexpr int kSnapshotSchemaVersion = 1;
 
-/// Columns of `/cars/<name>/features`, in order (base::CarFeatures).
-inline constexpr std::size_t kFeatureCount = 11;
-inline constexpr std::array<const char*, kFeatureCount> kFeatureColumns = {
-    "x_over_L",        "lateral_gap",          "own_yaw",        "partner_yaw",      "own_lateral_velocity",
-    "partner_lateral_velocity", "apparent_speed", "apparent_yaw", "speed_difference", "dynamic_pressure",
-    "has_partner"};
-inline constexpr std::array<const char*, kFeatureCount> kFeatureUnits = {"-",   "m",   "rad", "rad", "m/s", "m/s",
-                                                                         "m/s", "rad", "m/s", "Pa",  "-"};
-/// Indices into a feature row.
-enum FeatureIndex : std::size_t {
-  kXOverL = 0,
-  kLateralGap,
-  kOwnYaw,
-  kPartnerYaw,
-  kOwnLateralVelocity,
-  kPartnerLateralVelocity,
-  kApparentSpeed,
-  kApparentYaw,
-  kSpeedDifference,
-  kDynamicPressure,
-  kHasPartner
-};
-using FeatureRow = std::array<double, kFeatureCount>;
-FeatureRow to_feature_row(const CarFeatures& f);
-CarFeatures from_feature_row(std::span<const double> row);
-
 inline constexpr std::array<const char*, 6> kLoadColumns = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
 inline constexpr std::array<const char*, 6> kCoefficientColumns = {"C_D", "C_S", "C_L", "C_Mx", "C_My", "C_Mz"};
 /// The state columns the schema requires at least (ground-frame positions, body-axes rates).

@@ -19,6 +19,7 @@
 #include "driver/driver.hpp"
 #include "dynamics/integrator.hpp"
 #include "dynamics/model.hpp"
+#include "overtake/base/elementary.hpp"
 #include "overtake/base/error.hpp"
 
 namespace overtake::vehicle {
@@ -169,6 +170,17 @@ struct Vehicle::Impl {
   }
 };
 
+VehicleOptions vehicle_options(const base::CarOptions& car, const base::RoadOptions& road, double exchange_step) {
+  VehicleOptions o;
+  o.speed = car.speed;
+  o.initial_x = car.x;
+  o.initial_y = car.y;
+  o.driver = car.driver;
+  o.road_friction = road.friction;
+  o.exchange_step = exchange_step;
+  return o;
+}
+
 Vehicle::Vehicle(const VehicleSpec& spec, const VehicleOptions& options)
     : impl_(std::make_unique<Impl>(spec, options)) {}
 Vehicle::~Vehicle() = default;
@@ -192,6 +204,34 @@ IntegratorStats Vehicle::stats() const {
   s.steps = impl_->integrator.total_steps();
   s.rhs_evaluations = impl_->integrator.rhs_evaluations();
   return s;
+}
+
+base::CarPose Vehicle::pose() const {
+  const auto& y = impl_->y;
+  // The position rate of Model::derivatives, R v with R = Rz(psi) Ry(theta) Rx(phi), written out
+  // in the same order of operations so that pose().velocity equals outputs().velocity.
+  double sf, cf, st, ct, sp, cp;
+  numerics::sin_cos(y[detail::iPhi], sf, cf);
+  numerics::sin_cos(y[detail::iPhi + 1], st, ct);
+  numerics::sin_cos(y[detail::iPhi + 2], sp, cp);
+  const double u = y[detail::iU], v = y[detail::iU + 1], w = y[detail::iU + 2];
+  base::CarPose p;
+  p.position = {y[0], y[1], y[2]};
+  p.roll = y[detail::iPhi];
+  p.pitch = y[detail::iPhi + 1];
+  p.yaw = y[detail::iPhi + 2];
+  p.velocity = {cp * ct * u + (cp * st * sf - sp * cf) * v + (cp * st * cf + sp * sf) * w,
+                sp * ct * u + (sp * st * sf + cp * cf) * v + (sp * st * cf - cp * sf) * w, -st * u + ct * sf * v + ct * cf * w};
+  p.roll_rate = y[detail::iP];
+  p.pitch_rate = y[detail::iP + 1];
+  p.yaw_rate = y[detail::iP + 2];
+  return p;
+}
+
+bool Vehicle::state_finite() const {
+  for (const double v : impl_->y)
+    if (!std::isfinite(v)) return false;
+  return true;
 }
 
 VehicleOutputs Vehicle::outputs() const {

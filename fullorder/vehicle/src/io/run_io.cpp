@@ -61,17 +61,6 @@ const std::vector<std::string>& time_series_units() {
   return u;
 }
 
-VehicleOptions vehicle_options(const base::CarOptions& car, const base::RoadOptions& road, double exchange_step) {
-  VehicleOptions o;
-  o.speed = car.speed;
-  o.initial_x = car.x;
-  o.initial_y = car.y;
-  o.driver = car.driver;
-  o.road_friction = road.friction;
-  o.exchange_step = exchange_step;
-  return o;
-}
-
 base::AeroLoads prescribed_loads(const std::vector<base::LoadOptions>& loads, double t) {
   base::AeroLoads out;
   for (const auto& l : loads) {

@@ -22,7 +22,6 @@
 
 #include "overtake/base/conventions.hpp"
 #include "overtake/base/relative_state.hpp"
-#include "overtake/base/snapshots.hpp"
 #include "overtake/rom/quasi_steady.hpp"
 #include "overtake/rom/remainder_library.hpp"
 

@@ -1,15 +1,10 @@
 // One what-if study on the ROM: an overtaking scenario, a loaded rom::Model, one vehicle model per
-// car. Every exchange step mirrors the full-order loop (fullorder/coupled/src/coupled_run.cpp), so
-// the ROM sees the inputs it was trained on:
-//   1. vehicles advance dt under the loads of step n (two-way, one-way), or follow their prescribed
-//      paths (uncoupled: straight; forced: straight plus the forced sway and yaw);
-//   2. the poses the aerodynamics sees at t^{n+1}: the vehicles' (two-way) or the straight
-//      prescribed paths (one-way, uncoupled, forced);
-//   3. per car: the crosswind at its reference point (base::CrosswindField: zones, gusts and
-//      turbulence act where the car is), its features (base::car_features), the ROM's six
-//      coefficients (rom::Model::step), and from them the 3D loads in body axes at the reference
-//      point (base::from_coefficients, docs/conventions.md), held over the next advance;
-//   4. the training-envelope check of every input, the running extremes, one row of the series.
+// car. The exchange (exchange/exchange.hpp) runs the study's steps, the same loop as the
+// full-order model's, with the ROM as its aerodynamic model (RomAero, in study.cpp): per car and
+// step, the ROM's six coefficients from the car's relative state (rom::Model::step) and from them
+// the 3D loads in body axes at the reference point (base::from_coefficients,
+// docs/conventions.md). This class adds what a study reports: the training-envelope check of
+// every input, the running extremes and the time series.
 // step() allocates nothing: every buffer is sized by the constructor.
 #pragma once
 
@@ -26,8 +21,7 @@
 #include "overtake/base/conventions.hpp"
 #include "overtake/base/relative_state.hpp"
 #include "overtake/base/scenario.hpp"
-#include "overtake/base/snapshots.hpp"
-#include "overtake/base/wind.hpp"
+#include "overtake/exchange/exchange.hpp"
 #include "overtake/rom/model.hpp"
 #include "overtake/vehicle/spec.hpp"
 #include "overtake/vehicle/vehicle.hpp"
@@ -111,11 +105,11 @@ class RomStudy {
   /// All remaining steps.
   void run();
   /// After the last step, or at the step the cars touched when the scenario has time.end_at_contact.
-  bool finished() const { return ended_at_contact_ || step_ >= total_steps_; }
-  long steps_done() const { return step_; }
+  bool finished() const { return exchange_->finished(); }
+  long steps_done() const { return exchange_->steps_done(); }
   long total_steps() const { return total_steps_; }
-  double time_step() const { return dt_; }
-  double time() const { return static_cast<double>(step_) * dt_; }
+  double time_step() const { return exchange_->time_step(); }
+  double time() const { return exchange_->time(); }
 
   StudySummary summary() const;
   const base::Scenario& scenario() const { return scenario_; }
@@ -136,22 +130,18 @@ class RomStudy {
   std::size_t car_column(std::size_t car) const { return 1 + car * kPerCarColumns; }
 
  private:
-  struct Car;
+  class RomAero;
   void check_envelope(std::size_t car, const base::FeatureRow& row);
   void record(double t1);
 
   base::Scenario scenario_;
   const rom::Model& model_;
   StudyOptions options_;
-  base::CrosswindField wind_;
-  double dt_ = 0.0;
+  std::vector<std::unique_ptr<vehicle::VehicleSpec>> own_specs_;  // when options.specs is null
+  std::unique_ptr<exchange::Exchange> exchange_;
+  std::unique_ptr<RomAero> aero_;
   double L_ = 5.0;
   long total_steps_ = 0;
-  long step_ = 0;
-  std::vector<Car> cars_;
-  std::vector<base::CarPlanarState> seen_;  // poses the aerodynamics sees
-  std::vector<base::CarPlanarState> moved_; // motion of the cars
-  std::vector<base::FootprintExtent> extents_;  // their footprints' bounding boxes, per step (record)
   std::vector<std::string> columns_, units_;
   std::vector<double> series_;
   // Envelope and extremes, indexed by car (pairs: i * n + j).
@@ -164,9 +154,6 @@ class RomStudy {
   };
   Running peak_yaw_, peak_rate_, peak_lateral_, min_clearance_, min_edge_;
   bool min_edge_right_ = true;
-  double contact_time_ = std::numeric_limits<double>::quiet_NaN();
-  std::size_t contact_a_ = 0, contact_b_ = 0;
-  bool ended_at_contact_ = false;
 };
 
 }  // namespace overtake::runtime

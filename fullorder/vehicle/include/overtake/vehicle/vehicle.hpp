@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "overtake/base/conventions.hpp"
+#include "overtake/base/relative_state.hpp"
 #include "overtake/base/scenario.hpp"
 #include "overtake/vehicle/spec.hpp"
 
@@ -44,6 +45,9 @@ struct VehicleOptions {
   double road_friction = 0.7;     ///< tire-road friction coefficient (reference study: 0.7)
   double exchange_step = 1.0e-3;  ///< the dt advance() is called with [s] (sizes the driver delay line)
 };
+
+/// Vehicle options of a car of a scenario (speed, position, driver, road friction, time step).
+VehicleOptions vehicle_options(const base::CarOptions& car, const base::RoadOptions& road, double exchange_step);
 
 /// Per wheel (0 FL, 1 FR, 2 RL, 3 RR).
 struct WheelOutputs {
@@ -106,6 +110,12 @@ class Vehicle {
   void advance(double dt);
 
   double time() const;
+  /// Where the car is and how it moves, from the state alone (cheap: the exchange calls it every
+  /// step). The same numbers as outputs() gives, which evaluates the whole model.
+  base::CarPose pose() const;
+  /// False once any state variable is NaN or infinite (the integration diverged); outputs() must
+  /// not be called then (the kinematic tables index by the wheel travel).
+  bool state_finite() const;
   VehicleOutputs outputs() const;
   const EquilibriumReport& equilibrium() const;
   IntegratorStats stats() const;

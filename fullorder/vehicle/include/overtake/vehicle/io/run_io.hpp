@@ -13,9 +13,6 @@
 
 namespace overtake::vehicle {
 
-/// Vehicle options of a car of a scenario (speed, position, driver, road friction, time step).
-VehicleOptions vehicle_options(const base::CarOptions& car, const base::RoadOptions& road, double exchange_step);
-
 /// The prescribed load at time t [s] (sum of the scenario's load components, body axes).
 base::AeroLoads prescribed_loads(const std::vector<base::LoadOptions>& loads, double t);
 

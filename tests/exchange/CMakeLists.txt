@@ -1,0 +1,4 @@
+overtake_test(exchange
+  SOURCES
+    test_exchange.cpp
+  LIBRARIES overtake_exchange)
