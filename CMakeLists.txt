@@ -52,27 +52,36 @@ include(OvertakeVersion)
 # (overtake::<name>). A module may link only the modules listed here; overtake_module() refuses
 # any other link at configure time, so the graph below is enforced, not just documented.
 #
-#   base      <- every module: scenario schema and parser, HDF5 layer, conventions, relative state
-#   vehicle   -> base                      (fullorder/vehicle)
-#   cfd       -> base                      (fullorder/cfd)
-#   exchange  -> base, vehicle             (the one car-exchange loop, any aerodynamic model)
-#   coupled   -> base, vehicle, cfd, exchange   (fullorder/coupled)
-#   rom       -> base
-#   training  -> base, rom
-#   runtime   -> base, rom, vehicle, exchange   (never the CFD)
-#   verify    -> base, runtime, coupled
+#   base        <- every module: value types (scenario options, conventions, relative state and
+#                  features, wind, calibration factors, errors)
+#   io          -> base          the one I/O layer: YAML, scenario and calibration files, HDF5,
+#                                snapshot datasets, checkpoint folders, plots, progress, CLI helpers
+#   vehicle     -> base          (fullorder/vehicle: the multibody model, never YAML or HDF5)
+#   vehicle_io  -> base, io, vehicle           (fullorder/vehicle/io: spec files, vehicle-only runs)
+#   cfd         -> base, io      (fullorder/cfd)
+#   exchange    -> base, vehicle (the one car-exchange loop, any aerodynamic model)
+#   coupled     -> base, io, vehicle, vehicle_io, cfd, exchange   (fullorder/coupled)
+#   rom         -> base          (the model's evaluation, never HDF5)
+#   rom_io      -> base, io, rom             (rom/io: the model and modes files)
+#   training    -> base, io, rom, rom_io
+#   runtime     -> base, io, rom, rom_io, vehicle, vehicle_io, exchange   (never the CFD)
+#   verify      -> base, io, rom_io, runtime, coupled
 #   overtake (executable) -> all
 overtake_allow(base)
-overtake_allow(vehicle  base)
-overtake_allow(cfd      base)
-overtake_allow(exchange base vehicle)
-overtake_allow(coupled  base vehicle cfd exchange)
-overtake_allow(rom      base)
-overtake_allow(training base rom)
-overtake_allow(runtime  base rom vehicle exchange)
-overtake_allow(verify   base runtime coupled)
+overtake_allow(io         base)
+overtake_allow(vehicle    base)
+overtake_allow(vehicle_io base io vehicle)
+overtake_allow(cfd        base io)
+overtake_allow(exchange   base vehicle)
+overtake_allow(coupled    base io vehicle vehicle_io cfd exchange)
+overtake_allow(rom        base)
+overtake_allow(rom_io     base io rom)
+overtake_allow(training   base io rom rom_io)
+overtake_allow(runtime    base io rom rom_io vehicle vehicle_io exchange)
+overtake_allow(verify     base io rom_io runtime coupled)
 
 add_subdirectory(base)
+add_subdirectory(io)
 add_subdirectory(fullorder/vehicle)
 add_subdirectory(fullorder/cfd)
 add_subdirectory(exchange)

@@ -6,13 +6,13 @@
 #include <vector>
 
 #include "overtake/base/build_info.hpp"
-#include "overtake/base/command.hpp"
+#include "overtake/io/command.hpp"
 #include "overtake/base/error.hpp"
 #include "overtake/coupled/calibrate.hpp"
 #include "overtake/coupled/command.hpp"
 #include "overtake/runtime/command.hpp"
 #include "overtake/training/command.hpp"
-#include "overtake/vehicle/command.hpp"
+#include "overtake/vehicle_io/command.hpp"
 #include "overtake/verify/command.hpp"
 
 int main(int argc, char** argv) {
@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("overtake ") + overtake::base::kBuildVersion);
   app.require_subcommand(1);
 
-  std::vector<overtake::base::Command> commands;
+  std::vector<overtake::io::Command> commands;
   commands.push_back(overtake::coupled::add_fom_command(app));
   commands.push_back(overtake::coupled::add_campaign_command(app));
   commands.push_back(overtake::coupled::add_calibrate_command(app));
@@ -31,8 +31,8 @@ int main(int argc, char** argv) {
   commands.push_back(overtake::runtime::add_run_command(app));
   commands.push_back(overtake::runtime::add_sweep_command(app));
   commands.push_back(overtake::verify::add_verify_command(app));
-  commands.push_back(overtake::vehicle::add_vehicle_command(app));
-  commands.push_back(overtake::base::add_check_command(app));
+  commands.push_back(overtake::vehicle_io::add_vehicle_command(app));
+  commands.push_back(overtake::io::add_check_command(app));
 
   try {
     app.parse(argc, argv);

@@ -14,7 +14,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "overtake/base/scenario_io.hpp"
+#include "overtake/io/scenario_io.hpp"
 #include "overtake/base/wind.hpp"
 #include "overtake/cfd/flow_solver.hpp"
 #include "overtake/cfd/grid_presets.hpp"
@@ -42,7 +42,7 @@ void time_steps(benchmark::State& state, cfd::FlowSolver& s, int warm_up) {
 
 void Cylinder(benchmark::State& state) {
   const std::string preset = state.range(0) == 16 ? "coarse" : state.range(0) == 32 ? "default" : "fine";
-  const base::Scenario sc = base::load_scenario(std::filesystem::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/cylinder_re100.yaml");
+  const base::Scenario sc = io::load_scenario(std::filesystem::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/cylinder_re100.yaml");
   cfd::FlowOptions o;
   o.density = sc.air.density;
   o.viscosity = sc.air.kinematic_viscosity;
@@ -58,7 +58,7 @@ void Cylinder(benchmark::State& state) {
 
 void Sphere(benchmark::State& state) {
   const std::string preset = state.range(0) == 8 ? "coarse" : "medium";
-  const base::Scenario sc = base::load_scenario(std::filesystem::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/sphere_re100.yaml");
+  const base::Scenario sc = io::load_scenario(std::filesystem::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/sphere_re100.yaml");
   cfd::FlowOptions o = cfd::scenario_flow_options(sc, static_cast<int>(state.range(1)));
   o.freestream = Eigen::Vector2d(1.0, 0.0);
   o.pressure_solver = state.range(2) == 0 ? cfd::PressureSolver::cholmod : cfd::PressureSolver::diagonalization;
@@ -72,7 +72,7 @@ void Sphere(benchmark::State& state) {
 void CarGrid(benchmark::State& state) {
   const char* presets[] = {"coarse", "medium", "default"};
   const std::string preset = presets[state.range(0)];
-  const base::Scenario sc = base::load_scenario(std::filesystem::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/paper_overtaking.yaml");
+  const base::Scenario sc = io::load_scenario(std::filesystem::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/paper_overtaking.yaml");
   const base::OvertakingOptions& ot = sc.overtaking;
   const double frame_speed = cfd::overtaking_frame_speed(ot);
   base::Scenario grid_sc = sc;

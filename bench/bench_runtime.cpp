@@ -13,7 +13,7 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "overtake/base/scenario_io.hpp"
+#include "overtake/io/scenario_io.hpp"
 #include "overtake/runtime/output.hpp"
 #include "overtake/runtime/study.hpp"
 #include "overtake/runtime/sweep.hpp"
@@ -84,7 +84,7 @@ std::string scenario_yaml(double duration, const char* coupling = "two-way") {
 static void BM_TwoCarStudyTenSeconds(benchmark::State& state) {
   // range(0) = 1: uncoupled (no vehicle models), the runtime's own cost per step.
   const base::Scenario sc =
-      base::parse_scenario(scenario_yaml(10.0, state.range(0) ? "uncoupled" : "two-way"), "bench.yaml", bench_dir());
+      io::parse_scenario(scenario_yaml(10.0, state.range(0) ? "uncoupled" : "two-way"), "bench.yaml", bench_dir());
   (void)model();  // trained once, outside the timings
   double wall = 0.0, construct = 0.0;
   for (auto _ : state) {
@@ -132,7 +132,7 @@ static void BM_SweepFiveSecondScenarios(benchmark::State& state) {
   std::ofstream(dir / "base.yaml") << scenario_yaml(5.0);
   std::ofstream(dir / "sweep.yaml") << "kind: sweep\nname: bench\nbase: base.yaml\ngrid:\n"
                                        "  wind.speed: [4.0, 6.0, 8.0, 10.0, 12.0]\n  wind.blows_toward_deg: [60, 75, 90, 105]\n";
-  const base::Study study = base::load_study(dir / "sweep.yaml");
+  const io::Study study = io::load_study(dir / "sweep.yaml");
   double wall = 0.0;
   long runs = 0, failed = 0;
   for (auto _ : state) {

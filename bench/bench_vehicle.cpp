@@ -6,14 +6,14 @@
 #include <chrono>
 #include <cmath>
 
-#include "overtake/vehicle/io/spec_io.hpp"
+#include "overtake/vehicle_io/spec_io.hpp"
 #include "overtake/vehicle/vehicle.hpp"
 
 using namespace overtake;
 
 static void BM_VehicleTenSeconds(benchmark::State& state) {
   const vehicle::VehicleSpec spec =
-      vehicle::load_vehicle_spec(std::string(OVERTAKE_SOURCE_DIR) + "/data/vehicles/sedan.yaml");
+      vehicle_io::load_vehicle_spec(std::string(OVERTAKE_SOURCE_DIR) + "/data/vehicles/sedan.yaml");
   vehicle::VehicleOptions options;
   options.speed = 20.0;
   options.exchange_step = 1e-3;

@@ -1,7 +1,8 @@
-# rom: the reduced-order aerodynamic model, its file format and its fast evaluation.
+# rom: the reduced-order aerodynamic model, and its fast evaluation (the file: rom/io).
 overtake_module(rom
   SOURCES
     src/model.cpp
-    src/model_file.cpp
     src/remainder_library.cpp
   DEPENDS base)
+
+add_subdirectory(io)

@@ -5,4 +5,4 @@ overtake_module(runtime
     src/output.cpp
     src/study.cpp
     src/sweep.cpp
-  DEPENDS base rom vehicle exchange)
+  DEPENDS base io rom rom_io vehicle vehicle_io exchange)

@@ -7,5 +7,5 @@ overtake_module(training
     src/quasi_steady_fit.cpp
     src/synthetic.cpp
     src/trainer.cpp
-  DEPENDS base rom
+  DEPENDS base io rom rom_io
   PRIVATE_LIBRARIES Ceres::ceres)

@@ -19,7 +19,7 @@ overtake_module(cfd
     src/single_body.cpp
     src/surface.cpp
     src/turbulence.cpp
-  DEPENDS base
+  DEPENDS base io
   PRIVATE_LIBRARIES
     OpenMP::OpenMP_CXX
     SuiteSparse::CHOLMOD)

@@ -8,4 +8,4 @@ overtake_module(coupled
     src/command.cpp
     src/coupled_run.cpp
     src/plan_view_flow.cpp
-  DEPENDS base vehicle cfd exchange)
+  DEPENDS base io vehicle vehicle_io cfd exchange)

@@ -2,13 +2,11 @@
 # driver), shared by the full-order coupled runs and the ROM runtime.
 overtake_module(vehicle
   SOURCES
-    src/command.cpp
     src/driver/driver.cpp
     src/dynamics/integrator.cpp
     src/dynamics/model.cpp
     src/dynamics/vehicle.cpp
-    src/io/run_io.cpp
-    src/io/spec_io.cpp
+    src/spec.cpp
     src/suspension/kinematics.cpp
     src/tire/magic_formula.cpp
     src/tire/tir_file.cpp
@@ -17,3 +15,5 @@ overtake_module(vehicle
     SUNDIALS::arkode_shared
     SUNDIALS::nvecserial_shared)
 target_include_directories(overtake_vehicle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+
+add_subdirectory(io)

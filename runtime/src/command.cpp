@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "overtake/base/error.hpp"
-#include "overtake/base/interrupt.hpp"
+#include "overtake/io/interrupt.hpp"
 #include "overtake/runtime/output.hpp"
 #include "overtake/runtime/study.hpp"
 #include "overtake/runtime/sweep.hpp"
@@ -35,23 +35,23 @@ void print_state_line(const RomStudy& s) {
 
 }  // namespace
 
-base::Command add_run_command(CLI::App& parent) {
+io::Command add_run_command(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("run", "Real-time overtaking study: ROM aerodynamics + vehicle models");
   auto file = std::make_shared<std::string>();
   auto rom = std::make_shared<std::string>(kDefaultModelPath);
   auto pace = std::make_shared<std::string>("asap");
-  auto common = std::make_shared<base::CommonOverrides>();
+  auto common = std::make_shared<io::CommonOverrides>();
   cmd->add_option("scenario", *file, "Scenario file (kind overtaking)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--rom", *rom, "Reduced-order model file")->capture_default_str();
   cmd->add_option("--pace", *pace, "asap: as fast as possible; realtime: paced to the wall clock, state as JSON lines on stdout")->capture_default_str()
       ->check(CLI::IsMember({"asap", "realtime"}));
-  base::add_common_overrides(*cmd, *common, false);
+  io::add_common_overrides(*cmd, *common, false);
   return {cmd, [file, rom, pace, common]() -> int {
-            const base::Scenario sc = base::load_scenario(*file, base::to_overrides(*common));
+            const base::Scenario sc = io::load_scenario(*file, io::to_overrides(*common));
             const rom::Model model = load_model(*rom);
             RomStudy study(sc, model);
             const bool realtime = *pace == "realtime";
-            const base::InterruptGuard interrupt;
+            const io::InterruptGuard interrupt;
             const auto t0 = std::chrono::steady_clock::now();
             long missed = 0;
             double worst_late = 0.0;
@@ -93,7 +93,7 @@ base::Command add_run_command(CLI::App& parent) {
           }};
 }
 
-base::Command add_sweep_command(CLI::App& parent) {
+io::Command add_sweep_command(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("sweep", "A grid of what-if studies on the ROM, in parallel: results table and risk maps");
   auto file = std::make_shared<std::string>();
   auto rom = std::make_shared<std::string>(kDefaultModelPath);
@@ -104,8 +104,8 @@ base::Command add_sweep_command(CLI::App& parent) {
   cmd->add_option("--out", *out, "Output folder");
   cmd->add_option("--parallel", *parallel, "Worker threads (0: number of cores)")->check(CLI::NonNegativeNumber);
   return {cmd, [file, rom, out, parallel]() -> int {
-            const base::Study st = base::load_study(*file);
-            if (st.kind != base::StudyKind::sweep) throw base::InputError(*file, "kind", "overtake sweep needs kind 'sweep'");
+            const io::Study st = io::load_study(*file);
+            if (st.kind != io::StudyKind::sweep) throw base::InputError(*file, "kind", "overtake sweep needs kind 'sweep'");
             const rom::Model model = load_model(*rom);
             const int threads = *parallel > 0 ? *parallel : st.parallel;
             const auto t0 = std::chrono::steady_clock::now();

@@ -6,9 +6,9 @@
 #include <numbers>
 
 #include "overtake/base/error.hpp"
-#include "overtake/base/hdf5.hpp"
-#include "overtake/base/plot.hpp"
-#include "overtake/rom/model_file.hpp"
+#include "overtake/io/hdf5.hpp"
+#include "overtake/io/plot.hpp"
+#include "overtake/rom_io/model_file.hpp"
 
 namespace overtake::runtime {
 
@@ -24,7 +24,7 @@ rom::Model load_model(const fs::path& path, const std::string& option) {
     throw base::InputError(path.string(), option, message);
   }
   try {
-    return rom::read_model(path);
+    return rom_io::read_model(path);
   } catch (const base::FileError& e) {
     throw base::InputError(path.string(), option, std::string("not a readable ROM file: ") + e.what());
   }
@@ -78,20 +78,20 @@ RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, co
 
   // HDF5: /series, /envelope, /summary; the effective scenario as /configuration.
   {
-    base::h5::File f = base::h5::File::create(files.hdf5, {kRunSchema, kRunSchemaVersion, sc.effective_yaml});
+    io::h5::File f = io::h5::File::create(files.hdf5, {kRunSchema, kRunSchemaVersion, sc.effective_yaml});
     f.set_attribute("scenario", sc.name);
     f.set_attribute("coupling", base::to_string(sc.overtaking.coupling));
     f.set_attribute("model", model_path.string());
-    f.set_attribute("model_fnv1a64", fs::exists(model_path) ? rom::to_hex(rom::fnv1a64_file(model_path)) : std::string());
+    f.set_attribute("model_fnv1a64", fs::exists(model_path) ? rom_io::to_hex(rom_io::fnv1a64_file(model_path)) : std::string());
     f.set_attribute("time_step", study.time_step());
     f.set_attribute("steps", static_cast<std::int64_t>(s.steps));
     {
-      base::h5::TimeSeries ts = f.create_time_series("series", study.columns(), study.units());
+      io::h5::TimeSeries ts = f.create_time_series("series", study.columns(), study.units());
       for (long n = 0; n < rows; ++n) ts.append(std::span<const double>(study.series_row(n), cols));
       ts.close();
     }
     {
-    base::h5::Group env = f.create_group("envelope");
+    io::h5::Group env = f.create_group("envelope");
     std::vector<std::int64_t> counts;
     for (const auto& car : s.envelope.steps_outside)
       for (long c : car) counts.push_back(c);
@@ -106,7 +106,7 @@ RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, co
     env.set_attribute("warning", s.envelope.left() ? "outside the training envelope: " + warning : std::string("inside"));
     }
     {
-    base::h5::Group sum = f.create_group("summary");
+    io::h5::Group sum = f.create_group("summary");
     auto put = [&](const std::string& key, const Extremum& e, const std::string& unit) {
       sum.set_attribute(key, e.value);
       sum.set_attribute(key + "_time", e.time);
@@ -147,16 +147,16 @@ RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, co
   }
   if (plots && rows > 0) {
     const double deg = 180.0 / std::numbers::pi;
-    base::Figure forces;
+    io::Figure forces;
     forces.title = sc.name + ": aerodynamic loads from the ROM (" + base::to_string(sc.overtaking.coupling) + ")";
-    base::Panel& pd = forces.add_panel("X/L [-]", "drag [N]");
-    base::Panel& ps = forces.add_panel("X/L [-]", "side force Fy [N]");
-    base::Panel& pm = forces.add_panel("X/L [-]", "yaw moment Mz [N m]");
-    base::Figure motion;
+    io::Panel& pd = forces.add_panel("X/L [-]", "drag [N]");
+    io::Panel& ps = forces.add_panel("X/L [-]", "side force Fy [N]");
+    io::Panel& pm = forces.add_panel("X/L [-]", "yaw moment Mz [N m]");
+    io::Figure motion;
     motion.title = sc.name + ": motion";
-    base::Panel& py = motion.add_panel("t [s]", "yaw angle [deg]");
-    base::Panel& pr = motion.add_panel("t [s]", "yaw rate [deg/s]");
-    base::Panel& pl = motion.add_panel("t [s]", "lateral displacement [m]");
+    io::Panel& py = motion.add_panel("t [s]", "yaw angle [deg]");
+    io::Panel& pr = motion.add_panel("t [s]", "yaw rate [deg/s]");
+    io::Panel& pl = motion.add_panel("t [s]", "lateral displacement [m]");
     const std::size_t xl_col = cols - 3;
     // As the full-order run's plots, from the end of the start-up load ramp on (unless that is all there is).
     const double from = study.series_row(rows - 1)[0] > 2.0 * base::kLoadRampSeconds ? base::kLoadRampSeconds : 0.0;
@@ -185,8 +185,8 @@ RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, co
     }
     files.forces_png = directory / "forces_vs_XL.png";
     files.motion_png = directory / "motion.png";
-    base::write_png(forces, files.forces_png);
-    base::write_png(motion, files.motion_png);
+    io::write_png(forces, files.forces_png);
+    io::write_png(motion, files.motion_png);
   }
   return files;
 }

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "overtake/base/error.hpp"
-#include "overtake/vehicle/io/spec_io.hpp"
+#include "overtake/vehicle_io/spec_io.hpp"
 
 namespace overtake::runtime {
 
@@ -28,7 +28,7 @@ double clearance(const base::CarPlanarState& a, const base::CarPlanarState& b, c
 const vehicle::VehicleSpec& SpecCache::get(const std::filesystem::path& vehicle_file) {
   const std::lock_guard<std::mutex> lock(mutex_);
   auto& slot = specs_[vehicle_file.string()];
-  if (!slot) slot = std::make_unique<vehicle::VehicleSpec>(vehicle::load_vehicle_spec(vehicle_file));
+  if (!slot) slot = std::make_unique<vehicle::VehicleSpec>(vehicle_io::load_vehicle_spec(vehicle_file));
   return *slot;
 }
 
@@ -108,7 +108,7 @@ RomStudy::RomStudy(const base::Scenario& scenario, const rom::Model& model, cons
       if (options_.specs) {
         specs.push_back(&options_.specs->get(c.vehicle_file));
       } else {
-        own_specs_.push_back(std::make_unique<vehicle::VehicleSpec>(vehicle::load_vehicle_spec(c.vehicle_file)));
+        own_specs_.push_back(std::make_unique<vehicle::VehicleSpec>(vehicle_io::load_vehicle_spec(c.vehicle_file)));
         specs.push_back(own_specs_.back().get());
       }
     }

@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "overtake/base/error.hpp"
-#include "overtake/base/plot.hpp"
+#include "overtake/io/plot.hpp"
 #include <yaml-cpp/yaml.h>
 
 namespace overtake::runtime {
@@ -38,7 +38,7 @@ std::string scalar_text(const YAML::Node& node) {
   return e.c_str();
 }
 
-SweepRow run_one(const base::StudyRun& run, const std::vector<std::string>& keys, const rom::Model& model, SpecCache& specs) {
+SweepRow run_one(const io::StudyRun& run, const std::vector<std::string>& keys, const rom::Model& model, SpecCache& specs) {
   SweepRow row;
   if (run.scenario) {
     try {
@@ -57,7 +57,7 @@ SweepRow run_one(const base::StudyRun& run, const std::vector<std::string>& keys
   row.name = run.name;
   for (const std::string& key : keys) {
     std::string value;
-    for (const base::Override& o : run.overrides)
+    for (const io::Override& o : run.overrides)
       if (o.path == key) value = scalar_text(o.value);
     row.varied.push_back(value);
   }
@@ -66,7 +66,7 @@ SweepRow run_one(const base::StudyRun& run, const std::vector<std::string>& keys
 
 }  // namespace
 
-std::vector<SweepRow> run_sweep(const base::Study& study, const rom::Model& model, int threads) {
+std::vector<SweepRow> run_sweep(const io::Study& study, const rom::Model& model, int threads) {
   const std::size_t n = study.runs.size();
   std::vector<SweepRow> rows(n);
   unsigned workers = threads > 0 ? static_cast<unsigned>(threads) : std::max(1u, std::thread::hardware_concurrency());
@@ -136,7 +136,7 @@ std::vector<std::string> axis(const std::vector<SweepRow>& rows, std::size_t key
 
 }  // namespace
 
-SweepFiles write_sweep_outputs(const base::Study& study, const std::vector<SweepRow>& rows, const fs::path& directory) {
+SweepFiles write_sweep_outputs(const io::Study& study, const std::vector<SweepRow>& rows, const fs::path& directory) {
   fs::create_directories(directory);
   SweepFiles files;
   files.csv = directory / (study.name + "_results.csv");
@@ -166,14 +166,14 @@ SweepFiles write_sweep_outputs(const base::Study& study, const std::vector<Sweep
     if (!out) throw base::FileError(tmp.string(), "write failed");
     fs::rename(tmp, files.csv);
   }
-  for (const base::SweepMap& m : study.maps) {
+  for (const io::SweepMap& m : study.maps) {
     const auto kx = std::find(study.grid_keys.begin(), study.grid_keys.end(), m.x);
     const auto ky = std::find(study.grid_keys.begin(), study.grid_keys.end(), m.y);
     if (kx == study.grid_keys.end() || ky == study.grid_keys.end())
       throw base::InputError(study.source_file.string(), "maps", "a map's x and y must be grid keys: '" + m.x + "', '" + m.y + "'");
     const auto ix_key = static_cast<std::size_t>(kx - study.grid_keys.begin());
     const auto iy_key = static_cast<std::size_t>(ky - study.grid_keys.begin());
-    base::ColourMap map;
+    io::ColourMap map;
     const std::vector<std::string> xs = axis(rows, ix_key, map.x), ys = axis(rows, iy_key, map.y);
     // A cell holds the worst run with its (x, y): the least clearance, the largest peak.
     const bool lower_is_worse = m.metric == "min_clearance" || m.metric == "min_edge_clearance";
@@ -195,7 +195,7 @@ SweepFiles write_sweep_outputs(const base::Study& study, const std::vector<Sweep
     for (char& c : file)
       if (c == '[' || c == ']' || c == '/') c = '_';
     files.maps.push_back(directory / file);
-    base::write_png(map, files.maps.back());
+    io::write_png(map, files.maps.back());
   }
   return files;
 }

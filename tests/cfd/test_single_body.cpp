@@ -8,8 +8,8 @@
 #include <numbers>
 
 #include "overtake/base/error.hpp"
-#include "overtake/base/hdf5.hpp"
-#include "overtake/base/scenario_io.hpp"
+#include "overtake/io/hdf5.hpp"
+#include "overtake/io/scenario_io.hpp"
 #include "overtake/cfd/flow_solver.hpp"
 #include "overtake/cfd/single_body.hpp"
 
@@ -25,15 +25,15 @@ fs::path scratch(const std::string& name) {
 
 TEST(SingleBody, ShortCoarseRunWritesForcesFieldsAndPlot) {
   const fs::path out = scratch("short");
-  const base::Scenario sc = base::load_scenario(kScenario, {{"cfd.grid", YAML::Node("coarse"), "test"},
+  const base::Scenario sc = io::load_scenario(kScenario, {{"cfd.grid", YAML::Node("coarse"), "test"},
                                                             {"time.duration", YAML::Node(2.0), "test"},
                                                             {"time.step", YAML::Node(0.02), "test"},
                                                             {"output.field_every_steps", YAML::Node(50), "test"},
                                                             {"output.directory", YAML::Node(out.string()), "test"}});
-  const cfd::SingleBodySummary r = cfd::run_single_body(sc, {base::ProgressStyle::none, 1});
+  const cfd::SingleBodySummary r = cfd::run_single_body(sc, {io::ProgressStyle::none, 1});
   EXPECT_FALSE(r.diverged);
   EXPECT_EQ(r.steps, 100);
-  base::h5::File f = base::h5::File::open(out / "forces.h5", "overtake.cfd.forces", 1);
+  io::h5::File f = io::h5::File::open(out / "forces.h5", "overtake.cfd.forces", 1);
   const Eigen::MatrixXd m = f.read_matrix("forces");
   ASSERT_EQ(m.rows(), 100);
   EXPECT_NEAR(m(99, 0), 2.0, 1e-9);
@@ -44,7 +44,7 @@ TEST(SingleBody, ShortCoarseRunWritesForcesFieldsAndPlot) {
   EXPECT_NE(f.read_string("configuration").find("cylinder_re100"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "forces.png"));
   EXPECT_TRUE(fs::exists(out / "fields.xmf"));
-  base::h5::File fields = base::h5::File::open(out / "fields.h5", "overtake.cfd.fields", 1);
+  io::h5::File fields = io::h5::File::open(out / "fields.h5", "overtake.cfd.fields", 1);
   EXPECT_EQ(fields.group("fields").children().size(), 2u);
 }
 
@@ -53,14 +53,14 @@ TEST(SingleBody, ShortCoarseRunWritesForcesFieldsAndPlot) {
 // outflow's pressure), suction on the shoulders, the two sides mirror images.
 TEST(SingleBody, SurfacePressureOfACylinderHasItsStagnationPointAndMirroredSides) {
   const fs::path out = scratch("cp2d");
-  const base::Scenario sc = base::load_scenario(kScenario, {{"cfd.grid", YAML::Node("coarse"), "test"},
+  const base::Scenario sc = io::load_scenario(kScenario, {{"cfd.grid", YAML::Node("coarse"), "test"},
                                                             {"time.duration", YAML::Node(4.0), "test"},
                                                             {"time.step", YAML::Node(0.02), "test"},
                                                             {"output.surface_pressure_every_steps", YAML::Node(10), "test"},
                                                             {"output.directory", YAML::Node(out.string()), "test"}});
-  cfd::run_single_body(sc, {base::ProgressStyle::none, 1});
-  const base::h5::File f = base::h5::File::open(out / "forces.h5", "overtake.cfd.forces", 1);
-  const base::h5::Group g = f.group("surface_pressure");
+  cfd::run_single_body(sc, {io::ProgressStyle::none, 1});
+  const io::h5::File f = io::h5::File::open(out / "forces.h5", "overtake.cfd.forces", 1);
+  const io::h5::Group g = f.group("surface_pressure");
   const Eigen::MatrixXd stations = g.read_matrix("stations"), cp = g.read_matrix("cp");
   const std::vector<double> mean = g.read_doubles("mean_cp"), t = g.read_doubles("time");
   const Eigen::Index n = stations.rows();
@@ -83,10 +83,10 @@ TEST(SingleBody, SurfacePressureOfACylinderHasItsStagnationPointAndMirroredSides
 }
 
 TEST(SingleBody, ATimeStepBeyondTheConvectiveLimitIsAClearError) {
-  const base::Scenario sc = base::load_scenario(kScenario, {{"time.step", YAML::Node(0.2), "test"},
+  const base::Scenario sc = io::load_scenario(kScenario, {{"time.step", YAML::Node(0.2), "test"},
                                                             {"output.directory", YAML::Node(scratch("bad").string()), "test"}});
   try {
-    cfd::run_single_body(sc, {base::ProgressStyle::none, 1});
+    cfd::run_single_body(sc, {io::ProgressStyle::none, 1});
     FAIL();
   } catch (const base::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("time.step"), std::string::npos) << e.what();
@@ -110,14 +110,14 @@ namespace {
 /// The cylinder of cylinder_re100_moving.yaml at Re = 20 (steady: every drag fluctuation is
 /// numerical), moving at 1 m/s through still air for 5 D on the coarse grid (16 cells/D).
 cfd::SingleBodySummary moving_steady_cylinder(const std::string& kernel, double dt, const std::string& name) {
-  const base::Scenario sc = base::load_scenario(fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/cylinder_re100_moving.yaml",
+  const base::Scenario sc = io::load_scenario(fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/cylinder_re100_moving.yaml",
                                                 {{"air.kinematic_viscosity", YAML::Node(0.05), "test"},
                                                  {"time.duration", YAML::Node(5.0), "test"},
                                                  {"time.step", YAML::Node(dt), "test"},
                                                  {"cfd.interface_kernel", YAML::Node(kernel), "test"},
                                                  {"output.plots", YAML::Node(false), "test"},
                                                  {"output.directory", YAML::Node(scratch(name).string()), "test"}});
-  return cfd::run_single_body(sc, {base::ProgressStyle::none, 1});
+  return cfd::run_single_body(sc, {io::ProgressStyle::none, 1});
 }
 }  // namespace
 
@@ -147,21 +147,21 @@ TEST(SingleBody, MarkerForcingOfAMovingBodyIsSmoothAndIndependentOfTheStep) {
 TEST(SingleBody, ThreeDimensionalSphereRunWritesTheThreeDColumnsAndFields) {
   const fs::path sphere = fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/sphere_re100.yaml";
   const fs::path out = scratch("sphere");
-  const base::Scenario sc = base::load_scenario(sphere, {{"cfd.grid", YAML::Node("coarse"), "test"},
+  const base::Scenario sc = io::load_scenario(sphere, {{"cfd.grid", YAML::Node("coarse"), "test"},
                                                          {"time.duration", YAML::Node(0.2), "test"},
                                                          {"output.field_every_steps", YAML::Node(5), "test"},
                                                          {"output.surface_pressure_every_steps", YAML::Node(5), "test"},
                                                          {"output.directory", YAML::Node(out.string()), "test"}});
-  const cfd::SingleBodySummary r = cfd::run_single_body(sc, {base::ProgressStyle::none, 2});
+  const cfd::SingleBodySummary r = cfd::run_single_body(sc, {io::ProgressStyle::none, 2});
   EXPECT_FALSE(r.diverged);
   EXPECT_EQ(r.steps, 10);
-  base::h5::File f = base::h5::File::open(out / "forces.h5", "overtake.cfd.forces", 1);
+  io::h5::File f = io::h5::File::open(out / "forces.h5", "overtake.cfd.forces", 1);
   const Eigen::MatrixXd m = f.read_matrix("forces");
   ASSERT_EQ(m.rows(), 10);
   ASSERT_EQ(m.cols(), 13);
   EXPECT_GT(m(9, 4), 0.5);                     // C_D: the sphere drags
   EXPECT_LT(std::fabs(m(9, 12)), 0.05 * m(9, 4));  // C_z: the start-up disturbance is in y only
-  base::h5::File fields = base::h5::File::open(out / "fields.h5", "overtake.cfd.fields", 1);
+  io::h5::File fields = io::h5::File::open(out / "fields.h5", "overtake.cfd.fields", 1);
   const std::vector<std::string> frames = fields.group("fields").children();
   ASSERT_EQ(frames.size(), 2u);
   for (const char* name : {"u", "v", "w", "p", "solid", "k", "nu_t"})
@@ -176,7 +176,7 @@ TEST(SingleBody, ThreeDimensionalSphereRunWritesTheThreeDColumnsAndFields) {
   // Surface pressure along the section y = 0 (x, z): on the sphere, stagnation at the front, and
   // the upper and lower halves alike (the start-up disturbance is horizontal).
   {
-    const base::h5::Group g = f.group("surface_pressure");
+    const io::h5::Group g = f.group("surface_pressure");
     const Eigen::MatrixXd st = g.read_matrix("stations"), cp = g.read_matrix("cp");
     ASSERT_EQ(cp.rows(), 2);
     ASSERT_EQ(st.rows(), 128);
@@ -191,9 +191,9 @@ TEST(SingleBody, ThreeDimensionalSphereRunWritesTheThreeDColumnsAndFields) {
     for (Eigen::Index i = 8; i < 56; i += 8) EXPECT_NEAR(cp(1, i), cp(1, 128 - i), 0.05) << i;
   }
 
-  auto refused = [&](const std::vector<base::Override>& o, const std::string& key) {
+  auto refused = [&](const std::vector<io::Override>& o, const std::string& key) {
     try {
-      cfd::run_single_body(base::load_scenario(kScenario, o), {base::ProgressStyle::none, 1});
+      cfd::run_single_body(io::load_scenario(kScenario, o), {io::ProgressStyle::none, 1});
       ADD_FAILURE() << key;
     } catch (const base::InputError& e) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
@@ -207,7 +207,7 @@ namespace {
 /// The moving cylinder (coarse, Re = 20, 60 steps), with field frames every 10 steps and
 /// checkpoints every 15.
 base::Scenario resumable_cylinder(const fs::path& out, double viscosity = 0.05) {
-  return base::load_scenario(fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/cylinder_re100_moving.yaml",
+  return io::load_scenario(fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/cylinder_re100_moving.yaml",
                              {{"air.kinematic_viscosity", YAML::Node(viscosity), "test"},
                               {"time.duration", YAML::Node(1.2), "test"},
                               {"output.field_every_steps", YAML::Node(10), "test"},
@@ -223,23 +223,23 @@ base::Scenario resumable_cylinder(const fs::path& out, double viscosity = 0.05) 
 // forces file saying so and its checkpoints; the complete one removes them.
 TEST(SingleBody, AResumedRunEqualsAnUninterruptedOneBitForBit) {
   const fs::path whole = scratch("resume_whole"), parts = scratch("resume_parts");
-  const cfd::SingleBodySummary a = cfd::run_single_body(resumable_cylinder(whole), {base::ProgressStyle::none, 1});
+  const cfd::SingleBodySummary a = cfd::run_single_body(resumable_cylinder(whole), {io::ProgressStyle::none, 1});
   ASSERT_FALSE(a.interrupted);
   EXPECT_FALSE(fs::exists(whole / "cylinder_re100_moving.checkpoints"));
 
-  cfd::SingleBodyControl stop{base::ProgressStyle::none, 1};
+  cfd::SingleBodyControl stop{io::ProgressStyle::none, 1};
   stop.stop_after_steps = 25;
   const cfd::SingleBodySummary b1 = cfd::run_single_body(resumable_cylinder(parts), stop);
   EXPECT_TRUE(b1.interrupted);
-  EXPECT_EQ(base::h5::File::open(parts / "forces.h5", "overtake.cfd.forces", 1).attribute_string("status"), "interrupted");
-  EXPECT_EQ(base::h5::File::open(parts / "forces.h5", "overtake.cfd.forces", 1).read_matrix("forces").rows(), 25);
+  EXPECT_EQ(io::h5::File::open(parts / "forces.h5", "overtake.cfd.forces", 1).attribute_string("status"), "interrupted");
+  EXPECT_EQ(io::h5::File::open(parts / "forces.h5", "overtake.cfd.forces", 1).read_matrix("forces").rows(), 25);
   const fs::path folder = parts / "cylinder_re100_moving.checkpoints";
   EXPECT_TRUE(fs::exists(folder / "checkpoint-000000015.h5"));
   EXPECT_TRUE(fs::exists(folder / "checkpoint-000000025.h5"));
   EXPECT_TRUE(fs::exists(folder / "frame-000000020.h5"));
 
   // A different configuration is refused, naming the checkpoint and the line that differs.
-  cfd::SingleBodyControl resume{base::ProgressStyle::none, 1};
+  cfd::SingleBodyControl resume{io::ProgressStyle::none, 1};
   resume.resume = true;
   try {
     cfd::run_single_body(resumable_cylinder(parts, 0.04), resume);
@@ -254,8 +254,8 @@ TEST(SingleBody, AResumedRunEqualsAnUninterruptedOneBitForBit) {
   EXPECT_FALSE(b2.interrupted);
   EXPECT_EQ(b2.steps, a.steps);
   EXPECT_FALSE(fs::exists(folder));
-  const base::h5::File fa = base::h5::File::open(whole / "forces.h5", "overtake.cfd.forces", 1);
-  const base::h5::File fb = base::h5::File::open(parts / "forces.h5", "overtake.cfd.forces", 1);
+  const io::h5::File fa = io::h5::File::open(whole / "forces.h5", "overtake.cfd.forces", 1);
+  const io::h5::File fb = io::h5::File::open(parts / "forces.h5", "overtake.cfd.forces", 1);
   EXPECT_EQ(fb.attribute_string("status"), "complete");
   const Eigen::MatrixXd ma = fa.read_matrix("forces"), mb = fb.read_matrix("forces");
   ASSERT_EQ(ma.rows(), 60);
@@ -266,8 +266,8 @@ TEST(SingleBody, AResumedRunEqualsAnUninterruptedOneBitForBit) {
   ASSERT_EQ(cpa.rows(), 12);
   ASSERT_EQ(cpb.rows(), cpa.rows());
   EXPECT_EQ((cpa - cpb).cwiseAbs().maxCoeff(), 0.0);
-  const base::h5::File ga = base::h5::File::open(whole / "fields.h5", "overtake.cfd.fields", 1);
-  const base::h5::File gb = base::h5::File::open(parts / "fields.h5", "overtake.cfd.fields", 1);
+  const io::h5::File ga = io::h5::File::open(whole / "fields.h5", "overtake.cfd.fields", 1);
+  const io::h5::File gb = io::h5::File::open(parts / "fields.h5", "overtake.cfd.fields", 1);
   const std::vector<std::string> frames = ga.group("fields").children();
   ASSERT_EQ(frames.size(), 6u);
   ASSERT_EQ(gb.group("fields").children(), frames);
@@ -283,13 +283,13 @@ TEST(SingleBody, AResumedRunEqualsAnUninterruptedOneBitForBit) {
 TEST(SingleBody, AThreeDimensionalBodyHeavesRollsAndPitchesThroughTheScenario) {
   const fs::path sphere = fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/sphere_re100.yaml";
   auto run = [&](const std::string& name, const YAML::Node& motion) {
-    std::vector<base::Override> o{{"cfd.grid", YAML::Node("coarse"), "test"},
+    std::vector<io::Override> o{{"cfd.grid", YAML::Node("coarse"), "test"},
                                   {"time.duration", YAML::Node(0.16), "test"},
                                   {"output.plots", YAML::Node(false), "test"},
                                   {"output.directory", YAML::Node(scratch(name).string()), "test"}};
     if (motion) o.push_back({"motion", motion, "test"});
-    cfd::run_single_body(base::load_scenario(sphere, o), {base::ProgressStyle::none, 1});
-    return base::h5::File::open(scratch(name) / "forces.h5", "overtake.cfd.forces", 1).read_matrix("forces");
+    cfd::run_single_body(io::load_scenario(sphere, o), {io::ProgressStyle::none, 1});
+    return io::h5::File::open(scratch(name) / "forces.h5", "overtake.cfd.forces", 1).read_matrix("forces");
   };
   const Eigen::MatrixXd still = run("sphere_still", YAML::Node());
   const Eigen::MatrixXd moving = run("sphere_heave", YAML::Load("{type: oscillation, frequency: 2.0, heave_amplitude: 0.1, roll_amplitude_deg: 5, pitch_amplitude_deg: 5}"));
@@ -302,9 +302,9 @@ TEST(SingleBody, AThreeDimensionalBodyHeavesRollsAndPitchesThroughTheScenario) {
   EXPECT_GT(moving(5, 9) - still(5, 9), 0.5 * m_added * a);
   EXPECT_LT(std::fabs(still(5, 9)), 0.05 * m_added * a);
 
-  auto refused = [&](const std::string& file, const std::vector<base::Override>& o, const std::string& key) {
+  auto refused = [&](const std::string& file, const std::vector<io::Override>& o, const std::string& key) {
     try {
-      cfd::run_single_body(base::load_scenario(file, o), {base::ProgressStyle::none, 1});
+      cfd::run_single_body(io::load_scenario(file, o), {io::ProgressStyle::none, 1});
       ADD_FAILURE() << key;
     } catch (const base::InputError& e) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();

@@ -8,10 +8,11 @@
 #include <numbers>
 
 #include "overtake/base/calibration.hpp"
+#include "overtake/io/calibration_io.hpp"
 #include "overtake/base/error.hpp"
-#include "overtake/base/hdf5.hpp"
-#include "overtake/base/scenario_io.hpp"
-#include "overtake/base/snapshots.hpp"
+#include "overtake/io/hdf5.hpp"
+#include "overtake/io/scenario_io.hpp"
+#include "overtake/io/snapshots.hpp"
 #include "overtake/coupled/calibrate.hpp"
 #include "overtake/coupled/coupled_run.hpp"
 
@@ -113,12 +114,12 @@ fs::path write_3d_car_alone(const fs::path& file, double yaw_deg, double fx_b, d
                            (fs::path(OVERTAKE_SOURCE_DIR) / "data/geometry/sedan.stl").string() +
                            ", reference_length: 5.0, reference_area: 2.334, yaw_deg: " + std::to_string(yaw_deg) +
                            "}\nstream: {speed: 20.3085322377, direction_deg: " + std::to_string(yaw_deg + 170.0) + "}\nmotion: {type: fixed}\n";
-  base::h5::File f = base::h5::File::create(file, {"overtake.cfd.forces", 1, yaml});
+  io::h5::File f = io::h5::File::create(file, {"overtake.cfd.forces", 1, yaml});
   f.set_attribute("dynamic_pressure", 0.5 * 1.225 * 20.3085322377 * 20.3085322377);
   f.set_attribute("status", status);
   const double a = yaw_deg * std::numbers::pi / 180.0, c = std::cos(a), s = std::sin(a);
   {
-    base::h5::TimeSeries ts = f.create_time_series("forces", {"t", "Fx", "Fy", "Mz", "Cd", "Cl", "Cm", "x", "y", "Fz", "Mx", "My", "Cz"},
+    io::h5::TimeSeries ts = f.create_time_series("forces", {"t", "Fx", "Fy", "Mz", "Cd", "Cl", "Cm", "x", "y", "Fz", "Mx", "My", "Cz"},
                                                    std::vector<std::string>(13, "1"));
     for (int k = 0; k <= 150; ++k) {
       const double wobble = 1.0 + 0.01 * std::sin(0.7 * k);  // averages out over the window
@@ -202,8 +203,8 @@ TEST(Calibration, FileRoundTripsAndAMissingGridIsAClearError) {
   g.curve = {{-5.0, 0.31, -0.2, -0.06}, {0.0, 0.3, 0.0, 0.0}, {5.0, 0.31, 0.2, 0.06}};
   c.grids["coarse"] = g;
   const fs::path file = dir / "cal.yaml";
-  base::write_calibration_2d(c, file);
-  const base::Calibration2D back = base::load_calibration_2d(file);
+  io::write_calibration_2d(c, file);
+  const base::Calibration2D back = io::load_calibration_2d(file);
   EXPECT_DOUBLE_EQ(back.roll_centre_height, 0.75);
   ASSERT_EQ(back.grids.count("coarse"), 1u);
   EXPECT_NEAR(back.grids.at("coarse").yaw_moment_lever, 0.94, 1e-9);
@@ -211,25 +212,25 @@ TEST(Calibration, FileRoundTripsAndAMissingGridIsAClearError) {
 
   base::BodyDimensions body;
   body.calibration_file = file;
-  const base::TwoDToThreeD f = base::factors_for(body, "coarse");
+  const base::TwoDToThreeD f = io::factors_for(body, "coarse");
   EXPECT_TRUE(f.calibrated);
   EXPECT_NEAR(f.side_height, 0.16, 1e-9);
   try {
-    base::factors_for(body, "fine");
+    io::factors_for(body, "fine");
     FAIL() << "a grid without factors must be refused";
   } catch (const base::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("grids.fine"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("coarse"), std::string::npos) << e.what();
   }
   // A run with prescribed motion (the calibration runs of a new grid) takes unit heights there.
-  const base::TwoDToThreeD unit = base::factors_for(body, "fine", false);
+  const base::TwoDToThreeD unit = io::factors_for(body, "fine", false);
   EXPECT_FALSE(unit.calibrated);
   EXPECT_DOUBLE_EQ(unit.side_height, 1.0);
   EXPECT_NE(unit.source.find("fine"), std::string::npos);
   std::ofstream(dir / "bad.yaml") << "type: calibration_2d3d\nroll_centre_height: 0.8\ngrids:\n  coarse: {drag_height: -1, side_height: 0.1, yaw_moment_height: 0.1}\n";
-  EXPECT_THROW(base::load_calibration_2d(dir / "bad.yaml"), base::InputError);
+  EXPECT_THROW(io::load_calibration_2d(dir / "bad.yaml"), base::InputError);
   body.calibration_file.clear();
-  EXPECT_FALSE(base::factors_for(body, "coarse").calibrated);
+  EXPECT_FALSE(io::factors_for(body, "coarse").calibrated);
 }
 
 // The plan-view relaxation changes the section's loads: its factors sit under a key of their own,
@@ -238,9 +239,9 @@ TEST(Calibration, ARelaxedPlanViewHasFactorsOfItsOwn) {
   EXPECT_EQ(base::calibration_key("medium", 0.0), "medium");
   EXPECT_EQ(base::calibration_key("medium", 5.0), "medium+relaxation5");
   EXPECT_EQ(base::calibration_key("default", 2.5), "default+relaxation2.5");
-  EXPECT_EQ(base::calibration_key_of_run("medium", "cfd:\n  grid: medium\n  plan_view_relaxation_rate: 5\n"), "medium+relaxation5");
-  EXPECT_EQ(base::calibration_key_of_run("medium", "cfd:\n  grid: medium\n"), "medium");
-  EXPECT_EQ(base::calibration_key_of_run("medium", ""), "medium");
+  EXPECT_EQ(io::calibration_key_of_run("medium", "cfd:\n  grid: medium\n  plan_view_relaxation_rate: 5\n"), "medium+relaxation5");
+  EXPECT_EQ(io::calibration_key_of_run("medium", "cfd:\n  grid: medium\n"), "medium");
+  EXPECT_EQ(io::calibration_key_of_run("medium", ""), "medium");
 
   const fs::path dir = temp_dir("relaxed_key");
   base::Calibration2D c;
@@ -249,11 +250,11 @@ TEST(Calibration, ARelaxedPlanViewHasFactorsOfItsOwn) {
   g.side_height = 0.16;
   g.yaw_moment_height = 0.16;
   c.grids["medium"] = g;
-  base::write_calibration_2d(c, dir / "cal.yaml");
+  io::write_calibration_2d(c, dir / "cal.yaml");
   base::BodyDimensions body;
   body.calibration_file = dir / "cal.yaml";
   try {
-    base::factors_for(body, base::calibration_key("medium", 5.0));
+    io::factors_for(body, base::calibration_key("medium", 5.0));
     FAIL() << "a relaxed run must not take the plain grid's factors";
   } catch (const base::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("medium+relaxation5"), std::string::npos) << e.what();
@@ -261,13 +262,13 @@ TEST(Calibration, ARelaxedPlanViewHasFactorsOfItsOwn) {
   // Its own entry round-trips through the file beside the plain one.
   g.side_height = 0.145;
   c.grids["medium+relaxation5"] = g;
-  base::write_calibration_2d(c, dir / "cal.yaml");
-  EXPECT_NEAR(base::factors_for(body, "medium+relaxation5").side_height, 0.145, 1e-9);
-  EXPECT_NEAR(base::factors_for(body, "medium").side_height, 0.16, 1e-9);
+  io::write_calibration_2d(c, dir / "cal.yaml");
+  EXPECT_NEAR(io::factors_for(body, "medium+relaxation5").side_height, 0.145, 1e-9);
+  EXPECT_NEAR(io::factors_for(body, "medium").side_height, 0.16, 1e-9);
   // A key that is neither a preset nor a preset with a rate is refused, naming it.
   std::ofstream(dir / "bad_key.yaml") << "type: calibration_2d3d\nroll_centre_height: 0.8\ngrids:\n  medium+wind: {drag_height: 0.3, side_height: 0.1, yaw_moment_height: 0.1}\n";
   try {
-    base::load_calibration_2d(dir / "bad_key.yaml");
+    io::load_calibration_2d(dir / "bad_key.yaml");
     FAIL() << "an unknown grid key must be refused";
   } catch (const base::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("medium+wind"), std::string::npos) << e.what();
@@ -276,10 +277,10 @@ TEST(Calibration, ARelaxedPlanViewHasFactorsOfItsOwn) {
 }
 
 TEST(Calibration, TheShippedSedanIsCalibratedOnTheCampaignGrids) {
-  const base::BodyDimensions body = base::load_body_dimensions(fs::path(OVERTAKE_SOURCE_DIR) / "data/vehicles/sedan.yaml");
+  const base::BodyDimensions body = io::load_body_dimensions(fs::path(OVERTAKE_SOURCE_DIR) / "data/vehicles/sedan.yaml");
   ASSERT_FALSE(body.calibration_file.empty());
   for (const char* grid : {"coarse", "medium", "default", "medium+relaxation5"}) {  // tests, training campaigns, the reference grid
-    const base::TwoDToThreeD f = base::factors_for(body, grid);
+    const base::TwoDToThreeD f = io::factors_for(body, grid);
     EXPECT_TRUE(f.calibrated) << grid;
     // A 2D section over-predicts the 3D loads per metre: the heights are below the car's 1.45 m.
     EXPECT_GT(f.side_height, 0.0) << grid;
@@ -301,12 +302,12 @@ TEST(Calibration, ACoupledRunScalesThe2DLoadsByItsCarsFactors) {
     g.yaw_moment_height = hy;
     g.yaw_moment_lever = xs;
     c.grids["coarse"] = g;
-    base::write_calibration_2d(c, dir / name);
+    io::write_calibration_2d(c, dir / name);
     return dir / name;
   };
   const fs::path a = write("a.yaml", 1.0, 1.0, 0.0), b = write("b.yaml", 0.3, 0.2, 0.5);
   auto run = [&](const fs::path& cal, const std::string& name) {
-    base::Scenario sc = base::load_scenario(fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/paper_overtaking.yaml",
+    base::Scenario sc = io::load_scenario(fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/paper_overtaking.yaml",
                                             {{"cfd.grid", YAML::Node("coarse"), "test"},
                                              {"time.duration", YAML::Node(0.04), "test"},
                                              {"time.step", YAML::Node(0.004), "test"},
@@ -314,9 +315,9 @@ TEST(Calibration, ACoupledRunScalesThe2DLoadsByItsCarsFactors) {
                                              {"output.plots", YAML::Node(false), "test"},
                                              {"output.directory", YAML::Node((dir / name).string()), "test"}});
     for (auto& car : sc.overtaking.cars) car.body.calibration_file = cal;
-    return coupled::run_coupled(sc, {base::ProgressStyle::none, 1}).dataset;
+    return coupled::run_coupled(sc, {io::ProgressStyle::none, 1}).dataset;
   };
-  const base::SnapshotReader ra(run(a, "a")), rb(run(b, "b"));
+  const io::SnapshotReader ra(run(a, "a")), rb(run(b, "b"));
   ASSERT_TRUE(rb.run().calibrated);
   EXPECT_DOUBLE_EQ(*rb.run().side_height, 0.2);
   EXPECT_DOUBLE_EQ(*rb.run().yaw_moment_lever, 0.5);

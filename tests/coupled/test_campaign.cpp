@@ -16,7 +16,7 @@
 #include <thread>
 
 #include "overtake/base/error.hpp"
-#include "overtake/base/snapshots.hpp"
+#include "overtake/io/snapshots.hpp"
 #include "overtake/coupled/campaign.hpp"
 
 namespace fs = std::filesystem;
@@ -72,10 +72,10 @@ TEST(Campaign, BadRunIsReportedTheOthersFinishAndARerunSkipsThem) {
   int lines = 0;
   for (std::string line; std::getline(manifest, line);) {
     ++lines;
-    EXPECT_NO_THROW(base::SnapshotReader{line}) << line;
+    EXPECT_NO_THROW(io::SnapshotReader{line}) << line;
   }
   EXPECT_EQ(lines, 3);
-  EXPECT_EQ(base::SnapshotReader(r.runs[3].dataset).run().coupling, "uncoupled");
+  EXPECT_EQ(io::SnapshotReader(r.runs[3].dataset).run().coupling, "uncoupled");
   // Again: the complete runs are skipped.
   const coupled::CampaignResult again = coupled::run_campaign(file, o);
   EXPECT_EQ(again.runs[0].status, "skipped");
@@ -127,12 +127,12 @@ TEST(Campaign, ARunThatLeftACheckpointIsResumed) {
   EXPECT_EQ(r.runs[0].status, "complete") << r.runs[0].message;
   EXPECT_TRUE(r.runs[0].resumed);
   EXPECT_NE(read_text(run / "log.txt").find("resumed from the checkpoint at step 3"), std::string::npos) << read_text(run / "log.txt");
-  EXPECT_EQ(base::SnapshotReader(r.runs[0].dataset).steps(), 10);
+  EXPECT_EQ(io::SnapshotReader(r.runs[0].dataset).steps(), 10);
   // Complete now, with the pace of its last attempt: the dataset's wall time over steps 4-10.
   const coupled::CampaignResult after = coupled::run_campaign(file, status);
   EXPECT_EQ(after.runs[0].status, "complete");
   EXPECT_EQ(after.runs[0].steps_done, 10);
-  const std::optional<double> wall = base::SnapshotReader(r.runs[0].dataset).run().wall_seconds;
+  const std::optional<double> wall = io::SnapshotReader(r.runs[0].dataset).run().wall_seconds;
   ASSERT_TRUE(wall.has_value());
   EXPECT_DOUBLE_EQ(after.runs[0].seconds_per_step, *wall / 7.0);
 }

@@ -16,11 +16,11 @@
 #include <sstream>
 #include <thread>
 
-#include "overtake/base/checkpoint_folder.hpp"
+#include "overtake/io/checkpoint_folder.hpp"
 #include "overtake/base/error.hpp"
-#include "overtake/base/hdf5.hpp"
-#include "overtake/base/scenario_io.hpp"
-#include "overtake/base/snapshots.hpp"
+#include "overtake/io/hdf5.hpp"
+#include "overtake/io/scenario_io.hpp"
+#include "overtake/io/snapshots.hpp"
 #include "overtake/coupled/coupled_run.hpp"
 
 namespace fs = std::filesystem;
@@ -34,7 +34,7 @@ const fs::path kRoot = fs::temp_directory_path() / ("overtake_test_checkpoint_" 
 // The reference scenario on the coarse grid: 8 exchange steps of 4 ms, a snapshot every 2 steps,
 // a checkpoint every `every` steps.
 base::Scenario tiny(const std::string& name, int every = 2, int keep = 2, double wind = -1.0) {
-  std::vector<base::Override> o = {{"cfd.grid", YAML::Node("coarse"), "test"},
+  std::vector<io::Override> o = {{"cfd.grid", YAML::Node("coarse"), "test"},
                                    {"time.duration", YAML::Node(0.032), "test"},
                                    {"time.step", YAML::Node(0.004), "test"},
                                    {"output.snapshot_every_steps", YAML::Node(2), "test"},
@@ -43,11 +43,11 @@ base::Scenario tiny(const std::string& name, int every = 2, int keep = 2, double
                                    {"output.plots", YAML::Node(false), "test"},
                                    {"output.directory", YAML::Node((kRoot / name).string()), "test"}};
   if (wind >= 0.0) o.push_back({"wind.speed", YAML::Node(wind), "test"});
-  return base::load_scenario(kScenario, o);
+  return io::load_scenario(kScenario, o);
 }
 
 coupled::CoupledSummary run(const base::Scenario& sc, bool resume = false, long stop_after = 0, long diverge_in = 0,
-                            base::ProgressStyle progress = base::ProgressStyle::none) {
+                            io::ProgressStyle progress = io::ProgressStyle::none) {
   coupled::CoupledControl c{progress, 1};
   c.resume = resume;
   c.stop_after_steps = stop_after;
@@ -55,7 +55,7 @@ coupled::CoupledSummary run(const base::Scenario& sc, bool resume = false, long 
   return coupled::run_coupled(sc, c);
 }
 
-fs::path checkpoint_folder(const base::Scenario& sc) { return base::checkpoint_folder_path(sc.output.directory, sc.name); }
+fs::path checkpoint_folder(const base::Scenario& sc) { return io::checkpoint_folder_path(sc.output.directory, sc.name); }
 
 std::vector<std::string> names_in(const fs::path& dir, const std::string& prefix) {
   std::vector<std::string> out;
@@ -68,7 +68,7 @@ std::vector<std::string> names_in(const fs::path& dir, const std::string& prefix
 
 // Every per-step series and every snapshot of two datasets, value for value.
 void expect_identical(const fs::path& a, const fs::path& b) {
-  const base::SnapshotReader ra(a), rb(b);
+  const io::SnapshotReader ra(a), rb(b);
   ASSERT_EQ(ra.steps(), rb.steps());
   EXPECT_EQ(ra.time(), rb.time());
   ASSERT_EQ(ra.cars().size(), rb.cars().size());
@@ -80,7 +80,7 @@ void expect_identical(const fs::path& a, const fs::path& b) {
     EXPECT_EQ(ra.wind(c), rb.wind(c)) << "car " << c;
     ASSERT_EQ(ra.snapshot_steps(c), rb.snapshot_steps(c)) << "car " << c;
     EXPECT_EQ(ra.snapshot_times(c), rb.snapshot_times(c)) << "car " << c;
-    base::CarSnapshot sa, sb;
+    io::CarSnapshot sa, sb;
     for (std::int64_t k = 0; k < ra.snapshots(c); ++k) {
       ra.read_snapshot(c, k, sa);
       rb.read_snapshot(c, k, sb);
@@ -115,12 +115,12 @@ TEST(Checkpoint, StoppedAndResumedRunWritesTheUninterruptedDatasetBitForBit) {
   EXPECT_TRUE(first.interrupted);
   EXPECT_EQ(first.steps, 5);
   // The dataset so far is there, marked interrupted, with the checkpoint of the stop.
-  EXPECT_EQ(base::SnapshotReader(first.dataset).run().status, "interrupted");
-  EXPECT_EQ(base::SnapshotReader(first.dataset).steps(), 5);
+  EXPECT_EQ(io::SnapshotReader(first.dataset).run().status, "interrupted");
+  EXPECT_EQ(io::SnapshotReader(first.dataset).steps(), 5);
   EXPECT_EQ(names_in(checkpoint_folder(sc), "checkpoint-").back(), "checkpoint-000000005.h5");
 
   testing::internal::CaptureStderr();
-  const coupled::CoupledSummary second = run(sc, true, 0, 0, base::ProgressStyle::json);
+  const coupled::CoupledSummary second = run(sc, true, 0, 0, io::ProgressStyle::json);
   const std::string progress = testing::internal::GetCapturedStderr();
   EXPECT_EQ(second.resumed_from, 5);
   // The resumed run's ETA comes from its own rate: (total - done) steps at elapsed / (done - 5)
@@ -139,7 +139,7 @@ TEST(Checkpoint, StoppedAndResumedRunWritesTheUninterruptedDatasetBitForBit) {
   EXPECT_NEAR(eta, elapsed / (done - 5.0) * (total - done), 0.05 * eta + 1e-4) << line;
   EXPECT_FALSE(second.diverged || second.interrupted) << second.message;
   EXPECT_EQ(second.steps, 8);
-  EXPECT_EQ(base::SnapshotReader(second.dataset).run().status, "complete");
+  EXPECT_EQ(io::SnapshotReader(second.dataset).run().status, "complete");
   expect_identical(straight, second.dataset);
   EXPECT_FALSE(fs::exists(checkpoint_folder(sc)));
 }
@@ -171,7 +171,7 @@ TEST(Checkpoint, ADivergedRunKeepsItsLastGoodCheckpoint) {
   EXPECT_TRUE(r.diverged);
   EXPECT_EQ(r.steps, 5);
   EXPECT_EQ(names_in(checkpoint_folder(sc), "checkpoint-"), (std::vector<std::string>{"checkpoint-000000002.h5", "checkpoint-000000004.h5"}));
-  const base::SnapshotReader dataset(r.dataset);
+  const io::SnapshotReader dataset(r.dataset);
   EXPECT_EQ(dataset.run().status, "diverged");
   EXPECT_EQ(dataset.steps(), 5);
   // Resumed (the cause removed): from step 4, to the uninterrupted dataset.
@@ -236,7 +236,7 @@ TEST(Checkpoint, AKilledRunLeavesNoHalfWrittenFileAndResumes) {
   for (const auto& e : fs::directory_iterator(folder)) {
     const std::string name = e.path().filename().string();
     if (name.find(".tmp-") != std::string::npos) continue;  // a temporary may be left: it carries no final name
-    EXPECT_NO_THROW(base::h5::File::open_any(e.path())) << name;
+    EXPECT_NO_THROW(io::h5::File::open_any(e.path())) << name;
   }
   EXPECT_FALSE(fs::exists(sc.output.directory / (sc.name + ".h5")));
   // Resumed through the command line, as a campaign does.

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "overtake/base/scenario_io.hpp"
-#include "overtake/base/snapshots.hpp"
+#include "overtake/io/scenario_io.hpp"
+#include "overtake/io/snapshots.hpp"
 #include "overtake/coupled/compare.hpp"
 #include "overtake/coupled/coupled_run.hpp"
 
@@ -18,7 +18,7 @@ const fs::path kScenario = fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/paper
 
 base::Scenario coarse(const std::string& name, const std::string& coupling, double duration = 0.2) {
   const fs::path out = fs::temp_directory_path() / ("overtake_test_coupled_" + std::to_string(::getpid())) / name;
-  return base::load_scenario(kScenario, {{"cfd.grid", YAML::Node("coarse"), "test"},
+  return io::load_scenario(kScenario, {{"cfd.grid", YAML::Node("coarse"), "test"},
                                          {"time.duration", YAML::Node(duration), "test"},
                                          {"time.step", YAML::Node(0.004), "test"},
                                          {"coupling", YAML::Node(coupling), "test"},
@@ -29,10 +29,10 @@ base::Scenario coarse(const std::string& name, const std::string& coupling, doub
 
 TEST(Coupled, TwoWayRunWritesAValidDatasetAndIsRepeatable) {
   const base::Scenario a = coarse("two_way_a", "two-way");
-  const coupled::CoupledSummary ra = coupled::run_coupled(a, {base::ProgressStyle::none, 1});
+  const coupled::CoupledSummary ra = coupled::run_coupled(a, {io::ProgressStyle::none, 1});
   ASSERT_FALSE(ra.diverged) << ra.message;
   EXPECT_EQ(ra.steps, 50);
-  base::SnapshotReader reader(ra.dataset);
+  io::SnapshotReader reader(ra.dataset);
   EXPECT_EQ(reader.steps(), 50);
   ASSERT_EQ(reader.cars().size(), 2u);
   EXPECT_EQ(reader.snapshots(0), 2);
@@ -46,8 +46,8 @@ TEST(Coupled, TwoWayRunWritesAValidDatasetAndIsRepeatable) {
   EXPECT_TRUE(fs::exists(ra.dataset.parent_path() / "motion.png"));
   // The same run again gives the same forces, bit for bit.
   const base::Scenario b = coarse("two_way_b", "two-way");
-  const coupled::CoupledSummary rb = coupled::run_coupled(b, {base::ProgressStyle::none, 1});
-  const Eigen::MatrixXd loads_b = base::SnapshotReader(rb.dataset).loads(0);
+  const coupled::CoupledSummary rb = coupled::run_coupled(b, {io::ProgressStyle::none, 1});
+  const Eigen::MatrixXd loads_b = io::SnapshotReader(rb.dataset).loads(0);
   EXPECT_EQ((loads - loads_b).cwiseAbs().maxCoeff(), 0.0);
 
   // fom --compare: identical runs differ by nothing; the uncoupled run of the same scenario does.
@@ -56,7 +56,7 @@ TEST(Coupled, TwoWayRunWritesAValidDatasetAndIsRepeatable) {
   co.window_max = 0.0;
   for (const coupled::CarDifference& d : coupled::compare_runs(ra.dataset, rb.dataset, co))
     for (double v : d.rms) EXPECT_EQ(v, 0.0) << d.car;
-  const coupled::CoupledSummary ru = coupled::run_coupled(coarse("uncoupled_cmp", "uncoupled"), {base::ProgressStyle::none, 1});
+  const coupled::CoupledSummary ru = coupled::run_coupled(coarse("uncoupled_cmp", "uncoupled"), {io::ProgressStyle::none, 1});
   bool differs = false;
   for (const coupled::CarDifference& d : coupled::compare_runs(ra.dataset, ru.dataset, co))
     for (double v : d.rms) differs = differs || v > 1e-6;
@@ -65,8 +65,8 @@ TEST(Coupled, TwoWayRunWritesAValidDatasetAndIsRepeatable) {
 
 TEST(Coupled, UncoupledCarsFollowTheirStraightPaths) {
   const base::Scenario sc = coarse("uncoupled", "uncoupled", 0.1);
-  const coupled::CoupledSummary r = coupled::run_coupled(sc, {base::ProgressStyle::none, 1});
-  base::SnapshotReader reader(r.dataset);
+  const coupled::CoupledSummary r = coupled::run_coupled(sc, {io::ProgressStyle::none, 1});
+  io::SnapshotReader reader(r.dataset);
   const Eigen::MatrixXd st = reader.state(1);
   EXPECT_NEAR(st(st.rows() - 1, 0), -30.0 + 30.0 * 0.1, 1e-9);  // x = x0 + V t
   EXPECT_NEAR(st(st.rows() - 1, 1), sc.overtaking.cars[1].y, 1e-12);
@@ -75,8 +75,8 @@ TEST(Coupled, UncoupledCarsFollowTheirStraightPaths) {
 
 TEST(Coupled, OneWayRecordsTheVehiclesMotionWhileTheFlowSeesStraightPaths) {
   const base::Scenario sc = coarse("one_way", "one-way", 0.1);
-  const coupled::CoupledSummary r = coupled::run_coupled(sc, {base::ProgressStyle::none, 1});
-  base::SnapshotReader reader(r.dataset);
+  const coupled::CoupledSummary r = coupled::run_coupled(sc, {io::ProgressStyle::none, 1});
+  io::SnapshotReader reader(r.dataset);
   const Eigen::MatrixXd st = reader.state(0), f = reader.features(0);
   const Eigen::Index last = st.rows() - 1;
   // The loads drive the vehicle: it leaves the straight path ...
@@ -90,7 +90,7 @@ TEST(Coupled, ContactBetweenTheCarsIsReportedWithItsTime) {
   // Side by side 0.1 m apart, car 2 forced to sway 0.3 m toward car 1: the footprints overlap once
   // its sway passes -0.1 m (sin(2 pi 2.5 t) = -1/3 at t = 0.2216 s), and the run says when.
   const fs::path out = fs::temp_directory_path() / ("overtake_test_coupled_" + std::to_string(::getpid())) / "contact";
-  const base::Scenario sc = base::load_scenario(
+  const base::Scenario sc = io::load_scenario(
       kScenario, {{"cfd.grid", YAML::Node("coarse"), "test"},
                   {"time.duration", YAML::Node(0.3), "test"},
                   {"time.step", YAML::Node(0.004), "test"},
@@ -102,7 +102,7 @@ TEST(Coupled, ContactBetweenTheCarsIsReportedWithItsTime) {
                   {"cars[1].forced.sway_frequency", YAML::Node(2.5), "test"},
                   {"output.snapshot_every_steps", YAML::Node(25), "test"},
                   {"output.directory", YAML::Node(out.string()), "test"}});
-  const coupled::CoupledSummary r = coupled::run_coupled(sc, {base::ProgressStyle::none, 1});
+  const coupled::CoupledSummary r = coupled::run_coupled(sc, {io::ProgressStyle::none, 1});
   ASSERT_FALSE(r.diverged) << r.message;
   ASSERT_FALSE(std::isnan(r.contact_time));
   EXPECT_NEAR(r.contact_time, 0.2216, 0.0041);  // within one exchange step
@@ -113,18 +113,18 @@ TEST(Coupled, ContactBetweenTheCarsIsReportedWithItsTime) {
   base::Scenario ending = sc;
   ending.time.end_at_contact = true;
   ending.output.directory = out / "ending";
-  const coupled::CoupledSummary e = coupled::run_coupled(ending, {base::ProgressStyle::none, 1});
+  const coupled::CoupledSummary e = coupled::run_coupled(ending, {io::ProgressStyle::none, 1});
   ASSERT_FALSE(e.diverged) << e.message;
   EXPECT_TRUE(e.ended_at_contact);
   EXPECT_DOUBLE_EQ(e.contact_time, r.contact_time);
   EXPECT_EQ(e.steps, std::lround(r.contact_time / 0.004));
-  const base::SnapshotReader ended(e.dataset), whole(r.dataset);
+  const io::SnapshotReader ended(e.dataset), whole(r.dataset);
   EXPECT_EQ(ended.run().status, "complete");
   ASSERT_EQ(ended.steps(), e.steps);
   const Eigen::MatrixXd loads_whole = whole.loads(1);
   EXPECT_EQ(ended.loads(1), loads_whole.topRows(e.steps));
   // Without the sway toward car 1 they never touch.
-  const base::Scenario apart = base::load_scenario(
+  const base::Scenario apart = io::load_scenario(
       kScenario, {{"cfd.grid", YAML::Node("coarse"), "test"},
                   {"time.duration", YAML::Node(0.05), "test"},
                   {"time.step", YAML::Node(0.004), "test"},
@@ -132,7 +132,7 @@ TEST(Coupled, ContactBetweenTheCarsIsReportedWithItsTime) {
                   {"cars[1].gap", YAML::Node(0.1), "test"},
                   {"coupling", YAML::Node("uncoupled"), "test"},
                   {"output.directory", YAML::Node((out / "apart").string()), "test"}});
-  EXPECT_TRUE(std::isnan(coupled::run_coupled(apart, {base::ProgressStyle::none, 1}).contact_time));
+  EXPECT_TRUE(std::isnan(coupled::run_coupled(apart, {io::ProgressStyle::none, 1}).contact_time));
 }
 
 TEST(Coupled, MinimumFlowSubstepsRefineTheFlowStepAtTheSameExchangeStep) {
@@ -140,9 +140,9 @@ TEST(Coupled, MinimumFlowSubstepsRefineTheFlowStepAtTheSameExchangeStep) {
   // number; asking for at least 5 gives 5 or more in every exchange step.
   base::Scenario sc = coarse("substeps", "two-way", 0.04);
   sc.time.min_flow_substeps = 5;
-  const coupled::CoupledSummary r = coupled::run_coupled(sc, {base::ProgressStyle::none, 1});
+  const coupled::CoupledSummary r = coupled::run_coupled(sc, {io::ProgressStyle::none, 1});
   ASSERT_FALSE(r.diverged) << r.message;
   EXPECT_GE(r.mean_substeps, 5.0);
-  const coupled::CoupledSummary plain = coupled::run_coupled(coarse("substeps_plain", "two-way", 0.04), {base::ProgressStyle::none, 1});
+  const coupled::CoupledSummary plain = coupled::run_coupled(coarse("substeps_plain", "two-way", 0.04), {io::ProgressStyle::none, 1});
   EXPECT_LT(plain.mean_substeps, r.mean_substeps);
 }

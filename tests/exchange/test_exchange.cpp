@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "overtake/base/relative_state.hpp"
-#include "overtake/base/scenario_io.hpp"
+#include "overtake/io/scenario_io.hpp"
 #include "overtake/exchange/exchange.hpp"
-#include "overtake/vehicle/io/spec_io.hpp"
+#include "overtake/vehicle_io/spec_io.hpp"
 
 namespace overtake::exchange {
 namespace {
@@ -36,7 +36,7 @@ std::string scenario_yaml(const std::string& coupling, double duration, const st
 }
 
 base::Scenario scenario(const std::string& coupling, double duration = 0.4) {
-  return base::parse_scenario(scenario_yaml(coupling, duration), "exchange_test.yaml", std::filesystem::temp_directory_path());
+  return io::parse_scenario(scenario_yaml(coupling, duration), "exchange_test.yaml", std::filesystem::temp_directory_path());
 }
 
 // The loads on a car at time t and pose p, body axes at the reference point [N, N m]: a side
@@ -90,7 +90,7 @@ struct Direct {
 };
 
 TEST(Exchange, EveryCouplingModeMatchesTheVehicleModelDrivenDirectly) {
-  const vehicle::VehicleSpec spec = vehicle::load_vehicle_spec(sedan());
+  const vehicle::VehicleSpec spec = vehicle_io::load_vehicle_spec(sedan());
   const std::vector<const vehicle::VehicleSpec*> specs{&spec, &spec};
   for (const char* mode : {"two-way", "one-way", "uncoupled", "forced"}) {
     SCOPED_TRACE(mode);
@@ -153,7 +153,7 @@ TEST(Exchange, ContactIsTheFirstStepTheFootprintsOverlapAndCanEndTheRun) {
   for (const bool end : {false, true}) {
     std::string yaml = scenario_yaml("uncoupled", 0.6, car2);
     if (end) yaml.replace(yaml.find("duration: 0.6"), 13, "duration: 0.6, end_at_contact: true");
-    const base::Scenario sc = base::parse_scenario(yaml, "exchange_test.yaml", std::filesystem::temp_directory_path());
+    const base::Scenario sc = io::parse_scenario(yaml, "exchange_test.yaml", std::filesystem::temp_directory_path());
     Exchange ex(sc, {});
     AnalyticAero aero(2);
     long first_overlap = -1;
@@ -171,7 +171,7 @@ TEST(Exchange, ContactIsTheFirstStepTheFootprintsOverlapAndCanEndTheRun) {
 }
 
 TEST(Exchange, DivergenceStopsTheStepWithTheCarAndTheTime) {
-  const vehicle::VehicleSpec spec = vehicle::load_vehicle_spec(sedan());
+  const vehicle::VehicleSpec spec = vehicle_io::load_vehicle_spec(sedan());
   const std::vector<const vehicle::VehicleSpec*> specs{&spec, &spec};
   const base::Scenario sc = scenario("two-way");
   {
@@ -205,7 +205,7 @@ TEST(Exchange, DivergenceStopsTheStepWithTheCarAndTheTime) {
 }
 
 TEST(Exchange, RestoredFromItsPartsItContinuesBitForBit) {
-  const vehicle::VehicleSpec spec = vehicle::load_vehicle_spec(sedan());
+  const vehicle::VehicleSpec spec = vehicle_io::load_vehicle_spec(sedan());
   const std::vector<const vehicle::VehicleSpec*> specs{&spec, &spec};
   const base::Scenario sc = scenario("two-way");
   Exchange a(sc, specs), b(sc, specs);

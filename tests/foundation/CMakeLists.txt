@@ -10,4 +10,4 @@ overtake_test(foundation
     test_scenario_errors.cpp
     test_study.cpp
     test_wind.cpp
-  LIBRARIES overtake_base)
+  LIBRARIES overtake_base overtake_io)

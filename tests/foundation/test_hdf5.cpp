@@ -8,10 +8,11 @@
 #include <fstream>
 
 #include "overtake/base/error.hpp"
-#include "overtake/base/hdf5.hpp"
+#include "overtake/io/hdf5.hpp"
 
 namespace fs = std::filesystem;
 using namespace overtake::base;
+using namespace overtake::io;
 
 namespace {
 

@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "overtake/base/plot.hpp"
-#include "overtake/base/progress.hpp"
+#include "overtake/io/plot.hpp"
+#include "overtake/io/progress.hpp"
 
 namespace fs = std::filesystem;
-using namespace overtake::base;
+using namespace overtake::io;
 
 namespace {
 fs::path scratch(const std::string& name) {

@@ -5,10 +5,11 @@
 #include <filesystem>
 #include <numbers>
 
-#include "overtake/base/scenario_io.hpp"
+#include "overtake/io/scenario_io.hpp"
 
 namespace fs = std::filesystem;
 using namespace overtake::base;
+using namespace overtake::io;
 
 namespace {
 const fs::path kData = fs::path(OVERTAKE_SOURCE_DIR) / "data";

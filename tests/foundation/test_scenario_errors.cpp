@@ -6,10 +6,11 @@
 #include <fstream>
 #include <functional>
 
-#include "overtake/base/scenario_io.hpp"
+#include "overtake/io/scenario_io.hpp"
 
 namespace fs = std::filesystem;
 using namespace overtake::base;
+using namespace overtake::io;
 
 namespace {
 

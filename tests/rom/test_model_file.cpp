@@ -11,11 +11,12 @@
 #include <new>
 
 #include "overtake/base/error.hpp"
-#include "overtake/base/hdf5.hpp"
-#include "overtake/rom/model_file.hpp"
+#include "overtake/io/hdf5.hpp"
+#include "overtake/rom_io/model_file.hpp"
 
 
 namespace overtake::rom {
+using namespace overtake::rom_io;
 namespace {
 
 namespace fs = std::filesystem;
@@ -176,14 +177,14 @@ TEST(ModelFile, CorruptTruncatedAndWrongVersionGiveClearErrors) {
 
   const fs::path newer = dir / "newer.h5";
   {
-    base::h5::File f = base::h5::File::create(newer, {kModelSchema, kModelSchemaVersion + 1, ""});
+    io::h5::File f = io::h5::File::create(newer, {kModelSchema, kModelSchemaVersion + 1, ""});
     f.commit();
   }
   expect_error(newer, "version");
 
   const fs::path other = dir / "other.h5";
   {
-    base::h5::File f = base::h5::File::create(other, {"overtake.snapshots", 1, ""});
+    io::h5::File f = io::h5::File::create(other, {"overtake.snapshots", 1, ""});
     f.commit();
   }
   expect_error(other, "overtake.rom");

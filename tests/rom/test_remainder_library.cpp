@@ -8,10 +8,11 @@
 #include <unistd.h>
 
 #include "overtake/base/error.hpp"
-#include "overtake/rom/model_file.hpp"
+#include "overtake/rom_io/model_file.hpp"
 #include "overtake/rom/remainder_library.hpp"
 
 namespace overtake::rom {
+using namespace overtake::rom_io;
 namespace {
 
 namespace fs = std::filesystem;

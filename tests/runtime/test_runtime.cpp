@@ -16,8 +16,8 @@
 #include <unistd.h>
 
 #include "overtake/base/error.hpp"
-#include "overtake/base/hdf5.hpp"
-#include "overtake/base/scenario_io.hpp"
+#include "overtake/io/hdf5.hpp"
+#include "overtake/io/scenario_io.hpp"
 #include "overtake/runtime/output.hpp"
 #include "overtake/runtime/study.hpp"
 #include "overtake/runtime/sweep.hpp"
@@ -92,7 +92,7 @@ std::string scenario_yaml(double wind = 10.0, const std::string& coupling = "two
 }
 
 base::Scenario scenario(double wind = 10.0, const std::string& coupling = "two-way", int cars = 2, double duration = 2.0) {
-  return base::parse_scenario(scenario_yaml(wind, coupling, cars, duration), "test.yaml", work_dir());
+  return io::parse_scenario(scenario_yaml(wind, coupling, cars, duration), "test.yaml", work_dir());
 }
 
 TEST(Runtime, RunIsDeterministic) {
@@ -149,7 +149,7 @@ TEST(Runtime, ContactIsReportedAndEndsTheStudyWhenAsked) {
   const std::string path = "x_over_L: -6.0, gap: 1.0, side: left";
   ASSERT_NE(yaml.find(path), std::string::npos);
   yaml.replace(yaml.find(path), path.size(), "x_over_L: -1.6, y: 1.5");
-  RomStudy on(base::parse_scenario(yaml, "test.yaml", work_dir()), model());
+  RomStudy on(io::parse_scenario(yaml, "test.yaml", work_dir()), model());
   on.run();
   const StudySummary s = on.summary();
   ASSERT_FALSE(std::isnan(s.contact_time)) << "the cars never touched";
@@ -162,7 +162,7 @@ TEST(Runtime, ContactIsReportedAndEndsTheStudyWhenAsked) {
   const std::string time = "duration: 1";
   ASSERT_NE(yaml.find(time), std::string::npos);
   yaml.insert(yaml.find(time) + time.size(), ", end_at_contact: true");
-  RomStudy ending(base::parse_scenario(yaml, "test.yaml", work_dir()), model());
+  RomStudy ending(io::parse_scenario(yaml, "test.yaml", work_dir()), model());
   ending.run();
   const StudySummary e = ending.summary();
   EXPECT_TRUE(e.ended_at_contact);
@@ -181,7 +181,7 @@ TEST(Runtime, SweepRowsEqualRunsOneByOne) {
     std::ofstream(dir / "sweep.yaml") << "kind: sweep\nname: sw\nbase: base.yaml\ngrid:\n  wind.speed: [8.0, 12.0]\n"
                                          "  cars[1].gap: [0.8, 1.2]\nmaps:\n  - {x: wind.speed, y: \"cars[1].gap\", metric: min_clearance}\n";
   }
-  const base::Study study = base::load_study(dir / "sweep.yaml");
+  const io::Study study = io::load_study(dir / "sweep.yaml");
   ASSERT_EQ(study.runs.size(), 4u);
   const std::vector<SweepRow> two = run_sweep(study, model(), 2);
   const std::vector<SweepRow> one = run_sweep(study, model(), 1);
@@ -221,7 +221,7 @@ TEST(Runtime, LeavingTheEnvelopeIsFlagged) {
   EXPECT_NE(summary_text(so).find("training envelope"), std::string::npos);
   EXPECT_NE(summary_text(so).find("apparent_yaw"), std::string::npos);
   const RunFiles files = write_run_outputs(outside, model_path(), work_dir() / "envelope_out", false);
-  const base::h5::File f = base::h5::File::open(files.hdf5, kRunSchema, kRunSchemaVersion);
+  const io::h5::File f = io::h5::File::open(files.hdf5, kRunSchema, kRunSchemaVersion);
   EXPECT_EQ(f.group("envelope").attribute_int("steps_any_outside"), so.envelope.steps_any_outside);
   EXPECT_NE(f.group("envelope").attribute_string("warning").find("apparent_yaw"), std::string::npos);
   EXPECT_EQ(f.group("envelope").read_int64("steps_outside").size(), 2 * base::kFeatureCount);

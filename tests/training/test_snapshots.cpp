@@ -5,8 +5,8 @@
 #include <unistd.h>
 
 #include "overtake/base/error.hpp"
-#include "overtake/base/hdf5.hpp"
-#include "overtake/base/snapshots.hpp"
+#include "overtake/io/hdf5.hpp"
+#include "overtake/io/snapshots.hpp"
 #include "overtake/training/synthetic.hpp"
 
 namespace overtake::training {
@@ -23,7 +23,7 @@ fs::path temp_dir(const std::string& name) {
 TEST(Snapshots, WriterReaderRoundTrip) {
   const fs::path dir = temp_dir("snapshots");
   const fs::path path = dir / "run.h5";
-  base::SnapshotRunInfo run;
+  io::SnapshotRunInfo run;
   run.scenario = "roundtrip";
   run.time_step = 0.01;
   run.snapshot_every_steps = 2;
@@ -32,16 +32,16 @@ TEST(Snapshots, WriterReaderRoundTrip) {
   run.side_height = 0.9;
   run.calibrated = true;
   run.calibration_source = "sedan_2d3d.yaml (grid tiny)";
-  base::SnapshotCarInfo car;
+  io::SnapshotCarInfo car;
   car.name = "sedan";
   car.box = {{-3.0, -2.0}, {0.5, 0.5}, {4, 3}};
   car.stations = Eigen::MatrixXd::Random(5, 2);
   car.has_nu_t = true;
   {
-    base::SnapshotWriter w(path, run, {car});
+    io::SnapshotWriter w(path, run, {car});
     EXPECT_FALSE(fs::exists(path));  // only the temporary exists until commit
     for (int step = 1; step <= 2000; ++step) {  // more than a chunk of rows
-      base::CarStepRow r;
+      io::CarStepRow r;
       for (int i = 0; i < 6; ++i) r.loads[static_cast<std::size_t>(i)] = step + 0.1 * i;
       r.coefficients[1] = 0.001 * step;
       r.features[base::kXOverL] = -6.0 + 0.004 * step;
@@ -49,10 +49,10 @@ TEST(Snapshots, WriterReaderRoundTrip) {
       r.state.assign(11, 0.0);
       r.state[0] = 20.0 * 0.01 * step;
       r.wind = {0.0, 10.0 + step};
-      const std::vector<base::CarStepRow> rows{r};
+      const std::vector<io::CarStepRow> rows{r};
       w.append_step(0.01 * step, rows);
       if (step % 2 == 0 && step <= 20) {
-        base::CarSnapshot s;
+        io::CarSnapshot s;
         s.mask.assign(12, 1);
         s.mask[5] = 0;
         s.u.assign(12, static_cast<float>(step));
@@ -60,14 +60,14 @@ TEST(Snapshots, WriterReaderRoundTrip) {
         s.p.assign(12, 3.5f);
         s.nu_t.assign(12, 1e-3f);
         s.surface_pressure.assign(5, static_cast<float>(2 * step));
-        const std::vector<base::CarSnapshot> snaps{s};
+        const std::vector<io::CarSnapshot> snaps{s};
         w.append_snapshot(step, 0.01 * step, snaps);
       }
     }
     w.commit();
   }
   ASSERT_TRUE(fs::exists(path));
-  const base::SnapshotReader r(path);
+  const io::SnapshotReader r(path);
   EXPECT_EQ(r.run().scenario, "roundtrip");
   EXPECT_EQ(r.run().status, "complete");
   ASSERT_TRUE(r.run().drag_height.has_value());
@@ -88,7 +88,7 @@ TEST(Snapshots, WriterReaderRoundTrip) {
   EXPECT_DOUBLE_EQ(r.time()[1999], 20.0);
   EXPECT_EQ(r.snapshots(0), 10);
   EXPECT_EQ(r.snapshot_steps(0)[3], 8);
-  base::CarSnapshot s;
+  io::CarSnapshot s;
   r.read_snapshot(0, 3, s);
   EXPECT_EQ(s.u.size(), 12u);
   EXPECT_FLOAT_EQ(s.u[7], 8.0f);
@@ -102,13 +102,13 @@ TEST(Snapshots, WriterReaderRoundTrip) {
 TEST(Snapshots, ReaderRefusesOtherSchemaAndNewerVersion) {
   const fs::path dir = temp_dir("snapshots_schema");
   {
-    base::h5::File f = base::h5::File::create(dir / "newer.h5", {base::kSnapshotSchema, base::kSnapshotSchemaVersion + 1, ""});
+    io::h5::File f = io::h5::File::create(dir / "newer.h5", {io::kSnapshotSchema, io::kSnapshotSchemaVersion + 1, ""});
     f.commit();
-    base::h5::File g = base::h5::File::create(dir / "other.h5", {"overtake.rom", 1, ""});
+    io::h5::File g = io::h5::File::create(dir / "other.h5", {"overtake.rom", 1, ""});
     g.commit();
   }
-  EXPECT_THROW(base::SnapshotReader(dir / "newer.h5"), base::FileError);
-  EXPECT_THROW(base::SnapshotReader(dir / "other.h5"), base::FileError);
+  EXPECT_THROW(io::SnapshotReader(dir / "newer.h5"), base::FileError);
+  EXPECT_THROW(io::SnapshotReader(dir / "other.h5"), base::FileError);
   fs::remove_all(dir);
 }
 
@@ -119,7 +119,7 @@ TEST(Snapshots, SyntheticDatasetFollowsTheSchema) {
   o.nx = 12;
   o.ny = 6;
   const SyntheticTruth truth = make_synthetic_dataset(o, dir / "s.h5");
-  const base::SnapshotReader r(dir / "s.h5");
+  const io::SnapshotReader r(dir / "s.h5");
   EXPECT_EQ(r.cars().size(), 2u);
   EXPECT_EQ(r.steps(), 200);  // X/L -6 to 2 at 10 m/s relative: 4 s
   const Eigen::MatrixXd f = r.features(0);

@@ -10,7 +10,7 @@
 #include <unistd.h>
 
 #include "overtake/base/error.hpp"
-#include "overtake/rom/model_file.hpp"
+#include "overtake/rom_io/model_file.hpp"
 #include "overtake/training/command.hpp"
 #include "overtake/training/synthetic.hpp"
 #include "overtake/training/trainer.hpp"
@@ -77,7 +77,7 @@ TEST(Train, LeaveOneOutOnFourRuns) {
   ASSERT_TRUE(fs::exists(model_path));
   ASSERT_TRUE(fs::exists(r.modes_path));
   ASSERT_TRUE(fs::exists(r.report_path));
-  EXPECT_LT(fs::file_size(model_path), rom::kMaxModelBytes);
+  EXPECT_LT(fs::file_size(model_path), rom_io::kMaxModelBytes);
   ASSERT_EQ(r.cross_validation.size(), 8u);  // 4 runs x 2 cars
   for (const RunError& e : r.cross_validation) {
     // The closed forms lie in the model's span: held-out errors are small fractions of the range.
@@ -87,15 +87,15 @@ TEST(Train, LeaveOneOutOnFourRuns) {
     EXPECT_LT(e.field_error, 0.05) << e.scenario << " " << e.car;
   }
   // The file loads back and knows where it came from.
-  const rom::Model m = rom::read_model(model_path);
+  const rom::Model m = rom_io::read_model(model_path);
   ASSERT_EQ(m.cars.size(), 2u);
   ASSERT_EQ(m.sources.size(), 4u);
-  EXPECT_EQ(m.sources[0].fnv1a64, rom::fnv1a64_file(c.datasets[0]));
+  EXPECT_EQ(m.sources[0].fnv1a64, rom_io::fnv1a64_file(c.datasets[0]));
   EXPECT_LE(m.cars[0].field_amplitude_map.rows(), 6);
   EXPECT_GE(m.cars[0].field_energy, 0.999);
   EXPECT_NEAR(m.cars[0].envelope.min[base::kXOverL], -6.0, 0.05);
   for (Eigen::Index i = 0; i < m.cars[0].eigenvalues.size(); ++i) EXPECT_LE(std::abs(m.cars[0].eigenvalues(i)), 1.0);
-  EXPECT_EQ(rom::read_modes(r.modes_path).size(), 2u);
+  EXPECT_EQ(rom_io::read_modes(r.modes_path).size(), 2u);
   // The report holds the table and the plots.
   std::ifstream in(r.report_path);
   std::stringstream text;
@@ -116,7 +116,7 @@ TEST(Train, LeaveOneOutOnFourRuns) {
     EXPECT_EQ(r2.cross_validation[i].rms, r.cross_validation[i].rms) << i;
     EXPECT_EQ(r2.cross_validation[i].field_error, r.cross_validation[i].field_error) << i;
   }
-  const rom::Model m2 = rom::read_model(c.dir / "model_two_threads.h5");
+  const rom::Model m2 = rom_io::read_model(c.dir / "model_two_threads.h5");
   for (std::size_t car = 0; car < 2; ++car) {
     EXPECT_EQ(m2.cars[car].coefficient_map, m.cars[car].coefficient_map) << car;
     EXPECT_EQ(m2.cars[car].field_amplitude_map, m.cars[car].field_amplitude_map) << car;
@@ -171,7 +171,7 @@ TEST(Train, CommandLineWithManifestAndStreaming) {
   // The registered subcommand, parsed and run in-process (as app/main.cpp dispatches it).
   auto run_cli = [](std::vector<std::string> args) {
     CLI::App app("overtake");
-    const base::Command cmd = add_train_command(app);
+    const io::Command cmd = add_train_command(app);
     std::reverse(args.begin(), args.end());
     app.parse(args);
     return cmd.run();
@@ -179,7 +179,7 @@ TEST(Train, CommandLineWithManifestAndStreaming) {
   ASSERT_EQ(run_cli({"train", manifest.string(), "--out", model_path.string(), "--rank", "4", "--memory-budget", "0.001",
                      "--no-cross-validation", "--progress", "none"}),
             0);
-  const rom::Model m = rom::read_model(model_path);
+  const rom::Model m = rom_io::read_model(model_path);
   EXPECT_EQ(m.cars[0].field_amplitude_map.rows(), 4);
   EXPECT_EQ(m.sources.size(), 4u);
   EXPECT_EQ(run_cli({"train", (c.dir / "missing.h5").string(), "--out", (c.dir / "x.h5").string()}), 2);
@@ -195,7 +195,7 @@ TEST(Train, QuasiSteadyMapAloneAndStartUpInTheEnvelope) {
   o.remainder = RemainderModel::none;
   const fs::path model_path = c.dir / "map_only.h5";
   train(c.datasets, model_path, o);
-  const rom::Model m = rom::read_model(model_path);
+  const rom::Model m = rom_io::read_model(model_path);
   for (const rom::CarModel& car : m.cars) {
     EXPECT_EQ(car.A.norm(), 0.0);
     EXPECT_EQ(car.B.norm(), 0.0);
@@ -249,7 +249,7 @@ TEST(Train, RowsAfterTheCarsTouchAreLeftOut) {
   EXPECT_TRUE(named) << "no warning names the run whose cars touch";
   // The touching run's rows stop before car 2 comes within a car length of car 1 (X/L = -1):
   // the library's coverage of that run ends there.
-  const rom::Model m = rom::read_model(c.dir / "touching_model.h5");
+  const rom::Model m = rom_io::read_model(c.dir / "touching_model.h5");
   const rom::RemainderLibrary& l = m.cars[0].library;
   const auto it = std::find(l.runs.begin(), l.runs.end(), "touching");
   ASSERT_NE(it, l.runs.end());
@@ -282,7 +282,7 @@ TEST(Train, WhichRunsTheRemainderLibraryTakes) {
     o.write_report = false;
     o.library.drift_scale = drift_scale;
     train(datasets, c.dir / "library_runs_model.h5", o);
-    const rom::Model m = rom::read_model(c.dir / "library_runs_model.h5");
+    const rom::Model m = rom_io::read_model(c.dir / "library_runs_model.h5");
     ASSERT_EQ(m.sources.size(), datasets.size());  // every run was read (and fitted by the map)
     for (const rom::CarModel& car : m.cars) {
       const auto has = [&](const std::string& run) { return std::find(car.library.runs.begin(), car.library.runs.end(), run) != car.library.runs.end(); };

@@ -6,4 +6,4 @@ overtake_test(vehicle
     test_suspension.cpp
     test_tir_file.cpp
     test_vehicle_dynamics.cpp
-  LIBRARIES overtake_vehicle)
+  LIBRARIES overtake_vehicle overtake_vehicle_io)

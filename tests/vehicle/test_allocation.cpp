@@ -16,12 +16,13 @@
 #include <malloc.h>
 #endif
 
-#include "overtake/vehicle/io/spec_io.hpp"
+#include "overtake/vehicle_io/spec_io.hpp"
 #include "overtake/vehicle/vehicle.hpp"
 
 
 using namespace overtake;
 using namespace overtake::vehicle;
+using namespace overtake::vehicle_io;
 
 namespace {
 const VehicleSpec& sedan() {

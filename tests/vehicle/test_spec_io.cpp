@@ -7,10 +7,11 @@
 #include <string>
 
 #include "overtake/base/error.hpp"
-#include "overtake/vehicle/io/spec_io.hpp"
+#include "overtake/vehicle_io/spec_io.hpp"
 
 using overtake::base::InputError;
 using namespace overtake::vehicle;
+using namespace overtake::vehicle_io;
 
 namespace {
 const std::string kDir = std::string(OVERTAKE_SOURCE_DIR) + "/data/vehicles";

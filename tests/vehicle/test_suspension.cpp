@@ -4,10 +4,11 @@
 
 #include <cmath>
 
-#include "overtake/vehicle/io/spec_io.hpp"
+#include "overtake/vehicle_io/spec_io.hpp"
 #include "overtake/vehicle/suspension/kinematics.hpp"
 
 using namespace overtake::vehicle;
+using namespace overtake::vehicle_io;
 
 namespace {
 const VehicleSpec& sedan() {

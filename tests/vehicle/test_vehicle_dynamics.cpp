@@ -10,14 +10,15 @@
 #include <filesystem>
 #include <functional>
 
-#include "overtake/base/hdf5.hpp"
-#include "overtake/vehicle/io/spec_io.hpp"
+#include "overtake/io/hdf5.hpp"
+#include "overtake/vehicle_io/spec_io.hpp"
 #include "overtake/vehicle/suspension/kinematics.hpp"
 #include "overtake/vehicle/tire/magic_formula.hpp"
 #include "overtake/vehicle/vehicle.hpp"
 
 using namespace overtake;
 using namespace overtake::vehicle;
+using namespace overtake::vehicle_io;
 
 namespace {
 const VehicleSpec& sedan() {
@@ -348,7 +349,7 @@ TEST(VehicleCommand, WritesTimeSeriesAndPlot) {
   ASSERT_TRUE(std::filesystem::exists(out / "vehicle.h5"));
   EXPECT_TRUE(std::filesystem::exists(out / "vehicle.csv"));
   EXPECT_TRUE(std::filesystem::exists(out / "vehicle.png"));
-  auto f = base::h5::File::open(out / "vehicle.h5", "overtake.vehicle", 1);
+  auto f = io::h5::File::open(out / "vehicle.h5", "overtake.vehicle", 1);
   const Eigen::MatrixXd ts = f.read_matrix("time_series");
   EXPECT_EQ(ts.rows(), 1001);
   const auto columns = f.attribute_strings("columns", "time_series");

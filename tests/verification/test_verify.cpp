@@ -13,10 +13,10 @@
 #include <optional>
 
 #include "overtake/base/error.hpp"
-#include "overtake/base/scenario_io.hpp"
+#include "overtake/io/scenario_io.hpp"
 #include "overtake/base/signal.hpp"
 #include "overtake/coupled/coupled_run.hpp"
-#include "overtake/rom/model_file.hpp"
+#include "overtake/rom_io/model_file.hpp"
 #include "overtake/training/trainer.hpp"
 #include "overtake/verify/verify.hpp"
 
@@ -36,7 +36,7 @@ class Cleanup : public ::testing::Environment {
 // Car 2 starts at X/L = -4 and closes at 10 m/s: 2.2 s reach X/L = +0.4. The scores use
 // -2 <= X/L <= 0, 1 s after the impulsive start.
 base::Scenario scenario(double wind, const std::string& name) {
-  return base::load_scenario(fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/paper_overtaking.yaml",
+  return io::load_scenario(fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/paper_overtaking.yaml",
                              {{"cfd.grid", YAML::Node("coarse"), "test"},
                               {"time.duration", YAML::Node(2.2), "test"},
                               {"time.step", YAML::Node(0.004), "test"},
@@ -64,7 +64,7 @@ const Fixture& fixture() {
     Fixture k;
     for (double wind : {8.0, 12.0}) {
       const base::Scenario sc = scenario(wind, "w" + std::to_string(static_cast<int>(wind)));
-      const coupled::CoupledSummary s = coupled::run_coupled(sc, {base::ProgressStyle::none, 1});
+      const coupled::CoupledSummary s = coupled::run_coupled(sc, {io::ProgressStyle::none, 1});
       EXPECT_FALSE(s.diverged) << s.message;
       k.datasets.push_back(s.dataset);
     }
@@ -79,7 +79,7 @@ const Fixture& fixture() {
 }
 
 verify::VerifyResult verify_against(const base::Scenario& sc, const fs::path& dataset, const rom::Model& model, const verify::VerifyOptions& o) {
-  const base::SnapshotReader fom(dataset);
+  const io::SnapshotReader fom(dataset);
   verify::check_same_scenario(fom, sc);
   runtime::RomStudy study(sc, model);
   study.run();
@@ -255,7 +255,7 @@ TEST(Verify, EndToEndOnShortCoarseRuns) {
   {
     SCOPED_TRACE("OnItsOwnTrainingRunTheRomBeatsTheQuasiSteadyBaseline");
     const Fixture& f = fixture();
-    const rom::Model model = rom::read_model(f.model);
+    const rom::Model model = rom_io::read_model(f.model);
     const verify::VerifyResult r = verify_against(scenario(8.0, "w8"), f.datasets[0], model, window());
     ASSERT_EQ(r.cars.size(), 2u);
     ASSERT_TRUE(r.baseline_available);
@@ -270,7 +270,7 @@ TEST(Verify, EndToEndOnShortCoarseRuns) {
     // (before it, with a DMDc remainder, this measured 7-52 %: the 2D shedding passes the 3 Hz filter).
     SCOPED_TRACE("AModelAgainstTheRunsItWasTrainedOnIsWithinTwoPercent");
     const Fixture& f = fixture();
-    const rom::Model model = rom::read_model(f.model);
+    const rom::Model model = rom_io::read_model(f.model);
     for (std::size_t run = 0; run < 2; ++run) {
       const double wind = run == 0 ? 8.0 : 12.0;
       const verify::VerifyResult r = verify_against(scenario(wind, "w" + std::to_string(static_cast<int>(wind))), f.datasets[run], model, window());
@@ -284,9 +284,9 @@ TEST(Verify, EndToEndOnShortCoarseRuns) {
   {
     SCOPED_TRACE("APerturbedFullOrderResultFails");
     const Fixture& f = fixture();
-    const rom::Model model = rom::read_model(f.model);
+    const rom::Model model = rom_io::read_model(f.model);
     const base::Scenario sc = scenario(8.0, "w8");
-    const base::SnapshotReader fom(f.datasets[0]);
+    const io::SnapshotReader fom(f.datasets[0]);
     verify::History h = verify::fom_history(fom, sc);
     runtime::RomStudy study(sc, model);
     study.run();
@@ -310,9 +310,9 @@ TEST(Verify, EndToEndOnShortCoarseRuns) {
     // another scenario's run (wind 12 against 8 m/s) by much, and the difference names the key.
     SCOPED_TRACE("AFullOrderReplicaIsScoredLikeTheRom");
     const Fixture& f = fixture();
-    const rom::Model model = rom::read_model(f.model);
+    const rom::Model model = rom_io::read_model(f.model);
     const base::Scenario sc = scenario(8.0, "w8");
-    const base::SnapshotReader fom(f.datasets[0]), other(f.datasets[1]);
+    const io::SnapshotReader fom(f.datasets[0]), other(f.datasets[1]);
     verify::VerifyResult r = verify_against(sc, f.datasets[0], model, window());
     const verify::History fh = verify::fom_history(fom, sc);
     verify::score_replica(fh, fh, sc.time.step, 5.0, window(), r);
@@ -327,7 +327,7 @@ TEST(Verify, EndToEndOnShortCoarseRuns) {
     for (const verify::CarScore& c : r.cars) EXPECT_GT(c.replica_side.rms, 0.01) << c.name;
     EXPECT_NE(verify::scenario_difference(other, sc).find("speed"), std::string::npos) << verify::scenario_difference(other, sc);
     // A replica (`replica: k`, a millimetre's offset) is the same scenario: its run is accepted.
-    base::Scenario replica = base::load_scenario(sc.source_file, {{"cfd.grid", YAML::Node("coarse"), "test"},
+    base::Scenario replica = io::load_scenario(sc.source_file, {{"cfd.grid", YAML::Node("coarse"), "test"},
                                                                    {"time.duration", YAML::Node(2.2), "test"},
                                                                    {"time.step", YAML::Node(0.004), "test"},
                                                                    {"wind.speed", YAML::Node(8.0), "test"},
@@ -339,7 +339,7 @@ TEST(Verify, EndToEndOnShortCoarseRuns) {
   {
     SCOPED_TRACE("AFullOrderResultOfAnotherScenarioIsRefused");
     const Fixture& f = fixture();
-    const base::SnapshotReader fom(f.datasets[0]);  // wind 8 m/s
+    const io::SnapshotReader fom(f.datasets[0]);  // wind 8 m/s
     try {
       verify::check_same_scenario(fom, scenario(12.0, "w12"));
       FAIL() << "a full-order result of another scenario must be refused";
@@ -357,7 +357,7 @@ TEST(Verify, EndToEndOnShortCoarseRuns) {
     const fs::path dir = work_dir() / "cli";
     fs::create_directories(dir);
     // The scenario file of the w8 run, as the dataset records it, verified with thresholds no model can meet.
-    const base::SnapshotReader fom(f.datasets[0]);
+    const io::SnapshotReader fom(f.datasets[0]);
     const fs::path scenario_file = dir / "w8.yaml";
     {
       std::ofstream out(scenario_file);

@@ -8,12 +8,12 @@
 #include <thread>
 
 #include "overtake/base/error.hpp"
-#include "overtake/base/snapshots.hpp"
+#include "overtake/io/snapshots.hpp"
 #include "overtake/training/trainer.hpp"
 
 namespace overtake::training {
 
-base::Command add_train_command(CLI::App& parent) {
+io::Command add_train_command(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("train", "Fit a reduced-order aero model (POD, DMD with control, Ceres fits) and export it");
   auto inputs = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>();
@@ -21,7 +21,7 @@ base::Command add_train_command(CLI::App& parent) {
   auto energy = std::make_shared<double>(0.0);
   auto memory = std::make_shared<double>(0.0);
   auto no_cv = std::make_shared<bool>(false);
-  auto progress = std::make_shared<base::ProgressStyle>(base::ProgressStyle::bar);
+  auto progress = std::make_shared<io::ProgressStyle>(io::ProgressStyle::bar);
   cmd->add_option("datasets", *inputs, "Campaign manifest (a text file listing dataset paths, one per line) or snapshot dataset files (HDF5)")
       ->required();
   cmd->add_option("--out", *out, "Model file to write (HDF5, at most 20 MB); the report goes beside it")->required();
@@ -66,7 +66,7 @@ base::Command add_train_command(CLI::App& parent) {
                   "runs teach the map only")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  base::add_progress_option(*cmd, *progress);
+  io::add_progress_option(*cmd, *progress);
   return {cmd, [=]() -> int {
             try {
               TrainOptions o;
@@ -80,7 +80,7 @@ base::Command add_train_command(CLI::App& parent) {
               o.progress = *progress;
               o.remainder = *remainder;
               o.library.drift_scale = *drift;
-              const TrainResult res = train(base::expand_dataset_inputs(*inputs), *out, o);
+              const TrainResult res = train(io::expand_dataset_inputs(*inputs), *out, o);
               std::printf("overtake train: model %s (%zu cars, %zu datasets) in %.1f s\n", res.model_path.string().c_str(),
                           res.model.cars.size(), res.model.sources.size(), res.seconds);
               std::printf("  modes  %s\n  report %s\n", res.modes_path.string().c_str(), res.report_path.string().c_str());

@@ -6,7 +6,7 @@
 
 #include "overtake/base/conventions.hpp"
 #include "overtake/base/relative_state.hpp"
-#include "overtake/base/snapshots.hpp"
+#include "overtake/io/snapshots.hpp"
 #include "overtake/rom/model.hpp"
 
 namespace overtake::training {
@@ -74,7 +74,7 @@ SyntheticTruth make_synthetic_dataset(const SyntheticDatasetOptions& o, const st
   std::mt19937 rng(o.seed);
   std::normal_distribution<double> normal(0.0, 1.0);
 
-  base::SnapshotRunInfo run;
+  io::SnapshotRunInfo run;
   run.scenario = o.scenario;
   run.coupling = o.coupling;
   run.grid = "synthetic";
@@ -89,7 +89,7 @@ SyntheticTruth make_synthetic_dataset(const SyntheticDatasetOptions& o, const st
 
   // Sampling box: body frame, 1 m around the footprint; stations around the rectangular outline.
   const double x_front = body.front_to_reference, x_rear = body.front_to_reference - L, half_w = body.width / 2.0;
-  base::SnapshotBox box;
+  io::SnapshotBox box;
   box.origin = {x_rear - 1.0, -half_w - 1.0};
   box.spacing = {(L + 2.0) / o.nx, (body.width + 2.0) / o.ny};
   box.shape = {o.nx, o.ny};
@@ -107,14 +107,14 @@ SyntheticTruth make_synthetic_dataset(const SyntheticDatasetOptions& o, const st
     else { s -= L; x = x_front; y = -half_w + s; }
     stations.row(i) << x, y;
   }
-  std::vector<base::SnapshotCarInfo> infos(2);
+  std::vector<io::SnapshotCarInfo> infos(2);
   for (int c = 0; c < 2; ++c) {
     infos[static_cast<std::size_t>(c)].name = c == 0 ? "car1" : "car2";
     infos[static_cast<std::size_t>(c)].body = body;
     infos[static_cast<std::size_t>(c)].box = box;
     infos[static_cast<std::size_t>(c)].stations = stations;
   }
-  base::SnapshotWriter writer(path, run, infos);
+  io::SnapshotWriter writer(path, run, infos);
 
   // Spatial modes of the field, stacked [u; v; p] over the box (row-major [ny, nx]).
   const std::size_t cells = box.cells();
@@ -131,8 +131,8 @@ SyntheticTruth make_synthetic_dataset(const SyntheticDatasetOptions& o, const st
 
   std::vector<base::CarPlanarState> cars(2);
   std::array<Eigen::VectorXd, 2> remainder = {Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)};
-  std::vector<base::CarStepRow> rows(2);
-  std::vector<base::CarSnapshot> snaps(2);
+  std::vector<io::CarStepRow> rows(2);
+  std::vector<io::CarSnapshot> snaps(2);
   const Eigen::Vector2d wind(0.0, o.crosswind_speed);
   const double y2_0 = body.width + o.lateral_spacing;
   for (std::int64_t step = 1; step <= n_steps; ++step) {
@@ -151,7 +151,7 @@ SyntheticTruth make_synthetic_dataset(const SyntheticDatasetOptions& o, const st
     }
     for (std::size_t c = 0; c < 2; ++c) {
       const base::CarFeatures f = base::car_features(cars, c, wind, density, L);
-      base::CarStepRow& r = rows[c];
+      io::CarStepRow& r = rows[c];
       r.features = base::to_feature_row(f);
       const rom::QuasiSteadyInputs in = rom::quasi_steady_inputs(f);
       for (Eigen::Index i = 0; i < 6; ++i) {
@@ -173,7 +173,7 @@ SyntheticTruth make_synthetic_dataset(const SyntheticDatasetOptions& o, const st
                                                : 0.0;
         const double a0 = f.apparent_speed, a1 = f.apparent_speed * std::sin(f.apparent_yaw), a2 = 10.0 * bumpiness,
                      a3 = 40.0 * remainder[c](1);
-        base::CarSnapshot& sn = snaps[c];
+        io::CarSnapshot& sn = snaps[c];
         sn.mask = mask;
         sn.u.assign(cells, 0.0f);
         sn.v.assign(cells, 0.0f);

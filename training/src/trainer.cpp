@@ -16,11 +16,11 @@
 #include <thread>
 
 #include "overtake/base/error.hpp"
-#include "overtake/base/plot.hpp"
-#include "overtake/base/scenario_io.hpp"
+#include "overtake/io/plot.hpp"
+#include "overtake/io/scenario_io.hpp"
 #include "overtake/base/signal.hpp"
-#include "overtake/base/snapshots.hpp"
-#include "overtake/rom/model_file.hpp"
+#include "overtake/io/snapshots.hpp"
+#include "overtake/rom_io/model_file.hpp"
 
 namespace overtake::training {
 
@@ -53,11 +53,11 @@ constexpr double kSnapshotCacheBytes = 4.0 * 1073741824.0;
 struct Run {
   std::filesystem::path path;
   std::string scenario;
-  // Runs of one scenario, replicas included (base::comparable_configuration): they are held out
+  // Runs of one scenario, replicas included (io::comparable_configuration): they are held out
   // together in cross-validation and in the remainder library's choice of reach, since a replica
   // left in would predict its sibling. A run without a recorded configuration is its own group.
   std::string group;
-  std::unique_ptr<base::SnapshotReader> reader;
+  std::unique_ptr<io::SnapshotReader> reader;
   std::vector<CarRun> cars;
   std::vector<double> time;
 };
@@ -65,7 +65,7 @@ struct Run {
 // The first step at which two cars touch: footprints overlapping across (lateral gap <= 0) within
 // a car length of each other (|X/L| < 1). The full-order solver has no contact model, so nothing
 // after it is aerodynamics; the rows from it on are left out. n_steps when they never touch.
-std::int64_t first_contact(const base::SnapshotReader& r, std::int64_t n_steps) {
+std::int64_t first_contact(const io::SnapshotReader& r, std::int64_t n_steps) {
   std::int64_t first = n_steps;
   for (std::size_t c = 0; c < r.cars().size(); ++c) {
     const Eigen::MatrixXd f = r.features(c);
@@ -83,9 +83,9 @@ std::vector<Run> read_runs(const std::vector<std::filesystem::path>& paths, doub
   for (const auto& p : paths) {
     Run r;
     r.path = p;
-    r.reader = std::make_unique<base::SnapshotReader>(p);
+    r.reader = std::make_unique<io::SnapshotReader>(p);
     r.scenario = r.reader->run().scenario;
-    r.group = r.reader->run().configuration.empty() ? "file:" + p.string() : base::comparable_configuration(r.reader->run().configuration);
+    r.group = r.reader->run().configuration.empty() ? "file:" + p.string() : io::comparable_configuration(r.reader->run().configuration);
     r.time = r.reader->time();
     const auto all_steps = static_cast<std::int64_t>(r.time.size());
     const std::int64_t keep = first_contact(*r.reader, all_steps);
@@ -148,7 +148,7 @@ class SnapshotColumns final : public ColumnSource {
       : runs_(runs), car_(car), kind_(kind), pressure_scale_(pressure_scale) {
     for (std::size_t r : which)
       for (std::size_t k = 0; k < runs[r].cars[car].snapshot_steps.size(); ++k) index_.emplace_back(r, static_cast<std::int64_t>(k));
-    const base::SnapshotCarInfo& info = runs[which.front()].reader->cars()[car];
+    const io::SnapshotCarInfo& info = runs[which.front()].reader->cars()[car];
     cells_ = static_cast<Eigen::Index>(info.box.cells());
     rows_ = kind == Kind::field ? 3 * cells_ : static_cast<Eigen::Index>(info.stations.rows());
   }
@@ -218,7 +218,7 @@ class SnapshotColumns final : public ColumnSource {
   double pressure_scale_;
   std::vector<std::pair<std::size_t, std::int64_t>> index_;
   Eigen::Index cells_ = 0, rows_ = 0;
-  base::CarSnapshot buffer_;
+  io::CarSnapshot buffer_;
 };
 
 PodBasis pod_of(SnapshotColumns& source, const TrainOptions& o, bool may_stream) {
@@ -252,7 +252,7 @@ Eigen::MatrixXd amplitudes_of(SnapshotColumns& source, const PodBasis& basis) {
 
 struct CarFit {
   rom::CarModel model;
-  rom::CarModes modes;
+  rom_io::CarModes modes;
   std::vector<std::string> warnings;
 };
 
@@ -442,7 +442,7 @@ CarFit fit_car(const std::vector<Run>& runs, const std::vector<std::size_t>& whi
                double pressure_scale) {
   CarFit out;
   rom::CarModel& m = out.model;
-  const base::SnapshotCarInfo& info = runs[which.front()].reader->cars()[car];
+  const io::SnapshotCarInfo& info = runs[which.front()].reader->cars()[car];
   m.name = info.name;
   m.frontal_area = info.body.frontal_area;
   m.wheelbase = info.body.wheelbase;
@@ -557,7 +557,7 @@ struct Prediction {
 };
 
 RunError evaluate(const rom::Model& model, std::size_t car, const std::vector<Run>& runs, std::size_t run_index,
-                  const rom::CarModes& modes, double pressure_scale, Prediction* prediction) {
+                  const rom_io::CarModes& modes, double pressure_scale, Prediction* prediction) {
   const Run& run = runs[run_index];
   const CarRun& cr = run.cars[car];
   rom::RomState state = model.make_state(car);
@@ -650,7 +650,7 @@ std::string settings_yaml(const TrainOptions& o, const std::vector<Run>& runs) {
 
 struct FoldModel {
   rom::Model model;
-  std::vector<rom::CarModes> modes;
+  std::vector<rom_io::CarModes> modes;
   std::vector<std::string> warnings;
 };
 
@@ -694,10 +694,10 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
   md << "## Settings\n\n```yaml\n" << result.model.settings << "```\n\n";
 
   // Singular-value energy decay of the final model.
-  base::Figure energy;
+  io::Figure energy;
   energy.title = "POD energy decay (all datasets)";
-  base::Panel& pf = energy.add_panel("mode", "1 - captured energy", "flow field [u; v; p / (rho U_ref)]");
-  base::Panel& ps = energy.add_panel("mode", "1 - captured energy", "surface pressure");
+  io::Panel& pf = energy.add_panel("mode", "1 - captured energy", "flow field [u; v; p / (rho U_ref)]");
+  io::Panel& ps = energy.add_panel("mode", "1 - captured energy", "surface pressure");
   pf.log_y = ps.log_y = true;
   md << "## POD\n\n| car | field dofs | field modes kept | field energy | surface stations | surface modes | surface energy |\n"
      << "|---|---|---|---|---|---|---|\n";
@@ -721,7 +721,7 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
     md << "| " << m.name << " | " << m.field_dofs << " | " << m.field_amplitude_map.rows() << " | " << fixed(m.field_energy, 6)
        << " | " << m.surface_dofs << " | " << m.surface_amplitude_map.rows() << " | " << fixed(m.surface_energy, 6) << " |\n";
   }
-  base::write_png(energy, dir / "pod_energy.png");
+  io::write_png(energy, dir / "pod_energy.png");
   md << "\nSVD: " << (o.svd == SvdMethod::exact ? "exact (BDCSVD), every singular value"
                       : o.svd == SvdMethod::randomized ? "randomized (Halko, Martinsson & Tropp 2011)"
                                                        : "auto: randomized (Halko, Martinsson & Tropp 2011) where its sketch of " +
@@ -784,10 +784,10 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
   md << "\n";
   const std::array<const char*, 3> names = {"C_D", "C_S", "C_Mz"};
   for (const auto& [r, per_car] : predictions) {
-    base::Figure fig;
+    io::Figure fig;
     fig.title = "Held out: " + runs[r].scenario;
     for (std::size_t i = 0; i < 3; ++i) {
-      base::Panel& p = fig.add_panel("t [s]", names[i]);
+      io::Panel& p = fig.add_panel("t [s]", names[i]);
       for (std::size_t c = 0; c < per_car.size(); ++c) {
         const std::string car = final_model.model.cars[c].name;
         p.add_line(car + " full order", per_car[c].t, per_car[c].fom[i]);
@@ -795,7 +795,7 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
       }
     }
     const std::string png = "heldout_" + std::to_string(r) + ".png";
-    base::write_png(fig, dir / png);
+    io::write_png(fig, dir / png);
     md << "### " << runs[r].scenario << "\n\n![" << runs[r].scenario << "](" << png << ")\n\n";
   }
   (void)o;
@@ -839,7 +839,7 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
     throw base::InputError(datasets.front().string(), "datasets",
                            "cross-validation needs runs of at least 2 scenarios (these are all replicas of one; or --no-cross-validation)");
   const std::size_t folds = o.cross_validation ? groups.size() : 0;
-  base::ProgressBar bar("train", static_cast<std::int64_t>((folds + 1) * n_cars), o.progress);
+  io::ProgressBar bar("train", static_cast<std::int64_t>((folds + 1) * n_cars), o.progress);
   std::int64_t done = 0;
   std::mutex bar_mutex;
   const std::function<void()> car_done = [&] {
@@ -910,12 +910,12 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
   final_model.model.settings = settings_yaml(o, runs);
   for (const Run& r : runs) {
     const auto bytes = std::filesystem::file_size(r.path);
-    final_model.model.sources.push_back({std::filesystem::absolute(r.path).string(), r.scenario, rom::fnv1a64_file(r.path), bytes});
+    final_model.model.sources.push_back({std::filesystem::absolute(r.path).string(), r.scenario, rom_io::fnv1a64_file(r.path), bytes});
   }
   result.warnings = read_warnings;
   result.warnings.insert(result.warnings.end(), final_model.warnings.begin(), final_model.warnings.end());
-  rom::write_model(final_model.model, model_path);
-  rom::write_modes(final_model.modes, result.modes_path, final_model.model.settings);
+  rom_io::write_model(final_model.model, model_path);
+  rom_io::write_modes(final_model.modes, result.modes_path, final_model.model.settings);
   result.model = final_model.model;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (o.write_report) write_report(result, final_model, runs, predictions, o);

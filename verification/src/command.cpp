@@ -12,10 +12,10 @@
 #include <tuple>
 
 #include "overtake/base/error.hpp"
-#include "overtake/base/plot.hpp"
-#include "overtake/base/scenario_io.hpp"
+#include "overtake/io/plot.hpp"
+#include "overtake/io/scenario_io.hpp"
 #include "overtake/base/signal.hpp"
-#include "overtake/base/text_file.hpp"
+#include "overtake/io/text_file.hpp"
 #include "overtake/coupled/coupled_run.hpp"
 #include "overtake/runtime/output.hpp"
 #include "overtake/verify/verify.hpp"
@@ -49,7 +49,7 @@ void plots(const History& fom, const History& rom, const std::optional<History>&
            double dt, const VerifyOptions& o, const std::optional<History>& replica, const std::vector<History>& members) {
   for (std::size_t i = 0; i < fom.cars.size(); ++i) {
     const CarHistory &f = fom.cars[i], &m = rom.cars[i];
-    base::Figure fig;
+    io::Figure fig;
     fig.title = name + ", " + f.name + ": full order vs ROM (" + fmt("%.0f", o.lowpass_hz) + " Hz low-pass)";
     struct Channel {
       const char* label;
@@ -57,7 +57,7 @@ void plots(const History& fom, const History& rom, const std::optional<History>&
     };
     for (const Channel ch : {Channel{"drag D = -Fx [N]", &CarHistory::drag}, Channel{"side force Fy [N]", &CarHistory::side},
                              Channel{"yaw moment Mz [N m]", &CarHistory::yaw_moment}}) {
-      base::Panel& p = fig.add_panel("X/L [-]", ch.label);
+      io::Panel& p = fig.add_panel("X/L [-]", ch.label);
       p.x_range = std::make_pair(o.window_min - 1.0, o.window_max + 0.5);
       p.add_line(members.size() > 1 ? "full order (mean of " + std::to_string(members.size()) + " runs)" : std::string("full order"), f.xl,
                  in_view(f.xl, base::lowpass(f.*ch.member, dt, o.lowpass_hz), o));
@@ -72,12 +72,12 @@ void plots(const History& fom, const History& rom, const std::optional<History>&
         p.add_line(j == 0 ? "single full-order runs" : "", mj.xl, in_view(mj.xl, base::lowpass(mj.*ch.member, dt, o.lowpass_hz), o), true).colour_of = 0;
       }
     }
-    base::write_png(fig, dir / ("forces_" + f.name + ".png"));
+    io::write_png(fig, dir / ("forces_" + f.name + ".png"));
   }
-  base::Figure motion;
+  io::Figure motion;
   motion.title = name + ": motion, full order (solid) vs ROM (dashed)";
-  base::Panel& py = motion.add_panel("t [s]", "yaw angle [deg]");
-  base::Panel& pl = motion.add_panel("t [s]", "lateral displacement [m]");
+  io::Panel& py = motion.add_panel("t [s]", "yaw angle [deg]");
+  io::Panel& pl = motion.add_panel("t [s]", "lateral displacement [m]");
   for (std::size_t i = 0; i < fom.cars.size(); ++i) {
     auto deg = [](std::vector<double> v) {
       for (double& x : v) x *= 180.0 / std::numbers::pi;
@@ -88,12 +88,12 @@ void plots(const History& fom, const History& rom, const std::optional<History>&
     pl.add_line(fom.cars[i].name + " full order", fom.cars[i].t, fom.cars[i].lateral);
     pl.add_line(rom.cars[i].name + " ROM", rom.cars[i].t, rom.cars[i].lateral, true);
   }
-  base::write_png(motion, dir / "motion.png");
+  io::write_png(motion, dir / "motion.png");
   // Force spectra over the score window (one-sided amplitude, direct DFT up to 25 Hz).
-  base::Figure spec;
+  io::Figure spec;
   spec.title = name + ": side-force spectra over " + fmt("%.0f", o.window_min) + " <= X/L <= " + fmt("%.0f", o.window_max);
   for (std::size_t i = 0; i < fom.cars.size(); ++i) {
-    base::Panel& p = spec.add_panel("frequency [Hz]", fom.cars[i].name + " |Fy| amplitude [N]");
+    io::Panel& p = spec.add_panel("frequency [Hz]", fom.cars[i].name + " |Fy| amplitude [N]");
     p.log_y = true;
     for (int which = 0; which < 2; ++which) {
       const CarHistory& c = which == 0 ? fom.cars[i] : rom.cars[i];
@@ -120,7 +120,7 @@ void plots(const History& fom, const History& rom, const std::optional<History>&
       p.add_line(which == 0 ? "full order" : "ROM", fr, amp, which == 1);
     }
   }
-  base::write_png(spec, dir / "spectra.png");
+  io::write_png(spec, dir / "spectra.png");
 }
 
 std::string force_row(const char* what, const ForceScore& s, const ForceScore& q, bool qs) {
@@ -217,7 +217,7 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
     md += "## Beyond the thresholds\n\n";
     for (const std::string& f : r.failures) md += "- " + f + "\n";
   }
-  base::write_text_file(dir / "verify_report.md", md);
+  io::write_text_file(dir / "verify_report.md", md);
 
   std::string js = "{\n  \"scenario\": \"" + r.scenario + "\",\n  \"passed\": " + (r.passed() ? "true" : "false") +
                    ",\n  \"inside_envelope\": " + (r.inside_envelope ? "true" : "false") + ",\n  \"full_order_runs\": " +
@@ -245,7 +245,7 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
   js += "],\n  \"failures\": [";
   for (std::size_t i = 0; i < r.failures.size(); ++i) js += (i ? ", \"" : "\"") + r.failures[i] + "\"";
   js += "]\n}\n";
-  base::write_text_file(dir / "verify_report.json", js);
+  io::write_text_file(dir / "verify_report.json", js);
 }
 
 // The full-order runs of `sc` (one, or the members of an ensemble), refused when not complete or
@@ -264,7 +264,7 @@ FullOrder read_full_order(const std::vector<fs::path>& files, const base::Scenar
   std::vector<History> baselines;
   bool baseline = true;
   for (const fs::path& file : files) {
-    const base::SnapshotReader r(file);
+    const io::SnapshotReader r(file);
     if (r.run().status != "complete") throw base::InputError(file.string(), "status", "the full-order run is '" + r.run().status + "'");
     check_same_scenario(r, sc);
     f.members.push_back(fom_history(r, sc));
@@ -283,7 +283,7 @@ FullOrder read_full_order(const std::vector<fs::path>& files, const base::Scenar
 }
 
 Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std::vector<fs::path>& fom_files, const fs::path& out,
-                   const VerifyOptions& o, base::ProgressStyle progress, const std::optional<base::Scenario>& uncoupled = std::nullopt,
+                   const VerifyOptions& o, io::ProgressStyle progress, const std::optional<base::Scenario>& uncoupled = std::nullopt,
                    const std::vector<fs::path>& uncoupled_files = {}, const fs::path& replica_file = {}) {
   fs::create_directories(out);
   std::vector<fs::path> fom_paths = fom_files;
@@ -323,7 +323,7 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
   std::optional<History> qh;
   if (!replica_file.empty()) {
     // The full-order model against itself: a rerun with a perturbation that should not matter.
-    const base::SnapshotReader rep(replica_file);
+    const io::SnapshotReader rep(replica_file);
     if (rep.run().status != "complete") throw base::InputError(replica_file.string(), "status", "the replica run is '" + rep.run().status + "'");
     if (rep.run().grid != fo.grid)
       throw base::InputError(replica_file.string(), "grid", "the replica is on the '" + rep.run().grid + "' grid, the full-order run on '" + fo.grid + "'");
@@ -351,7 +351,7 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
     runtime::RomStudy ustudy(*uncoupled, model);
     ustudy.run();
     const History ur = rom_history(ustudy);
-    base::Figure fig;
+    io::Figure fig;
     fig.title = sc.name + ": coupling effect, two-way minus uncoupled (" + fmt("%.0f", o.lowpass_hz) + " Hz low-pass)";
     for (std::size_t i = 0; i < fh.cars.size(); ++i) {
       std::array<CouplingEffect, 3> e;
@@ -368,14 +368,14 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
           df[k] = (fh.cars[i].*m)[k] - (uf.cars[i].*m)[k];
           dr[k] = (rh.cars[i].*m)[k] - (ur.cars[i].*m)[k];
         }
-        base::Panel& p = fig.add_panel("X/L [-]", fh.cars[i].name + " delta " + labels[c]);
+        io::Panel& p = fig.add_panel("X/L [-]", fh.cars[i].name + " delta " + labels[c]);
         p.x_range = std::make_pair(o.window_min - 1.0, o.window_max + 0.5);
         p.add_line("full order", fh.cars[i].xl, in_view(fh.cars[i].xl, base::lowpass(df, sc.time.step, o.lowpass_hz), o));
         p.add_line("ROM", rh.cars[i].xl, in_view(rh.cars[i].xl, base::lowpass(dr, sc.time.step, o.lowpass_hz), o), true);
       }
       oc.result.coupling.push_back(e);
     }
-    base::write_png(fig, out / "coupling_effect.png");
+    io::write_png(fig, out / "coupling_effect.png");
   }
   plots(fh, rh, qs, out, sc.name, sc.time.step, o, qh, fo.members);
   write_reports(oc.result, out, o);
@@ -405,7 +405,7 @@ void print(const Outcome& oc) {
 
 }  // namespace
 
-base::Command add_verify_command(CLI::App& parent) {
+io::Command add_verify_command(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("verify", "Cross-check the ROM against the full-order model on a scenario");
   auto file = std::make_shared<std::string>();
   auto rom = std::make_shared<std::string>();
@@ -414,9 +414,9 @@ base::Command add_verify_command(CLI::App& parent) {
   auto campaign = std::make_shared<std::string>();
   auto uncoupled = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>();
-  auto common = std::make_shared<base::CommonOverrides>();
+  auto common = std::make_shared<io::CommonOverrides>();
   auto options = std::make_shared<VerifyOptions>();
-  auto progress = std::make_shared<base::ProgressStyle>(base::ProgressStyle::bar);
+  auto progress = std::make_shared<io::ProgressStyle>(io::ProgressStyle::bar);
   cmd->add_option("scenario", *file, "Scenario file (kind overtaking)")->check(CLI::ExistingFile);
   cmd->add_option("--rom", *rom, "Reduced-order model file")->required();
   cmd->add_option("--fom", *fom,
@@ -446,26 +446,26 @@ base::Command add_verify_command(CLI::App& parent) {
   cmd->add_option("--max-peak-lateral", options->thresholds.peak_lateral, "Peak lateral displacement relative error threshold")->capture_default_str();
   cmd->add_option("--max-coupling-effect", options->thresholds.coupling_effect, "With --uncoupled-fom: |ROM / full-order coupling effect - 1| threshold")
       ->capture_default_str();
-  base::add_common_overrides(*cmd, *common);
-  base::add_progress_option(*cmd, *progress);
+  io::add_common_overrides(*cmd, *common);
+  io::add_progress_option(*cmd, *progress);
   cmd->footer("Exit status: 0 when every score is within its threshold, 5 when one is not, 2 on bad input (e.g. a full-order result of another scenario).");
   return {cmd, [file, rom, fom, fom_dir, campaign, uncoupled, replica, out, common, options, progress]() -> int {
             if (file->empty() == campaign->empty()) throw base::InputError("command line", "scenario", "give either a scenario file or --campaign FILE");
             if (!campaign->empty() && !replica->empty()) throw base::InputError("command line", "--fom-replica", "verifies one scenario, not a --campaign");
             const rom::Model model = runtime::load_model(*rom);
             if (!campaign->empty()) {
-              const base::Study st = base::load_study(*campaign, base::to_overrides(*common));
+              const io::Study st = io::load_study(*campaign, io::to_overrides(*common));
               const fs::path dir = out->empty() ? fs::path("out/verify") / st.name : fs::path(*out);
               std::string table =
                   "| scenario | full-order runs | envelope | car | drag | side force | yaw moment | QS side | QS yaw moment | one run: side | one run: yaw moment | peak yaw | peak lateral | verdict |\n"
                   "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
               int failed = 0;
-              for (const base::StudyRun& run : st.runs) {
+              for (const io::StudyRun& run : st.runs) {
                 if (!run.scenario) throw base::InputError(campaign->c_str(), "runs." + run.name, run.error);
                 if (run.replica != 0) continue;  // verified with its group, below
                 // The group's full-order runs: the run and its replicas (an ensemble, scored by its mean).
                 std::vector<fs::path> files;
-                for (const base::StudyRun& member : st.runs) {
+                for (const io::StudyRun& member : st.runs) {
                   if (member.group != run.group || fom_dir->empty()) continue;
                   if (!member.scenario) throw base::InputError(campaign->c_str(), "runs." + member.name, member.error);
                   const fs::path f = fs::path(*fom_dir) / member.name / (member.scenario->name + ".h5");
@@ -485,21 +485,21 @@ base::Command add_verify_command(CLI::App& parent) {
                            " | " + fmt("%+.1f %%", 100 * c.peak_yaw_error) + " | " +
                            fmt("%+.1f %%", 100 * c.peak_lateral_error) + " | " + (oc.result.passed() ? "pass" : "FAIL") + " |\n";
               }
-              base::write_text_file(dir / "summary.md", "# overtake verify --campaign " + st.name + "\n\n" + table +
+              io::write_text_file(dir / "summary.md", "# overtake verify --campaign " + st.name + "\n\n" + table +
                                                             "\nRMS errors over the full-order peak-to-peak (the mean of the scenario's runs when it has "
                                                             "replicas); QS: the quasi-steady baseline; one run: a single full-order run against the "
                                                             "mean of the others, the scatter of single runs.\n");
               std::printf("summary: %s\n", (dir / "summary.md").c_str());
               return failed == 0 ? 0 : base::to_int(base::ExitCode::check_failed);
             }
-            const base::Scenario sc = base::load_scenario(*file, base::to_overrides(*common));
+            const base::Scenario sc = io::load_scenario(*file, io::to_overrides(*common));
             if (sc.kind != base::ScenarioKind::overtaking) throw base::InputError(*file, "kind", "overtake verify needs an overtaking scenario");
             const fs::path dir = out->empty() ? fs::path("out/verify") / sc.name : fs::path(*out);
             std::optional<base::Scenario> unc;
             if (!uncoupled->empty()) {
-              std::vector<base::Override> ov = base::to_overrides(*common);
+              std::vector<io::Override> ov = io::to_overrides(*common);
               ov.push_back({"coupling", YAML::Node("uncoupled"), "--uncoupled-fom"});
-              unc = base::load_scenario(*file, ov);
+              unc = io::load_scenario(*file, ov);
             }
             const auto paths = [](const std::vector<std::string>& v) { return std::vector<fs::path>(v.begin(), v.end()); };
             const Outcome oc = verify_one(sc, model, paths(*fom), dir, *options, *progress, unc, paths(*uncoupled), *replica);

@@ -9,8 +9,9 @@
 #include <numbers>
 
 #include "overtake/base/calibration.hpp"
+#include "overtake/io/calibration_io.hpp"
 #include "overtake/base/error.hpp"
-#include "overtake/base/scenario_io.hpp"
+#include "overtake/io/scenario_io.hpp"
 #include "overtake/base/signal.hpp"
 #include "overtake/coupled/compare.hpp"
 
@@ -36,7 +37,7 @@ double max_abs(const std::vector<double>& v) {
 
 }  // namespace
 
-History fom_history(const base::SnapshotReader& r, const base::Scenario& sc) {
+History fom_history(const io::SnapshotReader& r, const base::Scenario& sc) {
   const std::size_t n_cars = r.cars().size();
   if (n_cars != sc.overtaking.cars.size())
     throw base::InputError(r.path().string(), "/cars", "the dataset has " + std::to_string(n_cars) + " cars, the scenario " +
@@ -92,10 +93,10 @@ History rom_history(const runtime::RomStudy& s) {
   return h;
 }
 
-std::string scenario_difference(const base::SnapshotReader& r, const base::Scenario& sc) {
+std::string scenario_difference(const io::SnapshotReader& r, const base::Scenario& sc) {
   if (r.run().grid != sc.cfd.grid) return "grid '" + r.run().grid + "' against '" + sc.cfd.grid + "'";
   if (r.run().configuration.empty()) throw base::InputError(r.path().string(), "/configuration", "the dataset records no scenario to compare");
-  const std::string a = base::comparable_configuration(r.run().configuration), b = base::comparable_configuration(sc.effective_yaml);
+  const std::string a = io::comparable_configuration(r.run().configuration), b = io::comparable_configuration(sc.effective_yaml);
   if (a == b) return "";
   std::size_t pos = 0;
   while (pos < a.size() && pos < b.size() && a[pos] == b[pos]) ++pos;
@@ -219,7 +220,7 @@ void score_ensemble(const std::vector<History>& members, const History& rom, dou
   }
 }
 
-void check_same_scenario(const base::SnapshotReader& r, const base::Scenario& sc) {
+void check_same_scenario(const io::SnapshotReader& r, const base::Scenario& sc) {
   if (r.run().grid != sc.cfd.grid)
     throw base::InputError(r.path().string(), "grid", "the full-order result is on the '" + r.run().grid + "' grid, the scenario asks for '" +
                                                           sc.cfd.grid + "'");
@@ -230,12 +231,12 @@ void check_same_scenario(const base::SnapshotReader& r, const base::Scenario& sc
                              " (output, name and description are not compared)");
 }
 
-std::optional<History> quasi_steady_history(const base::SnapshotReader& r, const base::Scenario& sc) {
+std::optional<History> quasi_steady_history(const io::SnapshotReader& r, const base::Scenario& sc) {
   History h = fom_history(r, sc);
   for (std::size_t i = 0; i < h.cars.size(); ++i) {
     const base::BodyDimensions& body = sc.overtaking.cars[i].body;
     if (body.calibration_file.empty()) return std::nullopt;
-    const base::Calibration2D cal = base::load_calibration_2d(body.calibration_file);
+    const base::Calibration2D cal = io::load_calibration_2d(body.calibration_file);
     const auto it = cal.grids.find(base::calibration_key(r.run().grid, sc.cfd.plan_view_relaxation_rate));
     if (it == cal.grids.end() || it->second.curve.size() < 2) return std::nullopt;
     base::Aero3DReference curve;

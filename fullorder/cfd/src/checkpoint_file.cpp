@@ -2,7 +2,7 @@
 
 namespace overtake::cfd {
 
-namespace h5 = base::h5;
+namespace h5 = io::h5;
 
 namespace {
 

@@ -9,11 +9,11 @@
 #include <numbers>
 #include <optional>
 
-#include "overtake/base/checkpoint_folder.hpp"
+#include "overtake/io/checkpoint_folder.hpp"
 #include "overtake/base/error.hpp"
-#include "overtake/base/interrupt.hpp"
-#include "overtake/base/hdf5.hpp"
-#include "overtake/base/plot.hpp"
+#include "overtake/io/interrupt.hpp"
+#include "overtake/io/hdf5.hpp"
+#include "overtake/io/plot.hpp"
 #include "overtake/cfd/checkpoint_file.hpp"
 #include "overtake/cfd/flow_solver.hpp"
 #include "overtake/cfd/grid_presets.hpp"
@@ -198,13 +198,13 @@ struct SingleBodyCheckpoint {
 };
 
 // A row-major table (`width` values per row) as a [rows, width] dataset, and back, checking its shape.
-void write_rows(base::h5::File& f, const std::string& name, const std::vector<double>& rows, std::size_t width) {
+void write_rows(io::h5::File& f, const std::string& name, const std::vector<double>& rows, std::size_t width) {
   const auto w = static_cast<Eigen::Index>(width);
   f.write(name, Eigen::MatrixXd(Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
                     rows.data(), static_cast<Eigen::Index>(rows.size()) / w, w)));
 }
 
-std::vector<double> read_rows(const base::h5::File& f, const std::filesystem::path& path, const std::string& name, long rows, std::size_t width) {
+std::vector<double> read_rows(const io::h5::File& f, const std::filesystem::path& path, const std::string& name, long rows, std::size_t width) {
   const Eigen::MatrixXd m = f.read_matrix(name);
   if (static_cast<long>(m.rows()) != rows || static_cast<std::size_t>(m.cols()) != width)
     throw base::FileError(path.string(), name + ": expected " + std::to_string(rows) + " rows of " + std::to_string(width) +
@@ -215,8 +215,8 @@ std::vector<double> read_rows(const base::h5::File& f, const std::filesystem::pa
 
 void write_single_body_checkpoint(const std::filesystem::path& path, const SingleBodyCheckpoint& c, const std::string& configuration,
                                   const std::string& grid_description, const std::vector<std::string>& columns) {
-  base::h5::File f = base::h5::File::create(path, {kCheckpointSchema, 1, configuration});
-  f.set_attribute("configuration_fingerprint", base::configuration_fingerprint(configuration));
+  io::h5::File f = io::h5::File::create(path, {kCheckpointSchema, 1, configuration});
+  f.set_attribute("configuration_fingerprint", io::configuration_fingerprint(configuration));
   f.set_attribute("grid_description", grid_description);
   f.set_attribute("step", static_cast<std::int64_t>(c.step));
   f.set_attribute("wall_seconds", c.wall_seconds);
@@ -229,8 +229,8 @@ void write_single_body_checkpoint(const std::filesystem::path& path, const Singl
 
 SingleBodyCheckpoint read_single_body_checkpoint(const std::filesystem::path& path, const std::string& configuration,
                                                  const std::string& grid_description, std::size_t n_columns, long cp_every) {
-  const base::h5::File f = base::h5::File::open(path, kCheckpointSchema, 1);
-  base::check_same_configuration(path, f.read_string("configuration"), configuration);
+  const io::h5::File f = io::h5::File::open(path, kCheckpointSchema, 1);
+  io::check_same_configuration(path, f.read_string("configuration"), configuration);
   const std::string grid = f.attribute_string("grid_description");
   if (grid != grid_description)
     throw base::FileError(path.string(), "was written on another grid: '" + grid + "' there, '" + grid_description +
@@ -250,7 +250,7 @@ void write_field_frame(const std::filesystem::path& path, const FlowSolver& s, c
   s.cell_fields(uc, vc, pc, solid);
   s.turbulence_fields(kc, ec, nc);
   s.cell_w(wc);
-  base::h5::File f = base::h5::File::create(path, {kFrameSchema, 1, configuration});
+  io::h5::File f = io::h5::File::create(path, {kFrameSchema, 1, configuration});
   f.set_attribute("time", s.time());
   const std::vector<double>* data[] = {&uc, &vc, &pc, &solid, &kc, &ec, &nc, &wc};
   for (std::size_t i = 0; i < field_count(s.grid()); ++i) f.write(kFieldNames[i], std::span<const double>(*data[i]), kFieldUnits[i]);
@@ -259,11 +259,11 @@ void write_field_frame(const std::filesystem::path& path, const FlowSolver& s, c
 
 // fields.h5 from the frames in the checkpoint folder (schema overtake.cfd.fields: the grid's face
 // coordinates and one group per frame, named by its step); returns (frame name, time).
-std::vector<std::pair<std::string, double>> gather_field_frames(const std::filesystem::path& path, const base::CheckpointFolder& folder,
+std::vector<std::pair<std::string, double>> gather_field_frames(const std::filesystem::path& path, const io::CheckpointFolder& folder,
                                                                 const Grid& grid, const std::string& configuration) {
-  base::h5::File fields = base::h5::File::create(path, {"overtake.cfd.fields", 1, configuration});
+  io::h5::File fields = io::h5::File::create(path, {"overtake.cfd.fields", 1, configuration});
   {
-    base::h5::Group g = fields.create_group("grid");
+    io::h5::Group g = fields.create_group("grid");
     g.write("x", std::span<const double>(grid.x.faces()), "m");
     g.write("y", std::span<const double>(grid.y.faces()), "m");
     const std::vector<double> z = grid.nz() > 1 ? grid.z.faces() : std::vector<double>{-0.5, 0.5};
@@ -271,12 +271,12 @@ std::vector<std::pair<std::string, double>> gather_field_frames(const std::files
   }
   std::vector<std::pair<std::string, double>> frames;
   {
-    base::h5::Group all = fields.create_group("fields");
+    io::h5::Group all = fields.create_group("fields");
     for (const auto& [step, frame_path] : folder.frames()) {
-      const base::h5::File frame = base::h5::File::open(frame_path, kFrameSchema, 1);
+      const io::h5::File frame = io::h5::File::open(frame_path, kFrameSchema, 1);
       char name[32];
       std::snprintf(name, sizeof name, "%08ld", step);
-      base::h5::Group fg = all.create_group(name);
+      io::h5::Group fg = all.create_group(name);
       const double t = frame.attribute_double("time");
       fg.set_attribute("time", t);
       for (std::size_t i = 0; i < field_count(grid); ++i)
@@ -427,7 +427,7 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
   const std::size_t n_columns = columns.size();
 
   // Checkpoints and field frames (see the top of single_body.hpp).
-  const base::CheckpointFolder folder(base::checkpoint_folder_path(out, sc.name), sc.output.keep_checkpoints);
+  const io::CheckpointFolder folder(io::checkpoint_folder_path(out, sc.name), sc.output.keep_checkpoints);
   std::vector<double> rows;  // the force rows so far, n_columns per step
   std::vector<double> cp_rows;  // the surface-pressure samples so far: t, then C_p per station
   long first_step = 0;
@@ -460,9 +460,9 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
     if (three_d) series.cz.push_back(rows[r + 12]);
   }
 
-  const base::InterruptGuard interrupt;
+  const io::InterruptGuard interrupt;
   const long n_steps = std::lround(sc.time.duration / sc.time.step);
-  base::ProgressBar bar("fom " + sc.name, n_steps, control.progress);
+  io::ProgressBar bar("fom " + sc.name, n_steps, control.progress);
   bar.set_resumed_from(first_step);
   const auto t0 = std::chrono::steady_clock::now();
   long last_checkpoint = first_step;
@@ -525,21 +525,21 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
   bar.finish();
   summarize(series, b.reference_length, U, summary);
 
-  base::h5::File forces = base::h5::File::create(summary.forces_file, {"overtake.cfd.forces", 1, sc.effective_yaml});
+  io::h5::File forces = io::h5::File::create(summary.forces_file, {"overtake.cfd.forces", 1, sc.effective_yaml});
   forces.set_attribute("grid", s.grid().describe());
   forces.set_attribute("reference_length", b.reference_length);
   forces.set_attribute("reference_area", b.reference_area);
   forces.set_attribute("dynamic_pressure", q);
   forces.set_attribute("relative_speed", U);
   {
-    base::h5::TimeSeries ts = forces.create_time_series("forces", columns, units);
+    io::h5::TimeSeries ts = forces.create_time_series("forces", columns, units);
     for (std::size_t r = 0; r < rows.size(); r += n_columns) ts.append(std::span<const double>(rows.data() + r, n_columns));
     ts.flush();
   }
   std::vector<double> mean_cp;  // over the samples of the run's second half, the statistics' window
   if (stations) {
     const std::size_t w = kStations + 1, samples = cp_rows.size() / w;
-    base::h5::Group g = forces.create_group("surface_pressure");
+    io::h5::Group g = forces.create_group("surface_pressure");
     g.set_attribute("section", stations->section);
     g.set_attribute("reference_pressure", 0.0);
     g.set_attribute("reference_pressure_is", "the outflow boundary's pressure");
@@ -594,11 +594,11 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
     // The impulsive start's spike would set the scale and flatten what follows: each panel's
     // axis spans the values after the first tenth of the run (the spike is drawn, clipped), and a
     // dashed line marks the mean over the second half, the statistics' window.
-    base::Figure fig;
+    io::Figure fig;
     fig.title = sc.name + " (" + s.grid().describe() + ")";
     const std::size_t settled = series.t.size() / 10, half = series.t.size() / 2;
     auto add = [&](const std::string& y_label, const std::string& label, const std::vector<double>& y) {
-      base::Panel& p = fig.add_panel("t [s]", y_label);
+      io::Panel& p = fig.add_panel("t [s]", y_label);
       p.add_line(label, series.t, y);
       double lo = 1e300, hi = -1e300, mean = 0.0;
       for (std::size_t k = settled; k < y.size(); ++k) {
@@ -615,7 +615,7 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
     add("C_d [-]", "drag (along the relative stream)", series.cd);
     add("C_l [-]", three_d ? "side force (across the relative stream, horizontal)" : "lift (across the relative stream)", series.cl);
     if (three_d) add("C_z [-]", "vertical force", series.cz);
-    base::write_png(fig, out / "forces.png");
+    io::write_png(fig, out / "forces.png");
   }
   if (sc.output.plots && !mean_cp.empty()) {
     // Mean C_p against x along the two sides of the section, split at its rearmost station
@@ -632,12 +632,12 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
       xb.push_back(stations->points[m % kStations].x());
       cb.push_back(mean_cp[m % kStations]);
     }
-    base::Figure fig;
+    io::Figure fig;
     fig.title = sc.name + ": mean surface pressure, " + stations->section;
-    base::Panel& p = fig.add_panel("x [m] (body axes)", "C_p = p / q (p = 0 at the outflow)");
+    io::Panel& p = fig.add_panel("x [m] (body axes)", "C_p = p / q (p = 0 at the outflow)");
     p.add_line(three_d ? "upper surface" : "left side (+y)", xa, ca);
     p.add_line(three_d ? "lower surface" : "right side (-y)", xb, cb, true);
-    base::write_png(fig, out / "surface_pressure.png");
+    io::write_png(fig, out / "surface_pressure.png");
   }
   return summary;
 }

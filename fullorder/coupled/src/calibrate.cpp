@@ -8,11 +8,12 @@
 #include <numbers>
 
 #include "overtake/base/error.hpp"
-#include "overtake/base/hdf5.hpp"
-#include "overtake/base/scenario_io.hpp"
-#include "overtake/base/plot.hpp"
-#include "overtake/base/snapshots.hpp"
-#include "overtake/base/text_file.hpp"
+#include "overtake/io/calibration_io.hpp"
+#include "overtake/io/hdf5.hpp"
+#include "overtake/io/scenario_io.hpp"
+#include "overtake/io/plot.hpp"
+#include "overtake/io/snapshots.hpp"
+#include "overtake/io/text_file.hpp"
 
 namespace overtake::coupled {
 
@@ -72,10 +73,10 @@ std::pair<double, double> fit_scale(const std::vector<double>& c2d, const std::v
 // at the apparent-wind yaw angle psi = 180 deg - (stream direction - body yaw): the stream
 // blows toward 180 deg - psi in body axes, so a positive psi is air from the right.
 CarAloneSample car_alone_sample_3d(const std::filesystem::path& dataset, double skip_seconds) {
-  const base::h5::File f = base::h5::File::open(dataset, "overtake.cfd.forces", 1);
+  const io::h5::File f = io::h5::File::open(dataset, "overtake.cfd.forces", 1);
   const std::string status = f.attribute_string("status");
   if (status != "complete") throw base::InputError(dataset.string(), "status", "the run is '" + status + "', not complete");
-  const base::Scenario sc = base::parse_scenario(f.read_string("configuration"), dataset.string() + ":/configuration", dataset.parent_path());
+  const base::Scenario sc = io::parse_scenario(f.read_string("configuration"), dataset.string() + ":/configuration", dataset.parent_path());
   const base::SingleBodyOptions& b = sc.single_body;
   if (sc.kind != base::ScenarioKind::single_body || sc.cfd.dimension != 3)
     throw base::InputError(dataset.string(), "/configuration", "a 3D car-alone run is a single_body scenario with cfd.dimension 3");
@@ -115,13 +116,13 @@ CarAloneSample car_alone_sample_3d(const std::filesystem::path& dataset, double 
 }
 
 CarAloneSample car_alone_sample(const std::filesystem::path& dataset, double skip_seconds) {
-  if (dataset.extension() == ".h5" && base::h5::File::open_any(dataset).schema() == "overtake.cfd.forces")
+  if (dataset.extension() == ".h5" && io::h5::File::open_any(dataset).schema() == "overtake.cfd.forces")
     return car_alone_sample_3d(dataset, skip_seconds);
-  const base::SnapshotReader r(dataset);
+  const io::SnapshotReader r(dataset);
   if (r.cars().size() != 1)
     throw base::InputError(dataset.string(), "/cars", "a calibration run has one car alone, this dataset has " + std::to_string(r.cars().size()));
   if (r.run().status != "complete") throw base::InputError(dataset.string(), "status", "the run is '" + r.run().status + "', not complete");
-  const base::SnapshotRunInfo& run = r.run();
+  const io::SnapshotRunInfo& run = r.run();
   if (!run.drag_height || !run.side_height || !run.yaw_moment_height)
     throw base::InputError(dataset.string(), "/calibration", "the dataset has no 2D-to-3D heights (not a 2D full-order run?)");
   const base::BodyDimensions& body = r.cars()[0].body;
@@ -145,7 +146,7 @@ CarAloneSample car_alone_sample(const std::filesystem::path& dataset, double ski
     throw base::InputError(dataset.string(), "time", "fewer than 10 steps after the " + std::to_string(skip_seconds) + " s start-up");
   CarAloneSample s;
   s.dataset = dataset;
-  s.grid = base::calibration_key_of_run(run.grid, run.configuration);  // "medium", or "medium+relaxation5"
+  s.grid = io::calibration_key_of_run(run.grid, run.configuration);  // "medium", or "medium+relaxation5"
   s.outline = body.outline_file.filename().string();
   s.wheelbase = body.wheelbase;
   s.yaw_deg = mean_std(yaw).mean;
@@ -251,14 +252,14 @@ base::Calibration2D fit_calibration(const std::vector<CarAloneSample>& input, co
 
   if (!options.plots.empty()) {
     std::filesystem::create_directories(options.plots);
-    base::Figure fig;
+    io::Figure fig;
     fig.title = "car alone over yaw: calibrated 2D (per grid)" + std::string(three_d.empty() ? "" : ", 3D runs") + " and the 3D table (" +
                 reference.status + ")";
     // Body axes at the centre of the four hubs (docs/conventions.md): C_D, C_S, C_Mz on q, A and the wheelbase.
     std::string csv = "curve,grid,yaw_deg,drag,side,yaw_moment\n";
-    base::Panel& pd = fig.add_panel("apparent-wind yaw angle [deg]", "drag C_D");
-    base::Panel& ps = fig.add_panel("apparent-wind yaw angle [deg]", "side force C_S");
-    base::Panel& pn = fig.add_panel("apparent-wind yaw angle [deg]", "yaw moment C_Mz (hub centre)");
+    io::Panel& pd = fig.add_panel("apparent-wind yaw angle [deg]", "drag C_D");
+    io::Panel& ps = fig.add_panel("apparent-wind yaw angle [deg]", "side force C_S");
+    io::Panel& pn = fig.add_panel("apparent-wind yaw angle [deg]", "yaw moment C_Mz (hub centre)");
     // One line per panel for a curve.
     auto add_curve = [&](const std::string& kind, const std::string& grid, const std::vector<base::YawCurvePoint>& curve, bool table) {
       const std::string label = grid.empty() ? kind : kind + " " + grid;
@@ -283,18 +284,18 @@ base::Calibration2D fit_calibration(const std::vector<CarAloneSample>& input, co
       for (const CarAloneSample& s : list) curve.push_back({s.yaw_deg, s.drag, s.side, s.yaw_moment});
       const std::size_t first = pd.lines.size();
       add_curve("3D", grid, curve, false);
-      for (base::Panel* p : {&pd, &ps, &pn}) p->lines[first].markers = p->lines[first].joined = true;
+      for (io::Panel* p : {&pd, &ps, &pn}) p->lines[first].markers = p->lines[first].joined = true;
     }
     // One legend, where the side force's odd curves leave room; the others share it.
-    ps.legend = base::LegendPlace::top_left;
-    pd.legend = pn.legend = base::LegendPlace::none;
-    base::write_png(fig, options.plots / "yaw_curves.png");
-    base::write_text_file(options.plots / "yaw_curves.csv", csv);
+    ps.legend = io::LegendPlace::top_left;
+    pd.legend = pn.legend = io::LegendPlace::none;
+    io::write_png(fig, options.plots / "yaw_curves.png");
+    io::write_text_file(options.plots / "yaw_curves.csv", csv);
   }
   return c;
 }
 
-base::Command add_calibrate_command(CLI::App& parent) {
+io::Command add_calibrate_command(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("calibrate", "Fit the 2D-to-3D factors of a car outline to a 3D coefficient table over yaw");
   auto inputs = std::make_shared<std::vector<std::string>>();
   auto reference = std::make_shared<std::string>();
@@ -317,12 +318,12 @@ base::Command add_calibrate_command(CLI::App& parent) {
                 "Keep the grids of the existing --out file that these runs do not calibrate (e.g. add the relaxed medium grid "
                 "without the other grids' runs)");
   return {cmd, [inputs, reference, out, options, plots, update]() -> int {
-            const base::Aero3DReference ref = base::load_aero_3d_reference(*reference);
+            const base::Aero3DReference ref = io::load_aero_3d_reference(*reference);
             if (ref.status != "measured")
               std::fprintf(stderr, "overtake calibrate: warning: %s is a '%s' table, not a measurement of this shape\n", reference->c_str(),
                            ref.status.c_str());
             std::vector<CarAloneSample> samples;
-            for (const std::filesystem::path& d : base::expand_dataset_inputs(*inputs)) samples.push_back(car_alone_sample(d, options->skip_seconds));
+            for (const std::filesystem::path& d : io::expand_dataset_inputs(*inputs)) samples.push_back(car_alone_sample(d, options->skip_seconds));
             share_moment_length(samples);
             std::printf("car-alone samples (2D: per-metre coefficients; 3D: coefficients; mean +- std over time):\n");
             for (const CarAloneSample& s : samples)
@@ -335,7 +336,7 @@ base::Command add_calibrate_command(CLI::App& parent) {
                             s.yaw_deg, s.drag, s.drag_std, s.side, s.side_std, s.yaw_moment, s.yaw_moment_std);
             CalibrateOptions o = *options;
             if (*update && std::filesystem::exists(*out)) {
-              const base::Calibration2D before = base::load_calibration_2d(*out);
+              const base::Calibration2D before = io::load_calibration_2d(*out);
               if (before.reference != std::filesystem::path(*reference).filename().string())
                 std::fprintf(stderr, "overtake calibrate: warning: %s was fitted to %s, these runs to %s\n", out->c_str(), before.reference.c_str(),
                              reference->c_str());
@@ -344,7 +345,7 @@ base::Command add_calibrate_command(CLI::App& parent) {
             o.plots = plots->empty() ? std::filesystem::path(*out).parent_path() : std::filesystem::path(*plots);
             if (o.plots.empty()) o.plots = ".";
             const base::Calibration2D c = fit_calibration(samples, ref, o);
-            base::write_calibration_2d(c, *out);
+            io::write_calibration_2d(c, *out);
             std::printf("%-8s %7s %12s %12s %12s  misfit (RMS, fraction of the table's max |C|)\n", "grid", "runs", "drag_h [m]", "side_h [m]", "yaw_h [m]");
             for (const auto& [grid, g] : c.grids)
               std::printf("%-8s %7zu %12.4f %12.4f %12.4f  %.3f %.3f %.3f\n", grid.c_str(), g.curve.size(), g.drag_height, g.side_height,

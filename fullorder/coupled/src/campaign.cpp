@@ -18,14 +18,14 @@
 #include <utility>
 #include <vector>
 
-#include "overtake/base/checkpoint_folder.hpp"
+#include "overtake/io/checkpoint_folder.hpp"
 #include "overtake/base/error.hpp"
-#include "overtake/base/hdf5.hpp"
-#include "overtake/base/interrupt.hpp"
-#include "overtake/base/progress.hpp"
-#include "overtake/base/scenario_io.hpp"
-#include "overtake/base/snapshots.hpp"
-#include "overtake/base/text_file.hpp"
+#include "overtake/io/hdf5.hpp"
+#include "overtake/io/interrupt.hpp"
+#include "overtake/io/progress.hpp"
+#include "overtake/io/scenario_io.hpp"
+#include "overtake/io/snapshots.hpp"
+#include "overtake/io/text_file.hpp"
 
 namespace overtake::coupled {
 
@@ -45,9 +45,9 @@ LeftBehind left_behind(const std::filesystem::path& dataset, base::ScenarioKind 
   if (!std::filesystem::exists(dataset)) return l;
   try {
     if (kind == base::ScenarioKind::single_body) {
-      l.status = base::h5::File::open_any(dataset).attribute_string("status");
+      l.status = io::h5::File::open_any(dataset).attribute_string("status");
     } else {
-      const base::SnapshotReader reader(dataset);
+      const io::SnapshotReader reader(dataset);
       l.status = reader.run().status;
       l.wall_seconds = reader.run().wall_seconds;
       l.steps = reader.steps();
@@ -64,7 +64,7 @@ std::string dataset_status(const std::filesystem::path& dataset, base::ScenarioK
 // --resume` reads them: (step, path), ascending; empty when there are none. Reads only.
 std::vector<std::pair<long, std::filesystem::path>> checkpoints_of(const std::filesystem::path& run_dir,
                                                                    const std::string& scenario_name) {
-  return base::CheckpointFolder(base::checkpoint_folder_path(run_dir, scenario_name), 1).checkpoints();
+  return io::CheckpointFolder(io::checkpoint_folder_path(run_dir, scenario_name), 1).checkpoints();
 }
 
 // The step the last attempt of a run resumed from, from its log ("<name>: resumed from the
@@ -117,8 +117,8 @@ struct Child {
 }  // namespace
 
 CampaignResult run_campaign(const std::filesystem::path& campaign_file, const CampaignOptions& options) {
-  const base::Study study = base::load_study(campaign_file);
-  if (study.kind != base::StudyKind::campaign)
+  const io::Study study = io::load_study(campaign_file);
+  if (study.kind != io::StudyKind::campaign)
     throw base::InputError(campaign_file.string(), "kind", "overtake campaign needs kind 'campaign'");
   if (options.out.empty()) throw base::InputError("command line", "--out", "a campaign needs an output folder");
   if (options.status_only && !std::filesystem::is_directory(options.out))
@@ -132,7 +132,7 @@ CampaignResult run_campaign(const std::filesystem::path& campaign_file, const Ca
   std::vector<bool> resume(study.runs.size(), false);
   std::vector<base::ScenarioKind> kinds(study.runs.size(), base::ScenarioKind::overtaking);
   for (std::size_t i = 0; i < study.runs.size(); ++i) {
-    const base::StudyRun& run = study.runs[i];
+    const io::StudyRun& run = study.runs[i];
     CampaignRunResult& r = result.runs[i];
     r.name = run.name;
     if (!run.scenario) {
@@ -157,7 +157,7 @@ CampaignResult run_campaign(const std::filesystem::path& campaign_file, const Ca
       continue;
     }
     std::filesystem::create_directories(dir);
-    base::write_text_file(dir / "scenario.yaml", "# effective scenario of campaign run '" + run.name + "' (" + campaign_file.string() + ")\n" +
+    io::write_text_file(dir / "scenario.yaml", "# effective scenario of campaign run '" + run.name + "' (" + campaign_file.string() + ")\n" +
                                                 run.scenario->effective_yaml);
     if (dataset_status(r.dataset, kind) == "complete") {
       r.status = "skipped";
@@ -183,7 +183,7 @@ CampaignResult run_campaign(const std::filesystem::path& campaign_file, const Ca
     script += " )\nrun=${runs[$SLURM_ARRAY_TASK_ID]}\nexport OMP_NUM_THREADS=$SLURM_CPUS_PER_TASK\nexec " + exe.string() + " fom \"" +
               options.out.string() + "/$run/scenario.yaml\" --out \"" + options.out.string() + "/$run\" --progress json --threads " +
               std::to_string(options.threads_per_run) + " --resume\n";
-    base::write_text_file(options.out / "campaign.sbatch", script);
+    io::write_text_file(options.out / "campaign.sbatch", script);
     for (std::size_t i : pending) {
       result.runs[i].status = "submitted";
       result.runs[i].message = "in " + (options.out / "campaign.sbatch").string();
@@ -191,8 +191,8 @@ CampaignResult run_campaign(const std::filesystem::path& campaign_file, const Ca
   } else {
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     const int parallel = options.parallel > 0 ? options.parallel : (study.parallel > 0 ? study.parallel : static_cast<int>(cores));
-    const base::InterruptGuard interrupt;
-    base::ProgressBar bar("campaign " + study.name, static_cast<std::int64_t>(pending.size()), base::ProgressStyle::bar);
+    const io::InterruptGuard interrupt;
+    io::ProgressBar bar("campaign " + study.name, static_cast<std::int64_t>(pending.size()), io::ProgressStyle::bar);
     std::vector<Child> running;
     std::size_t next = 0, done = 0;
     bool stopping = false;
@@ -274,8 +274,8 @@ CampaignResult run_campaign(const std::filesystem::path& campaign_file, const Ca
              ",\"" + msg + "\"\n";
   }
   result.manifest = options.out / "manifest.txt";
-  base::write_text_file(result.manifest, manifest);
-  base::write_text_file(options.out / "campaign.csv", table);
+  io::write_text_file(result.manifest, manifest);
+  io::write_text_file(options.out / "campaign.csv", table);
   return result;
 }
 

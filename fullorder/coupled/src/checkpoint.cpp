@@ -4,12 +4,12 @@
 #include <cmath>
 
 #include "overtake/base/error.hpp"
-#include "overtake/base/hdf5.hpp"
+#include "overtake/io/hdf5.hpp"
 #include "overtake/cfd/checkpoint_file.hpp"
 
 namespace overtake::coupled {
 
-namespace h5 = base::h5;
+namespace h5 = io::h5;
 
 namespace {
 
@@ -21,7 +21,7 @@ const std::vector<std::string> kPlotNames = {"t", "x_over_L", "drag", "side_forc
 
 void write_checkpoint(const std::filesystem::path& path, const CoupledCheckpoint& c) {
   h5::File f = h5::File::create(path, {kCheckpointSchema, kCheckpointSchemaVersion, c.configuration});
-  f.set_attribute("configuration_fingerprint", base::configuration_fingerprint(c.configuration));
+  f.set_attribute("configuration_fingerprint", io::configuration_fingerprint(c.configuration));
   f.set_attribute("grid_description", c.grid_description);
   f.set_attribute("step", static_cast<std::int64_t>(c.step));
   f.set_attribute("substeps", static_cast<std::int64_t>(c.substeps));
@@ -55,7 +55,7 @@ CoupledCheckpoint read_checkpoint(const std::filesystem::path& path, const std::
   const h5::File f = h5::File::open(path, kCheckpointSchema, kCheckpointSchemaVersion);
   CoupledCheckpoint c;
   c.configuration = f.read_string("configuration");
-  base::check_same_configuration(path, c.configuration, configuration);
+  io::check_same_configuration(path, c.configuration, configuration);
   c.grid_description = f.attribute_string("grid_description");
   if (c.grid_description != grid_description)
     throw base::FileError(path.string(), "was written on another grid: '" + c.grid_description + "' there, '" + grid_description +
@@ -89,17 +89,17 @@ CoupledCheckpoint read_checkpoint(const std::filesystem::path& path, const std::
 
 // --- The segmented dataset ------------------------------------------------------------------------
 
-SegmentedDataset::SegmentedDataset(const CheckpointFolder& folder, base::SnapshotRunInfo run, std::vector<base::SnapshotCarInfo> cars,
+SegmentedDataset::SegmentedDataset(const CheckpointFolder& folder, io::SnapshotRunInfo run, std::vector<io::SnapshotCarInfo> cars,
                                    long steps_done)
     : folder_(folder), run_(std::move(run)), cars_(std::move(cars)), steps_(steps_done) {}
 
-void SegmentedDataset::append_step(double time, std::span<const base::CarStepRow> rows) {
+void SegmentedDataset::append_step(double time, std::span<const io::CarStepRow> rows) {
   if (!open_) open_.emplace(folder_.segment_path(steps_ + 1), run_, cars_);
   open_->append_step(time, rows);
   ++steps_;
 }
 
-void SegmentedDataset::append_snapshot(std::int64_t step, double time, std::span<const base::CarSnapshot> snaps) {
+void SegmentedDataset::append_snapshot(std::int64_t step, double time, std::span<const io::CarSnapshot> snaps) {
   OVERTAKE_CHECK(open_.has_value(), "a snapshot follows the rows of its step");
   open_->append_snapshot(step, time, snaps);
 }
@@ -114,7 +114,7 @@ void SegmentedDataset::finish(const std::filesystem::path& dataset, const std::s
   close_segment();
   std::vector<std::filesystem::path> parts;
   for (const auto& [first, path] : folder_.segments()) parts.push_back(path);
-  base::concatenate_snapshot_files(dataset, run_, cars_, parts, status, wall_seconds);
+  io::concatenate_snapshot_files(dataset, run_, cars_, parts, status, wall_seconds);
 }
 
 void SegmentedDataset::check_segments(long steps, std::int64_t snapshots) const {
@@ -124,7 +124,7 @@ void SegmentedDataset::check_segments(long steps, std::int64_t snapshots) const 
     if (first != rows + 1)
       throw base::FileError(path.string(), "starts at step " + std::to_string(first) + " but the segments before it end at step " +
                                                std::to_string(rows) + ": the checkpoint folder is incomplete");
-    const base::SnapshotReader r(path);
+    const io::SnapshotReader r(path);
     rows += static_cast<long>(r.steps());
     snaps += r.snapshots(0);
   }

@@ -21,8 +21,8 @@
 #include <utility>
 #include <vector>
 
-#include "overtake/base/checkpoint_folder.hpp"
-#include "overtake/base/snapshots.hpp"
+#include "overtake/io/checkpoint_folder.hpp"
+#include "overtake/io/snapshots.hpp"
 #include "overtake/cfd/flow_solver.hpp"
 
 namespace overtake::coupled {
@@ -61,15 +61,15 @@ void write_checkpoint(const std::filesystem::path& path, const CoupledCheckpoint
 CoupledCheckpoint read_checkpoint(const std::filesystem::path& path, const std::string& configuration,
                                   const std::string& grid_description);
 
-using base::CheckpointFolder;
+using io::CheckpointFolder;
 
 /// The run's dataset as segments (see the top of this file).
 class SegmentedDataset {
  public:
   /// `steps_done` rows are already in the folder's segments (0 for a new run).
-  SegmentedDataset(const CheckpointFolder& folder, base::SnapshotRunInfo run, std::vector<base::SnapshotCarInfo> cars, long steps_done);
-  void append_step(double time, std::span<const base::CarStepRow> rows);
-  void append_snapshot(std::int64_t step, double time, std::span<const base::CarSnapshot> snaps);
+  SegmentedDataset(const CheckpointFolder& folder, io::SnapshotRunInfo run, std::vector<io::SnapshotCarInfo> cars, long steps_done);
+  void append_step(double time, std::span<const io::CarStepRow> rows);
+  void append_snapshot(std::int64_t step, double time, std::span<const io::CarSnapshot> snaps);
   /// Commits the open segment (at a checkpoint); the next row opens a new one.
   void close_segment();
   /// Commits the open segment and writes `dataset`, the concatenation of all segments, with `status`.
@@ -80,10 +80,10 @@ class SegmentedDataset {
 
  private:
   const CheckpointFolder& folder_;
-  base::SnapshotRunInfo run_;
-  std::vector<base::SnapshotCarInfo> cars_;
+  io::SnapshotRunInfo run_;
+  std::vector<io::SnapshotCarInfo> cars_;
   long steps_ = 0;
-  std::optional<base::SnapshotWriter> open_;
+  std::optional<io::SnapshotWriter> open_;
 };
 
 }  // namespace overtake::coupled

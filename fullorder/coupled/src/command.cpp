@@ -7,10 +7,10 @@
 #include <thread>
 #include <vector>
 
-#include "overtake/base/checkpoint_folder.hpp"
-#include "overtake/base/hdf5.hpp"
-#include "overtake/base/progress.hpp"
-#include "overtake/base/snapshots.hpp"
+#include "overtake/io/checkpoint_folder.hpp"
+#include "overtake/io/hdf5.hpp"
+#include "overtake/io/progress.hpp"
+#include "overtake/io/snapshots.hpp"
 #include "overtake/cfd/single_body.hpp"
 #include "overtake/coupled/campaign.hpp"
 #include "overtake/coupled/compare.hpp"
@@ -36,7 +36,7 @@ void print_comparison(const std::filesystem::path& dataset, const std::filesyste
 bool single_body_complete(const std::filesystem::path& forces) {
   if (!std::filesystem::exists(forces)) return false;
   try {
-    return base::h5::File::open(forces, "overtake.cfd.forces", 1).attribute_string("status") == "complete";
+    return io::h5::File::open(forces, "overtake.cfd.forces", 1).attribute_string("status") == "complete";
   } catch (const std::exception&) {
     return false;
   }
@@ -44,17 +44,17 @@ bool single_body_complete(const std::filesystem::path& forces) {
 
 }  // namespace
 
-base::Command add_fom_command(CLI::App& parent) {
+io::Command add_fom_command(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("fom", "Full-order run: coupled URANS + vehicle models (or a single body in a stream)");
   auto file = std::make_shared<std::string>();
-  auto common = std::make_shared<base::CommonOverrides>();
+  auto common = std::make_shared<io::CommonOverrides>();
   auto resume = std::make_shared<bool>(false);
   auto threads = std::make_shared<int>(1);
-  auto progress = std::make_shared<base::ProgressStyle>(base::ProgressStyle::bar);
+  auto progress = std::make_shared<io::ProgressStyle>(io::ProgressStyle::bar);
   auto compare = std::make_shared<std::string>();
   auto stop_after = std::make_shared<long>(0);
   cmd->add_option("scenario", *file, "Scenario file (kind overtaking or single_body)")->required()->check(CLI::ExistingFile);
-  base::add_common_overrides(*cmd, *common);
+  io::add_common_overrides(*cmd, *common);
   cmd->add_flag("--resume", *resume,
                 "Continue from the last checkpoint in <output>/<scenario>.checkpoints (docs/snapshot-schema.md); "
                 "without one, start from the beginning");
@@ -73,21 +73,21 @@ base::Command add_fom_command(CLI::App& parent) {
       ->expected(2)
       ->needs("--compare")
       ->check(CLI::Number);
-  base::add_progress_option(*cmd, *progress);
+  io::add_progress_option(*cmd, *progress);
   return {cmd, [file, common, threads, progress, resume, stop_after, compare, window]() -> int {
             if (window->size() == 2 && !((*window)[0] < (*window)[1]))
               throw base::InputError("--compare-window", "MIN MAX", "expected MIN < MAX, got " + std::to_string((*window)[0]) + " " +
                                                                      std::to_string((*window)[1]));
-            const base::Scenario sc = base::load_scenario(*file, base::to_overrides(*common));
+            const base::Scenario sc = io::load_scenario(*file, io::to_overrides(*common));
             if (sc.kind == base::ScenarioKind::vehicle_only)
               throw base::InputError(*file, "kind", "overtake fom runs 'overtaking' or 'single_body' scenarios; use overtake vehicle");
             if (sc.kind == base::ScenarioKind::overtaking) {
               const std::filesystem::path dataset = sc.output.directory / (sc.name + ".h5");
-              const std::filesystem::path checkpoints = base::checkpoint_folder_path(sc.output.directory, sc.name);
+              const std::filesystem::path checkpoints = io::checkpoint_folder_path(sc.output.directory, sc.name);
               if (*resume && !std::filesystem::exists(checkpoints) && std::filesystem::exists(dataset)) {
                 std::string status;
                 try {
-                  status = base::SnapshotReader(dataset).run().status;
+                  status = io::SnapshotReader(dataset).run().status;
                 } catch (const std::exception&) {
                   status = "unreadable";
                 }
@@ -136,7 +136,7 @@ base::Command add_fom_command(CLI::App& parent) {
               if (!compare->empty()) print_comparison(r.dataset, *compare, *window);
               return 0;
             }
-            const std::filesystem::path checkpoints = base::checkpoint_folder_path(sc.output.directory, sc.name);
+            const std::filesystem::path checkpoints = io::checkpoint_folder_path(sc.output.directory, sc.name);
             if (*resume && !std::filesystem::exists(checkpoints) && single_body_complete(sc.output.directory / "forces.h5")) {
               std::printf("%s: nothing to resume, the run is complete\nforces: %s\n", sc.name.c_str(),
                           (sc.output.directory / "forces.h5").c_str());
@@ -192,7 +192,7 @@ void print_campaign_status(const CampaignResult& r, int parallel) {
               total > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 0.0);
   if (paced_steps > 0.0 && done < total) {
     const double left = static_cast<double>(total - done) * paced_seconds / paced_steps / at_once;
-    std::printf("; about %s left with %d at once, at the complete runs' %.3f s per step", base::format_duration(left).c_str(), at_once,
+    std::printf("; about %s left with %d at once, at the complete runs' %.3f s per step", io::format_duration(left).c_str(), at_once,
                 paced_seconds / paced_steps);
   }
   std::printf("\n");
@@ -200,7 +200,7 @@ void print_campaign_status(const CampaignResult& r, int parallel) {
 
 }  // namespace
 
-base::Command add_campaign_command(CLI::App& parent) {
+io::Command add_campaign_command(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("campaign", "Many full-order runs from a campaign file, in parallel, resumable");
   auto file = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();

@@ -6,14 +6,14 @@
 
 #include "overtake/base/conventions.hpp"
 #include "overtake/base/error.hpp"
-#include "overtake/base/plot.hpp"
+#include "overtake/io/plot.hpp"
 #include "overtake/base/signal.hpp"
-#include "overtake/base/snapshots.hpp"
+#include "overtake/io/snapshots.hpp"
 
 namespace overtake::coupled {
 
 std::vector<CarSeries> read_car_series(const std::filesystem::path& dataset, const std::vector<double>& initial_y) {
-  const base::SnapshotReader r(dataset);
+  const io::SnapshotReader r(dataset);
   const std::vector<double> t = r.time();
   const Eigen::MatrixXd f0 = r.features(0);
   std::vector<CarSeries> out;
@@ -62,15 +62,15 @@ std::vector<CarSeries> plot_series(const std::filesystem::path& dataset, const s
 
 void write_run_plots(const std::string& name, const std::string& coupling, const std::string& grid, const std::vector<CarSeries>& own,
                      const std::filesystem::path& compare, const std::filesystem::path& out) {
-  base::Figure forces;
+  io::Figure forces;
   forces.title = name + ": aerodynamic loads (" + coupling + ", " + grid + " grid)";
-  base::Panel& pd = forces.add_panel("X/L [-]", "drag [N]");
-  base::Panel& ps = forces.add_panel("X/L [-]", "side force Fy [N]");
-  base::Panel& pm = forces.add_panel("X/L [-]", "yaw moment Mz [N m]");
-  base::Figure motion;
+  io::Panel& pd = forces.add_panel("X/L [-]", "drag [N]");
+  io::Panel& ps = forces.add_panel("X/L [-]", "side force Fy [N]");
+  io::Panel& pm = forces.add_panel("X/L [-]", "yaw moment Mz [N m]");
+  io::Figure motion;
   motion.title = name + ": motion";
-  base::Panel& py = motion.add_panel("t [s]", "yaw angle [deg]");
-  base::Panel& pl = motion.add_panel("t [s]", "lateral displacement [m]");
+  io::Panel& py = motion.add_panel("t [s]", "yaw angle [deg]");
+  io::Panel& pl = motion.add_panel("t [s]", "lateral displacement [m]");
   auto add = [&](const CarSeries& c, const std::string& label, bool dashed) {
     pd.add_line(label, c.xl, c.drag, dashed);
     ps.add_line(label, c.xl, c.side, dashed);
@@ -80,16 +80,16 @@ void write_run_plots(const std::string& name, const std::string& coupling, const
   };
   for (const CarSeries& c : own) add(c, c.car, false);
   if (!compare.empty()) {
-    const std::string other = base::SnapshotReader(compare).run().coupling;
+    const std::string other = io::SnapshotReader(compare).run().coupling;
     for (const CarSeries& c : plot_series(compare)) add(c, c.car + " (" + other + ", " + compare.filename().string() + ")", true);
   }
-  base::write_png(forces, out / "forces_vs_XL.png");
-  base::write_png(motion, out / "motion.png");
+  io::write_png(forces, out / "forces_vs_XL.png");
+  io::write_png(motion, out / "motion.png");
 }
 
 std::vector<CarDifference> compare_runs(const std::filesystem::path& a, const std::filesystem::path& b, const CompareOptions& o) {
   const std::vector<CarSeries> sa = read_car_series(a), sb = read_car_series(b);
-  const base::SnapshotReader ra(a), rb(b);
+  const io::SnapshotReader ra(a), rb(b);
   const double dta = ra.run().time_step, dtb = rb.run().time_step;
   std::vector<CarDifference> out;
   for (const CarSeries& ca : sa) {

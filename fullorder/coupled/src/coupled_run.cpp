@@ -11,14 +11,15 @@
 
 #include "checkpoint.hpp"
 #include "overtake/base/calibration.hpp"
+#include "overtake/io/calibration_io.hpp"
 #include "overtake/base/conventions.hpp"
 #include "overtake/base/error.hpp"
-#include "overtake/base/interrupt.hpp"
+#include "overtake/io/interrupt.hpp"
 #include "overtake/base/relative_state.hpp"
-#include "overtake/base/snapshots.hpp"
+#include "overtake/io/snapshots.hpp"
 #include "overtake/coupled/compare.hpp"
 #include "overtake/exchange/exchange.hpp"
-#include "overtake/vehicle/io/spec_io.hpp"
+#include "overtake/vehicle_io/spec_io.hpp"
 #include "plan_view_flow.hpp"
 
 namespace overtake::coupled {
@@ -33,7 +34,7 @@ std::vector<base::TwoDToThreeD> car_factors(const base::Scenario& sc) {
   const base::OvertakingOptions& ot = sc.overtaking;
   std::vector<base::TwoDToThreeD> factors;
   for (const auto& c : ot.cars) {
-    factors.push_back(base::factors_for(c.body, base::calibration_key(sc.cfd.grid, sc.cfd.plan_view_relaxation_rate),
+    factors.push_back(io::factors_for(c.body, base::calibration_key(sc.cfd.grid, sc.cfd.plan_view_relaxation_rate),
                                         !prescribed_paths(ot.coupling)));
     if (!factors.back().calibrated)
       std::fprintf(stderr, "overtake fom: warning: car '%s': %s (body.calibration_2d in %s): its loads are the raw 2D loads per metre of "
@@ -50,7 +51,7 @@ std::vector<base::TwoDToThreeD> car_factors(const base::Scenario& sc) {
 std::vector<vehicle::VehicleSpec> car_specs(const base::OvertakingOptions& ot) {
   std::vector<vehicle::VehicleSpec> specs;
   if (ot.coupling == base::CouplingMode::two_way || ot.coupling == base::CouplingMode::one_way)
-    for (const auto& c : ot.cars) specs.push_back(vehicle::load_vehicle_spec(c.vehicle_file));
+    for (const auto& c : ot.cars) specs.push_back(vehicle_io::load_vehicle_spec(c.vehicle_file));
   return specs;
 }
 
@@ -60,8 +61,8 @@ std::vector<const vehicle::VehicleSpec*> pointers(const std::vector<vehicle::Veh
   return out;
 }
 
-base::SnapshotRunInfo run_info(const base::Scenario& sc, const PlanViewFlow& flow, const base::TwoDToThreeD& f) {
-  base::SnapshotRunInfo info;
+io::SnapshotRunInfo run_info(const base::Scenario& sc, const PlanViewFlow& flow, const base::TwoDToThreeD& f) {
+  io::SnapshotRunInfo info;
   info.scenario = sc.name;
   info.coupling = base::to_string(sc.overtaking.coupling);
   info.dimension = 2;
@@ -84,12 +85,12 @@ base::SnapshotRunInfo run_info(const base::Scenario& sc, const PlanViewFlow& flo
 }
 
 // Car-fixed snapshot box: half a length ahead, one length behind, 1.5 widths either side.
-std::vector<base::SnapshotCarInfo> car_info(const base::OvertakingOptions& ot, const PlanViewFlow& flow) {
+std::vector<io::SnapshotCarInfo> car_info(const base::OvertakingOptions& ot, const PlanViewFlow& flow) {
   const double box_h = std::max(2.0 * flow.cell_size(), 0.1);
-  std::vector<base::SnapshotCarInfo> out;
+  std::vector<io::SnapshotCarInfo> out;
   for (std::size_t i = 0; i < ot.cars.size(); ++i) {
     const base::CarOptions& c = ot.cars[i];
-    base::SnapshotCarInfo ci;
+    io::SnapshotCarInfo ci;
     ci.name = c.name;
     ci.body = c.body;
     const double front = c.body.front_to_reference, rear = c.body.length - front;
@@ -104,7 +105,7 @@ std::vector<base::SnapshotCarInfo> car_info(const base::OvertakingOptions& ot, c
 }
 
 // One dataset row of a car from the exchange's record.
-void to_row(const exchange::CarStep& r, base::CarStepRow& row) {
+void to_row(const exchange::CarStep& r, io::CarStepRow& row) {
   for (int k = 0; k < 3; ++k) {
     row.loads[static_cast<std::size_t>(k)] = r.aero.loads.force[k];
     row.loads[static_cast<std::size_t>(k + 3)] = r.aero.loads.moment[k];
@@ -136,13 +137,13 @@ class CoupledRun {
   exchange::Exchange exchange_;
   std::vector<base::TwoDToThreeD> factors_;
   PlanViewFlow flow_;
-  std::vector<base::SnapshotCarInfo> car_info_;
+  std::vector<io::SnapshotCarInfo> car_info_;
   std::filesystem::path out_;
   CheckpointFolder folder_;
   CoupledSummary summary_;
   std::optional<SegmentedDataset> writer_;
-  std::vector<base::CarStepRow> rows_;
-  std::vector<base::CarSnapshot> snaps_;
+  std::vector<io::CarStepRow> rows_;
+  std::vector<io::CarSnapshot> snaps_;
   std::vector<CarSeries> plots_;
   long last_checkpoint_ = 0;
 };
@@ -156,7 +157,7 @@ CoupledRun::CoupledRun(const base::Scenario& sc, const CoupledControl& control)
       flow_(sc, control.threads, exchange_.aero_inputs(), factors_),
       car_info_(car_info(sc.overtaking, flow_)),
       out_(sc.output.directory),
-      folder_(base::checkpoint_folder_path(out_, sc.name), sc.output.keep_checkpoints),
+      folder_(io::checkpoint_folder_path(out_, sc.name), sc.output.keep_checkpoints),
       rows_(sc.overtaking.cars.size()),
       snaps_(sc.overtaking.cars.size()),
       plots_(sc.overtaking.cars.size()) {
@@ -224,8 +225,8 @@ void CoupledRun::resume() {
 CoupledSummary CoupledRun::run() {
   const long n_steps = exchange_.total_steps();
   const double dt = exchange_.time_step();
-  const base::InterruptGuard interrupt;
-  base::ProgressBar bar("fom " + sc_.name, n_steps, control_.progress);
+  const io::InterruptGuard interrupt;
+  io::ProgressBar bar("fom " + sc_.name, n_steps, control_.progress);
   bar.set_resumed_from(summary_.steps);  // the ETA from this process's rate, not from steps done before it
   const auto t0 = std::chrono::steady_clock::now();
   while (!exchange_.finished()) {

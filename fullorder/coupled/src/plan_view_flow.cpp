@@ -133,7 +133,7 @@ void PlanViewFlow::advance(double t1) {
   }
 }
 
-void PlanViewFlow::sample(std::size_t car, double t1, const base::SnapshotBox& box, base::CarSnapshot& s) const {
+void PlanViewFlow::sample(std::size_t car, double t1, const io::SnapshotBox& box, io::CarSnapshot& s) const {
   const Body& c = cars_[car];
   const auto nx = static_cast<std::size_t>(box.shape[0]), ny = static_cast<std::size_t>(box.shape[1]);
   s.mask.resize(nx * ny);

@@ -23,7 +23,7 @@
 
 #include "overtake/base/calibration.hpp"
 #include "overtake/base/scenario.hpp"
-#include "overtake/base/snapshots.hpp"
+#include "overtake/io/snapshots.hpp"
 #include "overtake/cfd/flow_solver.hpp"
 #include "overtake/cfd/outline.hpp"
 #include "overtake/exchange/aero_model.hpp"
@@ -59,7 +59,7 @@ class PlanViewFlow final : public exchange::AeroModel {
 
   /// The flow around car `car` at t1 on its car-fixed box (velocities relative to the car, body
   /// axes) and the pressure 1.5 cells outside its outline at its stations.
-  void sample(std::size_t car, double t1, const base::SnapshotBox& box, base::CarSnapshot& out) const;
+  void sample(std::size_t car, double t1, const io::SnapshotBox& box, io::CarSnapshot& out) const;
 
   /// What a checkpoint keeps beside the flow solver's own: the rates each body was last given.
   std::array<double, 3> previous_rates(std::size_t car) const;

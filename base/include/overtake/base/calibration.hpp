@@ -18,6 +18,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "overtake/base/scenario.hpp"
@@ -62,24 +63,14 @@ struct Calibration2D {
   std::map<std::string, GridCalibration> grids;  ///< by grid preset name
 };
 
-/// Reads a calibration file; bad or missing fields are InputErrors naming the file and key.
-Calibration2D load_calibration_2d(const std::filesystem::path& file);
-/// Writes one atomically (temporary name, then rename).
-void write_calibration_2d(const Calibration2D& calibration, const std::filesystem::path& file);
 
 /// Where a grid's factors sit in a calibration file: the grid preset, and with the plan-view
 /// relaxation (cfd.plan_view_relaxation_rate) its rate after a '+': "medium", "medium+relaxation5".
 /// The relaxation changes a section's loads as much as a grid does, so it has factors of its own.
 std::string calibration_key(const std::string& preset, double plan_view_relaxation_rate);
-/// The same of a dataset: its grid and the rate in its recorded configuration (absent: 0).
-std::string calibration_key_of_run(const std::string& preset, const std::string& configuration_yaml);
+/// Between a preset and its plan-view relaxation rate in a calibration key.
+inline constexpr std::string_view kRelaxationTag = "+relaxation";
 
-/// The factors of `body` on grid `preset`: from its `body.calibration_2d` file, or unit heights
-/// (uncalibrated) when the body has none. A file without that grid is an InputError listing the
-/// grids it has, unless `required` is false: runs whose motion is prescribed (uncoupled, forced)
-/// never feed the factors back into the flow, so they run with unit heights there (that is how a
-/// new grid's calibration runs start).
-TwoDToThreeD factors_for(const BodyDimensions& body, const std::string& preset, bool required = true);
 
 /// A 3D coefficient table over yaw (`type: aero_3d_reference`), body axes at the reference point.
 struct Aero3DReference {
@@ -90,6 +81,5 @@ struct Aero3DReference {
   /// Linear interpolation at `yaw_deg`; nullopt outside the table.
   std::optional<YawCurvePoint> at(double yaw_deg) const;
 };
-Aero3DReference load_aero_3d_reference(const std::filesystem::path& file);
 
 }  // namespace overtake::base

@@ -1,4 +1,4 @@
-// `overtake sweep`: the runs of a sweep file (base::load_study: grid and explicit runs), each an
+// `overtake sweep`: the runs of a sweep file (io::load_study: grid and explicit runs), each an
 // independent RomStudy, on std::thread workers that take the next run index from an atomic
 // counter. Results do not depend on the number of threads: each run reads only its own
 // scenario and the shared, read-only model, and rows are kept in run order.
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "overtake/base/scenario_io.hpp"
+#include "overtake/io/scenario_io.hpp"
 #include "overtake/rom/model.hpp"
 #include "overtake/runtime/study.hpp"
 
@@ -31,14 +31,14 @@ struct SweepRow {
 SweepRow sweep_row(const StudySummary& summary);
 
 /// Runs every run of `study` on `threads` workers (0: hardware concurrency).
-std::vector<SweepRow> run_sweep(const base::Study& study, const rom::Model& model, int threads);
+std::vector<SweepRow> run_sweep(const io::Study& study, const rom::Model& model, int threads);
 
 struct SweepFiles {
   std::filesystem::path csv;
   std::vector<std::filesystem::path> maps;
 };
 /// The results table (CSV, one row per run in run order) and one risk map (PNG) per `maps` entry.
-SweepFiles write_sweep_outputs(const base::Study& study, const std::vector<SweepRow>& rows, const std::filesystem::path& directory);
+SweepFiles write_sweep_outputs(const io::Study& study, const std::vector<SweepRow>& rows, const std::filesystem::path& directory);
 
 /// A metric of a row by its name in the table ("min_clearance", ...); throws InputError for others.
 double metric(const SweepRow& row, const std::string& name, const std::string& file);

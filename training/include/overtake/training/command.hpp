@@ -1,10 +1,10 @@
 // `overtake train`: builds a ROM from snapshot datasets.
 #pragma once
 
-#include "overtake/base/command.hpp"
+#include "overtake/io/command.hpp"
 
 namespace overtake::training {
 
-base::Command add_train_command(CLI::App& parent);
+io::Command add_train_command(CLI::App& parent);
 
 }  // namespace overtake::training

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "overtake/base/progress.hpp"
+#include "overtake/io/progress.hpp"
 #include "overtake/rom/model.hpp"
 #include "overtake/training/dmd.hpp"
 #include "overtake/training/pod.hpp"
@@ -71,7 +71,7 @@ struct TrainOptions {
   EigenvalueCheck eigenvalues;
   RemainderModel remainder = RemainderModel::library;
   LibraryOptions library;
-  base::ProgressStyle progress = base::ProgressStyle::none;
+  io::ProgressStyle progress = io::ProgressStyle::none;
   bool write_report = true;
 };
 

@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "overtake/base/scenario.hpp"
-#include "overtake/base/snapshots.hpp"
+#include "overtake/io/snapshots.hpp"
 #include "overtake/runtime/study.hpp"
 
 namespace overtake::verify {
@@ -123,17 +123,17 @@ struct VerifyResult {
 };
 
 /// Histories from a full-order dataset; `scenario` sets the initial lateral positions.
-History fom_history(const base::SnapshotReader& dataset, const base::Scenario& scenario);
+History fom_history(const io::SnapshotReader& dataset, const base::Scenario& scenario);
 
 /// Histories of a finished ROM study (its series must be recorded).
 History rom_history(const runtime::RomStudy& study);
 
 /// Refuses (InputError naming the dataset) one whose scenario or grid is not `scenario`'s: the
 /// effective configurations are compared without their `output` sections.
-void check_same_scenario(const base::SnapshotReader& dataset, const base::Scenario& scenario);
+void check_same_scenario(const io::SnapshotReader& dataset, const base::Scenario& scenario);
 /// How the dataset's scenario differs from `scenario` ("" when it does not): the first differing
 /// line of the two configurations without their `output` sections, or the grid.
-std::string scenario_difference(const base::SnapshotReader& dataset, const base::Scenario& scenario);
+std::string scenario_difference(const io::SnapshotReader& dataset, const base::Scenario& scenario);
 /// A full-order replica (the same scenario rerun with a perturbation too small to matter, e.g. a
 /// 1 mm change of the initial gap) scored against the full-order run as the ROM is: fills each
 /// car's replica_* scores and replica_available. Informational (no threshold): an RMS error of the
@@ -163,7 +163,7 @@ void score_ensemble(const std::vector<History>& members, const History& rom, dou
 
 /// The quasi-steady baseline along the full-order run (step 2); nullopt when a car has no
 /// calibrated curve on the dataset's grid.
-std::optional<History> quasi_steady_history(const base::SnapshotReader& dataset, const base::Scenario& scenario);
+std::optional<History> quasi_steady_history(const io::SnapshotReader& dataset, const base::Scenario& scenario);
 
 /// One force channel's scores (step 3).
 ForceScore score_force(const std::vector<double>& xl_fom, const std::vector<double>& fom, const std::vector<double>& xl_other,

@@ -4,14 +4,14 @@
 // a name "a/b/c" in nested groups.
 #pragma once
 
-#include "overtake/base/hdf5.hpp"
+#include "overtake/io/hdf5.hpp"
 #include "overtake/cfd/flow_solver.hpp"
 
 namespace overtake::cfd {
 
 /// Writes `c` into a new subgroup `name` of `parent`.
-void write_flow_checkpoint(base::h5::Group& parent, const std::string& name, const FlowCheckpoint& c);
+void write_flow_checkpoint(io::h5::Group& parent, const std::string& name, const FlowCheckpoint& c);
 /// Reads the FlowCheckpoint that write_flow_checkpoint put in `group`.
-FlowCheckpoint read_flow_checkpoint(const base::h5::Group& group);
+FlowCheckpoint read_flow_checkpoint(const io::h5::Group& group);
 
 }  // namespace overtake::cfd

@@ -23,13 +23,13 @@
 #include <filesystem>
 #include <string>
 
-#include "overtake/base/progress.hpp"
+#include "overtake/io/progress.hpp"
 #include "overtake/base/scenario.hpp"
 
 namespace overtake::cfd {
 
 struct SingleBodyControl {
-  base::ProgressStyle progress = base::ProgressStyle::bar;
+  io::ProgressStyle progress = io::ProgressStyle::bar;
   int threads = 0;
   bool resume = false;         ///< continue from the last checkpoint, if there is one
   long stop_after_steps = 0;   ///< testing: stop as if interrupted after this many steps (0: never)

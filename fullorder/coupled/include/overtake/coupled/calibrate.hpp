@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "overtake/base/calibration.hpp"
-#include "overtake/base/command.hpp"
+#include "overtake/io/command.hpp"
 
 namespace overtake::coupled {
 
@@ -66,6 +66,6 @@ void share_moment_length(std::vector<CarAloneSample>& samples);
 base::Calibration2D fit_calibration(const std::vector<CarAloneSample>& samples, const base::Aero3DReference& reference,
                                     const CalibrateOptions& options);
 
-base::Command add_calibrate_command(CLI::App& parent);
+io::Command add_calibrate_command(CLI::App& parent);
 
 }  // namespace overtake::coupled

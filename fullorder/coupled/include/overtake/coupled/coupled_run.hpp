@@ -26,13 +26,13 @@
 #include <limits>
 #include <string>
 
-#include "overtake/base/progress.hpp"
+#include "overtake/io/progress.hpp"
 #include "overtake/base/scenario.hpp"
 
 namespace overtake::coupled {
 
 struct CoupledControl {
-  base::ProgressStyle progress = base::ProgressStyle::bar;
+  io::ProgressStyle progress = io::ProgressStyle::bar;
   int threads = 0;
   /// Continue from the last checkpoint in <output>/<scenario>.checkpoints/ (docs/snapshot-schema.md);
   /// without one the run starts from the beginning.

@@ -1,0 +1,49 @@
+// The reduced-order model file, schema "overtake.rom" version 1 (docs/rom.md, "Model file"), and
+// its companion file of POD field modes, schema "overtake.rom.modes" version 1.
+//
+// Reading checks the schema and version, then every array's shape against the sizes it declares;
+// a corrupt, truncated, wrong-schema or wrong-version file throws base::FileError naming the file
+// and what is wrong.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "overtake/rom/model.hpp"
+
+namespace overtake::rom_io {
+
+/// Schema name and the newest version this build reads.
+inline constexpr const char* kModelSchema = "overtake.rom";
+inline constexpr int kModelSchemaVersion = 2;  ///< 2: the optional remainder library (v1 files read as before)
+inline constexpr const char* kModesSchema = "overtake.rom.modes";
+inline constexpr int kModesSchemaVersion = 1;
+/// The largest model file the runtime accepts [bytes] (issue #6: at most 20 MB).
+inline constexpr std::uintmax_t kMaxModelBytes = 20'000'000;
+
+/// POD modes of one car: mean and modes as columns, for the flow field (u, v, p stacked, box
+/// cells row-major) and the surface pressure (stations).
+struct CarModes {
+  std::string name;
+  std::vector<std::int64_t> box_shape;  ///< [nx, ny]
+  Eigen::VectorXd field_mean;
+  Eigen::MatrixXd field_modes;
+  Eigen::VectorXd surface_mean;
+  Eigen::MatrixXd surface_modes;
+};
+
+/// Writes `model` to `path` atomically. Throws FileError when the result exceeds kMaxModelBytes.
+void write_model(const rom::Model& model, const std::filesystem::path& path);
+rom::Model read_model(const std::filesystem::path& path);
+
+void write_modes(const std::vector<CarModes>& modes, const std::filesystem::path& path, const std::string& settings);
+std::vector<CarModes> read_modes(const std::filesystem::path& path);
+
+/// FNV-1a 64 of a file's bytes (Fowler, Noll & Vo), streamed in 1 MiB blocks.
+std::uint64_t fnv1a64_file(const std::filesystem::path& path);
+std::string to_hex(std::uint64_t value);
+
+}  // namespace overtake::rom_io

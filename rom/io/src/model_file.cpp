@@ -1,0 +1,339 @@
+#include "overtake/rom_io/model_file.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <system_error>
+
+#include "overtake/base/error.hpp"
+#include "overtake/io/hdf5.hpp"
+#include "overtake/io/snapshots.hpp"
+
+namespace overtake::rom_io {
+
+namespace h5 = io::h5;
+
+namespace {
+
+std::string car_group_name(std::size_t index) { return "car" + std::to_string(index); }
+
+std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+Eigen::VectorXd to_eigen(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+// Reads a matrix and checks its shape (-1: any).
+Eigen::MatrixXd read_checked(const h5::Group& g, const std::string& name, Eigen::Index rows, Eigen::Index cols) {
+  if (!g.exists(name)) throw base::FileError(g.file(), "model file is missing '" + g.path() + "/" + name + "'");
+  Eigen::MatrixXd m = g.read_matrix(name);
+  if ((rows >= 0 && m.rows() != rows) || (cols >= 0 && m.cols() != cols))
+    throw base::FileError(g.file(), "'" + g.path() + "/" + name + "' is " + std::to_string(m.rows()) + " x " +
+                                        std::to_string(m.cols()) + ", expected " +
+                                        (rows >= 0 ? std::to_string(rows) : std::string("n")) + " x " +
+                                        (cols >= 0 ? std::to_string(cols) : std::string("n")) + " (corrupt model file?)");
+  if (!m.allFinite()) throw base::FileError(g.file(), "'" + g.path() + "/" + name + "' holds non-finite values (corrupt model file?)");
+  return m;
+}
+
+Eigen::VectorXd read_vector(const h5::Group& g, const std::string& name, Eigen::Index size) {
+  if (!g.exists(name)) throw base::FileError(g.file(), "model file is missing '" + g.path() + "/" + name + "'");
+  Eigen::VectorXd v = to_eigen(g.read_doubles(name));
+  if (size >= 0 && v.size() != size)
+    throw base::FileError(g.file(), "'" + g.path() + "/" + name + "' has " + std::to_string(v.size()) + " values, expected " +
+                                        std::to_string(size) + " (corrupt model file?)");
+  return v;
+}
+
+void write_vector(h5::Group& g, const std::string& name, const Eigen::VectorXd& v, const std::string& units = "") {
+  const std::vector<double> data = to_vector(v);
+  g.write(name, std::span<const double>(data), units);
+}
+
+void write_library(h5::Group& car, const rom::RemainderLibrary& l) {
+  h5::Group g = car.create_group("library");
+  g.set_attribute("x0", l.x0);
+  g.set_attribute("dx", l.dx);
+  g.set_attribute("points", static_cast<std::int64_t>(l.points));
+  g.set_attribute("gap_scale", l.gap_scale);
+  g.set_attribute("yaw_scale", l.yaw_scale);
+  g.set_attribute("nugget", l.nugget);
+  g.set_attribute("reach", l.reach);
+  g.set_attribute("cutoff_hz", l.cutoff_hz);
+  const std::string form = "rom/include/overtake/rom/remainder_library.hpp: inverse-distance blend over the runs' start (gap, apparent yaw)";
+  g.set_attribute("form", form + (l.drift_scale > 0.0 ? " and the gap's drift since the start, at X/L" : " at X/L"));
+  if (l.drift_scale > 0.0) {
+    g.set_attribute("drift_scale", l.drift_scale);
+    g.write("drift", l.drift, "m");
+  }
+  g.write_strings("runs", l.runs);
+  write_vector(g, "gap0", l.gap0, "m");
+  write_vector(g, "yaw0", l.yaw0, "rad");
+  if (l.reach_scores.size() > 0) {
+    g.write("reach_scores", l.reach_scores);
+    g.set_attribute("columns", std::vector<std::string>{"reach", "leave_one_run_out_error"}, "reach_scores");
+  }
+  g.write("covered", l.covered);
+  g.write("values", l.values);
+  g.set_attribute("rows", std::string("6 per run: C_D, C_S, C_L, C_Mx, C_My, C_Mz remainders"), "values");
+}
+
+rom::RemainderLibrary read_library(const h5::Group& car) {
+  const h5::Group g = car.group("library");
+  rom::RemainderLibrary l;
+  l.x0 = g.attribute_double("x0");
+  l.dx = g.attribute_double("dx");
+  l.points = static_cast<Eigen::Index>(g.attribute_int("points"));
+  l.gap_scale = g.attribute_double("gap_scale");
+  l.yaw_scale = g.attribute_double("yaw_scale");
+  l.nugget = g.attribute_double("nugget");
+  l.reach = g.attribute_double("reach");
+  l.cutoff_hz = g.attribute_double("cutoff_hz");
+  l.runs = g.read_strings("runs");
+  auto positive = [&](double v, const char* name) {
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw base::FileError(g.file(), "'" + g.path() + "' attribute '" + name + "' must be > 0 (corrupt model file?)");
+  };
+  positive(l.dx, "dx");
+  positive(l.gap_scale, "gap_scale");
+  positive(l.yaw_scale, "yaw_scale");
+  positive(l.nugget, "nugget");
+  if (!(l.reach >= 0.0) || !std::isfinite(l.reach))
+    throw base::FileError(g.file(), "'" + g.path() + "' attribute 'reach' must be >= 0 (corrupt model file?)");
+  if (l.points < 2 || l.runs.empty())
+    throw base::FileError(g.file(), "'" + g.path() + "' needs at least 2 points and 1 run (corrupt model file?)");
+  const auto n = static_cast<Eigen::Index>(l.runs.size());
+  l.gap0 = read_vector(g, "gap0", n);
+  l.yaw0 = read_vector(g, "yaw0", n);
+  if (!l.gap0.allFinite() || !l.yaw0.allFinite())
+    throw base::FileError(g.file(), "'" + g.path() + "/gap0' or 'yaw0' holds non-finite values (corrupt model file?)");
+  if (g.exists("reach_scores")) l.reach_scores = read_checked(g, "reach_scores", -1, 2);
+  l.covered = read_checked(g, "covered", n, l.points);
+  l.values = read_checked(g, "values", 6 * n, l.points);
+  // The drift key (session 15); a library without it is keyed on the start alone.
+  if (g.has_attribute("drift_scale")) {
+    l.drift_scale = g.attribute_double("drift_scale");
+    positive(l.drift_scale, "drift_scale");
+    l.drift = read_checked(g, "drift", n, l.points);
+    if (!l.drift.allFinite()) throw base::FileError(g.file(), "'" + g.path() + "/drift' holds non-finite values (corrupt model file?)");
+  }
+  return l;
+}
+
+}  // namespace
+
+void write_model(const rom::Model& model, const std::filesystem::path& path) {
+  h5::File file = h5::File::create(path, {kModelSchema, kModelSchemaVersion, model.settings});
+  file.set_attribute("time_step", model.time_step);
+  file.set_attribute("reference_length", model.reference_length);
+  file.set_attribute("n_cars", static_cast<std::int64_t>(model.cars.size()));
+  file.set_attribute("quasi_steady_form", std::string("rom/include/overtake/rom/quasi_steady.hpp, 2 Gaussian bumps"));
+
+  {
+  h5::Group sources = file.create_group("sources");
+  std::vector<std::string> paths, scenarios, checksums;
+  std::vector<std::int64_t> bytes;
+  for (const rom::SourceDataset& s : model.sources) {
+    paths.push_back(s.path);
+    scenarios.push_back(s.scenario);
+    checksums.push_back(to_hex(s.fnv1a64));
+    bytes.push_back(static_cast<std::int64_t>(s.bytes));
+  }
+  sources.set_attribute("checksum", std::string("FNV-1a 64 of the file bytes, hexadecimal"));
+  if (!model.sources.empty()) {
+    sources.write_strings("path", paths);
+    sources.write_strings("scenario", scenarios);
+    sources.write_strings("fnv1a64", checksums);
+    sources.write("bytes", std::span<const std::int64_t>(bytes));
+  }
+  }
+
+  {
+  h5::Group cars = file.create_group("cars");
+  const std::vector<std::string> parameter_names(rom::kQuasiSteadyParameterNames.begin(), rom::kQuasiSteadyParameterNames.end());
+  const std::vector<std::string> feature_names(base::kFeatureColumns.begin(), base::kFeatureColumns.end());
+  for (std::size_t c = 0; c < model.cars.size(); ++c) {
+    const rom::CarModel& m = model.cars[c];
+    h5::Group g = cars.create_group(car_group_name(c));
+    g.set_attribute("name", m.name);
+    g.set_attribute("index", static_cast<std::int64_t>(c));
+    g.set_attribute("frontal_area", m.frontal_area);
+    g.set_attribute("wheelbase", m.wheelbase);
+    g.set_attribute("field_dofs", m.field_dofs);
+    g.set_attribute("surface_dofs", m.surface_dofs);
+    g.set_attribute("field_rank", static_cast<std::int64_t>(m.field_amplitude_map.rows()));
+    g.set_attribute("surface_rank", static_cast<std::int64_t>(m.surface_amplitude_map.rows()));
+    g.set_attribute("field_energy", m.field_energy);
+    g.set_attribute("surface_energy", m.surface_energy);
+    g.set_attribute("unstable_eigenvalues_projected", static_cast<std::int64_t>(m.unstable_eigenvalues_projected));
+    g.write("coefficient_map", m.coefficient_map);
+    g.set_attribute("parameters", parameter_names, "coefficient_map");
+    g.set_attribute("rows", std::vector<std::string>(io::kCoefficientColumns.begin(), io::kCoefficientColumns.end()),
+                    "coefficient_map");
+    g.write("field_amplitude_map", m.field_amplitude_map);
+    g.write("surface_amplitude_map", m.surface_amplitude_map);
+    g.write("A", m.A);
+    g.write("B", m.B);
+    g.set_attribute("columns", std::vector<std::string>{"own_lateral_velocity/apparent_speed", "partner_lateral_velocity/apparent_speed"}, "B");
+    Eigen::MatrixXd eig(m.eigenvalues.size(), 2);
+    for (Eigen::Index i = 0; i < m.eigenvalues.size(); ++i) eig.row(i) << m.eigenvalues(i).real(), m.eigenvalues(i).imag();
+    g.write("eigenvalues", eig);
+    g.set_attribute("columns", std::vector<std::string>{"real", "imaginary"}, "eigenvalues");
+    write_vector(g, "field_singular_values", m.field_singular_values);
+    write_vector(g, "surface_singular_values", m.surface_singular_values);
+    const std::vector<double> lo(m.envelope.min.begin(), m.envelope.min.end()), hi(m.envelope.max.begin(), m.envelope.max.end());
+    g.write("envelope_min", std::span<const double>(lo));
+    g.write("envelope_max", std::span<const double>(hi));
+    g.set_attribute("columns", feature_names, "envelope_min");
+    g.set_attribute("columns", feature_names, "envelope_max");
+    if (!m.library.empty()) write_library(g, m.library);
+  }
+  }
+  file.commit();
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxModelBytes) {
+    std::filesystem::remove(path, ec);
+    throw base::FileError(path.string(), "model file would be " + std::to_string(size) + " bytes, more than the " +
+                                             std::to_string(kMaxModelBytes) + " allowed: lower the rank");
+  }
+}
+
+rom::Model read_model(const std::filesystem::path& path) {
+  h5::File file = h5::File::open(path, kModelSchema, kModelSchemaVersion);
+  const int version = file.schema_version();
+  if (version < 1)
+    throw base::FileError(path.string(), "schema_version " + std::to_string(version) + " is not a valid '" +
+                                             std::string(kModelSchema) + "' version (this build reads 1.." +
+                                             std::to_string(kModelSchemaVersion) + ")");
+  rom::Model model;
+  model.time_step = file.attribute_double("time_step");
+  model.reference_length = file.attribute_double("reference_length");
+  model.settings = file.exists("configuration") ? file.read_string("configuration") : "";
+  if (!(model.time_step > 0.0)) throw base::FileError(path.string(), "attribute 'time_step' must be > 0 (corrupt model file?)");
+  const std::int64_t n_cars = file.attribute_int("n_cars");
+  h5::Group sources = file.group("sources");
+  if (sources.exists("path")) {
+    const auto paths = sources.read_strings("path");
+    const auto scenarios = sources.read_strings("scenario");
+    const auto sums = sources.read_strings("fnv1a64");
+    const auto bytes = sources.read_int64("bytes");
+    if (scenarios.size() != paths.size() || sums.size() != paths.size() || bytes.size() != paths.size())
+      throw base::FileError(path.string(), "'/sources' arrays differ in length (corrupt model file?)");
+    for (std::size_t i = 0; i < paths.size(); ++i)
+      model.sources.push_back({paths[i], scenarios[i], std::stoull(sums[i], nullptr, 16), static_cast<std::uint64_t>(bytes[i])});
+  }
+  h5::Group cars = file.group("cars");
+  if (n_cars < 1 || static_cast<std::size_t>(n_cars) != cars.children().size())
+    throw base::FileError(path.string(), "attribute 'n_cars' = " + std::to_string(n_cars) + " but '/cars' holds " +
+                                             std::to_string(cars.children().size()) + " groups (corrupt model file?)");
+  const auto P = static_cast<Eigen::Index>(rom::kQuasiSteadyParameters);
+  for (std::int64_t c = 0; c < n_cars; ++c) {
+    const h5::Group g = cars.group(car_group_name(static_cast<std::size_t>(c)));
+    rom::CarModel m;
+    m.name = g.attribute_string("name");
+    m.frontal_area = g.attribute_double("frontal_area");
+    m.wheelbase = g.attribute_double("wheelbase");
+    m.field_dofs = g.attribute_int("field_dofs");
+    m.surface_dofs = g.attribute_int("surface_dofs");
+    m.field_energy = g.attribute_double("field_energy");
+    m.surface_energy = g.attribute_double("surface_energy");
+    m.unstable_eigenvalues_projected = static_cast<int>(g.attribute_int("unstable_eigenvalues_projected"));
+    const auto field_rank = static_cast<Eigen::Index>(g.attribute_int("field_rank"));
+    const auto surface_rank = static_cast<Eigen::Index>(g.attribute_int("surface_rank"));
+    m.coefficient_map = read_checked(g, "coefficient_map", static_cast<Eigen::Index>(rom::kCoefficients), P);
+    m.field_amplitude_map = read_checked(g, "field_amplitude_map", field_rank, P);
+    m.surface_amplitude_map = read_checked(g, "surface_amplitude_map", surface_rank, P);
+    m.A = read_checked(g, "A", static_cast<Eigen::Index>(rom::kCoefficients), static_cast<Eigen::Index>(rom::kCoefficients));
+    m.B = read_checked(g, "B", static_cast<Eigen::Index>(rom::kCoefficients), static_cast<Eigen::Index>(rom::kControlInputs));
+    // The eigenvalues of the reduced operator: as many as the DMDc rank, at most A's size (A's
+    // other eigenvalues are zero).
+    const Eigen::MatrixXd eig = read_checked(g, "eigenvalues", -1, 2);
+    if (eig.rows() > m.A.rows())
+      throw base::FileError(path.string(), "'" + g.path() + "/eigenvalues' has " + std::to_string(eig.rows()) + " rows, more than A's " +
+                                               std::to_string(m.A.rows()) + " (corrupt model file?)");
+    m.eigenvalues.resize(eig.rows());
+    for (Eigen::Index i = 0; i < eig.rows(); ++i) {
+      m.eigenvalues(i) = {eig(i, 0), eig(i, 1)};
+      if (std::abs(m.eigenvalues(i)) > 1.0 + 1e-9)
+        throw base::FileError(path.string(), "'" + g.path() + "/eigenvalues' holds |lambda| = " +
+                                                 std::to_string(std::abs(m.eigenvalues(i))) +
+                                                 " > 1: an unstable operator (corrupt model file?)");
+    }
+    m.field_singular_values = read_vector(g, "field_singular_values", -1);
+    m.surface_singular_values = read_vector(g, "surface_singular_values", -1);
+    const Eigen::VectorXd lo = read_vector(g, "envelope_min", static_cast<Eigen::Index>(base::kFeatureCount));
+    const Eigen::VectorXd hi = read_vector(g, "envelope_max", static_cast<Eigen::Index>(base::kFeatureCount));
+    for (std::size_t i = 0; i < base::kFeatureCount; ++i) {
+      m.envelope.min[i] = lo(static_cast<Eigen::Index>(i));
+      m.envelope.max[i] = hi(static_cast<Eigen::Index>(i));
+    }
+    if (version >= 2 && g.exists("library")) m.library = read_library(g);
+    model.cars.push_back(std::move(m));
+  }
+  return model;
+}
+
+void write_modes(const std::vector<CarModes>& modes, const std::filesystem::path& path, const std::string& settings) {
+  h5::File file = h5::File::create(path, {kModesSchema, kModesSchemaVersion, settings});
+  file.set_attribute("n_cars", static_cast<std::int64_t>(modes.size()));
+  file.set_attribute("field_layout", std::string("u, v, p stacked; each box cell row-major [ny, nx]"));
+  {
+  h5::Group cars = file.create_group("cars");
+  for (std::size_t c = 0; c < modes.size(); ++c) {
+    const CarModes& m = modes[c];
+    h5::Group g = cars.create_group(car_group_name(c));
+    g.set_attribute("name", m.name);
+    const std::vector<double> shape(m.box_shape.begin(), m.box_shape.end());
+    g.set_attribute("box_shape", std::span<const double>(shape));
+    write_vector(g, "field_mean", m.field_mean);
+    g.write("field_modes", Eigen::MatrixXd(m.field_modes));
+    write_vector(g, "surface_mean", m.surface_mean, "Pa");
+    g.write("surface_modes", Eigen::MatrixXd(m.surface_modes));
+  }
+  }
+  file.commit();
+}
+
+std::vector<CarModes> read_modes(const std::filesystem::path& path) {
+  h5::File file = h5::File::open(path, kModesSchema, kModesSchemaVersion);
+  const std::int64_t n = file.attribute_int("n_cars");
+  const h5::Group cars = file.group("cars");
+  std::vector<CarModes> out;
+  for (std::int64_t c = 0; c < n; ++c) {
+    const h5::Group g = cars.group(car_group_name(static_cast<std::size_t>(c)));
+    CarModes m;
+    m.name = g.attribute_string("name");
+    for (double s : g.attribute_doubles("box_shape")) m.box_shape.push_back(static_cast<std::int64_t>(s));
+    m.field_mean = read_vector(g, "field_mean", -1);
+    m.field_modes = read_checked(g, "field_modes", m.field_mean.size(), -1);
+    m.surface_mean = read_vector(g, "surface_mean", -1);
+    m.surface_modes = read_checked(g, "surface_modes", m.surface_mean.size(), -1);
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+std::uint64_t fnv1a64_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw base::FileError(path.string(), "cannot open to compute its checksum");
+  std::uint64_t hash = 14695981039346656037ull;  // FNV-1a 64 offset basis
+  std::vector<char> block(1 << 20);
+  while (in) {
+    in.read(block.data(), static_cast<std::streamsize>(block.size()));
+    const std::streamsize got = in.gcount();
+    for (std::streamsize i = 0; i < got; ++i) {
+      hash ^= static_cast<std::uint8_t>(block[static_cast<std::size_t>(i)]);
+      hash *= 1099511628211ull;  // FNV 64 prime
+    }
+  }
+  return hash;
+}
+
+std::string to_hex(std::uint64_t value) {
+  static const char* digits = "0123456789abcdef";
+  std::string s(16, '0');
+  for (int i = 15; i >= 0; --i, value >>= 4) s[static_cast<std::size_t>(i)] = digits[value & 0xf];
+  return s;
+}
+
+}  // namespace overtake::rom_io
