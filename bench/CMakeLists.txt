@@ -10,7 +10,7 @@ function(overtake_benchmark name)
 endfunction()
 
 # One per module; the counter each reports is named after it.
-overtake_benchmark(bench_cfd SOURCES bench_cfd.cpp LIBRARIES overtake_cfd)              # cell_updates_per_s
+overtake_benchmark(bench_cfd SOURCES bench_cfd.cpp LIBRARIES overtake_cfd overtake_coupled)              # cell_updates_per_s
 overtake_benchmark(bench_vehicle SOURCES bench_vehicle.cpp LIBRARIES overtake_vehicle overtake_vehicle_io)  # realtime_factor
 overtake_benchmark(bench_training SOURCES bench_training.cpp LIBRARIES overtake_training)  # train_seconds, svd_peak_gib
 overtake_benchmark(bench_runtime SOURCES bench_runtime.cpp LIBRARIES overtake_runtime overtake_training)  # realtime_factor, scenarios_per_s

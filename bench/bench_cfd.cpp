@@ -17,9 +17,9 @@
 #include "overtake/io/scenario_io.hpp"
 #include "overtake/base/wind.hpp"
 #include "overtake/cfd/flow_solver.hpp"
-#include "overtake/cfd/grid_presets.hpp"
+#include "overtake/coupled/grid_presets.hpp"
 #include "overtake/cfd/outline.hpp"
-#include "overtake/cfd/scenario_flow.hpp"
+#include "overtake/coupled/scenario_flow.hpp"
 #include "overtake/cfd/surface.hpp"
 
 using namespace overtake;
@@ -50,7 +50,7 @@ void Cylinder(benchmark::State& state) {
   o.dt = 0.5 * 0.6 / (o.viscosity * 8.0 / (h * h));  // half the explicit-diffusion limit
   o.freestream = Eigen::Vector2d(1.0, 0.0);
   o.threads = static_cast<int>(state.range(1));
-  cfd::FlowSolver s(cfd::single_body_grid(sc.single_body, preset, sc.time.duration), o);
+  cfd::FlowSolver s(coupled::single_body_grid(sc.single_body, preset, sc.time.duration), o);
   s.add_body(cfd::Outline::load(sc.single_body.geometry_file), cfd::BodyState{});
   s.initialize_uniform(o.freestream);
   time_steps(state, s, 20);
@@ -59,11 +59,11 @@ void Cylinder(benchmark::State& state) {
 void Sphere(benchmark::State& state) {
   const std::string preset = state.range(0) == 8 ? "coarse" : "medium";
   const base::Scenario sc = io::load_scenario(std::filesystem::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/sphere_re100.yaml");
-  cfd::FlowOptions o = cfd::scenario_flow_options(sc, static_cast<int>(state.range(1)));
+  cfd::FlowOptions o = coupled::scenario_flow_options(sc, static_cast<int>(state.range(1)));
   o.freestream = Eigen::Vector2d(1.0, 0.0);
   o.pressure_solver = state.range(2) == 0 ? cfd::PressureSolver::cholmod : cfd::PressureSolver::diagonalization;
   const cfd::Surface sphere = cfd::Surface::load_stl(sc.single_body.geometry_file);
-  cfd::FlowSolver s(cfd::single_body_grid_3d(sc.single_body, preset, sc.time.duration, 0.5, -0.5, 0.5, false, 1.0), o);
+  cfd::FlowSolver s(coupled::single_body_grid_3d(sc.single_body, preset, sc.time.duration, 0.5, -0.5, 0.5, false, 1.0), o);
   s.add_body(sphere, cfd::BodyState{});
   s.initialize_uniform(o.freestream);
   time_steps(state, s, 5);
@@ -74,15 +74,15 @@ void CarGrid(benchmark::State& state) {
   const std::string preset = presets[state.range(0)];
   const base::Scenario sc = io::load_scenario(std::filesystem::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/paper_overtaking.yaml");
   const base::OvertakingOptions& ot = sc.overtaking;
-  const double frame_speed = cfd::overtaking_frame_speed(ot);
+  const double frame_speed = coupled::overtaking_frame_speed(ot);
   base::Scenario grid_sc = sc;
   grid_sc.cfd.grid = preset;
-  cfd::FlowOptions o = cfd::scenario_flow_options(grid_sc, static_cast<int>(state.range(1)));
+  cfd::FlowOptions o = coupled::scenario_flow_options(grid_sc, static_cast<int>(state.range(1)));
   if (preset == "default") o.dt = 0.5 * sc.time.step;
   if (state.range(2) == 1) o.pressure_solver = cfd::PressureSolver::cholmod;
   if (state.range(2) == 2) o.pressure_solver = cfd::PressureSolver::diagonalization;
   o.freestream = base::CrosswindField(ot.wind).velocity(0.0, 0.0, 0.0) - Eigen::Vector2d(frame_speed, 0.0);
-  cfd::FlowSolver s(cfd::overtaking_grid(ot, preset, sc.time.duration, frame_speed), o);
+  cfd::FlowSolver s(coupled::overtaking_grid(ot, preset, sc.time.duration, frame_speed), o);
   const double L = ot.cars.front().body.length;
   std::vector<cfd::BodyState> bodies;
   for (const auto& c : ot.cars) {

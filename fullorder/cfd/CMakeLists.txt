@@ -3,10 +3,8 @@ overtake_module(cfd
   SOURCES
     src/boundary_conditions.cpp
     src/checkpoint.cpp
-    src/checkpoint_file.cpp
     src/flow_solver.cpp
     src/grid.cpp
-    src/grid_presets.cpp
     src/immersed_boundary.cpp
     src/immersed_surface.cpp
     src/implicit_diffusion.cpp
@@ -14,12 +12,10 @@ overtake_module(cfd
     src/outline.cpp
     src/pressure_corrector.cpp
     src/pressure_solver.cpp
-    src/scenario_flow.cpp
     src/separable_solver.cpp
-    src/single_body.cpp
     src/surface.cpp
     src/turbulence.cpp
-  DEPENDS base io
+  DEPENDS base
   PRIVATE_LIBRARIES
     OpenMP::OpenMP_CXX
     SuiteSparse::CHOLMOD)

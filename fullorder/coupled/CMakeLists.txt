@@ -1,11 +1,17 @@
-# coupled: two-way coupled full-order runs (CFD + vehicle models), snapshot datasets, campaigns.
+# coupled: the full-order drivers: coupled overtaking runs (the plan-view flow and the vehicle
+# models through the exchange), single bodies in a stream, their grids, datasets, checkpoints,
+# campaigns and calibration.
 overtake_module(coupled
   SOURCES
     src/calibrate.cpp
     src/campaign.cpp
-    src/compare.cpp
     src/checkpoint.cpp
+    src/checkpoint_file.cpp
     src/command.cpp
+    src/compare.cpp
     src/coupled_run.cpp
+    src/grid_presets.cpp
     src/plan_view_flow.cpp
+    src/scenario_flow.cpp
+    src/single_body.cpp
   DEPENDS base io vehicle vehicle_io cfd exchange)

@@ -6,7 +6,6 @@ overtake_test(cfd
     test_taylor_green.cpp
     test_three_d.cpp
     test_immersed_body.cpp
-    test_single_body.cpp
     test_surface.cpp
     test_turbulence.cpp
   LIBRARIES overtake_cfd)

@@ -5,7 +5,7 @@
 
 #include "overtake/base/error.hpp"
 #include "overtake/io/hdf5.hpp"
-#include "overtake/cfd/checkpoint_file.hpp"
+#include "overtake/coupled/checkpoint_file.hpp"
 
 namespace overtake::coupled {
 
@@ -33,7 +33,7 @@ void write_checkpoint(const std::filesystem::path& path, const CoupledCheckpoint
     f.set_attribute("contact_cars", c.contact_cars);
   }
   f.set_attribute("snapshots", static_cast<std::int64_t>(c.snapshots));
-  cfd::write_flow_checkpoint(f, "flow", c.flow);
+  coupled::write_flow_checkpoint(f, "flow", c.flow);
   {
     h5::Group cars = f.create_group("cars");
     for (std::size_t i = 0; i < c.cars.size(); ++i) {
@@ -70,7 +70,7 @@ CoupledCheckpoint read_checkpoint(const std::filesystem::path& path, const std::
     c.contact_cars = f.attribute_string("contact_cars");
   }
   c.snapshots = f.attribute_int("snapshots");
-  c.flow = cfd::read_flow_checkpoint(f.group("flow"));
+  c.flow = coupled::read_flow_checkpoint(f.group("flow"));
   const h5::Group cars = f.group("cars");
   for (std::size_t i = 0; cars.exists(std::to_string(i)); ++i) {
     const h5::Group g = cars.group(std::to_string(i));

@@ -11,7 +11,7 @@
 #include "overtake/io/hdf5.hpp"
 #include "overtake/io/progress.hpp"
 #include "overtake/io/snapshots.hpp"
-#include "overtake/cfd/single_body.hpp"
+#include "overtake/coupled/single_body.hpp"
 #include "overtake/coupled/campaign.hpp"
 #include "overtake/coupled/compare.hpp"
 #include "overtake/coupled/coupled_run.hpp"
@@ -142,10 +142,10 @@ io::Command add_fom_command(CLI::App& parent) {
                           (sc.output.directory / "forces.h5").c_str());
               return 0;
             }
-            cfd::SingleBodyControl control{*progress, *threads};
+            coupled::SingleBodyControl control{*progress, *threads};
             control.resume = *resume;
             control.stop_after_steps = *stop_after;
-            const cfd::SingleBodySummary r = cfd::run_single_body(sc, control);
+            const coupled::SingleBodySummary r = coupled::run_single_body(sc, control);
             if (*resume && r.resumed_from == 0)
               std::printf("%s: no checkpoint in %s: started from the beginning\n", sc.name.c_str(), checkpoints.c_str());
             else if (r.resumed_from > 0)

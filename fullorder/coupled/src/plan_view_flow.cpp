@@ -6,8 +6,8 @@
 
 #include "overtake/base/error.hpp"
 #include "overtake/base/wind.hpp"
-#include "overtake/cfd/grid_presets.hpp"
-#include "overtake/cfd/scenario_flow.hpp"
+#include "overtake/coupled/grid_presets.hpp"
+#include "overtake/coupled/scenario_flow.hpp"
 
 namespace overtake::coupled {
 
@@ -27,7 +27,7 @@ Eigen::MatrixXd stations_of(const cfd::Outline& o) {
 
 // Flow solver in the grid frame: air at rest in the ground frame plus the crosswind.
 cfd::FlowOptions PlanViewFlow::flow_options(const base::Scenario& sc, int threads, double frame_speed) {
-  cfd::FlowOptions fo = cfd::scenario_flow_options(sc, threads);
+  cfd::FlowOptions fo = coupled::scenario_flow_options(sc, threads);
   const base::CrosswindField wind(sc.overtaking.wind);
   fo.freestream = wind.velocity(0.0, 0.0, 0.0) - Eigen::Vector2d(frame_speed, 0.0);
   return fo;
@@ -35,11 +35,11 @@ cfd::FlowOptions PlanViewFlow::flow_options(const base::Scenario& sc, int thread
 
 PlanViewFlow::PlanViewFlow(const base::Scenario& sc, int threads, std::span<const exchange::AeroInput> initial,
                            std::vector<base::TwoDToThreeD> factors)
-    : frame_speed_(cfd::overtaking_frame_speed(sc.overtaking)),
-      h_(cfd::overtaking_cell_size(sc.cfd.grid)),
+    : frame_speed_(coupled::overtaking_frame_speed(sc.overtaking)),
+      h_(coupled::overtaking_cell_size(sc.cfd.grid)),
       min_substeps_(sc.time.min_flow_substeps),
       options_(flow_options(sc, threads, frame_speed_)),
-      flow_(cfd::overtaking_grid(sc.overtaking, sc.cfd.grid, sc.time.duration, frame_speed_), options_),
+      flow_(coupled::overtaking_grid(sc.overtaking, sc.cfd.grid, sc.time.duration, frame_speed_), options_),
       substeps_(std::max(4, sc.time.min_flow_substeps)),  // the impulsive start
       dt_(sc.time.step) {
   const base::OvertakingOptions& ot = sc.overtaking;

@@ -158,7 +158,7 @@ struct OutputOptions {
   int snapshot_every_steps = 10;    ///< flow snapshots every N steps
   int field_every_steps = 0;        ///< full fields every N steps (0: none)
   /// single body: the surface pressure at its stations every N steps (0: none); forces.h5
-  /// /surface_pressure, surface_pressure.png (fullorder/cfd/single_body.hpp)
+  /// /surface_pressure, surface_pressure.png (fullorder/coupled/single_body.hpp)
   int surface_pressure_every_steps = 0;
   int checkpoint_every_steps = 500; ///< checkpoints every N steps
   int keep_checkpoints = 3;         ///< checkpoints kept

@@ -1,5 +1,5 @@
-#include "overtake/cfd/single_body.hpp"
-#include "overtake/cfd/scenario_flow.hpp"
+#include "overtake/coupled/single_body.hpp"
+#include "overtake/coupled/scenario_flow.hpp"
 
 #include <csignal>
 #include <chrono>
@@ -14,12 +14,12 @@
 #include "overtake/io/interrupt.hpp"
 #include "overtake/io/hdf5.hpp"
 #include "overtake/io/plot.hpp"
-#include "overtake/cfd/checkpoint_file.hpp"
+#include "overtake/coupled/checkpoint_file.hpp"
 #include "overtake/cfd/flow_solver.hpp"
-#include "overtake/cfd/grid_presets.hpp"
+#include "overtake/coupled/grid_presets.hpp"
 #include "overtake/cfd/surface.hpp"
 
-namespace overtake::cfd {
+namespace overtake::coupled {
 
 namespace {
 
@@ -27,7 +27,7 @@ namespace {
 // Every frame's fields; 3D frames add w, the last.
 const char* const kFieldNames[] = {"u", "v", "p", "solid", "k", "epsilon", "nu_t", "w"};
 const char* const kFieldUnits[] = {"m/s", "m/s", "Pa", "1", "m^2/s^2", "m^2/s^3", "m^2/s", "m/s"};
-std::size_t field_count(const Grid& g) { return g.nz() > 1 ? 8 : 7; }
+std::size_t field_count(const cfd::Grid& g) { return g.nz() > 1 ? 8 : 7; }
 
 struct Series {
   std::vector<double> t, cd, cl, cz;  // cz: 3D only
@@ -47,7 +47,7 @@ struct Stations {
   std::vector<Eigen::Vector2d> points, normals;
 };
 
-Stations make_stations(const Outline& o, std::string section) {
+Stations make_stations(const cfd::Outline& o, std::string section) {
   Stations st{std::move(section), o.stations(kStations), {}};
   const std::size_t n = st.points.size();
   for (std::size_t m = 0; m < n; ++m) {
@@ -58,10 +58,10 @@ Stations make_stations(const Outline& o, std::string section) {
 }
 
 // The 3D stations' section coordinates (x, z) are the body's (x, 0, z).
-void sample_cp(const FlowSolver& s, const Stations& st, bool three_d, double offset, double q, std::vector<double>& out) {
-  const BodyState& pose = s.body_state(0);
+void sample_cp(const cfd::FlowSolver& s, const Stations& st, bool three_d, double offset, double q, std::vector<double>& out) {
+  const cfd::BodyState& pose = s.body_state(0);
   if (three_d) {
-    const Eigen::Matrix3d turn = body_rotation(pose);
+    const Eigen::Matrix3d turn = cfd::body_rotation(pose);
     const Eigen::Vector3d origin(pose.position.x(), pose.position.y(), pose.heave);
     for (std::size_t m = 0; m < st.points.size(); ++m) {
       const Eigen::Vector2d b = st.points[m] + offset * st.normals[m];
@@ -137,7 +137,7 @@ void summarize(const Series& s, double L, double U, SingleBodySummary& out) {
   }
 }
 
-void write_xdmf(const std::filesystem::path& path, const std::string& h5_name, const Grid& g,
+void write_xdmf(const std::filesystem::path& path, const std::string& h5_name, const cfd::Grid& g,
                 const std::vector<std::pair<std::string, double>>& frames) {
   const auto tmp = std::filesystem::path(path.string() + ".tmp");
   {
@@ -164,9 +164,9 @@ void write_xdmf(const std::filesystem::path& path, const std::string& h5_name, c
 
 // The pose of an oscillating body at time t: sway, heave, roll, pitch and yaw about yaw_deg, all
 // as sin(2 pi f t), with their velocities and accelerations.
-BodyState oscillation_pose(const base::SingleBodyOptions& b, double t) {
+cfd::BodyState oscillation_pose(const base::SingleBodyOptions& b, double t) {
   const double w = 2.0 * std::numbers::pi * b.oscillation_frequency, sn = std::sin(w * t), cs = std::cos(w * t);
-  BodyState p;
+  cfd::BodyState p;
   p.position = Eigen::Vector2d(0.0, b.oscillation_amplitude * sn);
   p.velocity = Eigen::Vector2d(0.0, b.oscillation_amplitude * w * cs);
   p.acceleration = Eigen::Vector2d(0.0, -b.oscillation_amplitude * w * w * sn);
@@ -179,7 +179,7 @@ BodyState oscillation_pose(const base::SingleBodyOptions& b, double t) {
     p.roll = turn.x() * sn;
     p.pitch = turn.y() * sn;
     p.yaw = b.yaw_rad + turn.z() * sn;
-    set_euler_rates(p, w * cs * turn, -w * w * sn * turn);
+    cfd::set_euler_rates(p, w * cs * turn, -w * w * sn * turn);
   }
   return p;
 }
@@ -191,7 +191,7 @@ constexpr const char* kFrameSchema = "overtake.cfd.field_frame";
 // it) and the force rows so far.
 struct SingleBodyCheckpoint {
   long step = 0;
-  FlowCheckpoint flow;
+  cfd::FlowCheckpoint flow;
   std::vector<double> rows;   // row-major, one row of the forces table per step
   std::vector<double> cp_rows;  // row-major, t and C_p at the stations per surface-pressure sample
   double wall_seconds = 0.0;  // of the run up to here
@@ -245,7 +245,7 @@ SingleBodyCheckpoint read_single_body_checkpoint(const std::filesystem::path& pa
 }
 
 // One field frame: cell-centred u, v, p, solid fraction, k, epsilon, nu_t at the solver's time.
-void write_field_frame(const std::filesystem::path& path, const FlowSolver& s, const std::string& configuration) {
+void write_field_frame(const std::filesystem::path& path, const cfd::FlowSolver& s, const std::string& configuration) {
   std::vector<double> uc, vc, pc, solid, kc, ec, nc, wc;
   s.cell_fields(uc, vc, pc, solid);
   s.turbulence_fields(kc, ec, nc);
@@ -260,7 +260,7 @@ void write_field_frame(const std::filesystem::path& path, const FlowSolver& s, c
 // fields.h5 from the frames in the checkpoint folder (schema overtake.cfd.fields: the grid's face
 // coordinates and one group per frame, named by its step); returns (frame name, time).
 std::vector<std::pair<std::string, double>> gather_field_frames(const std::filesystem::path& path, const io::CheckpointFolder& folder,
-                                                                const Grid& grid, const std::string& configuration) {
+                                                                const cfd::Grid& grid, const std::string& configuration) {
   io::h5::File fields = io::h5::File::create(path, {"overtake.cfd.fields", 1, configuration});
   {
     io::h5::Group g = fields.create_group("grid");
@@ -305,13 +305,13 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
                                      std::pair{"motion.pitch_amplitude_deg", b.pitch_amplitude_rad}})
       if (value != 0.0) throw base::InputError(sc.source_file.string(), key, "heave, roll and pitch need a 3D run (cfd.dimension: 3)");
   SingleBodySummary summary;
-  std::optional<Outline> outline;
-  std::optional<Surface> surface;
-  std::optional<Grid> grid;
+  std::optional<cfd::Outline> outline;
+  std::optional<cfd::Surface> surface;
+  std::optional<cfd::Grid> grid;
   if (three_d) {
     if (b.geometry_file.extension() != ".stl")
       throw base::InputError(sc.source_file.string(), "single_body.geometry", "a 3D run takes a closed surface (an .stl file), not " + b.geometry_file.string());
-    surface = Surface::load_stl(b.geometry_file);
+    surface = cfd::Surface::load_stl(b.geometry_file);
     double reach = 0.0, z_lo = surface->lower().z(), z_hi = surface->upper().z();
     for (double x : {surface->lower().x(), surface->upper().x()})
       for (double y : {surface->lower().y(), surface->upper().y()}) reach = std::max(reach, std::hypot(x, y));
@@ -320,8 +320,8 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
       z_lo = 1e300;
       z_hi = -1e300;
       for (int k = 0; k < 64; ++k) {
-        const BodyState pose = oscillation_pose(b, static_cast<double>(k) / (64.0 * b.oscillation_frequency));
-        const Eigen::Matrix3d turn = body_rotation(pose);
+        const cfd::BodyState pose = oscillation_pose(b, static_cast<double>(k) / (64.0 * b.oscillation_frequency));
+        const Eigen::Matrix3d turn = cfd::body_rotation(pose);
         for (const auto& t : surface->triangle_list())
           for (const Eigen::Vector3d& p : t) {
             const Eigen::Vector3d q = turn * p;
@@ -337,27 +337,27 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
     const Eigen::Vector3d extent = surface->upper() - surface->lower();
     grid = single_body_grid_3d(b, sc.cfd.grid, sc.time.duration, reach, z_lo, z_hi, ground, extent.minCoeff());
   } else {
-    outline = Outline::load(b.geometry_file);
+    outline = cfd::Outline::load(b.geometry_file);
     grid = single_body_grid(b, sc.cfd.grid, sc.time.duration);
   }
   summary.cells = grid->cells();
 
-  FlowOptions fo = scenario_flow_options(sc, control.threads);
+  cfd::FlowOptions fo = scenario_flow_options(sc, control.threads);
   fo.freestream = b.stream_speed * Eigen::Vector2d(std::cos(b.stream_direction_rad), std::sin(b.stream_direction_rad));
   if (ground) {
-    fo.z_boundaries = {BoundaryKind::wall, BoundaryKind::slip};  // wall: at rest, wall_velocity 0
+    fo.z_boundaries = {cfd::BoundaryKind::wall, cfd::BoundaryKind::slip};  // wall: at rest, wall_velocity 0
     if (sc.cfd.ground == base::Ground::moving) {
       const Eigen::Vector2d axis(std::cos(b.yaw_rad), std::sin(b.yaw_rad));
       fo.wall_velocity = fo.freestream.dot(axis) * axis;
     }
   }
-  std::unique_ptr<FlowSolver> solver;
+  std::unique_ptr<cfd::FlowSolver> solver;
   try {
-    solver = std::make_unique<FlowSolver>(std::move(*grid), fo);
+    solver = std::make_unique<cfd::FlowSolver>(std::move(*grid), fo);
   } catch (const std::invalid_argument& e) {
     throw base::InputError(sc.source_file.string(), three_d ? "cfd" : "time.step", e.what());
   }
-  FlowSolver& s = *solver;
+  cfd::FlowSolver& s = *solver;
   {
     // Convective limit: the flow reaches about 1.5 times the relative speed beside a bluff body.
     const double u_rel = (fo.freestream - (b.motion == base::BodyMotion::constant_velocity ? Eigen::Vector2d(b.velocity[0], b.velocity[1]) : Eigen::Vector2d::Zero())).norm();
@@ -369,7 +369,7 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
                                  " on cells of " + std::to_string(h) + " m (limit " + std::to_string(0.8 * fo.max_courant) +
                                  "): use time.step <= " + std::to_string(0.8 * fo.max_courant * h / (1.5 * u_rel)));
   }
-  BodyState state;
+  cfd::BodyState state;
   state.yaw = b.yaw_rad;
   if (b.motion == base::BodyMotion::constant_velocity) state.velocity = Eigen::Vector2d(b.velocity[0], b.velocity[1]);
   const long cp_every = sc.output.surface_pressure_every_steps;
@@ -495,14 +495,14 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
     s.set_body_state(0, state);
     try {
       courant = s.step().max_courant;
-    } catch (const DivergenceError& e) {
+    } catch (const cfd::DivergenceError& e) {
       summary.diverged = true;
       summary.message = std::string(e.what()) + (last_checkpoint > 0 ? "; the last good checkpoint (step " + std::to_string(last_checkpoint) +
                                                                          ") is kept in " + folder.directory().string()
                                                                    : std::string());
       break;
     }
-    const BodyLoads& l = s.loads(0);
+    const cfd::BodyLoads& l = s.loads(0);
     const double cd = l.force.dot(drag_dir) / qa, cl = l.force.dot(lift_dir) / qa;
     const double cm = l.moment / (qa * b.reference_length);
     const double row[13] = {s.time(), l.force.x(), l.force.y(), l.moment, cd, cl, cm, state.position.x(), state.position.y(),
@@ -642,4 +642,4 @@ SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyCont
   return summary;
 }
 
-}  // namespace overtake::cfd
+}  // namespace overtake::coupled

@@ -1,6 +1,6 @@
-#include "overtake/cfd/checkpoint_file.hpp"
+#include "overtake/coupled/checkpoint_file.hpp"
 
-namespace overtake::cfd {
+namespace overtake::coupled {
 
 namespace h5 = io::h5;
 
@@ -23,7 +23,7 @@ std::vector<double> read_nested(const h5::Group& g, const std::string& name) {
 
 }  // namespace
 
-void write_flow_checkpoint(h5::Group& parent, const std::string& name, const FlowCheckpoint& c) {
+void write_flow_checkpoint(h5::Group& parent, const std::string& name, const cfd::FlowCheckpoint& c) {
   h5::Group flow = parent.create_group(name);
   flow.set_attribute("time", c.time);
   flow.set_attribute("steps", static_cast<std::int64_t>(c.steps));
@@ -37,8 +37,8 @@ void write_flow_checkpoint(h5::Group& parent, const std::string& name, const Flo
   flow.set_attribute("arrays", names);
 }
 
-FlowCheckpoint read_flow_checkpoint(const h5::Group& flow) {
-  FlowCheckpoint c;
+cfd::FlowCheckpoint read_flow_checkpoint(const h5::Group& flow) {
+  cfd::FlowCheckpoint c;
   c.time = flow.attribute_double("time");
   c.steps = static_cast<long>(flow.attribute_int("steps"));
   c.dt = flow.attribute_double("dt");
@@ -47,4 +47,4 @@ FlowCheckpoint read_flow_checkpoint(const h5::Group& flow) {
   return c;
 }
 
-}  // namespace overtake::cfd
+}  // namespace overtake::coupled

@@ -1,10 +1,10 @@
-#include "overtake/cfd/grid_presets.hpp"
+#include "overtake/coupled/grid_presets.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-namespace overtake::cfd {
+namespace overtake::coupled {
 
 std::vector<std::string> grid_preset_names() { return {"coarse", "medium", "default", "fine"}; }
 
@@ -16,7 +16,7 @@ int single_body_cells_per_length(const std::string& preset) {
   throw std::invalid_argument("unknown grid preset '" + preset + "' (expected coarse, medium, default or fine)");
 }
 
-Grid single_body_grid(const base::SingleBodyOptions& body, const std::string& preset, double duration) {
+cfd::Grid single_body_grid(const base::SingleBodyOptions& body, const std::string& preset, double duration) {
   const double L = body.reference_length;
   const double h = L / single_body_cells_per_length(preset);
   // Stream direction: the relative flow comes from upstream; for a body moving through still air
@@ -36,9 +36,9 @@ Grid single_body_grid(const base::SingleBodyOptions& body, const std::string& pr
   const double ux = body.stream_speed * std::cos(body.stream_direction_rad) - (body.motion == base::BodyMotion::constant_velocity ? body.velocity[0] : 0.0);
   const double up = 1.5 * L, down = 4.0 * L;
   const double fine_x0 = x0 - (ux >= 0.0 ? up : down), fine_x1 = x1 + (ux >= 0.0 ? down : up);
-  AxisSpec sx{fine_x0 - (ux >= 0.0 ? 25.0 : 40.0) * L + up, fine_x1 + (ux >= 0.0 ? 40.0 : 25.0) * L - down, fine_x0, fine_x1, h, 1.05, L};
-  AxisSpec sy{y0 - 25.0 * L, y1 + 25.0 * L, y0 - 1.5 * L, y1 + 1.5 * L, h, 1.05, L};
-  return make_grid_2d(Axis::stretched(sx), Axis::stretched(sy));
+  cfd::AxisSpec sx{fine_x0 - (ux >= 0.0 ? 25.0 : 40.0) * L + up, fine_x1 + (ux >= 0.0 ? 40.0 : 25.0) * L - down, fine_x0, fine_x1, h, 1.05, L};
+  cfd::AxisSpec sy{y0 - 25.0 * L, y1 + 25.0 * L, y0 - 1.5 * L, y1 + 1.5 * L, h, 1.05, L};
+  return cfd::make_grid_2d(cfd::Axis::stretched(sx), cfd::Axis::stretched(sy));
 }
 
 int single_body_cells_per_length_3d(const std::string& preset) {
@@ -49,7 +49,7 @@ int single_body_cells_per_length_3d(const std::string& preset) {
   throw std::invalid_argument("unknown grid preset '" + preset + "' (expected coarse, medium, default or fine)");
 }
 
-Grid single_body_grid_3d(const base::SingleBodyOptions& body, const std::string& preset, double duration, double reach, double z_lo,
+cfd::Grid single_body_grid_3d(const base::SingleBodyOptions& body, const std::string& preset, double duration, double reach, double z_lo,
                          double z_hi, bool ground, double smallest) {
   const double L = std::min(body.reference_length, smallest);  // the sphere: D; a car: its height
   const double h = L / single_body_cells_per_length_3d(preset);
@@ -66,11 +66,11 @@ Grid single_body_grid_3d(const base::SingleBodyOptions& body, const std::string&
   const double ux = body.stream_speed * std::cos(body.stream_direction_rad) - (body.motion == base::BodyMotion::constant_velocity ? body.velocity[0] : 0.0);
   const double up = reach + 0.25 * L, down = reach + L;
   const double fx0 = x0 - (ux >= 0.0 ? up : down), fx1 = x1 + (ux >= 0.0 ? down : up);
-  AxisSpec sx{fx0 - (ux >= 0.0 ? 5.0 : 10.0) * L, fx1 + (ux >= 0.0 ? 10.0 : 5.0) * L, fx0, fx1, h, 1.12, L};
-  AxisSpec sy{y0 - reach - 6.25 * L, y1 + reach + 6.25 * L, y0 - reach - 0.25 * L, y1 + reach + 0.25 * L, h, 1.12, L};
+  cfd::AxisSpec sx{fx0 - (ux >= 0.0 ? 5.0 : 10.0) * L, fx1 + (ux >= 0.0 ? 10.0 : 5.0) * L, fx0, fx1, h, 1.12, L};
+  cfd::AxisSpec sy{y0 - reach - 6.25 * L, y1 + reach + 6.25 * L, y0 - reach - 0.25 * L, y1 + reach + 0.25 * L, h, 1.12, L};
   const double fz0 = ground ? 0.0 : z_lo - 0.25 * L, fz1 = z_hi + 0.25 * L;
-  AxisSpec sz{ground ? 0.0 : z_lo - 6.25 * L, z_hi + 6.25 * L, fz0, fz1, h, 1.12, L};
-  return make_grid_3d(Axis::stretched(sx), Axis::stretched(sy), Axis::stretched(sz));
+  cfd::AxisSpec sz{ground ? 0.0 : z_lo - 6.25 * L, z_hi + 6.25 * L, fz0, fz1, h, 1.12, L};
+  return cfd::make_grid_3d(cfd::Axis::stretched(sx), cfd::Axis::stretched(sy), cfd::Axis::stretched(sz));
 }
 
 double overtaking_cell_size(const std::string& preset) {
@@ -81,7 +81,7 @@ double overtaking_cell_size(const std::string& preset) {
   throw std::invalid_argument("unknown grid preset '" + preset + "' (expected coarse, medium, default or fine)");
 }
 
-Grid overtaking_grid(const base::OvertakingOptions& ot, const std::string& preset, double duration, double frame_speed) {
+cfd::Grid overtaking_grid(const base::OvertakingOptions& ot, const std::string& preset, double duration, double frame_speed) {
   const double h = overtaking_cell_size(preset);
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300, L = 0.0;
   for (const base::CarOptions& c : ot.cars) {
@@ -94,9 +94,9 @@ Grid overtaking_grid(const base::OvertakingOptions& ot, const std::string& prese
   }
   // The relative flow comes from +x (headwind) and from the side the wind blows from.
   const double wy = ot.wind.speed * std::sin(ot.wind.blows_toward_rad);
-  const AxisSpec sx{x0 - 12.0 * L, x1 + 8.0 * L, x0, x1, h, 1.06, 2.0};
-  const AxisSpec sy{y0 - (wy >= 0.0 ? 8.0 : 12.0) * L, y1 + (wy >= 0.0 ? 12.0 : 8.0) * L, y0, y1, h, 1.06, 2.0};
-  return make_grid_2d(Axis::stretched(sx), Axis::stretched(sy));
+  const cfd::AxisSpec sx{x0 - 12.0 * L, x1 + 8.0 * L, x0, x1, h, 1.06, 2.0};
+  const cfd::AxisSpec sy{y0 - (wy >= 0.0 ? 8.0 : 12.0) * L, y1 + (wy >= 0.0 ? 12.0 : 8.0) * L, y0, y1, h, 1.06, 2.0};
+  return cfd::make_grid_2d(cfd::Axis::stretched(sx), cfd::Axis::stretched(sy));
 }
 
 double overtaking_frame_speed(const base::OvertakingOptions& ot) {
@@ -105,4 +105,4 @@ double overtaking_frame_speed(const base::OvertakingOptions& ot) {
   return frame_speed;
 }
 
-}  // namespace overtake::cfd
+}  // namespace overtake::coupled

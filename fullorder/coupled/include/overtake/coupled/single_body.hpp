@@ -26,7 +26,7 @@
 #include "overtake/io/progress.hpp"
 #include "overtake/base/scenario.hpp"
 
-namespace overtake::cfd {
+namespace overtake::coupled {
 
 struct SingleBodyControl {
   io::ProgressStyle progress = io::ProgressStyle::bar;
@@ -56,4 +56,4 @@ struct SingleBodySummary {
 
 SingleBodySummary run_single_body(const base::Scenario& scenario, const SingleBodyControl& control);
 
-}  // namespace overtake::cfd
+}  // namespace overtake::coupled

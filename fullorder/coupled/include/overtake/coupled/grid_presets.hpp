@@ -20,7 +20,7 @@
 #include "overtake/base/scenario.hpp"
 #include "overtake/cfd/grid.hpp"
 
-namespace overtake::cfd {
+namespace overtake::coupled {
 
 /// The preset names a scenario's cfd.grid may take.
 std::vector<std::string> grid_preset_names();
@@ -29,7 +29,7 @@ std::vector<std::string> grid_preset_names();
 int single_body_cells_per_length(const std::string& preset);
 
 /// The grid of a single-body scenario (2D).
-Grid single_body_grid(const base::SingleBodyOptions& body, const std::string& preset, double duration);
+cfd::Grid single_body_grid(const base::SingleBodyOptions& body, const std::string& preset, double duration);
 
 /// Cells per reference length near the body for a preset name, 3D.
 int single_body_cells_per_length_3d(const std::string& preset);
@@ -37,7 +37,7 @@ int single_body_cells_per_length_3d(const std::string& preset);
 /// The grid of a 3D single-body scenario for a body whose surface spans [z_lo, z_hi] and reaches
 /// `reach` from its vertical axis, with `smallest` its smallest extent; with a ground the grid
 /// starts at z = 0.
-Grid single_body_grid_3d(const base::SingleBodyOptions& body, const std::string& preset, double duration, double reach, double z_lo,
+cfd::Grid single_body_grid_3d(const base::SingleBodyOptions& body, const std::string& preset, double duration, double reach, double z_lo,
                          double z_hi, bool ground, double smallest);
 
 /// Cell size near the cars' paths of an overtaking preset [m]: coarse 0.2, medium 0.1 (the training campaigns' grid), default 0.05, fine 0.033.
@@ -51,6 +51,6 @@ double overtaking_frame_speed(const base::OvertakingOptions& ot);
 /// straight path over the run (one car length ahead and behind, its width plus 1.5 m either
 /// side); cells grow by 6 % per cell to at most 2 m, out to 8 car lengths upstream and sideways
 /// and 12 downstream of the relative flow.
-Grid overtaking_grid(const base::OvertakingOptions& ot, const std::string& preset, double duration, double frame_speed);
+cfd::Grid overtaking_grid(const base::OvertakingOptions& ot, const std::string& preset, double duration, double frame_speed);
 
-}  // namespace overtake::cfd
+}  // namespace overtake::coupled

@@ -7,11 +7,11 @@
 #include "overtake/io/hdf5.hpp"
 #include "overtake/cfd/flow_solver.hpp"
 
-namespace overtake::cfd {
+namespace overtake::coupled {
 
 /// Writes `c` into a new subgroup `name` of `parent`.
-void write_flow_checkpoint(io::h5::Group& parent, const std::string& name, const FlowCheckpoint& c);
+void write_flow_checkpoint(io::h5::Group& parent, const std::string& name, const cfd::FlowCheckpoint& c);
 /// Reads the FlowCheckpoint that write_flow_checkpoint put in `group`.
-FlowCheckpoint read_flow_checkpoint(const io::h5::Group& group);
+cfd::FlowCheckpoint read_flow_checkpoint(const io::h5::Group& group);
 
-}  // namespace overtake::cfd
+}  // namespace overtake::coupled

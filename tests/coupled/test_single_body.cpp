@@ -11,7 +11,7 @@
 #include "overtake/io/hdf5.hpp"
 #include "overtake/io/scenario_io.hpp"
 #include "overtake/cfd/flow_solver.hpp"
-#include "overtake/cfd/single_body.hpp"
+#include "overtake/coupled/single_body.hpp"
 
 namespace fs = std::filesystem;
 using namespace overtake;
@@ -30,7 +30,7 @@ TEST(SingleBody, ShortCoarseRunWritesForcesFieldsAndPlot) {
                                                             {"time.step", YAML::Node(0.02), "test"},
                                                             {"output.field_every_steps", YAML::Node(50), "test"},
                                                             {"output.directory", YAML::Node(out.string()), "test"}});
-  const cfd::SingleBodySummary r = cfd::run_single_body(sc, {io::ProgressStyle::none, 1});
+  const coupled::SingleBodySummary r = coupled::run_single_body(sc, {io::ProgressStyle::none, 1});
   EXPECT_FALSE(r.diverged);
   EXPECT_EQ(r.steps, 100);
   io::h5::File f = io::h5::File::open(out / "forces.h5", "overtake.cfd.forces", 1);
@@ -58,7 +58,7 @@ TEST(SingleBody, SurfacePressureOfACylinderHasItsStagnationPointAndMirroredSides
                                                             {"time.step", YAML::Node(0.02), "test"},
                                                             {"output.surface_pressure_every_steps", YAML::Node(10), "test"},
                                                             {"output.directory", YAML::Node(out.string()), "test"}});
-  cfd::run_single_body(sc, {io::ProgressStyle::none, 1});
+  coupled::run_single_body(sc, {io::ProgressStyle::none, 1});
   const io::h5::File f = io::h5::File::open(out / "forces.h5", "overtake.cfd.forces", 1);
   const io::h5::Group g = f.group("surface_pressure");
   const Eigen::MatrixXd stations = g.read_matrix("stations"), cp = g.read_matrix("cp");
@@ -86,7 +86,7 @@ TEST(SingleBody, ATimeStepBeyondTheConvectiveLimitIsAClearError) {
   const base::Scenario sc = io::load_scenario(kScenario, {{"time.step", YAML::Node(0.2), "test"},
                                                             {"output.directory", YAML::Node(scratch("bad").string()), "test"}});
   try {
-    cfd::run_single_body(sc, {io::ProgressStyle::none, 1});
+    coupled::run_single_body(sc, {io::ProgressStyle::none, 1});
     FAIL();
   } catch (const base::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("time.step"), std::string::npos) << e.what();
@@ -109,7 +109,7 @@ TEST(SingleBody, DivergenceIsDetected) {
 namespace {
 /// The cylinder of cylinder_re100_moving.yaml at Re = 20 (steady: every drag fluctuation is
 /// numerical), moving at 1 m/s through still air for 5 D on the coarse grid (16 cells/D).
-cfd::SingleBodySummary moving_steady_cylinder(const std::string& kernel, double dt, const std::string& name) {
+coupled::SingleBodySummary moving_steady_cylinder(const std::string& kernel, double dt, const std::string& name) {
   const base::Scenario sc = io::load_scenario(fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/cylinder_re100_moving.yaml",
                                                 {{"air.kinematic_viscosity", YAML::Node(0.05), "test"},
                                                  {"time.duration", YAML::Node(5.0), "test"},
@@ -117,7 +117,7 @@ cfd::SingleBodySummary moving_steady_cylinder(const std::string& kernel, double 
                                                  {"cfd.interface_kernel", YAML::Node(kernel), "test"},
                                                  {"output.plots", YAML::Node(false), "test"},
                                                  {"output.directory", YAML::Node(scratch(name).string()), "test"}});
-  return cfd::run_single_body(sc, {io::ProgressStyle::none, 1});
+  return coupled::run_single_body(sc, {io::ProgressStyle::none, 1});
 }
 }  // namespace
 
@@ -127,9 +127,9 @@ TEST(SingleBody, MarkerForcingOfAMovingBodyIsSmoothAndIndependentOfTheStep) {
   // step shrinks: the drag carries a ripple at the cell-crossing frequency U / h that grows as dt
   // falls (docs/cfd.md, the Galilean check). The marker forcing's constraint does not depend on
   // dt nor on where the body sits in a cell.
-  const cfd::SingleBodySummary m2 = moving_steady_cylinder("markers", 0.02, "markers_dt2");
-  const cfd::SingleBodySummary m1 = moving_steady_cylinder("markers", 0.01, "markers_dt1");
-  const cfd::SingleBodySummary l1 = moving_steady_cylinder("linear", 0.01, "linear_dt1");
+  const coupled::SingleBodySummary m2 = moving_steady_cylinder("markers", 0.02, "markers_dt2");
+  const coupled::SingleBodySummary m1 = moving_steady_cylinder("markers", 0.01, "markers_dt1");
+  const coupled::SingleBodySummary l1 = moving_steady_cylinder("linear", 0.01, "linear_dt1");
   std::printf("moving cylinder Re = 20: markers dt 0.02 Cd %.4f hp %.3f %%, dt 0.01 Cd %.4f hp %.3f %%; linear dt 0.01 Cd %.4f hp %.3f %%\n",
               m2.mean_drag, 100 * m2.drag_highpass_rms, m1.mean_drag, 100 * m1.drag_highpass_rms, l1.mean_drag,
               100 * l1.drag_highpass_rms);
@@ -152,7 +152,7 @@ TEST(SingleBody, ThreeDimensionalSphereRunWritesTheThreeDColumnsAndFields) {
                                                          {"output.field_every_steps", YAML::Node(5), "test"},
                                                          {"output.surface_pressure_every_steps", YAML::Node(5), "test"},
                                                          {"output.directory", YAML::Node(out.string()), "test"}});
-  const cfd::SingleBodySummary r = cfd::run_single_body(sc, {io::ProgressStyle::none, 2});
+  const coupled::SingleBodySummary r = coupled::run_single_body(sc, {io::ProgressStyle::none, 2});
   EXPECT_FALSE(r.diverged);
   EXPECT_EQ(r.steps, 10);
   io::h5::File f = io::h5::File::open(out / "forces.h5", "overtake.cfd.forces", 1);
@@ -193,7 +193,7 @@ TEST(SingleBody, ThreeDimensionalSphereRunWritesTheThreeDColumnsAndFields) {
 
   auto refused = [&](const std::vector<io::Override>& o, const std::string& key) {
     try {
-      cfd::run_single_body(io::load_scenario(kScenario, o), {io::ProgressStyle::none, 1});
+      coupled::run_single_body(io::load_scenario(kScenario, o), {io::ProgressStyle::none, 1});
       ADD_FAILURE() << key;
     } catch (const base::InputError& e) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
@@ -223,13 +223,13 @@ base::Scenario resumable_cylinder(const fs::path& out, double viscosity = 0.05) 
 // forces file saying so and its checkpoints; the complete one removes them.
 TEST(SingleBody, AResumedRunEqualsAnUninterruptedOneBitForBit) {
   const fs::path whole = scratch("resume_whole"), parts = scratch("resume_parts");
-  const cfd::SingleBodySummary a = cfd::run_single_body(resumable_cylinder(whole), {io::ProgressStyle::none, 1});
+  const coupled::SingleBodySummary a = coupled::run_single_body(resumable_cylinder(whole), {io::ProgressStyle::none, 1});
   ASSERT_FALSE(a.interrupted);
   EXPECT_FALSE(fs::exists(whole / "cylinder_re100_moving.checkpoints"));
 
-  cfd::SingleBodyControl stop{io::ProgressStyle::none, 1};
+  coupled::SingleBodyControl stop{io::ProgressStyle::none, 1};
   stop.stop_after_steps = 25;
-  const cfd::SingleBodySummary b1 = cfd::run_single_body(resumable_cylinder(parts), stop);
+  const coupled::SingleBodySummary b1 = coupled::run_single_body(resumable_cylinder(parts), stop);
   EXPECT_TRUE(b1.interrupted);
   EXPECT_EQ(io::h5::File::open(parts / "forces.h5", "overtake.cfd.forces", 1).attribute_string("status"), "interrupted");
   EXPECT_EQ(io::h5::File::open(parts / "forces.h5", "overtake.cfd.forces", 1).read_matrix("forces").rows(), 25);
@@ -239,17 +239,17 @@ TEST(SingleBody, AResumedRunEqualsAnUninterruptedOneBitForBit) {
   EXPECT_TRUE(fs::exists(folder / "frame-000000020.h5"));
 
   // A different configuration is refused, naming the checkpoint and the line that differs.
-  cfd::SingleBodyControl resume{io::ProgressStyle::none, 1};
+  coupled::SingleBodyControl resume{io::ProgressStyle::none, 1};
   resume.resume = true;
   try {
-    cfd::run_single_body(resumable_cylinder(parts, 0.04), resume);
+    coupled::run_single_body(resumable_cylinder(parts, 0.04), resume);
     ADD_FAILURE() << "a checkpoint of another configuration was accepted";
   } catch (const base::FileError& e) {
     EXPECT_NE(std::string(e.what()).find("checkpoint-000000025.h5"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("kinematic_viscosity"), std::string::npos) << e.what();
   }
 
-  const cfd::SingleBodySummary b2 = cfd::run_single_body(resumable_cylinder(parts), resume);
+  const coupled::SingleBodySummary b2 = coupled::run_single_body(resumable_cylinder(parts), resume);
   EXPECT_EQ(b2.resumed_from, 25);
   EXPECT_FALSE(b2.interrupted);
   EXPECT_EQ(b2.steps, a.steps);
@@ -288,7 +288,7 @@ TEST(SingleBody, AThreeDimensionalBodyHeavesRollsAndPitchesThroughTheScenario) {
                                   {"output.plots", YAML::Node(false), "test"},
                                   {"output.directory", YAML::Node(scratch(name).string()), "test"}};
     if (motion) o.push_back({"motion", motion, "test"});
-    cfd::run_single_body(io::load_scenario(sphere, o), {io::ProgressStyle::none, 1});
+    coupled::run_single_body(io::load_scenario(sphere, o), {io::ProgressStyle::none, 1});
     return io::h5::File::open(scratch(name) / "forces.h5", "overtake.cfd.forces", 1).read_matrix("forces");
   };
   const Eigen::MatrixXd still = run("sphere_still", YAML::Node());
@@ -304,7 +304,7 @@ TEST(SingleBody, AThreeDimensionalBodyHeavesRollsAndPitchesThroughTheScenario) {
 
   auto refused = [&](const std::string& file, const std::vector<io::Override>& o, const std::string& key) {
     try {
-      cfd::run_single_body(io::load_scenario(file, o), {io::ProgressStyle::none, 1});
+      coupled::run_single_body(io::load_scenario(file, o), {io::ProgressStyle::none, 1});
       ADD_FAILURE() << key;
     } catch (const base::InputError& e) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();

@@ -5,10 +5,10 @@
 #include "overtake/base/scenario.hpp"
 #include "overtake/cfd/flow_solver.hpp"
 
-namespace overtake::cfd {
+namespace overtake::coupled {
 
 /// Density, viscosity, time step, turbulence model, inflow turbulence and the immersed-surface
 /// kernel of `sc`, with `threads` OpenMP threads; freestream zero.
-FlowOptions scenario_flow_options(const base::Scenario& sc, int threads);
+cfd::FlowOptions scenario_flow_options(const base::Scenario& sc, int threads);
 
-}  // namespace overtake::cfd
+}  // namespace overtake::coupled
