@@ -4,17 +4,17 @@ overtake_module(cfd
     src/boundary_conditions.cpp
     src/checkpoint.cpp
     src/flow_solver.cpp
-    src/grid.cpp
-    src/immersed_boundary.cpp
-    src/immersed_surface.cpp
-    src/implicit_diffusion.cpp
-    src/momentum_predictor.cpp
-    src/outline.cpp
-    src/pressure_corrector.cpp
-    src/pressure_solver.cpp
-    src/separable_solver.cpp
-    src/surface.cpp
-    src/turbulence.cpp
+    src/grid/grid.cpp
+    src/grid/outline.cpp
+    src/grid/surface.cpp
+    src/immersed_boundary/immersed_boundary.cpp
+    src/immersed_boundary/immersed_surface.cpp
+    src/momentum/implicit_diffusion.cpp
+    src/momentum/momentum_predictor.cpp
+    src/pressure/pressure_corrector.cpp
+    src/pressure/pressure_solver.cpp
+    src/pressure/separable_solver.cpp
+    src/turbulence/rng_k_epsilon.cpp
   DEPENDS base
   PRIVATE_LIBRARIES
     OpenMP::OpenMP_CXX
@@ -23,3 +23,5 @@ overtake_module(cfd
 # solver parallelizes over fixed blocks itself (separable_solver.cpp), so results stay bitwise
 # the same with 1 and 2 threads.
 target_compile_definitions(overtake_cfd PRIVATE EIGEN_DONT_PARALLELIZE)
+# The private headers (flow_state.hpp, line_solver.hpp) for the phase files in the concept folders.
+target_include_directories(overtake_cfd PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -94,7 +94,7 @@ std::vector<std::pair<const char*, PaddedField*>> history_fields(FlowSolver::Sta
   if (s.three_d)
     f.insert(f.end(), {{"w", &s.w}, {"w_old", &s.w_old}, {"ew", &s.ew}, {"ew_old", &s.ew_old}, {"ws", &s.ws}});
   if (s.options.turbulence == Turbulence::rng_k_epsilon)
-    f.insert(f.end(), {{"k", &s.tke}, {"epsilon", &s.dissipation}, {"nu_t", &s.nu_t}});
+    f.insert(f.end(), {{"k", &s.turbulence.k}, {"epsilon", &s.turbulence.epsilon}, {"nu_t", &s.turbulence.nu_t()}});
   return f;
 }
 

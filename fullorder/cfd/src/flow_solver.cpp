@@ -51,19 +51,12 @@ FlowSolver::FlowSolver(Grid grid, FlowOptions options) : s_(std::make_unique<Sta
   s.nu_eff.resize(s.nx, s.ny, s.nz);
   std::fill(s.nu_eff.a.begin(), s.nu_eff.a.end(), options.viscosity);
   if (options.turbulence == Turbulence::rng_k_epsilon) {
-    for (PaddedField* f : {&s.tke, &s.dissipation, &s.nu_t, &s.k_new, &s.eps_new, &s.work, &s.scale_eps, &s.diff_k, &s.diff_e})
-      f->resize(s.nx, s.ny, s.nz);
     // Inflow turbulence from intensity and length scale; a body moving through still air uses
     // its own speed as the reference.
+    s.turbulence.coefficients = options.k_epsilon;
     const double U = std::max(options.freestream.norm(), 1e-3);
-    s.k_inflow = 1.5 * std::pow(options.inflow_turbulence_intensity * U, 2);
-    s.eps_inflow = std::pow(0.0845, 0.75) * std::pow(s.k_inflow, 1.5) / options.inflow_length_scale;
-    s.k_floor = 1e-10 * U * U;
-    s.eps_floor = std::pow(0.0845, 0.75) * std::pow(s.k_floor, 1.5) / options.inflow_length_scale;
-    std::fill(s.tke.a.begin(), s.tke.a.end(), s.k_inflow);
-    std::fill(s.dissipation.a.begin(), s.dissipation.a.end(), s.eps_inflow);
-    const double nut = 0.0845 * s.k_inflow * s.k_inflow / s.eps_inflow;
-    std::fill(s.nu_t.a.begin(), s.nu_t.a.end(), nut);
+    s.turbulence.initialize(s.nx, s.ny, s.nz, U, options.inflow_turbulence_intensity, options.inflow_length_scale);
+    const double nut = s.turbulence.nu_t()(0, 0, 0);
     std::fill(s.nu_eff.a.begin(), s.nu_eff.a.end(), options.viscosity + nut);
   }
   s.assemble_pressure_operator();
@@ -355,19 +348,17 @@ void FlowSolver::turbulence_fields(std::vector<double>& kf, std::vector<double>&
     for (int j = 0; j < s.ny; ++j)
       for (int i = 0; i < s.nx; ++i) {
         const auto idx = static_cast<std::size_t>(s.cell(i, j, k));
-        kf[idx] = s.tke(i, j, k);
-        ef[idx] = s.dissipation(i, j, k);
-        nf[idx] = s.nu_t(i, j, k);
+        kf[idx] = s.turbulence.k(i, j, k);
+        ef[idx] = s.turbulence.epsilon(i, j, k);
+        nf[idx] = s.turbulence.nu_t()(i, j, k);
       }
 }
 
 void FlowSolver::set_turbulence(double kv, double ev) {
   State& s = *s_;
   OVERTAKE_CHECK(s.options.turbulence == Turbulence::rng_k_epsilon, "set_turbulence needs the k-epsilon model");
-  std::fill(s.tke.a.begin(), s.tke.a.end(), kv);
-  std::fill(s.dissipation.a.begin(), s.dissipation.a.end(), ev);
-  const double nut = 0.0845 * kv * kv / ev;
-  std::fill(s.nu_t.a.begin(), s.nu_t.a.end(), nut);
+  s.turbulence.set_uniform(kv, ev);
+  const double nut = s.turbulence.nu_t()(0, 0, 0);
   std::fill(s.nu_eff.a.begin(), s.nu_eff.a.end(), s.options.viscosity + nut);
 }
 

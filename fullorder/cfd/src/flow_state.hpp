@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "overtake/cfd/flow_solver.hpp"
+#include "overtake/cfd/rng_k_epsilon.hpp"
 #include "overtake/cfd/surface.hpp"
 
 namespace overtake::cfd {
@@ -240,6 +241,34 @@ class SeparableSolver {
   std::vector<double> work_, swap_;
 };
 
+/// The RNG k-epsilon model (overtake/cfd/rng_k_epsilon.hpp): its coefficients, the fields it
+/// owns (k, epsilon, nu_t at cell centres) and its work space. correct() advances k and epsilon
+/// one flow step with the velocities of the state and sets nu_t (turbulence/rng_k_epsilon.cpp).
+class RngKEpsilon {
+ public:
+  RngKEpsilonCoefficients coefficients;
+  PaddedField k, epsilon;  ///< [m^2/s^2], [m^2/s^3]
+  double k_inflow = 0.0, eps_inflow = 0.0, k_floor = 0.0, eps_floor = 0.0;
+
+  /// Sizes the fields for nx x ny x nz cells and fills them with the inflow values from the
+  /// inflow speed U [m/s], the turbulence intensity I and the length scale l [m]:
+  /// k_in = 1.5 (I U)^2, eps_in = C_mu^(3/4) k_in^(3/2) / l, nu_t = C_mu k_in^2 / eps_in.
+  void initialize(int nx, int ny, int nz, double U, double intensity, double length_scale);
+  /// k and eps uniform (FlowSolver::set_turbulence), nu_t their equilibrium value.
+  void set_uniform(double k_value, double eps_value);
+  /// One flow step of k and epsilon (backward Euler, implicit sinks, ADI diffusion), then nu_t.
+  void correct(FlowSolver::State& flow);
+  /// The eddy viscosity [m^2/s] at cell centres (0 inside bodies).
+  const PaddedField& nu_t() const { return nu_t_; }
+  PaddedField& nu_t() { return nu_t_; }
+
+ private:
+  PaddedField nu_t_;
+  PaddedField k_new_, eps_new_, scale_k_, scale_eps_, diff_k_, diff_e_;  // work fields
+  std::vector<double> wall_nu_;  // per cell: wall-function viscosity (0: not a wall cell)
+  std::vector<double> strain_;   // per cell: S = sqrt(2 S_ij S_ij) [1/s]
+};
+
 struct FlowSolver::State {
   Grid grid;
   FlowOptions options;
@@ -259,17 +288,12 @@ struct FlowSolver::State {
   // 3D only: w on z-faces and its work fields, as for u and v (empty in 2D).
   PaddedField w, w_old, ew, ew_old, ew_pass, ws, dw;
   PaddedField nu_eff;                  ///< effective kinematic viscosity nu + nu_t at cell centres
-  PaddedField tke, dissipation, nu_t;  ///< k [m^2/s^2], epsilon [m^2/s^3], nu_t [m^2/s] at cell centres
-  PaddedField k_new, eps_new, work;    ///< turbulence work fields
+  RngKEpsilon turbulence;              ///< k, epsilon and nu_t (FlowOptions::turbulence rng_k_epsilon)
   std::vector<double> wall_distance;   ///< per cell: distance to the nearest body surface (inf: none near)
   std::vector<Eigen::Vector2d> wall_velocity;  ///< per cell: that body's velocity there
   std::vector<Eigen::Vector2d> wall_normal;    ///< per cell: outward unit normal of that surface
   std::vector<double> wall_normal_z;           ///< 3D: its z component (the ground's is 1)
   std::vector<double> wall_velocity_z;         ///< 3D: the z component of wall_velocity (0 on the ground)
-  std::vector<double> wall_nu_eff;     ///< per cell: wall-function viscosity (0: not a wall cell)
-  std::vector<double> strain;          ///< per cell: strain rate S = sqrt(2 S_ij S_ij) [1/s]
-  PaddedField scale_eps, diff_k, diff_e;
-  double k_inflow = 0.0, eps_inflow = 0.0, k_floor = 0.0, eps_floor = 0.0;
   std::vector<double> scratch;         ///< per-thread line-solver work space
   int line_length = 0;
   std::vector<double> rhs;             ///< pressure right-hand side / solution, one per cell

@@ -1,4 +1,4 @@
-// Tridiagonal line solves shared by the ADI sweeps (implicit_diffusion.cpp, turbulence.cpp).
+// Tridiagonal line solves shared by the ADI sweeps (momentum/implicit_diffusion.cpp, turbulence/rng_k_epsilon.cpp).
 // Internal header.
 #pragma once
 

@@ -11,6 +11,7 @@
 #include "overtake/io/hdf5.hpp"
 #include "overtake/io/progress.hpp"
 #include "overtake/io/snapshots.hpp"
+#include "overtake/coupled/scenario_flow.hpp"
 #include "overtake/coupled/single_body.hpp"
 #include "overtake/coupled/campaign.hpp"
 #include "overtake/coupled/compare.hpp"
@@ -79,6 +80,10 @@ io::Command add_fom_command(CLI::App& parent) {
               throw base::InputError("--compare-window", "MIN MAX", "expected MIN < MAX, got " + std::to_string((*window)[0]) + " " +
                                                                      std::to_string((*window)[1]));
             const base::Scenario sc = io::load_scenario(*file, io::to_overrides(*common));
+            // The turbulence model's coefficients, echoed as the run starts (they are the defaults
+            // of cfd::RngKEpsilonCoefficients; docs/cfd.md).
+            if (sc.kind != base::ScenarioKind::vehicle_only && sc.cfd.turbulence == base::TurbulenceModel::rng_k_epsilon)
+              std::printf("%s: %s\n", sc.name.c_str(), scenario_flow_options(sc, 1).k_epsilon.describe().c_str());
             if (sc.kind == base::ScenarioKind::vehicle_only)
               throw base::InputError(*file, "kind", "overtake fom runs 'overtaking' or 'single_body' scenarios; use overtake vehicle");
             if (sc.kind == base::ScenarioKind::overtaking) {

@@ -1,14 +1,15 @@
 // Incompressible Navier-Stokes on a stretched Cartesian MAC grid with immersed moving bodies.
 //
-// One time step (each phase in its own file, each opening with the equations it solves):
-//   1. move bodies          immersed_boundary.cpp   solid fractions alpha and body velocities
-//   2. momentum predictor   momentum_predictor.cpp  BDF2, convection extrapolated, then one outer
-//                                                   corrector with it at the predicted u; diffusion
-//                                                   implicit by ADI (implicit_diffusion.cpp)
-//   3. direct forcing       immersed_boundary.cpp   u** = u* + alpha (u_body - u*), after each pass
-//   4. pressure corrector   pressure_corrector.cpp  L phi = div u** / (beta dt), CHOLMOD factor reused
-//   5. loads                immersed_boundary.cpp   force and moment on every body from the forcing
-//   6. turbulence           turbulence.cpp          RNG k-epsilon with wall functions -> nu_t
+// One time step (each phase in its own file under src/, each opening with the equations it solves):
+//   1. move bodies          immersed_boundary/immersed_boundary.cpp  solid fractions alpha and body velocities
+//   2. momentum predictor   momentum/momentum_predictor.cpp  BDF2, convection extrapolated, then one
+//                                                   outer corrector with it at the predicted u;
+//                                                   diffusion implicit by ADI (momentum/implicit_diffusion.cpp)
+//   3. direct forcing       immersed_boundary/immersed_boundary.cpp  u** = u* + alpha (u_body - u*), after each pass
+//   4. pressure corrector   pressure/pressure_corrector.cpp  L phi = div u** / (beta dt), CHOLMOD factor reused
+//   5. loads                immersed_boundary/immersed_boundary.cpp  force and moment on every body from the forcing
+//   6. turbulence           turbulence/rng_k_epsilon.cpp  RNG k-epsilon with wall functions -> nu_t (the
+//                                                   closure: rng_k_epsilon.hpp; the model: RngKEpsilon)
 // The pressure operator never changes during a run (direct forcing solves the pressure in body
 // interiors too), so its Cholesky factor is computed once per grid and reused every step.
 //
@@ -30,6 +31,7 @@
 #include <vector>
 
 #include "overtake/cfd/grid.hpp"
+#include "overtake/cfd/rng_k_epsilon.hpp"
 #include "overtake/cfd/outline.hpp"
 #include "overtake/cfd/surface.hpp"
 
@@ -112,6 +114,7 @@ struct FlowOptions {
   bool project_predictor = true;     ///< project the predicted velocity before the outer corrector
   int threads = 0;                   ///< OpenMP threads; 0 = the OpenMP default
   Turbulence turbulence = Turbulence::laminar;
+  RngKEpsilonCoefficients k_epsilon;          ///< the model's constants (rng_k_epsilon.hpp)
   double inflow_turbulence_intensity = 0.01;  ///< I: k_in = 1.5 (I |U_inf|)^2
   double inflow_length_scale = 0.5;           ///< l [m]: eps_in = C_mu^(3/4) k_in^(3/2) / l
   /// Plan view only: rate lambda [1/s] of a relaxation of the fluid's velocity toward the

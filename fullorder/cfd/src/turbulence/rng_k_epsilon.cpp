@@ -1,32 +1,30 @@
-// Phase 6: RNG k-epsilon turbulence (Yakhot & Orszag 1986; Yakhot, Orszag, Thangam, Gatski &
-// Speziale 1992) with scalable wall functions at the immersed surfaces.
+// Phase 6: RNG k-epsilon turbulence, its closure in overtake/cfd/rng_k_epsilon.hpp (the
+// equations, the wall function and their references are there).
 //
-//   dk/dt   + div(u k)   = div((nu + nu_t/sigma_k) grad k)   + P - eps
-//   deps/dt + div(u eps) = div((nu + nu_t/sigma_e) grad eps) + C1 (eps/k) P - C2* eps^2/k
-//   nu_t = C_mu k T, T = min(k/eps, 2 / (3 sqrt(6) C_mu S))  (realizability time-scale bound,
-//          Durbin 1996), P = nu_t S^2 (S^2 = 2 S_ij S_ij), limited to 10 eps (Menter 1994)
-//   C2* = C2 + C_mu eta^3 (1 - eta/eta0) / (1 + beta eta^3),  eta = S k / eps
-// Constants (REFERENCES.md): C_mu 0.0845, C1 1.42, C2 1.68, sigma_k = sigma_e = 0.7194,
-// eta0 4.38, beta 0.012. Discretization: cell centres; convection by the TVD scheme of the
-// momentum equations with the new face velocities; diffusion implicit by ADI; the sinks
-// eps/k and C2* eps/k point-implicit; backward Euler in time (first order: turbulence is the
-// slow, dissipative part; the momentum equations keep BDF2).
-//
-// Wall functions (scalable, Grotjans & Menter 1998) in the cells next to a body surface, at
-// distance d from it (signed distance of the outline, 0 < d < one cell):
-//   u_k = C_mu^(1/4) sqrt(k),  y* = max(u_k d / nu, 11.06),  tau_w/rho = kappa u_k U_t / ln(E y*)
-//   eps = C_mu^(3/4) k^(3/2) / (kappa d),  P = (tau_w/rho) u_k / (kappa d)
-//   nu_eff = (tau_w/rho) d / U_t   (so that the forced no-slip gradient carries the wall stress)
-// with U_t the velocity relative to the body, tangential to its surface, kappa = 0.4187, E = 9.793
-// (Launder & Spalding 1974). Inside bodies k and eps are held at the inflow values and nu_t = 0.
-// 3D: the same with the z fluxes, S^2 with all nine gradients, a third ADI sweep, the wall layer
-// one cell of size (dx dy dz)^(1/3) from a surface body or from the ground (a z-min wall, normal
-// +z, moving at FlowOptions::wall_velocity).
+// Discretization: cell centres; convection by the TVD scheme of the momentum equations with the
+// new face velocities; diffusion implicit by ADI; the sinks eps/k and C2* eps/k point-implicit;
+// backward Euler in time (first order: turbulence is the slow, dissipative part; the momentum
+// equations keep BDF2). Steps of RngKEpsilon::correct:
+//   1. the wall cells (a surface within one cell) where bodies moved;
+//   2. the diffusivities nu + nu_t/sigma from the previous step's nu_t;
+//   3. per cell: S^2 from the velocity gradients, the closure's sources (rng_cell_sources), the
+//      wall function in wall cells (scalable_wall_function), convection and explicit diffusion:
+//      the delta-form right-hand sides with their implicit sink scalings;
+//   4. ADI sweeps for delta k and delta eps;
+//   5. k and eps updated and floored, held at the inflow values inside bodies, eps of the wall
+//      cells from the wall function (wall_epsilon); nu_t with the realizability bound
+//      (realizable_nu_t), and nu_eff = nu + nu_t (the wall-function viscosity in wall cells).
+// The wall distance is the outline's signed distance (0 < d < one cell). Inside bodies k and
+// eps are held at the inflow values and nu_t = 0. 3D: the same with the z fluxes, S^2 with all
+// nine gradients, a third ADI sweep, the wall layer one cell of size (dx dy dz)^(1/3) from a
+// surface body or from the ground (a z-min wall, normal +z, moving at FlowOptions::wall_velocity).
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 
 #include "flow_state.hpp"
 #include "line_solver.hpp"
@@ -34,9 +32,6 @@
 namespace overtake::cfd {
 
 namespace {
-constexpr double kCmu = 0.0845, kC1 = 1.42, kC2 = 1.68, kSigmaK = 0.7194, kSigmaE = 0.7194, kEta0 = 4.38, kBeta = 0.012;
-constexpr double kKappa = 0.4187, kE = 9.793, kYStarLimit = 11.06;
-const double kRealizability = 2.0 / (3.0 * std::sqrt(6.0));
 
 }  // namespace
 
@@ -254,29 +249,66 @@ void FlowSolver::State::fill_scalar_ghosts(PaddedField& f, double inflow_value) 
       }
 }
 
-void FlowSolver::State::turbulence_step() {
+std::string RngKEpsilonCoefficients::describe() const {
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "RNG k-epsilon: C_mu %g, C1 %g, C2 %g, sigma_k %g, sigma_eps %g, eta_0 %g, beta %g; wall function kappa %g, E %g, "
+                "y* >= %g; P <= %g eps",
+                C_mu, C_1eps, C_2eps, sigma_k, sigma_eps, eta_0, beta, kappa, E, y_star_limit, production_limit);
+  return line;
+}
+
+void RngKEpsilon::initialize(int nx, int ny, int nz, double U, double intensity, double length_scale) {
+  for (PaddedField* f : {&k, &epsilon, &nu_t_, &k_new_, &eps_new_, &scale_k_, &scale_eps_, &diff_k_, &diff_e_}) f->resize(nx, ny, nz);
+  k_inflow = 1.5 * std::pow(intensity * U, 2);
+  eps_inflow = length_scale_epsilon(coefficients, k_inflow, length_scale);
+  k_floor = 1e-10 * U * U;
+  eps_floor = length_scale_epsilon(coefficients, k_floor, length_scale);
+  set_uniform(k_inflow, eps_inflow);
+}
+
+void RngKEpsilon::set_uniform(double k_value, double eps_value) {
+  std::fill(k.a.begin(), k.a.end(), k_value);
+  std::fill(epsilon.a.begin(), epsilon.a.end(), eps_value);
+  const double nut = equilibrium_nu_t(coefficients, k_value, eps_value);
+  std::fill(nu_t_.a.begin(), nu_t_.a.end(), nut);
+}
+
+void FlowSolver::State::turbulence_step() { turbulence.correct(*this); }
+
+void RngKEpsilon::correct(FlowSolver::State& s) {
+  const RngKEpsilonCoefficients& co = coefficients;
+  const FlowOptions& options = s.options;
+  const int nx = s.nx, ny = s.ny, nz = s.nz;
+  const bool three_d = s.three_d;
+  const PaddedAxis &ax = s.ax, &ay = s.ay, &az = s.az;
+  PaddedField &u = s.u, &v = s.v, &w = s.w;
+  PaddedField& tke = k;
+  PaddedField& dissipation = epsilon;
+  PaddedField& k_new = k_new_;
+  PaddedField& eps_new = eps_new_;
   const double dt = options.dt;
   const double nu = options.viscosity;
   const ConvectionScheme scheme = options.convection == ConvectionScheme::central ? ConvectionScheme::limited_linear : options.convection;
-  const bool moving = std::any_of(bodies.begin(), bodies.end(), [](const Body& b) { return !b.placed || b.state.velocity.norm() > 0 || b.state.yaw_rate != 0; });
-  if (moving || wall_distance.empty()) update_wall_cells();
-  fill_ghosts(u, v);
-  if (three_d) fill_ghosts_z(u, v, w);
-  fill_scalar_ghosts(tke, k_inflow);
-  fill_scalar_ghosts(dissipation, eps_inflow);
-  const double cmu34 = std::pow(kCmu, 0.75), cmu14 = std::pow(kCmu, 0.25);
+  const bool moving = std::any_of(s.bodies.begin(), s.bodies.end(), [](const Body& b) { return !b.placed || b.state.velocity.norm() > 0 || b.state.yaw_rate != 0; });
+  if (moving || s.wall_distance.empty()) s.update_wall_cells();
+  s.fill_ghosts(u, v);
+  if (three_d) s.fill_ghosts_z(u, v, w);
+  s.fill_scalar_ghosts(tke, k_inflow);
+  s.fill_scalar_ghosts(dissipation, eps_inflow);
 
   // Production, wall values, convection, explicit diffusion of k^n and eps^n; the right-hand
   // sides go into k_new / eps_new, the implicit scaling into work (k) and nu_t's ghost-free
   // temporary (eps, reusing eps_new's companion below).
-  PaddedField& scale_k = work;
-  PaddedField& gamma = nu_t;  // holds nu_t of the previous step; the diffusivities are formed from it
-  std::vector<double>& wall_nu = wall_nu_eff;
+  PaddedField& scale_k = scale_k_;
+  PaddedField& gamma = nu_t_;  // holds nu_t of the previous step; the diffusivities are formed from it
+  std::vector<double>& wall_nu = wall_nu_;
   wall_nu.assign(static_cast<std::size_t>(nx * ny * nz), 0.0);
+  std::vector<double>& strain = strain_;
   strain.resize(static_cast<std::size_t>(nx * ny * nz));
-  PaddedField& scale_e = scale_eps;
-  PaddedField& gamma_k = diff_k;
-  PaddedField& gamma_e = diff_e;
+  PaddedField& scale_e = scale_eps_;
+  PaddedField& gamma_k = diff_k_;
+  PaddedField& gamma_e = diff_e_;
   const int kg = three_d ? 1 : 0;  // ghost layers of the diffusivities in z
 #pragma omp parallel for collapse(2) schedule(static)
   for (int kz = -kg; kz < nz + kg; ++kz)
@@ -284,15 +316,15 @@ void FlowSolver::State::turbulence_step() {
       for (int i = -1; i <= nx; ++i) {
         const int ci = std::clamp(i, 0, nx - 1), cj = std::clamp(j, 0, ny - 1), ck = std::clamp(kz, 0, nz - 1);
         const double nt = gamma(ci, cj, ck);
-        gamma_k(i, j, kz) = nu + nt / kSigmaK;
-        gamma_e(i, j, kz) = nu + nt / kSigmaE;
+        gamma_k(i, j, kz) = nu + nt / co.sigma_k;
+        gamma_e(i, j, kz) = nu + nt / co.sigma_eps;
       }
   const PaddedAxis& Z = az;
 #pragma omp parallel for collapse(2) schedule(static)
   for (int kz = 0; kz < nz; ++kz)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
-        const auto idx = static_cast<std::size_t>(cell(i, j, kz));
+        const auto idx = static_cast<std::size_t>(s.cell(i, j, kz));
         const double dx = ax.size(i), dy = ay.size(j), dz = Z.size(kz);
         const double kk = std::max(tke(i, j, kz), k_floor), ee = std::max(dissipation(i, j, kz), eps_floor);
         // Velocity gradients at the cell centre.
@@ -312,31 +344,28 @@ void FlowSolver::State::turbulence_step() {
           S2 += 2.0 * dwdz * dwdz + (dudz + dwdx) * (dudz + dwdx) + (dvdz + dwdy) * (dvdz + dwdy);
         }
         strain[idx] = std::sqrt(S2);
-        const double nut = kCmu * kk * kk / ee;
-        double P = std::min(nut * S2, 10.0 * ee);
-        const double eta = std::sqrt(S2) * kk / ee;
-        const double c2 = kC2 + kCmu * eta * eta * eta * (1.0 - eta / kEta0) / (1.0 + kBeta * eta * eta * eta);
-        const double d = wall_distance[idx];
+        const RngCellSources src = rng_cell_sources(co, kk, ee, S2);
+        double P = src.production;
+        const double c2 = src.c2_star;
+        const double d = s.wall_distance[idx];
         const double layer = three_d ? std::cbrt(dx * dy * dz) : std::sqrt(dx * dy);
         bool wall = false;
         if (d > 0.0 && d < layer) {
           // Scalable wall function.
           double ut = 0.0;
           if (three_d) {
-            const Eigen::Vector3d rel(uc(i, j, kz) - wall_velocity[idx].x(), vc(i, j, kz) - wall_velocity[idx].y(),
-                                      wc(i, j, kz) - wall_velocity_z[idx]);
-            const Eigen::Vector3d n(wall_normal[idx].x(), wall_normal[idx].y(), wall_normal_z[idx]);
+            const Eigen::Vector3d rel(uc(i, j, kz) - s.wall_velocity[idx].x(), vc(i, j, kz) - s.wall_velocity[idx].y(),
+                                      wc(i, j, kz) - s.wall_velocity_z[idx]);
+            const Eigen::Vector3d n(s.wall_normal[idx].x(), s.wall_normal[idx].y(), s.wall_normal_z[idx]);
             ut = (rel - rel.dot(n) * n).norm();
           } else {
-            const Eigen::Vector2d rel = Eigen::Vector2d(uc(i, j, kz), vc(i, j, kz)) - wall_velocity[idx];
-            const Eigen::Vector2d n = wall_normal[idx];
+            const Eigen::Vector2d rel = Eigen::Vector2d(uc(i, j, kz), vc(i, j, kz)) - s.wall_velocity[idx];
+            const Eigen::Vector2d n = s.wall_normal[idx];
             ut = (rel - rel.dot(n) * n).norm();
           }
-          const double uk = cmu14 * std::sqrt(kk);
-          const double ystar = std::max(uk * d / nu, kYStarLimit);
-          const double tau = kKappa * uk * ut / std::log(kE * ystar);
-          P = tau * uk / (kKappa * d);
-          if (ut > 1e-12) wall_nu[idx] = std::max(nu, tau * d / ut);
+          const WallFunction wf = scalable_wall_function(co, kk, d, nu, ut);
+          P = wf.production;
+          if (ut > 1e-12) wall_nu[idx] = wf.viscosity;
           wall = true;
         }
         // Convection with the new face velocities (TVD from the upwind side).
@@ -388,20 +417,20 @@ void FlowSolver::State::turbulence_step() {
         const double extra_e = c2 < 0.0 ? -c2 * ee * ee / kk : 0.0;
         // Delta-form right-hand sides: dt (RHS at n) with the implicit sinks.
         k_new(i, j, kz) = dt * (-ck + diffusion(tke, gamma_k) + P - sk * kk);
-        eps_new(i, j, kz) = wall ? 0.0 : dt * (-ce + diffusion(dissipation, gamma_e) + kC1 * sk * P - se * ee + extra_e);
+        eps_new(i, j, kz) = wall ? 0.0 : dt * (-ce + diffusion(dissipation, gamma_e) + co.C_1eps * sk * P - se * ee + extra_e);
         scale_k(i, j, kz) = 1.0 + dt * sk;
         scale_e(i, j, kz) = 1.0 + dt * se;
       }
-  fill_scalar_ghosts(scale_k, 1.0);
-  fill_scalar_ghosts(scale_e, 1.0);
-  scalar_adi(k_new, gamma_k, scale_k, dt, true);
-  scalar_adi(eps_new, gamma_e, scale_e, dt, true);
+  s.fill_scalar_ghosts(scale_k, 1.0);
+  s.fill_scalar_ghosts(scale_e, 1.0);
+  s.scalar_adi(k_new, gamma_k, scale_k, dt, true);
+  s.scalar_adi(eps_new, gamma_e, scale_e, dt, true);
 #pragma omp parallel for collapse(2) schedule(static)
   for (int kz = 0; kz < nz; ++kz)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
-        const auto idx = static_cast<std::size_t>(cell(i, j, kz));
-        const double d = wall_distance[idx];
+        const auto idx = static_cast<std::size_t>(s.cell(i, j, kz));
+        const double d = s.wall_distance[idx];
         const double layer = three_d ? std::cbrt(ax.size(i) * ay.size(j) * az.size(kz)) : std::sqrt(ax.size(i) * ay.size(j));
         double kn = std::max(tke(i, j, kz) + k_new(i, j, kz), k_floor);
         double en = std::max(dissipation(i, j, kz) + eps_new(i, j, kz), eps_floor);
@@ -409,17 +438,16 @@ void FlowSolver::State::turbulence_step() {
           kn = k_inflow;
           en = eps_inflow;
         } else if (d < layer) {
-          en = cmu34 * std::pow(kn, 1.5) / (kKappa * d);
+          en = wall_epsilon(co, kn, d);
         }
         tke(i, j, kz) = kn;
         dissipation(i, j, kz) = en;
         double nut = 0.0;
         if (d > 0.0) {
-          const double T = std::min(kn / en, kRealizability / (kCmu * std::max(strain[idx], 1e-12)));
-          nut = kCmu * kn * T;
+          nut = realizable_nu_t(co, kn, en, strain[idx]);
         }
-        nu_t(i, j, kz) = nut;
-        nu_eff(i, j, kz) = wall_nu[idx] > 0.0 ? wall_nu[idx] : nu + nut;
+        nu_t_(i, j, kz) = nut;
+        s.nu_eff(i, j, kz) = wall_nu[idx] > 0.0 ? wall_nu[idx] : nu + nut;
       }
 }
 
