@@ -65,7 +65,7 @@ include(OvertakeVersion)
 #   rom_io      -> base, io, rom             (rom/io: the model and modes files)
 #   training    -> base, io, rom, rom_io
 #   runtime     -> base, io, rom, rom_io, vehicle, vehicle_io, exchange   (never the CFD)
-#   verify      -> base, io, rom_io, runtime, coupled
+#   verify      -> base, io, rom_io, runtime   (reads datasets; the executable hands it the full-order driver)
 #   overtake (executable) -> all
 overtake_allow(base)
 overtake_allow(io         base)
@@ -78,7 +78,7 @@ overtake_allow(rom        base)
 overtake_allow(rom_io     base io rom)
 overtake_allow(training   base io rom rom_io)
 overtake_allow(runtime    base io rom rom_io vehicle vehicle_io exchange)
-overtake_allow(verify     base io rom_io runtime coupled)
+overtake_allow(verify     base io rom_io runtime)
 
 add_subdirectory(base)
 add_subdirectory(io)

@@ -10,6 +10,7 @@
 #include "overtake/base/error.hpp"
 #include "overtake/coupled/calibrate.hpp"
 #include "overtake/coupled/command.hpp"
+#include "overtake/coupled/coupled_run.hpp"
 #include "overtake/runtime/command.hpp"
 #include "overtake/training/command.hpp"
 #include "overtake/vehicle_io/command.hpp"
@@ -30,7 +31,13 @@ int main(int argc, char** argv) {
   commands.push_back(overtake::training::add_train_command(app));
   commands.push_back(overtake::runtime::add_run_command(app));
   commands.push_back(overtake::runtime::add_sweep_command(app));
-  commands.push_back(overtake::verify::add_verify_command(app));
+  // Verify reruns the full order through the coupled driver when it is given no dataset.
+  commands.push_back(overtake::verify::add_verify_command(app, [](const overtake::base::Scenario& sc, overtake::io::ProgressStyle progress) {
+    const overtake::coupled::CoupledSummary s = overtake::coupled::run_coupled(sc, {progress, 1});
+    if (s.diverged || s.interrupted)
+      throw overtake::base::FileError(s.dataset.string(), "the full-order rerun stopped: " + s.message);
+    return s.dataset;
+  }));
   commands.push_back(overtake::vehicle_io::add_vehicle_command(app));
   commands.push_back(overtake::io::add_check_command(app));
 

@@ -7,6 +7,7 @@ configure_file(include/overtake/base/build_info.hpp.in
 overtake_module(base
   SOURCES
     src/calibration.cpp
+    src/car_series.cpp
     src/conventions.cpp
     src/error.cpp
     src/relative_state.cpp

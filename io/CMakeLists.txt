@@ -4,6 +4,7 @@
 overtake_module(io
   SOURCES
     src/calibration_io.cpp
+    src/car_series_io.cpp
     src/checkpoint_folder.cpp
     src/command.cpp
     src/hdf5.cpp

@@ -3,4 +3,4 @@ overtake_module(verify
   SOURCES
     src/command.cpp
     src/verify.cpp
-  DEPENDS base io rom_io runtime coupled)
+  DEPENDS base io rom_io runtime)

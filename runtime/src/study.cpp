@@ -119,16 +119,11 @@ RomStudy::RomStudy(const base::Scenario& scenario, const rom::Model& model, cons
   // Columns of the series (docs/runtime.md): time, then per car, then the pair/edge metrics.
   columns_ = {"time"};
   units_ = {"s"};
-  static const std::array<const char*, 23> per_car = {"x",   "y",   "yaw",      "vx",  "vy",   "yaw_rate", "roll",   "pitch",
-                                                      "lateral_displacement", "Fx", "Fy", "Fz", "Mx", "My", "Mz", "C_D",
-                                                      "C_S", "C_L", "C_Mx",     "C_My", "C_Mz", "wind_x", "wind_y"};
-  static const std::array<const char*, 23> per_car_units = {"m", "m", "rad", "m/s", "m/s", "rad/s", "rad", "rad", "m", "N", "N", "N",
-                                                            "N m", "N m", "N m", "-", "-", "-", "-", "-", "-", "m/s", "m/s"};
   for (std::size_t i = 0; i < n; ++i) {
     const std::string& name = ot.cars[i].name;
-    for (std::size_t k = 0; k < per_car.size(); ++k) {
-      columns_.push_back(name + "." + per_car[k]);
-      units_.emplace_back(per_car_units[k]);
+    for (const SeriesColumn& c : kPerCarValueColumns) {
+      columns_.push_back(name + "." + c.name);
+      units_.emplace_back(c.unit);
     }
     for (std::size_t k = 0; k < base::kFeatureCount; ++k) {
       columns_.push_back(name + ".feature." + base::kFeatureColumns[k]);
@@ -214,31 +209,32 @@ void RomStudy::record(double t1) {
     const base::CarPlanarState& s = ex.moved(i);
     const base::AeroLoads& l = r.aero.loads;
     const base::AeroCoefficients& k = r.aero.coefficients;
-    const double values[23] = {s.x,
-                               s.y,
-                               s.yaw,
-                               s.vx,
-                               s.vy,
-                               s.yaw_rate,
-                               r.pose.roll,
-                               r.pose.pitch,
-                               s.y - ex.car_options(i).y,
-                               l.force.x(),
-                               l.force.y(),
-                               l.force.z(),
-                               l.moment.x(),
-                               l.moment.y(),
-                               l.moment.z(),
-                               k.drag,
-                               k.side,
-                               k.lift,
-                               k.roll,
-                               k.pitch,
-                               k.yaw,
-                               r.wind.x(),
-                               r.wind.y()};
-    for (double v : values) *row++ = v;
-    for (double v : r.features) *row++ = v;
+    double* v = row;
+    v[kX] = s.x;
+    v[kY] = s.y;
+    v[kYaw] = s.yaw;
+    v[kVx] = s.vx;
+    v[kVy] = s.vy;
+    v[kYawRate] = s.yaw_rate;
+    v[kRoll] = r.pose.roll;
+    v[kPitch] = r.pose.pitch;
+    v[kLateral] = s.y - ex.car_options(i).y;
+    v[kFx] = l.force.x();
+    v[kFy] = l.force.y();
+    v[kFz] = l.force.z();
+    v[kMx] = l.moment.x();
+    v[kMy] = l.moment.y();
+    v[kMz] = l.moment.z();
+    v[kCD] = k.drag;
+    v[kCS] = k.side;
+    v[kCL] = k.lift;
+    v[kCMx] = k.roll;
+    v[kCMy] = k.pitch;
+    v[kCMz] = k.yaw;
+    v[kWindX] = r.wind.x();
+    v[kWindY] = r.wind.y();
+    row += kPerCarValues;
+    for (const double f : r.features) *row++ = f;
   }
   *row++ = n > 1 ? base::x_over_L(ex.moved(0), ex.moved(1), L_) : 0.0;
   *row++ = pair_min;
@@ -247,6 +243,28 @@ void RomStudy::record(double t1) {
 
 void RomStudy::run() {
   while (!finished()) step();
+}
+
+base::CarSeries RomStudy::car_series(std::size_t car) const {
+  OVERTAKE_CHECK(has_series(), "RomStudy::car_series needs a study that recorded its series");
+  base::CarSeries c;
+  c.car = exchange_->car_options(car).name;
+  const std::size_t at = car_column(car), xl = car_column(0) + kPerCarValues + base::kXOverL;
+  for (long n = 0; n < steps_done(); ++n) {
+    const double* row = series_row(n);
+    const double* v = row + at;
+    c.t.push_back(row[0]);
+    c.xl.push_back(row[xl]);
+    c.drag.push_back(-v[kFx]);
+    c.side.push_back(v[kFy]);
+    c.lift.push_back(v[kFz]);
+    c.roll_moment.push_back(v[kMx]);
+    c.pitch_moment.push_back(v[kMy]);
+    c.yaw_moment.push_back(v[kMz]);
+    c.yaw.push_back(v[kYaw]);
+    c.lateral.push_back(v[kLateral]);
+  }
+  return c;
 }
 
 StudySummary RomStudy::summary() const {

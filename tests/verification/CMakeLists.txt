@@ -1,4 +1,4 @@
 overtake_test(verify
   SOURCES
     test_verify.cpp
-  LIBRARIES overtake_verify overtake_training)
+  LIBRARIES overtake_verify overtake_training overtake_coupled)

@@ -150,7 +150,7 @@ TEST(Verify, RunsEndedAtContactAreComparedOverTheStepsBothRan) {
   auto history = [](std::size_t steps) {
     verify::History h;
     h.cars.resize(2);
-    for (verify::CarHistory& c : h.cars)
+    for (base::CarSeries& c : h.cars)
       for (std::size_t k = 0; k < steps; ++k) {
         const double t = 0.001 * static_cast<double>(k + 1);
         for (std::vector<double>* v : {&c.drag, &c.side, &c.yaw_moment, &c.yaw, &c.lateral}) v->push_back(t);
@@ -167,7 +167,7 @@ TEST(Verify, RunsEndedAtContactAreComparedOverTheStepsBothRan) {
   EXPECT_NE(note.find("t = 2.500 s, X/L = -1.00"), std::string::npos) << note;
   for (const verify::History* h : {&fom, &rom, &*baseline}) {
     EXPECT_EQ(h->gap.size(), 2500u);
-    for (const verify::CarHistory& c : h->cars)
+    for (const base::CarSeries& c : h->cars)
       for (const std::vector<double>* v : {&c.t, &c.xl, &c.drag, &c.side, &c.yaw_moment, &c.yaw, &c.lateral}) EXPECT_EQ(v->size(), 2500u);
   }
   EXPECT_EQ(rom.cars[1].t.back(), fom.cars[1].t.back());
@@ -198,8 +198,8 @@ TEST(Ensemble, TheMeanOfReplicasIsScoredAndEachRunAgainstTheOthers) {
     verify::History h;
     h.closing_speed = 10.0;
     h.wall_seconds = 100.0 + phase;
-    verify::CarHistory c;
-    c.name = "car1";
+    base::CarSeries c;
+    c.car = "car1";
     for (int k = 0; k < 1000; ++k) {
       const double t = k * dt, xl = -3.0 + 2.0 * t;  // X/L from -3 to +1
       const double slow = 200.0 * std::exp(-xl * xl), swing = 60.0 * std::sin(2.0 * pi * 1.5 * t + phase);

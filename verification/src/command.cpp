@@ -16,7 +16,6 @@
 #include "overtake/io/scenario_io.hpp"
 #include "overtake/base/signal.hpp"
 #include "overtake/io/text_file.hpp"
-#include "overtake/coupled/coupled_run.hpp"
 #include "overtake/runtime/output.hpp"
 #include "overtake/verify/verify.hpp"
 
@@ -48,15 +47,15 @@ std::vector<double> in_view(const std::vector<double>& xl, std::vector<double> y
 void plots(const History& fom, const History& rom, const std::optional<History>& qs, const fs::path& dir, const std::string& name,
            double dt, const VerifyOptions& o, const std::optional<History>& replica, const std::vector<History>& members) {
   for (std::size_t i = 0; i < fom.cars.size(); ++i) {
-    const CarHistory &f = fom.cars[i], &m = rom.cars[i];
+    const base::CarSeries &f = fom.cars[i], &m = rom.cars[i];
     io::Figure fig;
-    fig.title = name + ", " + f.name + ": full order vs ROM (" + fmt("%.0f", o.lowpass_hz) + " Hz low-pass)";
+    fig.title = name + ", " + f.car + ": full order vs ROM (" + fmt("%.0f", o.lowpass_hz) + " Hz low-pass)";
     struct Channel {
       const char* label;
-      const std::vector<double> CarHistory::*member;
+      const std::vector<double> base::CarSeries::*member;
     };
-    for (const Channel ch : {Channel{"drag D = -Fx [N]", &CarHistory::drag}, Channel{"side force Fy [N]", &CarHistory::side},
-                             Channel{"yaw moment Mz [N m]", &CarHistory::yaw_moment}}) {
+    for (const Channel ch : {Channel{"drag D = -Fx [N]", &base::CarSeries::drag}, Channel{"side force Fy [N]", &base::CarSeries::side},
+                             Channel{"yaw moment Mz [N m]", &base::CarSeries::yaw_moment}}) {
       io::Panel& p = fig.add_panel("X/L [-]", ch.label);
       p.x_range = std::make_pair(o.window_min - 1.0, o.window_max + 0.5);
       p.add_line(members.size() > 1 ? "full order (mean of " + std::to_string(members.size()) + " runs)" : std::string("full order"), f.xl,
@@ -68,11 +67,11 @@ void plots(const History& fom, const History& rom, const std::optional<History>&
                    in_view(replica->cars[i].xl, base::lowpass(replica->cars[i].*ch.member, dt, o.lowpass_hz), o), true);
       // The ensemble's members, thin and dashed in the colour of their mean (line 0), one legend entry.
       for (std::size_t j = 0; members.size() > 1 && j < members.size(); ++j) {
-        const CarHistory& mj = members[j].cars[i];
+        const base::CarSeries& mj = members[j].cars[i];
         p.add_line(j == 0 ? "single full-order runs" : "", mj.xl, in_view(mj.xl, base::lowpass(mj.*ch.member, dt, o.lowpass_hz), o), true).colour_of = 0;
       }
     }
-    io::write_png(fig, dir / ("forces_" + f.name + ".png"));
+    io::write_png(fig, dir / ("forces_" + f.car + ".png"));
   }
   io::Figure motion;
   motion.title = name + ": motion, full order (solid) vs ROM (dashed)";
@@ -83,20 +82,20 @@ void plots(const History& fom, const History& rom, const std::optional<History>&
       for (double& x : v) x *= 180.0 / std::numbers::pi;
       return v;
     };
-    py.add_line(fom.cars[i].name + " full order", fom.cars[i].t, deg(fom.cars[i].yaw));
-    py.add_line(rom.cars[i].name + " ROM", rom.cars[i].t, deg(rom.cars[i].yaw), true);
-    pl.add_line(fom.cars[i].name + " full order", fom.cars[i].t, fom.cars[i].lateral);
-    pl.add_line(rom.cars[i].name + " ROM", rom.cars[i].t, rom.cars[i].lateral, true);
+    py.add_line(fom.cars[i].car + " full order", fom.cars[i].t, deg(fom.cars[i].yaw));
+    py.add_line(rom.cars[i].car + " ROM", rom.cars[i].t, deg(rom.cars[i].yaw), true);
+    pl.add_line(fom.cars[i].car + " full order", fom.cars[i].t, fom.cars[i].lateral);
+    pl.add_line(rom.cars[i].car + " ROM", rom.cars[i].t, rom.cars[i].lateral, true);
   }
   io::write_png(motion, dir / "motion.png");
   // Force spectra over the score window (one-sided amplitude, direct DFT up to 25 Hz).
   io::Figure spec;
   spec.title = name + ": side-force spectra over " + fmt("%.0f", o.window_min) + " <= X/L <= " + fmt("%.0f", o.window_max);
   for (std::size_t i = 0; i < fom.cars.size(); ++i) {
-    io::Panel& p = spec.add_panel("frequency [Hz]", fom.cars[i].name + " |Fy| amplitude [N]");
+    io::Panel& p = spec.add_panel("frequency [Hz]", fom.cars[i].car + " |Fy| amplitude [N]");
     p.log_y = true;
     for (int which = 0; which < 2; ++which) {
-      const CarHistory& c = which == 0 ? fom.cars[i] : rom.cars[i];
+      const base::CarSeries& c = which == 0 ? fom.cars[i] : rom.cars[i];
       std::vector<double> seg;
       for (std::size_t k = 0; k < c.side.size(); ++k)
         if (fom.cars[i].xl[std::min(k, fom.cars[i].xl.size() - 1)] >= o.window_min && fom.cars[i].xl[std::min(k, fom.cars[i].xl.size() - 1)] <= o.window_max)
@@ -283,7 +282,8 @@ FullOrder read_full_order(const std::vector<fs::path>& files, const base::Scenar
 }
 
 Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std::vector<fs::path>& fom_files, const fs::path& out,
-                   const VerifyOptions& o, io::ProgressStyle progress, const std::optional<base::Scenario>& uncoupled = std::nullopt,
+                   const VerifyOptions& o, io::ProgressStyle progress, const FullOrderRun& run_full_order,
+                   const std::optional<base::Scenario>& uncoupled = std::nullopt,
                    const std::vector<fs::path>& uncoupled_files = {}, const fs::path& replica_file = {}) {
   fs::create_directories(out);
   std::vector<fs::path> fom_paths = fom_files;
@@ -291,9 +291,7 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
     // Rerun the full-order model (the scenario's grid: the ROM's training grid unless overridden).
     base::Scenario fsc = sc;
     fsc.output.directory = out / "fom";
-    const coupled::CoupledSummary s = coupled::run_coupled(fsc, {progress, 1});
-    if (s.diverged || s.interrupted) throw base::FileError(s.dataset.string(), "the full-order rerun stopped: " + s.message);
-    fom_paths = {s.dataset};
+    fom_paths = {run_full_order(fsc, progress)};
   }
   FullOrder fo = read_full_order(fom_paths, sc);
   History& fh = fo.mean;  // cut in place when the runs ended at contact (match_lengths)
@@ -355,20 +353,20 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
     fig.title = sc.name + ": coupling effect, two-way minus uncoupled (" + fmt("%.0f", o.lowpass_hz) + " Hz low-pass)";
     for (std::size_t i = 0; i < fh.cars.size(); ++i) {
       std::array<CouplingEffect, 3> e;
-      const std::array<std::vector<double> CarHistory::*, 3> members = {&CarHistory::drag, &CarHistory::side, &CarHistory::yaw_moment};
+      const std::array<std::vector<double> base::CarSeries::*, 3> members = {&base::CarSeries::drag, &base::CarSeries::side, &base::CarSeries::yaw_moment};
       const std::array<const char*, 3> labels = {"drag", "side force", "yaw moment"};
       for (std::size_t c = 0; c < 3; ++c) {
         const auto m = members[c];
         e[c] = coupling_effect(fh.cars[i].xl, fh.cars[i].*m, uf.cars[i].*m, rh.cars[i].*m, ur.cars[i].*m, sc.time.step, o);
         if (!e[c].within(o.thresholds.coupling_effect))
-          oc.result.failures.push_back(fh.cars[i].name + " coupling effect on the " + labels[c] + ": ROM/full-order size " + fmt("%.3f", e[c].size_ratio) +
+          oc.result.failures.push_back(fh.cars[i].car + " coupling effect on the " + labels[c] + ": ROM/full-order size " + fmt("%.3f", e[c].size_ratio) +
                                        ", correlation " + fmt("%.3f", e[c].correlation));
         std::vector<double> df(fh.cars[i].t.size()), dr(df.size());
         for (std::size_t k = 0; k < df.size() && k < uf.cars[i].t.size() && k < ur.cars[i].t.size(); ++k) {
           df[k] = (fh.cars[i].*m)[k] - (uf.cars[i].*m)[k];
           dr[k] = (rh.cars[i].*m)[k] - (ur.cars[i].*m)[k];
         }
-        io::Panel& p = fig.add_panel("X/L [-]", fh.cars[i].name + " delta " + labels[c]);
+        io::Panel& p = fig.add_panel("X/L [-]", fh.cars[i].car + " delta " + labels[c]);
         p.x_range = std::make_pair(o.window_min - 1.0, o.window_max + 0.5);
         p.add_line("full order", fh.cars[i].xl, in_view(fh.cars[i].xl, base::lowpass(df, sc.time.step, o.lowpass_hz), o));
         p.add_line("ROM", rh.cars[i].xl, in_view(rh.cars[i].xl, base::lowpass(dr, sc.time.step, o.lowpass_hz), o), true);
@@ -405,7 +403,7 @@ void print(const Outcome& oc) {
 
 }  // namespace
 
-io::Command add_verify_command(CLI::App& parent) {
+io::Command add_verify_command(CLI::App& parent, FullOrderRun run_full_order) {
   auto* cmd = parent.add_subcommand("verify", "Cross-check the ROM against the full-order model on a scenario");
   auto file = std::make_shared<std::string>();
   auto rom = std::make_shared<std::string>();
@@ -449,7 +447,7 @@ io::Command add_verify_command(CLI::App& parent) {
   io::add_common_overrides(*cmd, *common);
   io::add_progress_option(*cmd, *progress);
   cmd->footer("Exit status: 0 when every score is within its threshold, 5 when one is not, 2 on bad input (e.g. a full-order result of another scenario).");
-  return {cmd, [file, rom, fom, fom_dir, campaign, uncoupled, replica, out, common, options, progress]() -> int {
+  return {cmd, [file, rom, fom, fom_dir, campaign, uncoupled, replica, out, common, options, progress, run_full_order]() -> int {
             if (file->empty() == campaign->empty()) throw base::InputError("command line", "scenario", "give either a scenario file or --campaign FILE");
             if (!campaign->empty() && !replica->empty()) throw base::InputError("command line", "--fom-replica", "verifies one scenario, not a --campaign");
             const rom::Model model = runtime::load_model(*rom);
@@ -473,7 +471,7 @@ io::Command add_verify_command(CLI::App& parent) {
                     throw base::InputError(*fom_dir, member.name, "no full-order dataset " + f.string() + " (run `overtake campaign` on the file first)");
                   files.push_back(f);
                 }
-                const Outcome oc = verify_one(*run.scenario, model, files, dir / run.name, *options, *progress);
+                const Outcome oc = verify_one(*run.scenario, model, files, dir / run.name, *options, *progress, run_full_order);
                 print(oc);
                 if (!oc.result.passed()) ++failed;
                 for (const CarScore& c : oc.result.cars)
@@ -502,7 +500,7 @@ io::Command add_verify_command(CLI::App& parent) {
               unc = io::load_scenario(*file, ov);
             }
             const auto paths = [](const std::vector<std::string>& v) { return std::vector<fs::path>(v.begin(), v.end()); };
-            const Outcome oc = verify_one(sc, model, paths(*fom), dir, *options, *progress, unc, paths(*uncoupled), *replica);
+            const Outcome oc = verify_one(sc, model, paths(*fom), dir, *options, *progress, run_full_order, unc, paths(*uncoupled), *replica);
             print(oc);
             return oc.result.passed() ? 0 : base::to_int(base::ExitCode::check_failed);
           }};

@@ -13,7 +13,7 @@
 #include "overtake/base/error.hpp"
 #include "overtake/io/scenario_io.hpp"
 #include "overtake/base/signal.hpp"
-#include "overtake/coupled/compare.hpp"
+#include "overtake/io/car_series_io.hpp"
 
 namespace overtake::verify {
 
@@ -22,7 +22,7 @@ namespace {
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
 // Drag, side force and yaw moment of `other` scored against the full-order car `fom` (score_force).
-void score_loads(const CarHistory& fom, const CarHistory& other, double closing_speed, double dt, double L, const VerifyOptions& o,
+void score_loads(const base::CarSeries& fom, const base::CarSeries& other, double closing_speed, double dt, double L, const VerifyOptions& o,
                  ForceScore& drag, ForceScore& side, ForceScore& yaw_moment) {
   drag = score_force(fom.xl, fom.drag, other.xl, other.drag, dt, closing_speed, L, o);
   side = score_force(fom.xl, fom.side, other.xl, other.side, dt, closing_speed, L, o);
@@ -45,9 +45,7 @@ History fom_history(const io::SnapshotReader& r, const base::Scenario& sc) {
   std::vector<double> y0;
   for (const base::CarOptions& c : sc.overtaking.cars) y0.push_back(c.y);
   History h;
-  for (coupled::CarSeries& s : coupled::read_car_series(r.path(), y0))
-    h.cars.push_back({std::move(s.car), std::move(s.t), std::move(s.xl), std::move(s.drag), std::move(s.side), std::move(s.yaw_moment),
-                      std::move(s.yaw), std::move(s.lateral)});
+  h.cars = io::read_car_series(r.path(), y0);
   if (n_cars > 1) {
     const Eigen::MatrixXd f0 = r.features(0);
     for (Eigen::Index k = 0; k < f0.rows(); ++k) h.gap.push_back(f0(k, base::kLateralGap));
@@ -60,32 +58,9 @@ History fom_history(const io::SnapshotReader& r, const base::Scenario& sc) {
 History rom_history(const runtime::RomStudy& s) {
   OVERTAKE_CHECK(s.has_series(), "rom_history needs a study that recorded its series");
   History h;
-  const auto& cols = s.columns();
-  auto column = [&](const std::string& name) {
-    const auto it = std::find(cols.begin(), cols.end(), name);
-    OVERTAKE_CHECK(it != cols.end(), "the ROM series has no column " + name);
-    return static_cast<std::size_t>(it - cols.begin());
-  };
   const base::Scenario& sc = s.scenario();
-  const std::size_t c_xl = column(sc.overtaking.cars.front().name + ".feature.x_over_L");
-  const std::size_t c_gap = column(sc.overtaking.cars.front().name + ".feature.lateral_gap");
-  for (const base::CarOptions& car : sc.overtaking.cars) {
-    CarHistory c;
-    c.name = car.name;
-    const std::size_t fx = column(car.name + ".Fx"), fy = column(car.name + ".Fy"), mz = column(car.name + ".Mz");
-    const std::size_t yaw = column(car.name + ".yaw"), lat = column(car.name + ".lateral_displacement");
-    for (long k = 0; k < s.steps_done(); ++k) {
-      const double* row = s.series_row(k);
-      c.t.push_back(row[0]);
-      c.xl.push_back(row[c_xl]);
-      c.drag.push_back(-row[fx]);
-      c.side.push_back(row[fy]);
-      c.yaw_moment.push_back(row[mz]);
-      c.yaw.push_back(row[yaw]);
-      c.lateral.push_back(row[lat]);
-    }
-    h.cars.push_back(std::move(c));
-  }
+  for (std::size_t i = 0; i < sc.overtaking.cars.size(); ++i) h.cars.push_back(s.car_series(i));
+  const std::size_t c_gap = s.car_column(0) + runtime::kPerCarValues + base::kLateralGap;
   if (sc.overtaking.cars.size() > 1) {
     for (long k = 0; k < s.steps_done(); ++k) h.gap.push_back(s.series_row(k)[c_gap]);
     h.closing_speed = std::fabs(sc.overtaking.cars[1].speed - sc.overtaking.cars[0].speed);
@@ -123,7 +98,7 @@ void keep_first_steps(History& h, std::size_t steps) {
   auto cut = [steps](std::vector<double>& v) {
     if (v.size() > steps) v.resize(steps);
   };
-  for (CarHistory& c : h.cars)
+  for (base::CarSeries& c : h.cars)
     for (std::vector<double>* v : {&c.t, &c.xl, &c.drag, &c.side, &c.yaw_moment, &c.yaw, &c.lateral}) cut(*v);
   cut(h.gap);
 }
@@ -136,7 +111,7 @@ std::string match_lengths(History& fom, History& rom, std::optional<History>& ba
     throw base::InputError(fom_file, "/time", "the full-order run has " + std::to_string(n_fom) + " steps, the ROM run " + std::to_string(n_rom) +
                                                   (end_at_contact ? " (an ensemble is not cut at contact)" : ""));
   const std::size_t n = std::min(n_fom, n_rom);
-  const CarHistory& last = (n_fom < n_rom ? fom : rom).cars.front();
+  const base::CarSeries& last = (n_fom < n_rom ? fom : rom).cars.front();
   char buf[160];
   std::snprintf(buf, sizeof buf, " ended when the cars touched (time.end_at_contact) at t = %.3f s, X/L = %.2f: scored over the %zu steps both ran",
                 last.t.back(), last.xl.back(), n);
@@ -152,7 +127,7 @@ History ensemble_mean(const std::vector<History>& members) {
   for (std::size_t j = 1; j < members.size(); ++j) {
     const History& m = members[j];
     bool same = m.cars.size() == first.cars.size() && m.gap.size() == first.gap.size();
-    for (std::size_t i = 0; same && i < m.cars.size(); ++i) same = m.cars[i].name == first.cars[i].name && m.cars[i].t.size() == first.cars[i].t.size();
+    for (std::size_t i = 0; same && i < m.cars.size(); ++i) same = m.cars[i].car == first.cars[i].car && m.cars[i].t.size() == first.cars[i].t.size();
     if (!same)
       throw base::InputError("verify", "--fom", "ensemble member " + std::to_string(j + 1) + " has other cars or another number of steps than the first");
   }
@@ -170,10 +145,10 @@ History ensemble_mean(const std::vector<History>& members) {
   for (const History& m : members) h.wall_seconds += w * m.wall_seconds;
   h.gap = mean_of([](const History& m) -> const std::vector<double>& { return m.gap; });
   for (std::size_t i = 0; i < first.cars.size(); ++i) {
-    CarHistory c;
-    c.name = first.cars[i].name;
+    base::CarSeries c;
+    c.car = first.cars[i].car;
     c.t = first.cars[i].t;
-    for (auto member : {&CarHistory::xl, &CarHistory::drag, &CarHistory::side, &CarHistory::yaw_moment, &CarHistory::yaw, &CarHistory::lateral})
+    for (auto member : {&base::CarSeries::xl, &base::CarSeries::drag, &base::CarSeries::side, &base::CarSeries::yaw_moment, &base::CarSeries::yaw, &base::CarSeries::lateral})
       c.*member = mean_of([&](const History& m) -> const std::vector<double>& { return m.cars[i].*member; });
     h.cars.push_back(std::move(c));
   }
@@ -242,7 +217,7 @@ std::optional<History> quasi_steady_history(const io::SnapshotReader& r, const b
     base::Aero3DReference curve;
     curve.points = it->second.curve;
     const Eigen::MatrixXd f = r.features(i);
-    CarHistory& c = h.cars[i];
+    base::CarSeries& c = h.cars[i];
     for (std::size_t k = 0; k < c.t.size(); ++k) {
       const auto row = static_cast<Eigen::Index>(k);
       const double beta = std::clamp(f(row, base::kApparentYaw) * kDeg, curve.points.front().yaw_deg, curve.points.back().yaw_deg);
@@ -316,12 +291,12 @@ VerifyResult score(const History& fom, const History& rom, const std::optional<H
   const Thresholds& th = o.thresholds;
   char buf[256];
   for (std::size_t i = 0; i < fom.cars.size(); ++i) {
-    const CarHistory &f = fom.cars[i], &m = rom.cars.at(i);
+    const base::CarSeries &f = fom.cars[i], &m = rom.cars.at(i);
     CarScore c;
-    c.name = f.name;
+    c.name = f.car;
     score_loads(f, m, fom.closing_speed, dt, L, o, c.drag, c.side, c.yaw_moment);
     if (baseline) {
-      const CarHistory& q = baseline->cars.at(i);
+      const base::CarSeries& q = baseline->cars.at(i);
       score_loads(f, q, fom.closing_speed, dt, L, o, c.qs_drag, c.qs_side, c.qs_yaw_moment);
     }
     c.fom_peak_yaw_deg = max_abs(f.yaw) * kDeg;

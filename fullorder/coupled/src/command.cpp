@@ -15,6 +15,7 @@
 #include "overtake/coupled/single_body.hpp"
 #include "overtake/coupled/campaign.hpp"
 #include "overtake/coupled/compare.hpp"
+#include "overtake/io/car_series_io.hpp"
 #include "overtake/coupled/coupled_run.hpp"
 
 namespace overtake::coupled {
@@ -103,7 +104,7 @@ io::Command add_fom_command(CLI::App& parent) {
                     if (sc.output.plots) {
                       std::vector<double> y0;
                       for (const auto& car : sc.overtaking.cars) y0.push_back(car.y);
-                      write_run_plots(sc.name, base::to_string(sc.overtaking.coupling), sc.cfd.grid, plot_series(dataset, y0), *compare,
+                      write_run_plots(sc.name, base::to_string(sc.overtaking.coupling), sc.cfd.grid, io::plot_series(dataset, y0), *compare,
                                       sc.output.directory);
                       std::printf("plots (with %s overlaid): %s, %s\n", compare->c_str(), (sc.output.directory / "forces_vs_XL.png").c_str(),
                                   (sc.output.directory / "motion.png").c_str());

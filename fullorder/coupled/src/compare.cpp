@@ -1,5 +1,7 @@
 #include "overtake/coupled/compare.hpp"
 
+#include "overtake/io/car_series_io.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -12,55 +14,7 @@
 
 namespace overtake::coupled {
 
-std::vector<CarSeries> read_car_series(const std::filesystem::path& dataset, const std::vector<double>& initial_y) {
-  const io::SnapshotReader r(dataset);
-  const std::vector<double> t = r.time();
-  const Eigen::MatrixXd f0 = r.features(0);
-  std::vector<CarSeries> out;
-  if (!initial_y.empty() && initial_y.size() != r.cars().size())
-    throw base::InputError(dataset.string(), "/cars", "has " + std::to_string(r.cars().size()) + " cars, " + std::to_string(initial_y.size()) +
-                                                          " initial positions were given");
-  for (std::size_t i = 0; i < r.cars().size(); ++i) {
-    const Eigen::MatrixXd loads = r.loads(i), st = r.state(i);
-    const double y0 = initial_y.empty() ? (st.rows() > 0 ? st(0, 1) : 0.0) : initial_y[i];
-    CarSeries s;
-    s.car = r.cars()[i].name;
-    s.t = t;
-    for (std::size_t k = 0; k < t.size(); ++k) {
-      const auto row = static_cast<Eigen::Index>(k);
-      s.xl.push_back(f0(row, base::kXOverL));
-      s.drag.push_back(-loads(row, 0));
-      s.side.push_back(loads(row, 1));
-      s.yaw_moment.push_back(loads(row, 5));
-      s.yaw.push_back(st(row, 2));
-      s.lateral.push_back(st(row, 1) - y0);
-    }
-    out.push_back(std::move(s));
-  }
-  return out;
-}
-
-std::vector<CarSeries> plot_series(const std::filesystem::path& dataset, const std::vector<double>& initial_y) {
-  std::vector<CarSeries> out;
-  for (const CarSeries& s : read_car_series(dataset, initial_y)) {
-    CarSeries v;
-    v.car = s.car;
-    for (std::size_t k = 0; k < s.t.size(); ++k) {
-      if (s.t[k] < base::kLoadRampSeconds) continue;
-      v.t.push_back(s.t[k]);
-      v.xl.push_back(s.xl[k]);
-      v.drag.push_back(s.drag[k]);
-      v.side.push_back(s.side[k]);
-      v.yaw_moment.push_back(s.yaw_moment[k]);
-      v.yaw.push_back(s.yaw[k] * 180.0 / std::numbers::pi);
-      v.lateral.push_back(s.lateral[k]);
-    }
-    out.push_back(std::move(v));
-  }
-  return out;
-}
-
-void write_run_plots(const std::string& name, const std::string& coupling, const std::string& grid, const std::vector<CarSeries>& own,
+void write_run_plots(const std::string& name, const std::string& coupling, const std::string& grid, const std::vector<base::CarSeries>& own,
                      const std::filesystem::path& compare, const std::filesystem::path& out) {
   io::Figure forces;
   forces.title = name + ": aerodynamic loads (" + coupling + ", " + grid + " grid)";
@@ -71,29 +25,29 @@ void write_run_plots(const std::string& name, const std::string& coupling, const
   motion.title = name + ": motion";
   io::Panel& py = motion.add_panel("t [s]", "yaw angle [deg]");
   io::Panel& pl = motion.add_panel("t [s]", "lateral displacement [m]");
-  auto add = [&](const CarSeries& c, const std::string& label, bool dashed) {
+  auto add = [&](const base::CarSeries& c, const std::string& label, bool dashed) {
     pd.add_line(label, c.xl, c.drag, dashed);
     ps.add_line(label, c.xl, c.side, dashed);
     pm.add_line(label, c.xl, c.yaw_moment, dashed);
     py.add_line(label, c.t, c.yaw, dashed);
     pl.add_line(label, c.t, c.lateral, dashed);
   };
-  for (const CarSeries& c : own) add(c, c.car, false);
+  for (const base::CarSeries& c : own) add(c, c.car, false);
   if (!compare.empty()) {
     const std::string other = io::SnapshotReader(compare).run().coupling;
-    for (const CarSeries& c : plot_series(compare)) add(c, c.car + " (" + other + ", " + compare.filename().string() + ")", true);
+    for (const base::CarSeries& c : io::plot_series(compare)) add(c, c.car + " (" + other + ", " + compare.filename().string() + ")", true);
   }
   io::write_png(forces, out / "forces_vs_XL.png");
   io::write_png(motion, out / "motion.png");
 }
 
 std::vector<CarDifference> compare_runs(const std::filesystem::path& a, const std::filesystem::path& b, const CompareOptions& o) {
-  const std::vector<CarSeries> sa = read_car_series(a), sb = read_car_series(b);
+  const std::vector<base::CarSeries> sa = io::read_car_series(a), sb = io::read_car_series(b);
   const io::SnapshotReader ra(a), rb(b);
   const double dta = ra.run().time_step, dtb = rb.run().time_step;
   std::vector<CarDifference> out;
-  for (const CarSeries& ca : sa) {
-    const auto it = std::find_if(sb.begin(), sb.end(), [&](const CarSeries& c) { return c.car == ca.car; });
+  for (const base::CarSeries& ca : sa) {
+    const auto it = std::find_if(sb.begin(), sb.end(), [&](const base::CarSeries& c) { return c.car == ca.car; });
     if (it == sb.end()) throw base::InputError(b.string(), "/cars", "has no car '" + ca.car + "' to compare with " + a.string());
     if (ca.xl.size() < 3 || it->xl.size() < 3) throw base::InputError(b.string(), "/time", "too few steps to compare");
     CarDifference d;

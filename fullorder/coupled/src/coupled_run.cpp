@@ -144,7 +144,7 @@ class CoupledRun {
   std::optional<SegmentedDataset> writer_;
   std::vector<io::CarStepRow> rows_;
   std::vector<io::CarSnapshot> snaps_;
-  std::vector<CarSeries> plots_;
+  std::vector<base::CarSeries> plots_;
   long last_checkpoint_ = 0;
 };
 
@@ -203,7 +203,7 @@ void CoupledRun::resume() {
     l.moment = Eigen::Vector3d(cc.loads[3], cc.loads[4], cc.loads[5]);
     held.push_back(l);
     rates.push_back(cc.previous_rates);
-    CarSeries& p = plots_[i];
+    base::CarSeries& p = plots_[i];
     std::vector<double>* series[] = {&p.t, &p.xl, &p.drag, &p.side, &p.yaw_moment, &p.yaw, &p.lateral};
     if (cc.plots.size() != std::size(series)) throw base::FileError(file.string(), "car '" + p.car + "': plot series missing");
     for (std::size_t k = 0; k < cc.plots.size(); ++k) *series[k] = std::move(cc.plots[k]);
@@ -282,7 +282,7 @@ void CoupledRun::record_step() {
     const exchange::CarStep& r = exchange_.record(i);
     to_row(r, rows_[i]);
     if (t1 < base::kLoadRampSeconds) continue;  // plots start after the start-up
-    CarSeries& p = plots_[i];
+    base::CarSeries& p = plots_[i];
     p.t.push_back(t1);
     p.xl.push_back(xl);
     p.drag.push_back(-r.aero.loads.force.x());
@@ -335,7 +335,7 @@ void CoupledRun::save_checkpoint(long step) {
     const base::AeroLoads& l = exchange_.held_loads(i);
     cc.loads = {l.force.x(), l.force.y(), l.force.z(), l.moment.x(), l.moment.y(), l.moment.z()};
     cc.previous_rates = flow_.previous_rates(i);
-    const CarSeries& p = plots_[i];
+    const base::CarSeries& p = plots_[i];
     cc.plots = {p.t, p.xl, p.drag, p.side, p.yaw_moment, p.yaw, p.lateral};
     ck.cars.push_back(std::move(cc));
   }

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "overtake/base/car_series.hpp"
 #include "overtake/base/conventions.hpp"
 #include "overtake/base/relative_state.hpp"
 #include "overtake/base/scenario.hpp"
@@ -27,6 +28,28 @@
 #include "overtake/vehicle/vehicle.hpp"
 
 namespace overtake::runtime {
+
+/// The values of one car in a row of a study's series, in order (their names and units:
+/// kPerCarValueColumns). Ground frame for positions and velocities, body axes at the reference
+/// point for the loads (docs/conventions.md).
+enum PerCarValue : std::size_t {
+  kX, kY, kYaw, kVx, kVy, kYawRate, kRoll, kPitch, kLateral,
+  kFx, kFy, kFz, kMx, kMy, kMz,
+  kCD, kCS, kCL, kCMx, kCMy, kCMz,
+  kWindX, kWindY,
+  kPerCarValues
+};
+struct SeriesColumn {
+  const char* name;
+  const char* unit;
+};
+inline constexpr std::array<SeriesColumn, kPerCarValues> kPerCarValueColumns = {{
+    {"x", "m"}, {"y", "m"}, {"yaw", "rad"}, {"vx", "m/s"}, {"vy", "m/s"}, {"yaw_rate", "rad/s"}, {"roll", "rad"}, {"pitch", "rad"},
+    {"lateral_displacement", "m"},
+    {"Fx", "N"}, {"Fy", "N"}, {"Fz", "N"}, {"Mx", "N m"}, {"My", "N m"}, {"Mz", "N m"},
+    {"C_D", "-"}, {"C_S", "-"}, {"C_L", "-"}, {"C_Mx", "-"}, {"C_My", "-"}, {"C_Mz", "-"},
+    {"wind_x", "m/s"}, {"wind_y", "m/s"},
+}};
 
 /// Vehicle specs read once and shared by the runs of a sweep (thread-safe).
 class SpecCache {
@@ -125,9 +148,13 @@ class RomStudy {
   const std::vector<std::string>& units() const { return units_; }
   const double* series_row(long step) const { return series_.data() + static_cast<std::size_t>(step) * columns_.size(); }
   bool has_series() const { return !series_.empty(); }
-  /// Per-car column offset of the first per-car column (see docs/runtime.md, "Time series").
-  static constexpr std::size_t kPerCarColumns = 23 + base::kFeatureCount;
+  /// The columns of one car in a row: its PerCarValue values, then its kFeatureCount features.
+  static constexpr std::size_t kPerCarColumns = kPerCarValues + base::kFeatureCount;
+  /// Column of the first per-car column of `car` (docs/runtime.md, "Time series").
   std::size_t car_column(std::size_t car) const { return 1 + car * kPerCarColumns; }
+  /// Car `car`'s series (t, X/L of cars[0]'s features, the six loads, yaw, lateral displacement)
+  /// over the steps done; needs options.record_series.
+  base::CarSeries car_series(std::size_t car) const;
 
  private:
   class RomAero;

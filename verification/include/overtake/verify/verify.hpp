@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "overtake/base/car_series.hpp"
 #include "overtake/base/scenario.hpp"
 #include "overtake/io/snapshots.hpp"
 #include "overtake/runtime/study.hpp"
@@ -52,12 +53,8 @@ struct VerifyOptions {
 };
 
 /// One car's histories, one row per exchange step.
-struct CarHistory {
-  std::string name;
-  std::vector<double> t, xl, drag, side, yaw_moment, yaw, lateral;
-};
 struct History {
-  std::vector<CarHistory> cars;
+  std::vector<base::CarSeries> cars;  ///< per car, in the scenario's order
   std::vector<double> gap;  ///< lateral gap between cars 1 and 2 [m] (empty with one car)
   double closing_speed = 0.0;  ///< |v2 - v1| [m/s]
   double wall_seconds = 0.0;

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "overtake/base/car_series.hpp"
+
 namespace overtake::coupled {
 
 struct CarDifference {
@@ -26,24 +28,10 @@ struct CompareOptions {
   double window_min = -2.0, window_max = 2.0;  ///< X/L
 };
 
-/// Series of one car of a dataset, one row per exchange step: t [s], X/L of the pair, drag
-/// D = -Fx, side force Fy [N], yaw moment Mz [N m], yaw angle [rad], lateral displacement [m].
-struct CarSeries {
-  std::string car;
-  std::vector<double> t, xl, drag, side, yaw_moment, yaw, lateral;
-};
-/// The lateral displacement is measured from `initial_y[i]` for car i (the scenario's start), or
-/// from the car's first recorded step when `initial_y` is empty.
-std::vector<CarSeries> read_car_series(const std::filesystem::path& dataset, const std::vector<double>& initial_y = {});
-
-/// The series of `dataset` as a run's plots show them: from the end of the start-up load ramp
-/// (base::kLoadRampSeconds) on, yaw in degrees, lateral displacement from `initial_y`.
-std::vector<CarSeries> plot_series(const std::filesystem::path& dataset, const std::vector<double>& initial_y = {});
-
 /// forces_vs_XL.png (drag, side force, yaw moment of every car against X/L) and motion.png (yaw
-/// angle and lateral displacement against time) into `out`, for the series `own` (as plot_series
+/// angle and lateral displacement against time) into `out`, for the series `own` (as io::plot_series
 /// gives them) of run `name`; with `compare` (a dataset; may be empty) overlaid dashed.
-void write_run_plots(const std::string& name, const std::string& coupling, const std::string& grid, const std::vector<CarSeries>& own,
+void write_run_plots(const std::string& name, const std::string& coupling, const std::string& grid, const std::vector<base::CarSeries>& own,
                      const std::filesystem::path& compare, const std::filesystem::path& out);
 
 /// Steps 1-3: `a` is this run, `b` the other; cars matched by name (a car missing in `b` is an
