@@ -12,6 +12,7 @@ overtake_module(coupled
     src/coupled_run.cpp
     src/grid_presets.cpp
     src/plan_view_flow.cpp
+    src/run_loop.cpp
     src/scenario_flow.cpp
     src/single_body.cpp
   DEPENDS base io vehicle vehicle_io cfd exchange)

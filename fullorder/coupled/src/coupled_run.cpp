@@ -3,7 +3,6 @@
 // dataset written as segments between checkpoints, resume, interrupt, progress and plots.
 #include "overtake/coupled/coupled_run.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -21,6 +20,7 @@
 #include "overtake/exchange/exchange.hpp"
 #include "overtake/vehicle_io/spec_io.hpp"
 #include "plan_view_flow.hpp"
+#include "run_loop.hpp"
 
 namespace overtake::coupled {
 
@@ -139,13 +139,12 @@ class CoupledRun {
   PlanViewFlow flow_;
   std::vector<io::SnapshotCarInfo> car_info_;
   std::filesystem::path out_;
-  CheckpointFolder folder_;
+  RunLoop loop_;
   CoupledSummary summary_;
   std::optional<SegmentedDataset> writer_;
   std::vector<io::CarStepRow> rows_;
   std::vector<io::CarSnapshot> snaps_;
   std::vector<base::CarSeries> plots_;
-  long last_checkpoint_ = 0;
 };
 
 CoupledRun::CoupledRun(const base::Scenario& sc, const CoupledControl& control)
@@ -157,7 +156,7 @@ CoupledRun::CoupledRun(const base::Scenario& sc, const CoupledControl& control)
       flow_(sc, control.threads, exchange_.aero_inputs(), factors_),
       car_info_(car_info(sc.overtaking, flow_)),
       out_(sc.output.directory),
-      folder_(io::checkpoint_folder_path(out_, sc.name), sc.output.keep_checkpoints),
+      loop_(sc, control.resume, control.stop_after_steps),
       rows_(sc.overtaking.cars.size()),
       snaps_(sc.overtaking.cars.size()),
       plots_(sc.overtaking.cars.size()) {
@@ -173,22 +172,13 @@ CoupledRun::CoupledRun(const base::Scenario& sc, const CoupledControl& control)
 // Checkpoints, and the dataset written as segments between them (checkpoint.hpp).
 void CoupledRun::resume() {
   std::optional<CoupledCheckpoint> ck;
-  if (control_.resume) {
-    if (const auto latest = folder_.latest()) ck = read_checkpoint(*latest, sc_.effective_yaml, flow_.flow().grid().describe());
-  }
+  if (const auto latest = loop_.checkpoint_to_resume()) ck = read_checkpoint(*latest, sc_.effective_yaml, flow_.flow().grid().describe());
   const long first_step = ck ? ck->step : 0;
-  if (ck) {
-    folder_.discard_after(first_step);
-  } else {
-    if (!folder_.checkpoints().empty())
-      std::fprintf(stderr, "overtake fom: a new run: removing the checkpoints of an earlier one in %s (--resume continues it)\n",
-                   folder_.directory().c_str());
-    folder_.remove();
-  }
-  writer_.emplace(folder_, run_info(sc_, flow_, factors_.front()), car_info_, first_step);
+  loop_.start(first_step, exchange_.total_steps(), control_.progress);
+  writer_.emplace(loop_.folder(), run_info(sc_, flow_, factors_.front()), car_info_, first_step);
   if (!ck) return;
   writer_->check_segments(first_step, ck->snapshots);
-  const std::filesystem::path file = folder_.checkpoint_path(first_step);
+  const std::filesystem::path file = loop_.folder().checkpoint_path(first_step);
   if (ck->cars.size() != exchange_.car_count())
     throw base::FileError(file.string(), "holds " + std::to_string(ck->cars.size()) + " cars, the scenario " +
                                              std::to_string(exchange_.car_count()));
@@ -219,24 +209,16 @@ void CoupledRun::resume() {
   summary_.contact_cars = ck->contact_cars;
   summary_.steps = first_step;
   summary_.resumed_from = first_step;
-  last_checkpoint_ = first_step;
 }
 
 CoupledSummary CoupledRun::run() {
-  const long n_steps = exchange_.total_steps();
-  const double dt = exchange_.time_step();
-  const io::InterruptGuard interrupt;
-  io::ProgressBar bar("fom " + sc_.name, n_steps, control_.progress);
-  bar.set_resumed_from(summary_.steps);  // the ETA from this process's rate, not from steps done before it
-  const auto t0 = std::chrono::steady_clock::now();
   while (!exchange_.finished()) {
     const long n = exchange_.steps_done();
-    if (interrupt.requested() || (control_.stop_after_steps > 0 && n >= control_.stop_after_steps)) {
+    if (loop_.stop_requested(n)) {
       // Between two steps the state is consistent: a checkpoint here costs one periodic checkpoint.
-      if (n > last_checkpoint_) save_checkpoint(n);
+      if (n > loop_.last_checkpoint()) save_checkpoint(n);
       summary_.interrupted = true;
-      summary_.message = "interrupted at t = " + std::to_string(flow_.flow().time()) + " s (step " + std::to_string(n) +
-                         "); checkpoint written, `overtake fom --resume` continues the run";
+      summary_.message = loop_.interrupted_message(flow_.flow().time(), n);
       break;
     }
     try {
@@ -252,22 +234,21 @@ CoupledSummary CoupledRun::run() {
     }
     record_step();
     if ((n + 1) % sc_.output.snapshot_every_steps == 0) write_snapshots(n + 1);
-    const double t1 = exchange_.time();
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double t1 = exchange_.time(), elapsed = loop_.elapsed();
     const double xl_now = exchange_.car_count() > 1 ? base::x_over_L(exchange_.seen(0), exchange_.seen(1), exchange_.reference_length()) : 0.0;
-    bar.update(n + 1, {{"t", t1, "s"}, {"X/L", xl_now, ""}, {"Co", flow_.courant(), ""}, {"sub", static_cast<double>(flow_.substeps()), ""},
-                       {"RTF", elapsed > 0 ? t1 / elapsed : 0.0, ""}});
+    loop_.progress().update(n + 1, {{"t", t1, "s"}, {"X/L", xl_now, ""}, {"Co", flow_.courant(), ""},
+                                    {"sub", static_cast<double>(flow_.substeps()), ""}, {"RTF", elapsed > 0 ? t1 / elapsed : 0.0, ""}});
     summary_.steps = n + 1;
     if (exchange_.contact_in_last_step() && sc_.time.end_at_contact) {
       summary_.ended_at_contact = true;
       break;
     }
-    if ((n + 1) % sc_.output.checkpoint_every_steps == 0 && n + 1 < n_steps) save_checkpoint(n + 1);
+    if (loop_.checkpoint_due(n + 1)) save_checkpoint(n + 1);
   }
-  bar.finish();
-  summary_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  loop_.end_progress();
+  summary_.wall_seconds = loop_.elapsed();
   summary_.mean_substeps = summary_.steps > 0 ? static_cast<double>(flow_.total_substeps()) / static_cast<double>(summary_.steps) : 0.0;
-  summary_.realtime_factor = summary_.wall_seconds > 0 ? static_cast<double>(summary_.steps) * dt / summary_.wall_seconds : 0.0;
+  summary_.realtime_factor = summary_.wall_seconds > 0 ? static_cast<double>(summary_.steps) * exchange_.time_step() / summary_.wall_seconds : 0.0;
   finish();
   return summary_;
 }
@@ -339,9 +320,8 @@ void CoupledRun::save_checkpoint(long step) {
     cc.plots = {p.t, p.xl, p.drag, p.side, p.yaw_moment, p.yaw, p.lateral};
     ck.cars.push_back(std::move(cc));
   }
-  write_checkpoint(folder_.checkpoint_path(step), ck);
-  folder_.prune();
-  last_checkpoint_ = step;
+  write_checkpoint(loop_.folder().checkpoint_path(step), ck);
+  loop_.checkpointed(step);
 }
 
 // The dataset: the segments concatenated. A complete run needs its checkpoints no more; a
@@ -349,7 +329,7 @@ void CoupledRun::save_checkpoint(long step) {
 void CoupledRun::finish() {
   writer_->finish(summary_.dataset, summary_.diverged ? "diverged" : summary_.interrupted ? "interrupted" : "complete",
                   summary_.wall_seconds);
-  if (!summary_.diverged && !summary_.interrupted) folder_.remove();
+  loop_.finish(!summary_.diverged && !summary_.interrupted);
   if (sc_.output.plots && !plots_.front().t.empty())
     write_run_plots(sc_.name, base::to_string(sc_.overtaking.coupling), sc_.cfd.grid, plots_, control_.compare, out_);
 }

@@ -17,6 +17,7 @@
 #include "overtake/coupled/checkpoint_file.hpp"
 #include "overtake/cfd/flow_solver.hpp"
 #include "overtake/coupled/grid_presets.hpp"
+#include "run_loop.hpp"
 #include "overtake/cfd/surface.hpp"
 
 namespace overtake::coupled {
@@ -288,358 +289,418 @@ std::vector<std::pair<std::string, double>> gather_field_frames(const std::files
   return frames;
 }
 
+// One single-body run: the steps of run_single_body, in order.
+class SingleBodyRun {
+ public:
+  SingleBodyRun(const base::Scenario& sc, const SingleBodyControl& control);
+  SingleBodySummary run();
+
+ private:
+  cfd::Grid make_grid();
+  void make_solver(cfd::Grid grid);
+  void place_body();
+  void initialize_flow();
+  void resume();
+  bool step(long k);
+  void save_checkpoint(long step);
+  void write_forces_file();
+  void write_surface_pressure(io::h5::File& forces);
+  void write_plots() const;
+  void write_surface_pressure_plot() const;
+
+  const base::Scenario& sc_;
+  const SingleBodyControl& control_;
+  const base::SingleBodyOptions& b_;
+  // 2D: an outline in a plan-view grid. 3D: a closed surface (STL) in a 3D grid, with a ground
+  // at rest at z = 0 when cfd.ground is wall; loads in N and N m instead of per metre of depth.
+  const bool three_d_;
+  const bool ground_;
+  const bool oscillates_;
+  std::filesystem::path out_;
+  RunLoop loop_;
+  SingleBodySummary summary_;
+  std::optional<cfd::Outline> outline_;
+  std::optional<cfd::Surface> surface_;
+  cfd::FlowOptions fo_;
+  std::unique_ptr<cfd::FlowSolver> solver_;
+  cfd::BodyState state_;
+  long cp_every_ = 0;
+  std::optional<Stations> stations_;
+  double cp_offset_ = 0.0;
+  double U_ = 0.0, q_ = 0.0, qa_ = 0.0;
+  Eigen::Vector2d drag_dir_, lift_dir_;
+  // Grid axes about the body origin; 2D per metre of depth. 3D adds the vertical force, the
+  // moments about x and y and the vertical force coefficient (on the same q A).
+  std::vector<std::string> columns_{"t", "Fx", "Fy", "Mz", "Cd", "Cl", "Cm", "x", "y"};
+  std::vector<std::string> units_{"s", "N/m", "N/m", "N", "1", "1", "1", "m", "m"};
+  std::vector<double> rows_;     // the force rows so far, columns_.size() per step
+  std::vector<double> cp_rows_;  // the surface-pressure samples so far: t, then C_p per station
+  Series series_;
+  std::vector<double> mean_cp_;  // over the samples of the run's second half, the statistics' window
+  double wall_before_ = 0.0;     // of the run's earlier parts, when resumed
+  long first_step_ = 0;
+};
+
+SingleBodyRun::SingleBodyRun(const base::Scenario& sc, const SingleBodyControl& control)
+    : sc_(sc),
+      control_(control),
+      b_(sc.single_body),
+      three_d_(sc.cfd.dimension == 3),
+      ground_(sc.cfd.dimension == 3 && sc.cfd.ground != base::Ground::none),
+      oscillates_(sc.single_body.motion == base::BodyMotion::oscillation),
+      out_(sc.output.directory),
+      loop_(sc, control.resume, control.stop_after_steps) {
+  if (!three_d_ && sc.cfd.ground != base::Ground::none)
+    throw base::InputError(sc.source_file.string(), "cfd.ground", "a ground needs a 3D run (cfd.dimension: 3)");
+  if (!three_d_ && oscillates_)
+    for (const auto& [key, value] : {std::pair{"motion.heave_amplitude", b_.heave_amplitude}, std::pair{"motion.roll_amplitude_deg", b_.roll_amplitude_rad},
+                                     std::pair{"motion.pitch_amplitude_deg", b_.pitch_amplitude_rad}})
+      if (value != 0.0) throw base::InputError(sc.source_file.string(), key, "heave, roll and pitch need a 3D run (cfd.dimension: 3)");
+  cfd::Grid grid = make_grid();
+  summary_.cells = grid.cells();
+  make_solver(std::move(grid));
+  place_body();
+  initialize_flow();
+  std::filesystem::create_directories(out_);
+  summary_.forces_file = out_ / "forces.h5";
+  if (three_d_) {
+    units_ = {"s", "N", "N", "N m", "1", "1", "1", "m", "m"};
+    columns_.insert(columns_.end(), {"Fz", "Mx", "My", "Cz"});
+    units_.insert(units_.end(), {"N", "N m", "N m", "1"});
+  }
+  resume();
+}
+
+cfd::Grid SingleBodyRun::make_grid() {
+  if (!three_d_) {
+    outline_ = cfd::Outline::load(b_.geometry_file);
+    return single_body_grid(b_, sc_.cfd.grid, sc_.time.duration);
+  }
+  if (b_.geometry_file.extension() != ".stl")
+    throw base::InputError(sc_.source_file.string(), "single_body.geometry", "a 3D run takes a closed surface (an .stl file), not " + b_.geometry_file.string());
+  surface_ = cfd::Surface::load_stl(b_.geometry_file);
+  double reach = 0.0, z_lo = surface_->lower().z(), z_hi = surface_->upper().z();
+  for (double x : {surface_->lower().x(), surface_->upper().x()})
+    for (double y : {surface_->lower().y(), surface_->upper().y()}) reach = std::max(reach, std::hypot(x, y));
+  if (oscillates_ && (b_.heave_amplitude != 0.0 || b_.roll_amplitude_rad != 0.0 || b_.pitch_amplitude_rad != 0.0)) {
+    // Where the vertices go over one period (64 phases) of the heave, roll and pitch.
+    z_lo = 1e300;
+    z_hi = -1e300;
+    for (int k = 0; k < 64; ++k) {
+      const cfd::BodyState pose = oscillation_pose(b_, static_cast<double>(k) / (64.0 * b_.oscillation_frequency));
+      const Eigen::Matrix3d turn = cfd::body_rotation(pose);
+      for (const auto& t : surface_->triangle_list())
+        for (const Eigen::Vector3d& p : t) {
+          const Eigen::Vector3d q = turn * p;
+          z_lo = std::min(z_lo, q.z() + pose.heave);
+          z_hi = std::max(z_hi, q.z() + pose.heave);
+          reach = std::max(reach, std::hypot(q.x(), q.y()));
+        }
+    }
+  }
+  if (ground_ && z_lo < 0.0)
+    throw base::InputError(b_.geometry_file.string(), "", "the surface reaches below the ground (z = " + std::to_string(z_lo) + " m" +
+                                                              (z_lo < surface_->lower().z() ? " in its motion)" : ")"));
+  const Eigen::Vector3d extent = surface_->upper() - surface_->lower();
+  return single_body_grid_3d(b_, sc_.cfd.grid, sc_.time.duration, reach, z_lo, z_hi, ground_, extent.minCoeff());
+}
+
+void SingleBodyRun::make_solver(cfd::Grid grid) {
+  fo_ = scenario_flow_options(sc_, control_.threads);
+  fo_.freestream = b_.stream_speed * Eigen::Vector2d(std::cos(b_.stream_direction_rad), std::sin(b_.stream_direction_rad));
+  if (ground_) {
+    fo_.z_boundaries = {cfd::BoundaryKind::wall, cfd::BoundaryKind::slip};  // wall: at rest, wall_velocity 0
+    if (sc_.cfd.ground == base::Ground::moving) {
+      const Eigen::Vector2d axis(std::cos(b_.yaw_rad), std::sin(b_.yaw_rad));
+      fo_.wall_velocity = fo_.freestream.dot(axis) * axis;
+    }
+  }
+  try {
+    solver_ = std::make_unique<cfd::FlowSolver>(std::move(grid), fo_);
+  } catch (const std::invalid_argument& e) {
+    throw base::InputError(sc_.source_file.string(), three_d_ ? "cfd" : "time.step", e.what());
+  }
+  const cfd::FlowSolver& s = *solver_;
+  // Convective limit: the flow reaches about 1.5 times the relative speed beside a bluff body.
+  const double u_rel = (fo_.freestream - (b_.motion == base::BodyMotion::constant_velocity ? Eigen::Vector2d(b_.velocity[0], b_.velocity[1]) : Eigen::Vector2d::Zero())).norm();
+  const double h = std::min({s.grid().x.min_size(), s.grid().y.min_size(), three_d_ ? s.grid().z.min_size() : 1e300});
+  const double courant = 1.5 * u_rel * sc_.time.step / h;
+  if (courant > 0.8 * fo_.max_courant)
+    throw base::InputError(sc_.source_file.string(), "time.step",
+                           "time step " + std::to_string(sc_.time.step) + " s gives a Courant number of about " + std::to_string(courant) +
+                               " on cells of " + std::to_string(h) + " m (limit " + std::to_string(0.8 * fo_.max_courant) +
+                               "): use time.step <= " + std::to_string(0.8 * fo_.max_courant * h / (1.5 * u_rel)));
+}
+
+void SingleBodyRun::place_body() {
+  cfd::FlowSolver& s = *solver_;
+  state_.yaw = b_.yaw_rad;
+  if (b_.motion == base::BodyMotion::constant_velocity) state_.velocity = Eigen::Vector2d(b_.velocity[0], b_.velocity[1]);
+  cp_every_ = sc_.output.surface_pressure_every_steps;
+  if (cp_every_ > 0) {
+    stations_ = three_d_ ? make_stations(surface_->section_y(0.0, b_.geometry_file.string()), "symmetry plane y = 0 of the body axes: (x, z) [m]")
+                         : make_stations(*outline_, "plan outline, body axes: (x, y) [m]");
+    cp_offset_ = 1.5 * std::max({s.grid().x.min_size(), s.grid().y.min_size(), three_d_ ? s.grid().z.min_size() : 0.0});
+  }
+  if (three_d_) s.add_body(*surface_, state_);
+  else s.add_body(std::move(*outline_), state_);
+  const Eigen::Vector2d relative = fo_.freestream - state_.velocity;
+  U_ = relative.norm();
+  if (U_ <= 0.0) throw base::InputError(sc_.source_file.string(), "stream.speed", "the stream and the body do not move relative to each other");
+  drag_dir_ = relative / U_;
+  lift_dir_ = Eigen::Vector2d(-drag_dir_.y(), drag_dir_.x());
+  q_ = 0.5 * sc_.air.density * U_ * U_;
+  qa_ = q_ * b_.reference_area;
+}
+
+// Start-up: the stream plus a small transverse disturbance (5 % of U, a Gaussian of radius L
+// centred 2 L behind the body in the relative flow), so that a symmetric body sheds within a few
+// tens of L/U instead of waiting for round-off; statistics use the second half of the run.
+void SingleBodyRun::initialize_flow() {
+  cfd::FlowSolver& s = *solver_;
+  const double L = b_.reference_length, U = U_;
+  const Eigen::Vector2d d = drag_dir_, n(-d.y(), d.x()), centre = state_.position + 2.0 * L * d;
+  const Eigen::Vector2d stream = fo_.freestream;
+  if (three_d_) {
+    // Centred at the body's mid-height.
+    const double zc = 0.5 * (surface_->lower().z() + surface_->upper().z());
+    s.initialize_3d([&](const Eigen::Vector3d& x) {
+      const double g = std::exp(-((x.head<2>() - centre).squaredNorm() + (x.z() - zc) * (x.z() - zc)) / (L * L));
+      const Eigen::Vector2d v = stream + 0.05 * U * g * n;
+      return Eigen::Vector3d(v.x(), v.y(), 0.0);
+    });
+  } else {
+    s.initialize([&](const Eigen::Vector2d& x) {
+      const double g = std::exp(-(x - centre).squaredNorm() / (L * L));
+      return Eigen::Vector2d(stream + 0.05 * U * g * n);
+    });
+  }
+}
+
+// Checkpoints and field frames (see the top of single_body.hpp).
+void SingleBodyRun::resume() {
+  cfd::FlowSolver& s = *solver_;
+  const std::size_t n_columns = columns_.size();
+  if (const auto latest = loop_.checkpoint_to_resume()) {
+    const SingleBodyCheckpoint ck = read_single_body_checkpoint(*latest, sc_.effective_yaml, s.grid().describe(), n_columns, cp_every_);
+    s.restore(ck.flow);
+    state_ = s.body_state(0);
+    first_step_ = ck.step;
+    rows_ = ck.rows;
+    cp_rows_ = ck.cp_rows;
+    wall_before_ = ck.wall_seconds;
+    summary_.resumed_from = first_step_;
+  }
+  loop_.start(first_step_, std::lround(sc_.time.duration / sc_.time.step), control_.progress);
+  if (sc_.output.field_every_steps > 0) std::filesystem::create_directories(loop_.folder().directory());
+  for (std::size_t r = 0; r < rows_.size(); r += n_columns) {
+    series_.t.push_back(rows_[r]);
+    series_.cd.push_back(rows_[r + 4]);
+    series_.cl.push_back(rows_[r + 5]);
+    if (three_d_) series_.cz.push_back(rows_[r + 12]);
+  }
+}
+
+void SingleBodyRun::save_checkpoint(long step) {
+  SingleBodyCheckpoint ck;
+  ck.step = step;
+  ck.flow = solver_->checkpoint();
+  ck.rows = rows_;
+  ck.cp_rows = cp_rows_;
+  ck.wall_seconds = wall_before_ + loop_.elapsed();
+  std::filesystem::create_directories(loop_.folder().directory());
+  write_single_body_checkpoint(loop_.folder().checkpoint_path(step), ck, sc_.effective_yaml, solver_->grid().describe(), columns_);
+  loop_.checkpointed(step);
+}
+
+SingleBodySummary SingleBodyRun::run() {
+  const long n_steps = std::lround(sc_.time.duration / sc_.time.step);
+  for (long k = first_step_; k < n_steps; ++k) {
+    if (loop_.stop_requested(k)) {
+      if (k > loop_.last_checkpoint()) save_checkpoint(k);
+      summary_.interrupted = true;
+      summary_.message = loop_.interrupted_message(solver_->time(), k);
+      break;
+    }
+    if (!step(k)) break;
+    if (loop_.checkpoint_due(k + 1)) save_checkpoint(k + 1);
+  }
+  summary_.wall_seconds = wall_before_ + loop_.elapsed();
+  summary_.steps = solver_->steps();
+  loop_.end_progress();
+  summarize(series_, b_.reference_length, U_, summary_);
+  write_forces_file();
+  if (sc_.output.field_every_steps > 0) {
+    const std::vector<std::pair<std::string, double>> frames = gather_field_frames(out_ / "fields.h5", loop_.folder(), solver_->grid(), sc_.effective_yaml);
+    write_xdmf(out_ / "fields.xmf", "fields.h5", solver_->grid(), frames);
+  }
+  // A complete run needs its checkpoints no more; an interrupted or diverged one keeps them.
+  loop_.finish(!summary_.diverged && !summary_.interrupted);
+  if (sc_.output.plots && !series_.t.empty()) write_plots();
+  if (sc_.output.plots && !mean_cp_.empty()) write_surface_pressure_plot();
+  return summary_;
+}
+
+// Step k + 1: the body's motion, the flow, the force row, the samples. False when the flow diverged.
+bool SingleBodyRun::step(long k) {
+  cfd::FlowSolver& s = *solver_;
+  if (b_.motion == base::BodyMotion::constant_velocity) {
+    state_.position += state_.velocity * sc_.time.step;
+  } else if (oscillates_) {
+    state_ = oscillation_pose(b_, s.time() + sc_.time.step);
+  }
+  s.set_body_state(0, state_);
+  double courant = 0.0;
+  try {
+    courant = s.step().max_courant;
+  } catch (const cfd::DivergenceError& e) {
+    const long last = loop_.last_checkpoint();
+    summary_.diverged = true;
+    summary_.message = std::string(e.what()) + (last > 0 ? "; the last good checkpoint (step " + std::to_string(last) + ") is kept in " +
+                                                               loop_.folder().directory().string()
+                                                         : std::string());
+    return false;
+  }
+  const cfd::BodyLoads& l = s.loads(0);
+  const double cd = l.force.dot(drag_dir_) / qa_, cl = l.force.dot(lift_dir_) / qa_;
+  const double cm = l.moment / (qa_ * b_.reference_length);
+  const double row[13] = {s.time(), l.force.x(), l.force.y(), l.moment, cd, cl, cm, state_.position.x(), state_.position.y(),
+                          l.force_z, l.moment_xy.x(), l.moment_xy.y(), l.force_z / qa_};
+  rows_.insert(rows_.end(), row, row + columns_.size());
+  if (stations_ && (k + 1) % cp_every_ == 0) {
+    cp_rows_.push_back(s.time());
+    sample_cp(s, *stations_, three_d_, cp_offset_, q_, cp_rows_);
+  }
+  series_.t.push_back(s.time());
+  series_.cd.push_back(cd);
+  series_.cl.push_back(cl);
+  if (three_d_) series_.cz.push_back(l.force_z / qa_);
+  if (sc_.output.field_every_steps > 0 && (k + 1) % sc_.output.field_every_steps == 0)
+    write_field_frame(loop_.folder().frame_path(k + 1), s, sc_.effective_yaml);
+  loop_.progress().update(k + 1, {{"t", s.time(), "s"}, {"Co", courant, ""}, {"Cd", cd, ""}, {"Cl", cl, ""}});
+  return true;
+}
+
+void SingleBodyRun::write_forces_file() {
+  io::h5::File forces = io::h5::File::create(summary_.forces_file, {"overtake.cfd.forces", 1, sc_.effective_yaml});
+  forces.set_attribute("grid", solver_->grid().describe());
+  forces.set_attribute("reference_length", b_.reference_length);
+  forces.set_attribute("reference_area", b_.reference_area);
+  forces.set_attribute("dynamic_pressure", q_);
+  forces.set_attribute("relative_speed", U_);
+  {
+    io::h5::TimeSeries ts = forces.create_time_series("forces", columns_, units_);
+    for (std::size_t r = 0; r < rows_.size(); r += columns_.size()) ts.append(std::span<const double>(rows_.data() + r, columns_.size()));
+    ts.flush();
+  }
+  if (stations_) write_surface_pressure(forces);
+  forces.set_attribute("status", summary_.diverged ? "diverged" : summary_.interrupted ? "interrupted" : "complete");
+  forces.set_attribute("mean_drag_coefficient", summary_.mean_drag);
+  forces.set_attribute("rms_lift_coefficient", summary_.rms_lift);
+  forces.set_attribute("strouhal", summary_.strouhal);
+  forces.set_attribute("drag_highpass_rms", summary_.drag_highpass_rms);
+  forces.set_attribute("drag_highpass_window_s", summary_.highpass_window);
+  forces.set_attribute("wall_seconds", summary_.wall_seconds);
+  forces.set_attribute("pressure_factorization_seconds", solver_->factorization_seconds());
+  forces.set_attribute("pressure_solve_seconds", solver_->pressure_solve_seconds());
+  if (summary_.resumed_from > 0) forces.set_attribute("resumed_from_step", static_cast<std::int64_t>(summary_.resumed_from));
+  forces.commit();
+}
+
+void SingleBodyRun::write_surface_pressure(io::h5::File& forces) {
+  const std::size_t w = kStations + 1, samples = cp_rows_.size() / w;
+  io::h5::Group g = forces.create_group("surface_pressure");
+  g.set_attribute("section", stations_->section);
+  g.set_attribute("reference_pressure", 0.0);
+  g.set_attribute("reference_pressure_is", "the outflow boundary's pressure");
+  g.set_attribute("dynamic_pressure", q_);
+  g.set_attribute("offset", cp_offset_);
+  Eigen::MatrixXd st(static_cast<Eigen::Index>(kStations), 2), nrm(static_cast<Eigen::Index>(kStations), 2);
+  for (std::size_t m = 0; m < kStations; ++m) {
+    st.row(static_cast<Eigen::Index>(m)) = stations_->points[m].transpose();
+    nrm.row(static_cast<Eigen::Index>(m)) = stations_->normals[m].transpose();
+  }
+  g.write("stations", st, "m");
+  g.write("normals", nrm);
+  std::vector<double> t;
+  Eigen::MatrixXd cp(static_cast<Eigen::Index>(samples), static_cast<Eigen::Index>(kStations));
+  for (std::size_t r = 0; r < samples; ++r) {
+    t.push_back(cp_rows_[r * w]);
+    for (std::size_t m = 0; m < kStations; ++m) cp(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(m)) = cp_rows_[r * w + 1 + m];
+  }
+  g.write("time", std::span<const double>(t), "s");
+  g.write("cp", cp);
+  const double t_half = 0.5 * (series_.t.empty() ? 0.0 : series_.t.back());
+  mean_cp_.assign(kStations, 0.0);
+  std::size_t used = 0;
+  for (std::size_t r = 0; r < samples; ++r) {
+    if (t[r] < t_half) continue;
+    ++used;
+    for (std::size_t m = 0; m < kStations; ++m) mean_cp_[m] += cp(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(m));
+  }
+  for (double& c : mean_cp_) c /= static_cast<double>(std::max<std::size_t>(used, 1));
+  if (used == 0) mean_cp_.clear();
+  else g.write("mean_cp", std::span<const double>(mean_cp_));
+  g.set_attribute("mean_from_time", t_half);
+}
+
+void SingleBodyRun::write_plots() const {
+  // The impulsive start's spike would set the scale and flatten what follows: each panel's
+  // axis spans the values after the first tenth of the run (the spike is drawn, clipped), and a
+  // dashed line marks the mean over the second half, the statistics' window.
+  io::Figure fig;
+  fig.title = sc_.name + " (" + solver_->grid().describe() + ")";
+  const std::size_t settled = series_.t.size() / 10, half = series_.t.size() / 2;
+  auto add = [&](const std::string& y_label, const std::string& label, const std::vector<double>& y) {
+    io::Panel& p = fig.add_panel("t [s]", y_label);
+    p.add_line(label, series_.t, y);
+    double lo = 1e300, hi = -1e300, mean = 0.0;
+    for (std::size_t k = settled; k < y.size(); ++k) {
+      lo = std::min(lo, y[k]);
+      hi = std::max(hi, y[k]);
+    }
+    for (std::size_t k = half; k < y.size(); ++k) mean += y[k] / static_cast<double>(y.size() - half);
+    const double pad = std::max(0.1 * (hi - lo), 1e-3 * std::max(std::fabs(lo), std::fabs(hi)) + 1e-12);
+    p.y_range = std::pair{lo - pad, hi + pad};
+    char text[64];
+    std::snprintf(text, sizeof text, "mean of the second half %.4g", mean);
+    p.add_line(text, {series_.t[half], series_.t.back()}, {mean, mean}, true);
+  };
+  add("C_d [-]", "drag (along the relative stream)", series_.cd);
+  add("C_l [-]", three_d_ ? "side force (across the relative stream, horizontal)" : "lift (across the relative stream)", series_.cl);
+  if (three_d_) add("C_z [-]", "vertical force", series_.cz);
+  io::write_png(fig, out_ / "forces.png");
+}
+
+void SingleBodyRun::write_surface_pressure_plot() const {
+  // Mean C_p against x along the two sides of the section, split at its rearmost station
+  // (counter-clockwise from the foremost one: first the +y side or the top, then the other).
+  std::size_t rear = 0;
+  for (std::size_t m = 1; m < kStations; ++m)
+    if (stations_->points[m].x() < stations_->points[rear].x()) rear = m;
+  std::vector<double> xa, ca, xb, cb;
+  for (std::size_t m = 0; m <= rear; ++m) {
+    xa.push_back(stations_->points[m].x());
+    ca.push_back(mean_cp_[m]);
+  }
+  for (std::size_t m = rear; m <= kStations; ++m) {
+    xb.push_back(stations_->points[m % kStations].x());
+    cb.push_back(mean_cp_[m % kStations]);
+  }
+  io::Figure fig;
+  fig.title = sc_.name + ": mean surface pressure, " + stations_->section;
+  io::Panel& p = fig.add_panel("x [m] (body axes)", "C_p = p / q (p = 0 at the outflow)");
+  p.add_line(three_d_ ? "upper surface" : "left side (+y)", xa, ca);
+  p.add_line(three_d_ ? "lower surface" : "right side (-y)", xb, cb, true);
+  io::write_png(fig, out_ / "surface_pressure.png");
+}
+
 }  // namespace
 
 SingleBodySummary run_single_body(const base::Scenario& sc, const SingleBodyControl& control) {
   OVERTAKE_CHECK(sc.kind == base::ScenarioKind::single_body, "run_single_body needs a single_body scenario");
-  const base::SingleBodyOptions& b = sc.single_body;
-  // 2D: an outline in a plan-view grid. 3D: a closed surface (STL) in a 3D grid, with a ground
-  // at rest at z = 0 when cfd.ground is wall; loads in N and N m instead of per metre of depth.
-  const bool three_d = sc.cfd.dimension == 3;
-  const bool ground = three_d && sc.cfd.ground != base::Ground::none;
-  if (!three_d && sc.cfd.ground != base::Ground::none)
-    throw base::InputError(sc.source_file.string(), "cfd.ground", "a ground needs a 3D run (cfd.dimension: 3)");
-  const bool oscillates = b.motion == base::BodyMotion::oscillation;
-  if (!three_d && oscillates)
-    for (const auto& [key, value] : {std::pair{"motion.heave_amplitude", b.heave_amplitude}, std::pair{"motion.roll_amplitude_deg", b.roll_amplitude_rad},
-                                     std::pair{"motion.pitch_amplitude_deg", b.pitch_amplitude_rad}})
-      if (value != 0.0) throw base::InputError(sc.source_file.string(), key, "heave, roll and pitch need a 3D run (cfd.dimension: 3)");
-  SingleBodySummary summary;
-  std::optional<cfd::Outline> outline;
-  std::optional<cfd::Surface> surface;
-  std::optional<cfd::Grid> grid;
-  if (three_d) {
-    if (b.geometry_file.extension() != ".stl")
-      throw base::InputError(sc.source_file.string(), "single_body.geometry", "a 3D run takes a closed surface (an .stl file), not " + b.geometry_file.string());
-    surface = cfd::Surface::load_stl(b.geometry_file);
-    double reach = 0.0, z_lo = surface->lower().z(), z_hi = surface->upper().z();
-    for (double x : {surface->lower().x(), surface->upper().x()})
-      for (double y : {surface->lower().y(), surface->upper().y()}) reach = std::max(reach, std::hypot(x, y));
-    if (oscillates && (b.heave_amplitude != 0.0 || b.roll_amplitude_rad != 0.0 || b.pitch_amplitude_rad != 0.0)) {
-      // Where the vertices go over one period (64 phases) of the heave, roll and pitch.
-      z_lo = 1e300;
-      z_hi = -1e300;
-      for (int k = 0; k < 64; ++k) {
-        const cfd::BodyState pose = oscillation_pose(b, static_cast<double>(k) / (64.0 * b.oscillation_frequency));
-        const Eigen::Matrix3d turn = cfd::body_rotation(pose);
-        for (const auto& t : surface->triangle_list())
-          for (const Eigen::Vector3d& p : t) {
-            const Eigen::Vector3d q = turn * p;
-            z_lo = std::min(z_lo, q.z() + pose.heave);
-            z_hi = std::max(z_hi, q.z() + pose.heave);
-            reach = std::max(reach, std::hypot(q.x(), q.y()));
-          }
-      }
-    }
-    if (ground && z_lo < 0.0)
-      throw base::InputError(b.geometry_file.string(), "", "the surface reaches below the ground (z = " + std::to_string(z_lo) + " m" +
-                                                               (z_lo < surface->lower().z() ? " in its motion)" : ")"));
-    const Eigen::Vector3d extent = surface->upper() - surface->lower();
-    grid = single_body_grid_3d(b, sc.cfd.grid, sc.time.duration, reach, z_lo, z_hi, ground, extent.minCoeff());
-  } else {
-    outline = cfd::Outline::load(b.geometry_file);
-    grid = single_body_grid(b, sc.cfd.grid, sc.time.duration);
-  }
-  summary.cells = grid->cells();
-
-  cfd::FlowOptions fo = scenario_flow_options(sc, control.threads);
-  fo.freestream = b.stream_speed * Eigen::Vector2d(std::cos(b.stream_direction_rad), std::sin(b.stream_direction_rad));
-  if (ground) {
-    fo.z_boundaries = {cfd::BoundaryKind::wall, cfd::BoundaryKind::slip};  // wall: at rest, wall_velocity 0
-    if (sc.cfd.ground == base::Ground::moving) {
-      const Eigen::Vector2d axis(std::cos(b.yaw_rad), std::sin(b.yaw_rad));
-      fo.wall_velocity = fo.freestream.dot(axis) * axis;
-    }
-  }
-  std::unique_ptr<cfd::FlowSolver> solver;
-  try {
-    solver = std::make_unique<cfd::FlowSolver>(std::move(*grid), fo);
-  } catch (const std::invalid_argument& e) {
-    throw base::InputError(sc.source_file.string(), three_d ? "cfd" : "time.step", e.what());
-  }
-  cfd::FlowSolver& s = *solver;
-  {
-    // Convective limit: the flow reaches about 1.5 times the relative speed beside a bluff body.
-    const double u_rel = (fo.freestream - (b.motion == base::BodyMotion::constant_velocity ? Eigen::Vector2d(b.velocity[0], b.velocity[1]) : Eigen::Vector2d::Zero())).norm();
-    const double h = std::min({s.grid().x.min_size(), s.grid().y.min_size(), three_d ? s.grid().z.min_size() : 1e300});
-    const double courant = 1.5 * u_rel * sc.time.step / h;
-    if (courant > 0.8 * fo.max_courant)
-      throw base::InputError(sc.source_file.string(), "time.step",
-                             "time step " + std::to_string(sc.time.step) + " s gives a Courant number of about " + std::to_string(courant) +
-                                 " on cells of " + std::to_string(h) + " m (limit " + std::to_string(0.8 * fo.max_courant) +
-                                 "): use time.step <= " + std::to_string(0.8 * fo.max_courant * h / (1.5 * u_rel)));
-  }
-  cfd::BodyState state;
-  state.yaw = b.yaw_rad;
-  if (b.motion == base::BodyMotion::constant_velocity) state.velocity = Eigen::Vector2d(b.velocity[0], b.velocity[1]);
-  const long cp_every = sc.output.surface_pressure_every_steps;
-  std::optional<Stations> stations;
-  double cp_offset = 0.0;
-  if (cp_every > 0) {
-    stations = three_d ? make_stations(surface->section_y(0.0, b.geometry_file.string()), "symmetry plane y = 0 of the body axes: (x, z) [m]")
-                       : make_stations(*outline, "plan outline, body axes: (x, y) [m]");
-    cp_offset = 1.5 * std::max({s.grid().x.min_size(), s.grid().y.min_size(), three_d ? s.grid().z.min_size() : 0.0});
-  }
-  if (three_d) s.add_body(*surface, state);
-  else s.add_body(std::move(*outline), state);
-  const Eigen::Vector2d relative = fo.freestream - state.velocity;
-  const double U = relative.norm();
-  if (U <= 0.0) throw base::InputError(sc.source_file.string(), "stream.speed", "the stream and the body do not move relative to each other");
-  // Start-up: the stream plus a small transverse disturbance (5 % of U, a Gaussian of radius L
-  // centred 2 L behind the body in the relative flow), so that a symmetric body sheds within a few
-  // tens of L/U instead of waiting for round-off; statistics use the second half of the run.
-  {
-    const double L = b.reference_length;
-    const Eigen::Vector2d d = relative / U, n(-d.y(), d.x()), centre = state.position + 2.0 * L * d;
-    const Eigen::Vector2d stream = fo.freestream;
-    if (three_d) {
-      // Centred at the body's mid-height.
-      const double zc = 0.5 * (surface->lower().z() + surface->upper().z());
-      s.initialize_3d([&](const Eigen::Vector3d& x) {
-        const double g = std::exp(-((x.head<2>() - centre).squaredNorm() + (x.z() - zc) * (x.z() - zc)) / (L * L));
-        const Eigen::Vector2d v = stream + 0.05 * U * g * n;
-        return Eigen::Vector3d(v.x(), v.y(), 0.0);
-      });
-    } else {
-      s.initialize([&](const Eigen::Vector2d& x) {
-        const double g = std::exp(-(x - centre).squaredNorm() / (L * L));
-        return Eigen::Vector2d(stream + 0.05 * U * g * n);
-      });
-    }
-  }
-  const Eigen::Vector2d drag_dir = relative / U, lift_dir(-drag_dir.y(), drag_dir.x());
-  const double q = 0.5 * sc.air.density * U * U;
-  const double qa = q * b.reference_area;
-
-  const std::filesystem::path out = sc.output.directory;
-  std::filesystem::create_directories(out);
-  summary.forces_file = out / "forces.h5";
-  const bool write_fields = sc.output.field_every_steps > 0;
-  // Grid axes about the body origin; 2D per metre of depth. 3D adds the vertical force, the
-  // moments about x and y and the vertical force coefficient (on the same q A).
-  std::vector<std::string> columns{"t", "Fx", "Fy", "Mz", "Cd", "Cl", "Cm", "x", "y"};
-  std::vector<std::string> units{"s", "N/m", "N/m", "N", "1", "1", "1", "m", "m"};
-  if (three_d) {
-    units = {"s", "N", "N", "N m", "1", "1", "1", "m", "m"};
-    columns.insert(columns.end(), {"Fz", "Mx", "My", "Cz"});
-    units.insert(units.end(), {"N", "N m", "N m", "1"});
-  }
-  const std::size_t n_columns = columns.size();
-
-  // Checkpoints and field frames (see the top of single_body.hpp).
-  const io::CheckpointFolder folder(io::checkpoint_folder_path(out, sc.name), sc.output.keep_checkpoints);
-  std::vector<double> rows;  // the force rows so far, n_columns per step
-  std::vector<double> cp_rows;  // the surface-pressure samples so far: t, then C_p per station
-  long first_step = 0;
-  double wall_before = 0.0;  // of the run's earlier parts, when resumed
-  if (control.resume) {
-    if (const auto latest = folder.latest()) {
-      const SingleBodyCheckpoint ck = read_single_body_checkpoint(*latest, sc.effective_yaml, s.grid().describe(), n_columns, cp_every);
-      s.restore(ck.flow);
-      state = s.body_state(0);
-      first_step = ck.step;
-      rows = ck.rows;
-      cp_rows = ck.cp_rows;
-      wall_before = ck.wall_seconds;
-      folder.discard_after(first_step);
-      summary.resumed_from = first_step;
-    }
-  }
-  if (first_step == 0) {
-    if (!folder.checkpoints().empty() || !folder.frames().empty())
-      std::fprintf(stderr, "overtake fom: a new run: removing the checkpoints of an earlier one in %s (--resume continues it)\n",
-                   folder.directory().c_str());
-    folder.remove();
-  }
-  if (write_fields) std::filesystem::create_directories(folder.directory());
-  Series series;
-  for (std::size_t r = 0; r < rows.size(); r += n_columns) {
-    series.t.push_back(rows[r]);
-    series.cd.push_back(rows[r + 4]);
-    series.cl.push_back(rows[r + 5]);
-    if (three_d) series.cz.push_back(rows[r + 12]);
-  }
-
-  const io::InterruptGuard interrupt;
-  const long n_steps = std::lround(sc.time.duration / sc.time.step);
-  io::ProgressBar bar("fom " + sc.name, n_steps, control.progress);
-  bar.set_resumed_from(first_step);
-  const auto t0 = std::chrono::steady_clock::now();
-  long last_checkpoint = first_step;
-  auto save_checkpoint = [&](long step) {
-    SingleBodyCheckpoint ck;
-    ck.step = step;
-    ck.flow = s.checkpoint();
-    ck.rows = rows;
-    ck.cp_rows = cp_rows;
-    ck.wall_seconds = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::filesystem::create_directories(folder.directory());
-    write_single_body_checkpoint(folder.checkpoint_path(step), ck, sc.effective_yaml, s.grid().describe(), columns);
-    folder.prune();
-    last_checkpoint = step;
-  };
-  double courant = 0.0;
-  for (long k = first_step; k < n_steps; ++k) {
-    if (interrupt.requested() || (control.stop_after_steps > 0 && k >= control.stop_after_steps)) {
-      if (k > last_checkpoint) save_checkpoint(k);
-      summary.interrupted = true;
-      summary.message = "interrupted at t = " + std::to_string(s.time()) + " s (step " + std::to_string(k) +
-                        "); checkpoint written, `overtake fom --resume` continues the run";
-      break;
-    }
-    if (b.motion == base::BodyMotion::constant_velocity) {
-      state.position += state.velocity * sc.time.step;
-    } else if (oscillates) {
-      state = oscillation_pose(b, s.time() + sc.time.step);
-    }
-    s.set_body_state(0, state);
-    try {
-      courant = s.step().max_courant;
-    } catch (const cfd::DivergenceError& e) {
-      summary.diverged = true;
-      summary.message = std::string(e.what()) + (last_checkpoint > 0 ? "; the last good checkpoint (step " + std::to_string(last_checkpoint) +
-                                                                         ") is kept in " + folder.directory().string()
-                                                                   : std::string());
-      break;
-    }
-    const cfd::BodyLoads& l = s.loads(0);
-    const double cd = l.force.dot(drag_dir) / qa, cl = l.force.dot(lift_dir) / qa;
-    const double cm = l.moment / (qa * b.reference_length);
-    const double row[13] = {s.time(), l.force.x(), l.force.y(), l.moment, cd, cl, cm, state.position.x(), state.position.y(),
-                            l.force_z, l.moment_xy.x(), l.moment_xy.y(), l.force_z / qa};
-    rows.insert(rows.end(), row, row + n_columns);
-    if (stations && (k + 1) % cp_every == 0) {
-      cp_rows.push_back(s.time());
-      sample_cp(s, *stations, three_d, cp_offset, q, cp_rows);
-    }
-    series.t.push_back(s.time());
-    series.cd.push_back(cd);
-    series.cl.push_back(cl);
-    if (three_d) series.cz.push_back(l.force_z / qa);
-    if (write_fields && (k + 1) % sc.output.field_every_steps == 0) write_field_frame(folder.frame_path(k + 1), s, sc.effective_yaml);
-    bar.update(k + 1, {{"t", s.time(), "s"}, {"Co", courant, ""}, {"Cd", cd, ""}, {"Cl", cl, ""}});
-    if ((k + 1) % sc.output.checkpoint_every_steps == 0 && k + 1 < n_steps) save_checkpoint(k + 1);
-  }
-  summary.wall_seconds = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  summary.steps = s.steps();
-  bar.finish();
-  summarize(series, b.reference_length, U, summary);
-
-  io::h5::File forces = io::h5::File::create(summary.forces_file, {"overtake.cfd.forces", 1, sc.effective_yaml});
-  forces.set_attribute("grid", s.grid().describe());
-  forces.set_attribute("reference_length", b.reference_length);
-  forces.set_attribute("reference_area", b.reference_area);
-  forces.set_attribute("dynamic_pressure", q);
-  forces.set_attribute("relative_speed", U);
-  {
-    io::h5::TimeSeries ts = forces.create_time_series("forces", columns, units);
-    for (std::size_t r = 0; r < rows.size(); r += n_columns) ts.append(std::span<const double>(rows.data() + r, n_columns));
-    ts.flush();
-  }
-  std::vector<double> mean_cp;  // over the samples of the run's second half, the statistics' window
-  if (stations) {
-    const std::size_t w = kStations + 1, samples = cp_rows.size() / w;
-    io::h5::Group g = forces.create_group("surface_pressure");
-    g.set_attribute("section", stations->section);
-    g.set_attribute("reference_pressure", 0.0);
-    g.set_attribute("reference_pressure_is", "the outflow boundary's pressure");
-    g.set_attribute("dynamic_pressure", q);
-    g.set_attribute("offset", cp_offset);
-    Eigen::MatrixXd st(static_cast<Eigen::Index>(kStations), 2), nrm(static_cast<Eigen::Index>(kStations), 2);
-    for (std::size_t m = 0; m < kStations; ++m) {
-      st.row(static_cast<Eigen::Index>(m)) = stations->points[m].transpose();
-      nrm.row(static_cast<Eigen::Index>(m)) = stations->normals[m].transpose();
-    }
-    g.write("stations", st, "m");
-    g.write("normals", nrm);
-    std::vector<double> t;
-    Eigen::MatrixXd cp(static_cast<Eigen::Index>(samples), static_cast<Eigen::Index>(kStations));
-    for (std::size_t r = 0; r < samples; ++r) {
-      t.push_back(cp_rows[r * w]);
-      for (std::size_t m = 0; m < kStations; ++m) cp(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(m)) = cp_rows[r * w + 1 + m];
-    }
-    g.write("time", std::span<const double>(t), "s");
-    g.write("cp", cp);
-    const double t_half = 0.5 * (series.t.empty() ? 0.0 : series.t.back());
-    mean_cp.assign(kStations, 0.0);
-    std::size_t used = 0;
-    for (std::size_t r = 0; r < samples; ++r) {
-      if (t[r] < t_half) continue;
-      ++used;
-      for (std::size_t m = 0; m < kStations; ++m) mean_cp[m] += cp(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(m));
-    }
-    for (double& c : mean_cp) c /= static_cast<double>(std::max<std::size_t>(used, 1));
-    if (used == 0) mean_cp.clear();
-    else g.write("mean_cp", std::span<const double>(mean_cp));
-    g.set_attribute("mean_from_time", t_half);
-  }
-  forces.set_attribute("status", summary.diverged ? "diverged" : summary.interrupted ? "interrupted" : "complete");
-  forces.set_attribute("mean_drag_coefficient", summary.mean_drag);
-  forces.set_attribute("rms_lift_coefficient", summary.rms_lift);
-  forces.set_attribute("strouhal", summary.strouhal);
-  forces.set_attribute("drag_highpass_rms", summary.drag_highpass_rms);
-  forces.set_attribute("drag_highpass_window_s", summary.highpass_window);
-  forces.set_attribute("wall_seconds", summary.wall_seconds);
-  forces.set_attribute("pressure_factorization_seconds", s.factorization_seconds());
-  forces.set_attribute("pressure_solve_seconds", s.pressure_solve_seconds());
-  if (summary.resumed_from > 0) forces.set_attribute("resumed_from_step", static_cast<std::int64_t>(summary.resumed_from));
-  forces.commit();
-  if (write_fields) {
-    const std::vector<std::pair<std::string, double>> frames = gather_field_frames(out / "fields.h5", folder, s.grid(), sc.effective_yaml);
-    write_xdmf(out / "fields.xmf", "fields.h5", s.grid(), frames);
-  }
-  // A complete run needs its checkpoints no more; an interrupted or diverged one keeps them.
-  if (!summary.diverged && !summary.interrupted) folder.remove();
-  if (sc.output.plots && !series.t.empty()) {
-    // The impulsive start's spike would set the scale and flatten what follows: each panel's
-    // axis spans the values after the first tenth of the run (the spike is drawn, clipped), and a
-    // dashed line marks the mean over the second half, the statistics' window.
-    io::Figure fig;
-    fig.title = sc.name + " (" + s.grid().describe() + ")";
-    const std::size_t settled = series.t.size() / 10, half = series.t.size() / 2;
-    auto add = [&](const std::string& y_label, const std::string& label, const std::vector<double>& y) {
-      io::Panel& p = fig.add_panel("t [s]", y_label);
-      p.add_line(label, series.t, y);
-      double lo = 1e300, hi = -1e300, mean = 0.0;
-      for (std::size_t k = settled; k < y.size(); ++k) {
-        lo = std::min(lo, y[k]);
-        hi = std::max(hi, y[k]);
-      }
-      for (std::size_t k = half; k < y.size(); ++k) mean += y[k] / static_cast<double>(y.size() - half);
-      const double pad = std::max(0.1 * (hi - lo), 1e-3 * std::max(std::fabs(lo), std::fabs(hi)) + 1e-12);
-      p.y_range = std::pair{lo - pad, hi + pad};
-      char text[64];
-      std::snprintf(text, sizeof text, "mean of the second half %.4g", mean);
-      p.add_line(text, {series.t[half], series.t.back()}, {mean, mean}, true);
-    };
-    add("C_d [-]", "drag (along the relative stream)", series.cd);
-    add("C_l [-]", three_d ? "side force (across the relative stream, horizontal)" : "lift (across the relative stream)", series.cl);
-    if (three_d) add("C_z [-]", "vertical force", series.cz);
-    io::write_png(fig, out / "forces.png");
-  }
-  if (sc.output.plots && !mean_cp.empty()) {
-    // Mean C_p against x along the two sides of the section, split at its rearmost station
-    // (counter-clockwise from the foremost one: first the +y side or the top, then the other).
-    std::size_t rear = 0;
-    for (std::size_t m = 1; m < kStations; ++m)
-      if (stations->points[m].x() < stations->points[rear].x()) rear = m;
-    std::vector<double> xa, ca, xb, cb;
-    for (std::size_t m = 0; m <= rear; ++m) {
-      xa.push_back(stations->points[m].x());
-      ca.push_back(mean_cp[m]);
-    }
-    for (std::size_t m = rear; m <= kStations; ++m) {
-      xb.push_back(stations->points[m % kStations].x());
-      cb.push_back(mean_cp[m % kStations]);
-    }
-    io::Figure fig;
-    fig.title = sc.name + ": mean surface pressure, " + stations->section;
-    io::Panel& p = fig.add_panel("x [m] (body axes)", "C_p = p / q (p = 0 at the outflow)");
-    p.add_line(three_d ? "upper surface" : "left side (+y)", xa, ca);
-    p.add_line(three_d ? "lower surface" : "right side (-y)", xb, cb, true);
-    io::write_png(fig, out / "surface_pressure.png");
-  }
-  return summary;
+  SingleBodyRun run(sc, control);
+  return run.run();
 }
 
 }  // namespace overtake::coupled
