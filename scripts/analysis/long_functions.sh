@@ -5,6 +5,6 @@
 set -euo pipefail
 limit=${1:-100}
 dirs=()
-for d in base exchange fullorder rom training runtime verification app; do [ -d "$d" ] && dirs+=("$d"); done
+for d in base io exchange fullorder rom training runtime verification app; do [ -d "$d" ] && dirs+=("$d"); done
 ctags -R --languages=C++ --kinds-C++=f --fields=+ne -x --_xformat="%{input}:%{line}:%{end}:%{name}" "${dirs[@]}" |
   awk -F: -v limit="$limit" '{ n = $3 - $2 + 1; if (n > limit) print n, $1 ":" $2, $4 }' | sort -rn

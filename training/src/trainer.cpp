@@ -12,6 +12,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -280,71 +281,76 @@ bool enters_library(const std::string& coupling, const LibraryOptions& o) {
   return o.drift_scale > 0.0;  // uncoupled, one-way: the flow saw the straight paths
 }
 
-rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vector<std::size_t>& which, std::size_t car,
-                                    const Eigen::MatrixXd& map, const LibraryOptions& o, std::vector<std::string>& warnings) {
-  struct Series {
-    std::string scenario, group;
-    double dt = 0.0;
-    std::vector<double> x;
-    Eigen::MatrixXd features, coefficients;  // rows in time order
-    Eigen::MatrixXd q;                       // the map Q(f) along the features [n, 6], time order
-    std::array<std::vector<double>, 6> r;    // remainders, in increasing X/L
-    std::vector<double> drift;               // gap minus the gap at the first step, in increasing X/L
-  };
-  std::vector<Series> kept;
-  for (std::size_t ri : which) {
-    const Run& run = runs[ri];
-    const CarRun& cr = run.cars[car];
-    const Eigen::Index n0 = cr.startup_features.rows(), n = n0 + cr.features.rows();
-    Series s;
-    s.features.resize(n, cr.features.cols());
-    s.coefficients.resize(n, cr.coefficients.cols());
-    s.features << cr.startup_features, cr.features;
-    s.coefficients << cr.startup_coefficients, cr.coefficients;
-    if (!enters_library(run.reader->run().coupling, o) || n < 2) continue;
-    if (s.features.col(base::kHasPartner).minCoeff() < 0.5) continue;
-    s.scenario = run.scenario;
-    s.group = run.group;
-    s.dt = run.reader->run().time_step;
-    for (Eigen::Index k = 0; k < n; ++k) s.x.push_back(s.features(k, base::kXOverL));
-    const bool rising = s.x.back() > s.x.front();
-    bool monotone = std::abs(s.x.back() - s.x.front()) > 0.1;
-    for (Eigen::Index k = 1; k < n && monotone; ++k) {
-      const double d = s.x[static_cast<std::size_t>(k)] - s.x[static_cast<std::size_t>(k - 1)];
-      monotone = rising ? d > 0.0 : d < 0.0;
-    }
-    if (!monotone) {
-      warnings.push_back("car '" + run.reader->cars()[car].name + "': run '" + run.scenario +
-                         "' left out of the remainder library: its X/L does not move monotonically");
-      continue;
-    }
-    s.q.resize(n, 6);
-    for (Eigen::Index k = 0; k < n; ++k) {
-      const Eigen::RowVectorXd row = s.features.row(k);
-      const rom::QuasiSteadyInputs in = rom::quasi_steady_inputs(std::span<const double>(row.data(), static_cast<std::size_t>(row.size())));
-      for (Eigen::Index c = 0; c < 6; ++c) {
-        const Eigen::RowVectorXd p = map.row(c);
-        s.q(k, c) = rom::quasi_steady(p.data(), in);
-      }
-    }
-    for (std::size_t c = 0; c < 6; ++c) {
-      const auto cc = static_cast<Eigen::Index>(c);
-      std::vector<double> r(static_cast<std::size_t>(n));
-      for (Eigen::Index k = 0; k < n; ++k) r[static_cast<std::size_t>(k)] = s.coefficients(k, cc) - s.q(k, cc);
-      s.r[c] = base::lowpass(r, s.dt, o.cutoff_hz);
-      if (!rising) std::reverse(s.r[c].begin(), s.r[c].end());
-    }
-    for (Eigen::Index k = 0; k < n; ++k) s.drift.push_back(s.features(k, base::kLateralGap) - s.features(0, base::kLateralGap));
-    if (!rising) {
-      std::reverse(s.drift.begin(), s.drift.end());
-      std::reverse(s.x.begin(), s.x.end());
-    }
-    kept.push_back(std::move(s));
+// One run's part of a car's remainder library, along its X/L (build_library).
+struct LibrarySeries {
+  std::string scenario, group;
+  double dt = 0.0;
+  std::vector<double> x;
+  Eigen::MatrixXd features, coefficients;  // rows in time order
+  Eigen::MatrixXd q;                       // the map Q(f) along the features [n, 6], time order
+  std::array<std::vector<double>, 6> r;    // remainders, in increasing X/L
+  std::vector<double> drift;               // gap minus the gap at the first step, in increasing X/L
+};
+
+// Run `run`'s series for car `car`'s library: its features and coefficients with the start-up,
+// the map along them and the low-passed remainders; nullopt when the run does not enter the
+// library (prescribed motion, no partner, X/L not monotone: then with a warning).
+std::optional<LibrarySeries> library_series(const Run& run, std::size_t car, const Eigen::MatrixXd& map, const LibraryOptions& o,
+                                            std::vector<std::string>& warnings) {
+  const CarRun& cr = run.cars[car];
+  const Eigen::Index n0 = cr.startup_features.rows(), n = n0 + cr.features.rows();
+  LibrarySeries s;
+  s.features.resize(n, cr.features.cols());
+  s.coefficients.resize(n, cr.coefficients.cols());
+  s.features << cr.startup_features, cr.features;
+  s.coefficients << cr.startup_coefficients, cr.coefficients;
+  if (!enters_library(run.reader->run().coupling, o) || n < 2) return std::nullopt;
+  if (s.features.col(base::kHasPartner).minCoeff() < 0.5) return std::nullopt;
+  s.scenario = run.scenario;
+  s.group = run.group;
+  s.dt = run.reader->run().time_step;
+  for (Eigen::Index k = 0; k < n; ++k) s.x.push_back(s.features(k, base::kXOverL));
+  const bool rising = s.x.back() > s.x.front();
+  bool monotone = std::abs(s.x.back() - s.x.front()) > 0.1;
+  for (Eigen::Index k = 1; k < n && monotone; ++k) {
+    const double d = s.x[static_cast<std::size_t>(k)] - s.x[static_cast<std::size_t>(k - 1)];
+    monotone = rising ? d > 0.0 : d < 0.0;
   }
+  if (!monotone) {
+    warnings.push_back("car '" + run.reader->cars()[car].name + "': run '" + run.scenario +
+                       "' left out of the remainder library: its X/L does not move monotonically");
+    return std::nullopt;
+  }
+  s.q.resize(n, 6);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Eigen::RowVectorXd row = s.features.row(k);
+    const rom::QuasiSteadyInputs in = rom::quasi_steady_inputs(std::span<const double>(row.data(), static_cast<std::size_t>(row.size())));
+    for (Eigen::Index c = 0; c < 6; ++c) {
+      const Eigen::RowVectorXd p = map.row(c);
+      s.q(k, c) = rom::quasi_steady(p.data(), in);
+    }
+  }
+  for (std::size_t c = 0; c < 6; ++c) {
+    const auto cc = static_cast<Eigen::Index>(c);
+    std::vector<double> r(static_cast<std::size_t>(n));
+    for (Eigen::Index k = 0; k < n; ++k) r[static_cast<std::size_t>(k)] = s.coefficients(k, cc) - s.q(k, cc);
+    s.r[c] = base::lowpass(r, s.dt, o.cutoff_hz);
+    if (!rising) std::reverse(s.r[c].begin(), s.r[c].end());
+  }
+  for (Eigen::Index k = 0; k < n; ++k) s.drift.push_back(s.features(k, base::kLateralGap) - s.features(0, base::kLateralGap));
+  if (!rising) {
+    std::reverse(s.drift.begin(), s.drift.end());
+    std::reverse(s.x.begin(), s.x.end());
+  }
+  return s;
+}
+
+// The library of the kept runs on a grid in X/L of spacing o.dx: per run its start (gap, apparent
+// yaw), where it covers, its six remainders and its drift there.
+rom::RemainderLibrary assemble_library(const std::vector<LibrarySeries>& kept, const LibraryOptions& o) {
   rom::RemainderLibrary l;
-  if (kept.empty()) return l;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const Series& s : kept) {
+  for (const LibrarySeries& s : kept) {
     lo = std::min(lo, s.x.front());
     hi = std::max(hi, s.x.back());
   }
@@ -364,7 +370,7 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
   l.values = Eigen::MatrixXd::Zero(6 * nr, l.points);
   if (l.drift_scale > 0.0) l.drift = Eigen::MatrixXd::Zero(nr, l.points);
   for (Eigen::Index i = 0; i < nr; ++i) {
-    const Series& s = kept[static_cast<std::size_t>(i)];
+    const LibrarySeries& s = kept[static_cast<std::size_t>(i)];
     l.runs.push_back(s.scenario);
     l.gap0(i) = s.features(0, base::kLateralGap);
     l.yaw0(i) = s.features(0, base::kApparentYaw);
@@ -376,11 +382,15 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
       if (l.drift_scale > 0.0) l.drift(i, k) = base::interpolate(s.x, s.drift, x);
     }
   }
-  if (nr < 2 || o.reach >= 0.0) return l;
+  return l;
+}
 
-  // Leave one run out (with its replicas): how well do its neighbours' remainders, at each reach,
-  // predict its loads (the map plus the blend, along its own features)? Scored as the verification scores: RMS over
-  // the range of C_D, C_S and C_Mz for -2 <= X/L <= 2 after a 3 Hz low-pass, mean over the runs.
+// Leave one run out (with its replicas): how well do its neighbours' remainders, at each reach,
+// predict its loads (the map plus the blend, along its own features)? Scored as the verification
+// scores: RMS over the range of C_D, C_S and C_Mz for -2 <= X/L <= 2 after a 3 Hz low-pass, mean
+// over the runs. Sets l.reach to the best candidate and l.reach_scores to every candidate's score.
+void choose_reach(const std::vector<LibrarySeries>& kept, rom::RemainderLibrary& l) {
+  const auto nr = static_cast<Eigen::Index>(kept.size());
   const std::array<double, 6> candidates{0.0, 0.25, 0.5, 1.0, 2.0, 4.0};
   const std::array<Eigen::Index, 3> cols{0, 1, 5};  // C_D, C_S, C_Mz
   std::vector<std::array<std::vector<double>, 3>> truth(kept.size());  // the runs' filtered coefficients
@@ -395,7 +405,7 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
     double total = 0.0;
     int scored = 0;
     for (Eigen::Index i = 0; i < nr; ++i) {
-      const Series& s = kept[static_cast<std::size_t>(i)];
+      const LibrarySeries& s = kept[static_cast<std::size_t>(i)];
       rom::RemainderLibrary without = l;
       for (Eigen::Index j = 0; j < nr; ++j)
         if (kept[static_cast<std::size_t>(j)].group == s.group) without.covered.row(j).setZero();
@@ -435,7 +445,62 @@ rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vec
       l.reach = candidates[ci];
     }
   }
+}
+
+rom::RemainderLibrary build_library(const std::vector<Run>& runs, const std::vector<std::size_t>& which, std::size_t car,
+                                    const Eigen::MatrixXd& map, const LibraryOptions& o, std::vector<std::string>& warnings) {
+  std::vector<LibrarySeries> kept;
+  for (std::size_t ri : which)
+    if (std::optional<LibrarySeries> s = library_series(runs[ri], car, map, o, warnings)) kept.push_back(std::move(*s));
+  if (kept.empty()) return {};
+  rom::RemainderLibrary l = assemble_library(kept, o);
+  if (kept.size() >= 2 && o.reach < 0.0) choose_reach(kept, l);
   return l;
+}
+
+// Step 4 with remainder: dmdc: the remainder r = C - Q(f) of every run of `which` as snapshot
+// pairs (r_k, r_k+1) with the control inputs u_k, and the DMDc of r_k+1 = A r_k + B u_k
+// (Proctor, Brunton & Kutz 2016), unstable eigenvalues handled as o.eigenvalues says. `in` holds
+// the map's inputs of every step, run after run.
+void fit_dmdc_remainder(const std::vector<Run>& runs, const std::vector<std::size_t>& which, std::size_t car,
+                        const std::vector<rom::QuasiSteadyInputs>& in, const TrainOptions& o, rom::CarModel& m,
+                        std::vector<std::string>& warnings) {
+  Eigen::Index pairs = 0;
+  for (std::size_t r : which) pairs += runs[r].cars[car].features.rows() - 1;
+  Eigen::MatrixXd X(6, pairs), Y(6, pairs), U(static_cast<Eigen::Index>(rom::kControlInputs), pairs);
+  Eigen::Index col = 0, offset = 0;
+  for (std::size_t r : which) {
+    const CarRun& cr = runs[r].cars[car];
+    const Eigen::Index n = cr.features.rows();
+    Eigen::MatrixXd R(6, n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      for (Eigen::Index i = 0; i < 6; ++i) {
+        const Eigen::RowVectorXd p = m.coefficient_map.row(i);
+        R(i, k) = cr.coefficients(k, i) - rom::quasi_steady(p.data(), in[static_cast<std::size_t>(offset + k)]);
+      }
+    }
+    for (Eigen::Index k = 0; k + 1 < n; ++k, ++col) {
+      X.col(col) = R.col(k);
+      Y.col(col) = R.col(k + 1);
+      const Eigen::RowVectorXd row = cr.features.row(k);
+      const auto u = rom::control_inputs(base::from_feature_row(std::span<const double>(row.data(), static_cast<std::size_t>(row.size()))));
+      U.col(col) << u[0], u[1];
+    }
+    offset += n;
+  }
+  const DmdcResult d = dmdc(X, Y, U, Rank{8}, Rank{6}, o.eigenvalues);
+  m.A = d.A;
+  m.B = d.B;
+  m.eigenvalues = d.eigenvalues;
+  m.unstable_eigenvalues_projected = d.report.handled;
+  if (d.report.handled > 0) {
+    std::ostringstream w;
+    w << "car '" << m.name << "': " << d.report.handled << " unstable DMDc eigenvalue(s) handled (largest |lambda| = ";
+    double largest = 0.0;
+    for (const auto& l : d.report.unstable) largest = std::max(largest, std::abs(l));
+    w << largest << ")";
+    warnings.push_back(w.str());
+  }
 }
 
 CarFit fit_car(const std::vector<Run>& runs, const std::vector<std::size_t>& which, std::size_t car, const TrainOptions& o,
@@ -510,42 +575,7 @@ CarFit fit_car(const std::vector<Run>& runs, const std::vector<std::size_t>& whi
     m.eigenvalues = Eigen::VectorXcd::Zero(6);
     return out;
   }
-  Eigen::Index pairs = 0;
-  for (std::size_t r : which) pairs += runs[r].cars[car].features.rows() - 1;
-  Eigen::MatrixXd X(6, pairs), Y(6, pairs), U(static_cast<Eigen::Index>(rom::kControlInputs), pairs);
-  Eigen::Index col = 0, offset = 0;
-  for (std::size_t r : which) {
-    const CarRun& cr = runs[r].cars[car];
-    const Eigen::Index n = cr.features.rows();
-    Eigen::MatrixXd R(6, n);
-    for (Eigen::Index k = 0; k < n; ++k) {
-      for (Eigen::Index i = 0; i < 6; ++i) {
-        const Eigen::RowVectorXd p = m.coefficient_map.row(i);
-        R(i, k) = cr.coefficients(k, i) - rom::quasi_steady(p.data(), in[static_cast<std::size_t>(offset + k)]);
-      }
-    }
-    for (Eigen::Index k = 0; k + 1 < n; ++k, ++col) {
-      X.col(col) = R.col(k);
-      Y.col(col) = R.col(k + 1);
-      const Eigen::RowVectorXd row = cr.features.row(k);
-      const auto u = rom::control_inputs(base::from_feature_row(std::span<const double>(row.data(), static_cast<std::size_t>(row.size()))));
-      U.col(col) << u[0], u[1];
-    }
-    offset += n;
-  }
-  const DmdcResult d = dmdc(X, Y, U, Rank{8}, Rank{6}, o.eigenvalues);
-  m.A = d.A;
-  m.B = d.B;
-  m.eigenvalues = d.eigenvalues;
-  m.unstable_eigenvalues_projected = d.report.handled;
-  if (d.report.handled > 0) {
-    std::ostringstream w;
-    w << "car '" << m.name << "': " << d.report.handled << " unstable DMDc eigenvalue(s) handled (largest |lambda| = ";
-    double largest = 0.0;
-    for (const auto& l : d.report.unstable) largest = std::max(largest, std::abs(l));
-    w << largest << ")";
-    out.warnings.push_back(w.str());
-  }
+  fit_dmdc_remainder(runs, which, car, in, o, m, out.warnings);
   return out;
 }
 
@@ -677,22 +707,8 @@ std::string fixed(double v, int digits = 4) {
   return s.str();
 }
 
-void write_report(const TrainResult& result, const FoldModel& final_model, const std::vector<Run>& runs,
-                  const std::vector<std::pair<std::size_t, std::vector<Prediction>>>& predictions, const TrainOptions& o) {
-  const std::filesystem::path dir = result.report_path.parent_path();
-  std::filesystem::create_directories(dir);
-  std::ofstream md(result.report_path);
-  if (!md) throw base::FileError(result.report_path.string(), "cannot write the training report");
-  md << "# ROM training report\n\n"
-     << "Model: `" << result.model_path.filename().string() << "` (modes: `" << result.modes_path.filename().string() << "`), "
-     << runs.size() << " datasets, trained in " << fixed(result.seconds, 1) << " s.\n\n"
-     << "Forces come from a fitted map (the quasi-steady Ceres map of the coefficients"
-     << (o.remainder == RemainderModel::library ? ", plus the library of the training runs' remainders over X/L"
-         : o.remainder == RemainderModel::dmdc  ? ", plus a DMDc remainder driven by the cars' lateral motion"
-                                                : ", alone")
-     << "), not from integrating reduced surface pressure; the errors below are that map's.\n\n";
-  md << "## Settings\n\n```yaml\n" << result.model.settings << "```\n\n";
-
+// The report's POD section: the energy decay of every car's field and surface modes.
+void report_pod(std::ostream& md, const std::filesystem::path& dir, const FoldModel& final_model, const TrainOptions& o) {
   // Singular-value energy decay of the final model.
   io::Figure energy;
   energy.title = "POD energy decay (all datasets)";
@@ -730,6 +746,10 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
      << "; a randomized SVD finds the first " << o.max_streaming_rank << " singular values (sketch of "
      << o.max_streaming_rank + o.randomized.oversampling << " columns, " << o.randomized.power_iterations
      << " power iterations), the energy fractions refer to the data's whole energy.\n";
+}
+
+// The report's remainder section: what models the coefficients beyond the map, and the warnings.
+void report_remainder(std::ostream& md, const TrainResult& result, const FoldModel& final_model, const TrainOptions& o) {
   md << "\n![POD energy decay](pod_energy.png)\n\n## Remainder beyond the map\n\n";
   if (o.remainder == RemainderModel::none)
     md << "None (`--remainder none`): the quasi-steady map alone gives the coefficients; the cars' own motion enters "
@@ -767,7 +787,11 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
        << m.unstable_eigenvalues_projected << "\n";
   }
   for (const auto& w : result.warnings) md << "- warning: " << w << "\n";
+}
 
+// The report's cross-validation section: the table and one figure per held-out run.
+void report_cross_validation(std::ostream& md, const std::filesystem::path& dir, const TrainResult& result, const FoldModel& final_model,
+                             const std::vector<Run>& runs, const std::vector<std::pair<std::size_t, std::vector<Prediction>>>& predictions) {
   if (result.cross_validation.empty()) {
     md << "\nCross-validation skipped (--no-cross-validation).\n";
     return;
@@ -798,7 +822,67 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
     io::write_png(fig, dir / png);
     md << "### " << runs[r].scenario << "\n\n![" << runs[r].scenario << "](" << png << ")\n\n";
   }
-  (void)o;
+}
+
+void write_report(const TrainResult& result, const FoldModel& final_model, const std::vector<Run>& runs,
+                  const std::vector<std::pair<std::size_t, std::vector<Prediction>>>& predictions, const TrainOptions& o) {
+  const std::filesystem::path dir = result.report_path.parent_path();
+  std::filesystem::create_directories(dir);
+  std::ofstream md(result.report_path);
+  if (!md) throw base::FileError(result.report_path.string(), "cannot write the training report");
+  md << "# ROM training report\n\n"
+     << "Model: `" << result.model_path.filename().string() << "` (modes: `" << result.modes_path.filename().string() << "`), "
+     << runs.size() << " datasets, trained in " << fixed(result.seconds, 1) << " s.\n\n"
+     << "Forces come from a fitted map (the quasi-steady Ceres map of the coefficients"
+     << (o.remainder == RemainderModel::library ? ", plus the library of the training runs' remainders over X/L"
+         : o.remainder == RemainderModel::dmdc  ? ", plus a DMDc remainder driven by the cars' lateral motion"
+                                                : ", alone")
+     << "), not from integrating reduced surface pressure; the errors below are that map's.\n\n";
+  md << "## Settings\n\n```yaml\n" << result.model.settings << "```\n\n";
+
+  report_pod(md, dir, final_model, o);
+  report_remainder(md, result, final_model, o);
+  report_cross_validation(md, dir, result, final_model, runs, predictions);
+}
+
+
+// Keep the decoded snapshots in memory when they fit (not when the SVD is asked to stream within
+// a memory budget): every fold reads them again. True when every run's are kept.
+bool cache_snapshots(std::vector<Run>& runs, const TrainOptions& o) {
+  double snapshot_bytes = 0.0;
+  for (const Run& r : runs)
+    for (std::size_t c = 0; c < r.cars.size(); ++c)
+      snapshot_bytes += 8.0 * static_cast<double>(r.cars[c].snapshot_steps.size()) *
+                        static_cast<double>(3 * r.reader->cars()[c].box.cells() + r.reader->cars()[c].stations.rows());
+  const bool keep = o.memory_budget_gib <= 0.0 && snapshot_bytes <= kSnapshotCacheBytes;
+  if (keep)
+    for (Run& r : runs)
+      for (CarRun& c : r.cars) c.cached = true;
+  return keep;
+}
+
+// Jobs 0 .. jobs-1 on `threads` threads, each taking the next job when it is done; the first
+// failure stops the others after their current job and is rethrown here.
+void run_jobs(std::size_t jobs, std::size_t threads, const std::function<void(std::size_t)>& job) {
+  if (threads <= 1) {
+    for (std::size_t i = 0; i < jobs; ++i) job(i);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> failures(threads);
+  std::vector<std::thread> pool;
+  for (std::size_t t = 0; t < threads; ++t)
+    pool.emplace_back([&, t] {
+      try {
+        for (std::size_t i = next++; i < jobs; i = next++) job(i);
+      } catch (...) {
+        failures[t] = std::current_exception();
+        next = jobs;  // the others stop after their current job
+      }
+    });
+  for (std::thread& th : pool) th.join();
+  for (const std::exception_ptr& f : failures)
+    if (f) std::rethrow_exception(f);
 }
 
 }  // namespace
@@ -813,16 +897,7 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
   std::vector<Run> runs = read_runs(datasets, o.skip_start_seconds, read_warnings);
   const double pressure_scale = 1.0 / (runs.front().reader->run().density * o.reference_speed);
   const std::size_t n_cars = runs.front().cars.size();
-  // Keep the decoded snapshots in memory when they fit (not when the SVD is asked to stream
-  // within a memory budget): every fold reads them again.
-  double snapshot_bytes = 0.0;
-  for (const Run& r : runs)
-    for (std::size_t c = 0; c < r.cars.size(); ++c)
-      snapshot_bytes += 8.0 * static_cast<double>(r.cars[c].snapshot_steps.size()) *
-                        static_cast<double>(3 * r.reader->cars()[c].box.cells() + r.reader->cars()[c].stations.rows());
-  if (o.memory_budget_gib <= 0.0 && snapshot_bytes <= kSnapshotCacheBytes)
-    for (Run& r : runs)
-      for (CarRun& c : r.cars) c.cached = true;
+  const bool all_cached = cache_snapshots(runs, o);
 
   TrainResult result;
   result.model_path = model_path;
@@ -854,9 +929,6 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
   // thread-safe) and no two fill the same run's cache; without the cache the jobs run one by one.
   // Each job writes its own slot and the slots are merged in fold order: the model, the report
   // and the cross-validation table do not depend on the thread count.
-  bool all_cached = true;
-  for (const Run& r : runs)
-    for (const CarRun& c : r.cars) all_cached = all_cached && c.cached;
   const std::size_t threads = all_cached ? std::clamp<std::size_t>(static_cast<std::size_t>(std::max(o.threads, 1)), 1, folds + 1) : 1;
   if (threads > 1)
     for (std::size_t c = 0; c < n_cars; ++c) SnapshotColumns(runs, all, c, SnapshotColumns::Kind::field, pressure_scale).fill_cache();
@@ -882,25 +954,7 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
       out.predictions.emplace_back(held, std::move(per_car));
     }
   };
-  if (threads == 1) {
-    for (std::size_t i = 0; i <= folds; ++i) job(i);
-  } else {
-    std::atomic<std::size_t> next{0};
-    std::vector<std::exception_ptr> failures(threads);
-    std::vector<std::thread> pool;
-    for (std::size_t t = 0; t < threads; ++t)
-      pool.emplace_back([&, t] {
-        try {
-          for (std::size_t i = next++; i <= folds; i = next++) job(i);
-        } catch (...) {
-          failures[t] = std::current_exception();
-          next = folds + 1;  // the others stop after their current job
-        }
-      });
-    for (std::thread& th : pool) th.join();
-    for (const std::exception_ptr& f : failures)
-      if (f) std::rethrow_exception(f);
-  }
+  run_jobs(folds + 1, threads, job);
   std::vector<std::pair<std::size_t, std::vector<Prediction>>> predictions;
   for (FoldResult& f : fold_results) {
     result.cross_validation.insert(result.cross_validation.end(), f.errors.begin(), f.errors.end());
