@@ -173,6 +173,102 @@ void share_moment_length(std::vector<CarAloneSample>& samples) {
   }
 }
 
+namespace {
+
+// One grid's factors from its runs `list` (sorted by yaw), against the 3D table, over
+// |yaw| <= fit_range_deg: h_x and h_y by least squares on drag and side force, x_s on the yaw
+// moment; the calibrated curve at every run. l: the wheelbase C_Mz is taken on [m].
+base::GridCalibration fit_grid(const std::string& grid, const std::vector<CarAloneSample>& list, const base::Aero3DReference& reference,
+                               double l, const CalibrateOptions& options) {
+  std::vector<double> dx, dy, dn, rx, ry, rn;
+  for (const CarAloneSample& s : list) {
+    if (std::fabs(s.yaw_deg) > options.fit_range_deg + 1e-9) continue;
+    const std::optional<base::YawCurvePoint> ref = reference.at(s.yaw_deg);
+    if (!ref) continue;
+    dx.push_back(s.drag);
+    dy.push_back(s.side);
+    dn.push_back(s.yaw_moment);
+    rx.push_back(ref->drag);
+    ry.push_back(ref->side);
+    rn.push_back(ref->yaw_moment);
+  }
+  if (dx.size() < 3)
+    throw base::InputError(reference.file.string(), "points",
+                           "fewer than three runs of the '" + grid + "' grid inside the table and |yaw| <= " + std::to_string(options.fit_range_deg) + " deg");
+  base::GridCalibration g;
+  std::tie(g.drag_height, g.drag_rms) = fit_scale(dx, rx);
+  std::tie(g.side_height, g.side_rms) = fit_scale(dy, ry);
+  if (!(g.drag_height > 0.0) || !(g.side_height > 0.0))
+    throw base::InputError(reference.file.string(), "points",
+                           "the fit on the '" + grid + "' grid gives a non-positive height (drag " + std::to_string(g.drag_height) + ", side " +
+                               std::to_string(g.side_height) + " m): the 2D and 3D curves have opposite signs");
+  // Yaw moment: C_Mz = h_y c_Mz' + (x_s / l) C_S with C_S = h_y c_S'; least squares in x_s.
+  g.yaw_moment_height = g.side_height;
+  double num = 0.0, den = 0.0;
+  for (std::size_t i = 0; i < dn.size(); ++i) {
+    const double cs = g.side_height * dy[i];
+    num += (rn[i] - g.side_height * dn[i]) * cs;
+    den += cs * cs;
+  }
+  g.yaw_moment_lever = den > 0.0 ? l * num / den : 0.0;
+  auto yaw_moment = [&](double cn2d, double cs2d) { return g.side_height * cn2d + g.yaw_moment_lever / l * g.side_height * cs2d; };
+  {
+    std::vector<double> fitted;
+    for (std::size_t i = 0; i < dn.size(); ++i) fitted.push_back(yaw_moment(dn[i], dy[i]));
+    g.yaw_moment_rms = fit_scale(fitted, rn).second;  // h of the fitted curve is 1 up to round-off
+  }
+  for (const CarAloneSample& s : list)
+    g.curve.push_back({s.yaw_deg, g.drag_height * s.drag, g.side_height * s.side, yaw_moment(s.yaw_moment, s.side)});
+  return g;
+}
+
+// yaw_curves.png and .csv in `dir`: the 3D table, every grid's calibrated 2D curve and the 3D runs.
+void write_calibration_plots(const base::Calibration2D& c, const base::Aero3DReference& reference,
+                             const std::map<std::string, std::vector<CarAloneSample>>& three_d, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  io::Figure fig;
+  fig.title = "car alone over yaw: calibrated 2D (per grid)" + std::string(three_d.empty() ? "" : ", 3D runs") + " and the 3D table (" +
+              reference.status + ")";
+  // Body axes at the centre of the four hubs (docs/conventions.md): C_D, C_S, C_Mz on q, A and the wheelbase.
+  std::string csv = "curve,grid,yaw_deg,drag,side,yaw_moment\n";
+  io::Panel& pd = fig.add_panel("apparent-wind yaw angle [deg]", "drag C_D");
+  io::Panel& ps = fig.add_panel("apparent-wind yaw angle [deg]", "side force C_S");
+  io::Panel& pn = fig.add_panel("apparent-wind yaw angle [deg]", "yaw moment C_Mz (hub centre)");
+  // One line per panel for a curve.
+  auto add_curve = [&](const std::string& kind, const std::string& grid, const std::vector<base::YawCurvePoint>& curve, bool table) {
+    const std::string label = grid.empty() ? kind : kind + " " + grid;
+    std::vector<double> y, d, s, n;
+    for (const base::YawCurvePoint& p : curve) {
+      char row[160];
+      std::snprintf(row, sizeof row, "%.4f,%.6f,%.6f,%.6f\n", p.yaw_deg, p.drag, p.side, p.yaw_moment);
+      csv += kind + "," + grid + "," + row;
+      y.push_back(p.yaw_deg);
+      d.push_back(p.drag);
+      s.push_back(p.side);
+      n.push_back(p.yaw_moment);
+    }
+    pd.add_line(label, y, d, table).markers = table;
+    ps.add_line(label, y, s, table).markers = table;
+    pn.add_line(label, y, n, table).markers = table;
+  };
+  add_curve("3D table", "", reference.points, true);
+  for (const auto& [grid, g] : c.grids) add_curve("2D", grid, g.curve, false);
+  for (const auto& [grid, list] : three_d) {
+    std::vector<base::YawCurvePoint> curve;
+    for (const CarAloneSample& s : list) curve.push_back({s.yaw_deg, s.drag, s.side, s.yaw_moment});
+    const std::size_t first = pd.lines.size();
+    add_curve("3D", grid, curve, false);
+    for (io::Panel* p : {&pd, &ps, &pn}) p->lines[first].markers = p->lines[first].joined = true;
+  }
+  // One legend, where the side force's odd curves leave room; the others share it.
+  ps.legend = io::LegendPlace::top_left;
+  pd.legend = pn.legend = io::LegendPlace::none;
+  io::write_png(fig, dir / "yaw_curves.png");
+  io::write_text_file(dir / "yaw_curves.csv", csv);
+}
+
+}  // namespace
+
 base::Calibration2D fit_calibration(const std::vector<CarAloneSample>& input, const base::Aero3DReference& reference,
                                     const CalibrateOptions& options) {
   std::vector<CarAloneSample> samples = input;
@@ -206,92 +302,11 @@ base::Calibration2D fit_calibration(const std::vector<CarAloneSample>& input, co
       if (list[k].yaw_deg - list[k - 1].yaw_deg < 1e-3)
         throw base::InputError(list[k].dataset.string(), "features/apparent_yaw",
                                "two runs on the '" + grid + "' grid at the same yaw angle (" + list[k - 1].dataset.string() + ")");
-    std::vector<double> dx, dy, dn, rx, ry, rn;
-    for (const CarAloneSample& s : list) {
-      if (std::fabs(s.yaw_deg) > options.fit_range_deg + 1e-9) continue;
-      const std::optional<base::YawCurvePoint> ref = reference.at(s.yaw_deg);
-      if (!ref) continue;
-      dx.push_back(s.drag);
-      dy.push_back(s.side);
-      dn.push_back(s.yaw_moment);
-      rx.push_back(ref->drag);
-      ry.push_back(ref->side);
-      rn.push_back(ref->yaw_moment);
-    }
-    if (dx.size() < 3)
-      throw base::InputError(reference.file.string(), "points",
-                             "fewer than three runs of the '" + grid + "' grid inside the table and |yaw| <= " + std::to_string(options.fit_range_deg) + " deg");
-    base::GridCalibration g;
-    std::tie(g.drag_height, g.drag_rms) = fit_scale(dx, rx);
-    std::tie(g.side_height, g.side_rms) = fit_scale(dy, ry);
-    if (!(g.drag_height > 0.0) || !(g.side_height > 0.0))
-      throw base::InputError(reference.file.string(), "points",
-                             "the fit on the '" + grid + "' grid gives a non-positive height (drag " + std::to_string(g.drag_height) + ", side " +
-                                 std::to_string(g.side_height) + " m): the 2D and 3D curves have opposite signs");
-    // Yaw moment: C_Mz = h_y c_Mz' + (x_s / l) C_S with C_S = h_y c_S'; least squares in x_s.
-    g.yaw_moment_height = g.side_height;
-    const double l = wheelbase.at(grid);
-    double num = 0.0, den = 0.0;
-    for (std::size_t i = 0; i < dn.size(); ++i) {
-      const double cs = g.side_height * dy[i];
-      num += (rn[i] - g.side_height * dn[i]) * cs;
-      den += cs * cs;
-    }
-    g.yaw_moment_lever = den > 0.0 ? l * num / den : 0.0;
-    auto yaw_moment = [&](double cn2d, double cs2d) { return g.side_height * cn2d + g.yaw_moment_lever / l * g.side_height * cs2d; };
-    {
-      std::vector<double> fitted;
-      for (std::size_t i = 0; i < dn.size(); ++i) fitted.push_back(yaw_moment(dn[i], dy[i]));
-      g.yaw_moment_rms = fit_scale(fitted, rn).second;  // h of the fitted curve is 1 up to round-off
-    }
-    for (const CarAloneSample& s : list)
-      g.curve.push_back({s.yaw_deg, g.drag_height * s.drag, g.side_height * s.side, yaw_moment(s.yaw_moment, s.side)});
-    c.grids.emplace(grid, std::move(g));
+    c.grids.emplace(grid, fit_grid(grid, list, reference, wheelbase.at(grid), options));
   }
   for (const auto& [grid, g] : options.keep_grids) c.grids.emplace(grid, g);  // emplace: a grid fitted now is not replaced
 
-  if (!options.plots.empty()) {
-    std::filesystem::create_directories(options.plots);
-    io::Figure fig;
-    fig.title = "car alone over yaw: calibrated 2D (per grid)" + std::string(three_d.empty() ? "" : ", 3D runs") + " and the 3D table (" +
-                reference.status + ")";
-    // Body axes at the centre of the four hubs (docs/conventions.md): C_D, C_S, C_Mz on q, A and the wheelbase.
-    std::string csv = "curve,grid,yaw_deg,drag,side,yaw_moment\n";
-    io::Panel& pd = fig.add_panel("apparent-wind yaw angle [deg]", "drag C_D");
-    io::Panel& ps = fig.add_panel("apparent-wind yaw angle [deg]", "side force C_S");
-    io::Panel& pn = fig.add_panel("apparent-wind yaw angle [deg]", "yaw moment C_Mz (hub centre)");
-    // One line per panel for a curve.
-    auto add_curve = [&](const std::string& kind, const std::string& grid, const std::vector<base::YawCurvePoint>& curve, bool table) {
-      const std::string label = grid.empty() ? kind : kind + " " + grid;
-      std::vector<double> y, d, s, n;
-      for (const base::YawCurvePoint& p : curve) {
-        char row[160];
-        std::snprintf(row, sizeof row, "%.4f,%.6f,%.6f,%.6f\n", p.yaw_deg, p.drag, p.side, p.yaw_moment);
-        csv += kind + "," + grid + "," + row;
-        y.push_back(p.yaw_deg);
-        d.push_back(p.drag);
-        s.push_back(p.side);
-        n.push_back(p.yaw_moment);
-      }
-      pd.add_line(label, y, d, table).markers = table;
-      ps.add_line(label, y, s, table).markers = table;
-      pn.add_line(label, y, n, table).markers = table;
-    };
-    add_curve("3D table", "", reference.points, true);
-    for (const auto& [grid, g] : c.grids) add_curve("2D", grid, g.curve, false);
-    for (const auto& [grid, list] : three_d) {
-      std::vector<base::YawCurvePoint> curve;
-      for (const CarAloneSample& s : list) curve.push_back({s.yaw_deg, s.drag, s.side, s.yaw_moment});
-      const std::size_t first = pd.lines.size();
-      add_curve("3D", grid, curve, false);
-      for (io::Panel* p : {&pd, &ps, &pn}) p->lines[first].markers = p->lines[first].joined = true;
-    }
-    // One legend, where the side force's odd curves leave room; the others share it.
-    ps.legend = io::LegendPlace::top_left;
-    pd.legend = pn.legend = io::LegendPlace::none;
-    io::write_png(fig, options.plots / "yaw_curves.png");
-    io::write_text_file(options.plots / "yaw_curves.csv", csv);
-  }
+  if (!options.plots.empty()) write_calibration_plots(c, reference, three_d, options.plots);
   return c;
 }
 

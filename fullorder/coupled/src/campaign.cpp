@@ -114,23 +114,20 @@ struct Child {
   std::chrono::steady_clock::time_point start;
 };
 
-}  // namespace
-
-CampaignResult run_campaign(const std::filesystem::path& campaign_file, const CampaignOptions& options) {
-  const io::Study study = io::load_study(campaign_file);
-  if (study.kind != io::StudyKind::campaign)
-    throw base::InputError(campaign_file.string(), "kind", "overtake campaign needs kind 'campaign'");
-  if (options.out.empty()) throw base::InputError("command line", "--out", "a campaign needs an output folder");
-  if (options.status_only && !std::filesystem::is_directory(options.out))
-    throw base::InputError("command line", "--out", "no campaign folder " + options.out.string() + " (nothing has run there)");
-  if (!options.status_only) std::filesystem::create_directories(options.out);
-  const std::filesystem::path exe = options.executable.empty() ? std::filesystem::read_symlink("/proc/self/exe") : options.executable;
-
-  CampaignResult result;
-  result.runs.resize(study.runs.size());
+// Which runs of the campaign remain to run, which resume from a checkpoint, and their kinds.
+struct CampaignPlan {
   std::vector<std::size_t> pending;
-  std::vector<bool> resume(study.runs.size(), false);
-  std::vector<base::ScenarioKind> kinds(study.runs.size(), base::ScenarioKind::overtaking);
+  std::vector<bool> resume;
+  std::vector<base::ScenarioKind> kinds;
+};
+
+// Every run's folder and scenario.yaml; the runs that are invalid, complete (skipped) or pending.
+// With options.status_only, where each run stands, and nothing written.
+CampaignPlan plan_runs(const io::Study& study, const std::filesystem::path& campaign_file, const CampaignOptions& options,
+                       CampaignResult& result) {
+  CampaignPlan plan;
+  plan.resume.assign(study.runs.size(), false);
+  plan.kinds.assign(study.runs.size(), base::ScenarioKind::overtaking);
   for (std::size_t i = 0; i < study.runs.size(); ++i) {
     const io::StudyRun& run = study.runs[i];
     CampaignRunResult& r = result.runs[i];
@@ -148,7 +145,7 @@ CampaignResult run_campaign(const std::filesystem::path& campaign_file, const Ca
       r.message = "run '" + run.name + "': a campaign runs full-order scenarios (kind overtaking or single_body)";
       continue;
     }
-    kinds[i] = kind;
+    plan.kinds[i] = kind;
     const std::filesystem::path dir = options.out / run.name;
     // An overtaking run writes its snapshot dataset, a single body its force file (fullorder/cfd/single_body.hpp).
     r.dataset = kind == base::ScenarioKind::single_body ? dir / "forces.h5" : dir / (run.scenario->name + ".h5");
@@ -164,105 +161,125 @@ CampaignResult run_campaign(const std::filesystem::path& campaign_file, const Ca
       r.message = "already complete";
       continue;
     }
-    resume[i] = !checkpoints_of(dir, run.scenario->name).empty();
-    r.resumed = resume[i];
-    pending.push_back(i);
+    plan.resume[i] = !checkpoints_of(dir, run.scenario->name).empty();
+    r.resumed = plan.resume[i];
+    plan.pending.push_back(i);
   }
 
-  if (options.status_only) return result;
+  return plan;
+}
 
-  if (options.slurm) {
-    std::string script = "#!/bin/bash\n# Slurm job array for campaign " + study.name + " (" + campaign_file.string() +
-                         "), written by overtake campaign --slurm.\n#SBATCH --job-name=" + study.name + "\n#SBATCH --array=0-" +
-                         std::to_string(pending.empty() ? 0 : pending.size() - 1) + "\n#SBATCH --cpus-per-task=" +
-                         std::to_string(options.threads_per_run) + "\n#SBATCH --output=" + (options.out / "slurm-%A_%a.log").string() +
-                         "\nruns=(";
-    for (std::size_t i : pending) script += " " + study.runs[i].name;
-    // --resume: a task that was preempted or timed out continues from its checkpoint when requeued
-    // (without one it starts from the beginning; a complete run exits at once).
-    script += " )\nrun=${runs[$SLURM_ARRAY_TASK_ID]}\nexport OMP_NUM_THREADS=$SLURM_CPUS_PER_TASK\nexec " + exe.string() + " fom \"" +
-              options.out.string() + "/$run/scenario.yaml\" --out \"" + options.out.string() + "/$run\" --progress json --threads " +
-              std::to_string(options.threads_per_run) + " --resume\n";
-    io::write_text_file(options.out / "campaign.sbatch", script);
-    for (std::size_t i : pending) {
-      result.runs[i].status = "submitted";
-      result.runs[i].message = "in " + (options.out / "campaign.sbatch").string();
+// The pending runs as a Slurm job array, campaign.sbatch in the campaign folder.
+void write_slurm_array(const io::Study& study, const std::filesystem::path& campaign_file, const CampaignOptions& options,
+                       const std::filesystem::path& exe, const std::vector<std::size_t>& pending, CampaignResult& result) {
+  std::string script = "#!/bin/bash\n# Slurm job array for campaign " + study.name + " (" + campaign_file.string() +
+                       "), written by overtake campaign --slurm.\n#SBATCH --job-name=" + study.name + "\n#SBATCH --array=0-" +
+                       std::to_string(pending.empty() ? 0 : pending.size() - 1) + "\n#SBATCH --cpus-per-task=" +
+                       std::to_string(options.threads_per_run) + "\n#SBATCH --output=" + (options.out / "slurm-%A_%a.log").string() +
+                       "\nruns=(";
+  for (std::size_t i : pending) script += " " + study.runs[i].name;
+  // --resume: a task that was preempted or timed out continues from its checkpoint when requeued
+  // (without one it starts from the beginning; a complete run exits at once).
+  script += " )\nrun=${runs[$SLURM_ARRAY_TASK_ID]}\nexport OMP_NUM_THREADS=$SLURM_CPUS_PER_TASK\nexec " + exe.string() + " fom \"" +
+            options.out.string() + "/$run/scenario.yaml\" --out \"" + options.out.string() + "/$run\" --progress json --threads " +
+            std::to_string(options.threads_per_run) + " --resume\n";
+  io::write_text_file(options.out / "campaign.sbatch", script);
+  for (std::size_t i : pending) {
+    result.runs[i].status = "submitted";
+    result.runs[i].message = "in " + (options.out / "campaign.sbatch").string();
+  }
+}
+
+// Starts `overtake fom` on the run in `dir` (its scenario.yaml) as a child process writing its
+// log.txt there; `resume`: it continues from its checkpoint.
+pid_t start_run(const std::filesystem::path& exe, const std::filesystem::path& dir, int threads_per_run, bool resume,
+                const std::filesystem::path& out_dir) {
+  const pid_t pid = ::fork();
+  if (pid < 0) throw base::FileError(out_dir.string(), "cannot start a run (fork failed)");
+  if (pid == 0) {
+    const int fd = ::open((dir / "log.txt").c_str(), O_WRONLY | O_CREAT | (resume ? O_APPEND : O_TRUNC), 0644);
+    if (fd >= 0) {
+      ::dup2(fd, 1);
+      ::dup2(fd, 2);
+      ::close(fd);
     }
-  } else {
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    const int parallel = options.parallel > 0 ? options.parallel : (study.parallel > 0 ? study.parallel : static_cast<int>(cores));
-    const io::InterruptGuard interrupt;
-    io::ProgressBar bar("campaign " + study.name, static_cast<std::int64_t>(pending.size()), io::ProgressStyle::bar);
-    std::vector<Child> running;
-    std::size_t next = 0, done = 0;
-    bool stopping = false;
-    while (done < pending.size()) {
-      if (interrupt.requested() && !stopping) {
-        stopping = true;  // let the runs write what they have, start no more
-        result.interrupted = true;
-        for (const Child& c : running) ::kill(c.pid, SIGTERM);
-        for (std::size_t k = next; k < pending.size(); ++k) {
-          result.runs[pending[k]].status = "not started";
-          ++done;
-        }
-        next = pending.size();
-        if (done == pending.size()) break;
-      }
-      while (!stopping && next < pending.size() && static_cast<int>(running.size()) < parallel) {
-        const std::size_t i = pending[next++];
-        const std::filesystem::path dir = options.out / study.runs[i].name;
-        const pid_t pid = ::fork();
-        if (pid < 0) throw base::FileError(options.out.string(), "cannot start a run (fork failed)");
-        if (pid == 0) {
-          const int fd = ::open((dir / "log.txt").c_str(), O_WRONLY | O_CREAT | (resume[i] ? O_APPEND : O_TRUNC), 0644);
-          if (fd >= 0) {
-            ::dup2(fd, 1);
-            ::dup2(fd, 2);
-            ::close(fd);
-          }
-          const std::string scenario = (dir / "scenario.yaml").string(), out = dir.string(), threads = std::to_string(options.threads_per_run);
-          // A run with a checkpoint (interrupted, killed or diverged before) continues from it.
-          const char* resume_flag = resume[i] ? "--resume" : static_cast<char*>(nullptr);
-          ::execl(exe.c_str(), exe.c_str(), "fom", scenario.c_str(), "--out", out.c_str(), "--progress", "json", "--threads", threads.c_str(),
-                  resume_flag, static_cast<char*>(nullptr));
-          ::_exit(127);
-        }
-        running.push_back({pid, i, std::chrono::steady_clock::now()});
-      }
-      // Polled: the signal handlers restart a blocking waitpid, so a SIGINT or SIGTERM sent to
-      // this process alone (not to its group, as Ctrl-C does) would wait for a run to end.
-      int status = 0;
-      const pid_t pid = ::waitpid(-1, &status, WNOHANG);
-      if (pid == 0) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
-        continue;
-      }
-      if (pid < 0) {
-        if (errno == EINTR) continue;
-        break;
-      }
-      for (std::size_t k = 0; k < running.size(); ++k) {
-        if (running[k].pid != pid) continue;
-        CampaignRunResult& r = result.runs[running[k].run];
-        r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - running[k].start).count();
-        r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-        const std::string st = dataset_status(r.dataset, kinds[running[k].run]);
-        if (r.exit_code == 0 && st == "complete") {
-          r.status = "complete";
-        } else {
-          r.status = r.exit_code == 4 ? "diverged" : r.exit_code == 130 ? "interrupted" : "failed";
-          r.message = "exit status " + std::to_string(r.exit_code) + "; see " + (options.out / r.name / "log.txt").string();
-        }
-        running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
+    const std::string scenario = (dir / "scenario.yaml").string(), out = dir.string(), threads = std::to_string(threads_per_run);
+    // A run with a checkpoint (interrupted, killed or diverged before) continues from it.
+    const char* resume_flag = resume ? "--resume" : static_cast<char*>(nullptr);
+    ::execl(exe.c_str(), exe.c_str(), "fom", scenario.c_str(), "--out", out.c_str(), "--progress", "json", "--threads", threads.c_str(),
+            resume_flag, static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// The pending runs on this machine, options.parallel (or the campaign's, or one per core) at a
+// time; Ctrl-C or SIGTERM stops the running ones at a checkpoint and starts no more.
+void run_locally(const io::Study& study, const CampaignOptions& options, const std::filesystem::path& exe, const CampaignPlan& plan,
+                 CampaignResult& result) {
+  const std::vector<std::size_t>& pending = plan.pending;
+  const std::vector<bool>& resume = plan.resume;
+  const std::vector<base::ScenarioKind>& kinds = plan.kinds;
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const int parallel = options.parallel > 0 ? options.parallel : (study.parallel > 0 ? study.parallel : static_cast<int>(cores));
+  const io::InterruptGuard interrupt;
+  io::ProgressBar bar("campaign " + study.name, static_cast<std::int64_t>(pending.size()), io::ProgressStyle::bar);
+  std::vector<Child> running;
+  std::size_t next = 0, done = 0;
+  bool stopping = false;
+  while (done < pending.size()) {
+    if (interrupt.requested() && !stopping) {
+      stopping = true;  // let the runs write what they have, start no more
+      result.interrupted = true;
+      for (const Child& c : running) ::kill(c.pid, SIGTERM);
+      for (std::size_t k = next; k < pending.size(); ++k) {
+        result.runs[pending[k]].status = "not started";
         ++done;
-        bar.update(static_cast<std::int64_t>(done));
-        break;
       }
+      next = pending.size();
+      if (done == pending.size()) break;
     }
-    bar.finish();
+    while (!stopping && next < pending.size() && static_cast<int>(running.size()) < parallel) {
+      const std::size_t i = pending[next++];
+      const std::filesystem::path dir = options.out / study.runs[i].name;
+      const pid_t pid = start_run(exe, dir, options.threads_per_run, resume[i], options.out);
+      running.push_back({pid, i, std::chrono::steady_clock::now()});
+    }
+    // Polled: the signal handlers restart a blocking waitpid, so a SIGINT or SIGTERM sent to
+    // this process alone (not to its group, as Ctrl-C does) would wait for a run to end.
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+    if (pid == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      continue;
+    }
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    for (std::size_t k = 0; k < running.size(); ++k) {
+      if (running[k].pid != pid) continue;
+      CampaignRunResult& r = result.runs[running[k].run];
+      r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - running[k].start).count();
+      r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+      const std::string st = dataset_status(r.dataset, kinds[running[k].run]);
+      if (r.exit_code == 0 && st == "complete") {
+        r.status = "complete";
+      } else {
+        r.status = r.exit_code == 4 ? "diverged" : r.exit_code == 130 ? "interrupted" : "failed";
+        r.message = "exit status " + std::to_string(r.exit_code) + "; see " + (options.out / r.name / "log.txt").string();
+      }
+      running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
+      ++done;
+      bar.update(static_cast<std::int64_t>(done));
+      break;
+    }
   }
+  bar.finish();
+}
 
-  // Manifest of the complete datasets, and one CSV row per run.
+// Manifest of the complete datasets, and one CSV row per run.
+void write_campaign_tables(const CampaignOptions& options, CampaignResult& result) {
   std::string manifest, table = "run,status,exit_code,wall_seconds,dataset,message\n";
   for (const CampaignRunResult& r : result.runs) {
     if (r.status == "complete" || r.status == "skipped") manifest += std::filesystem::absolute(r.dataset).string() + "\n";
@@ -276,6 +293,27 @@ CampaignResult run_campaign(const std::filesystem::path& campaign_file, const Ca
   result.manifest = options.out / "manifest.txt";
   io::write_text_file(result.manifest, manifest);
   io::write_text_file(options.out / "campaign.csv", table);
+}
+
+}  // namespace
+
+CampaignResult run_campaign(const std::filesystem::path& campaign_file, const CampaignOptions& options) {
+  const io::Study study = io::load_study(campaign_file);
+  if (study.kind != io::StudyKind::campaign)
+    throw base::InputError(campaign_file.string(), "kind", "overtake campaign needs kind 'campaign'");
+  if (options.out.empty()) throw base::InputError("command line", "--out", "a campaign needs an output folder");
+  if (options.status_only && !std::filesystem::is_directory(options.out))
+    throw base::InputError("command line", "--out", "no campaign folder " + options.out.string() + " (nothing has run there)");
+  if (!options.status_only) std::filesystem::create_directories(options.out);
+  const std::filesystem::path exe = options.executable.empty() ? std::filesystem::read_symlink("/proc/self/exe") : options.executable;
+
+  CampaignResult result;
+  result.runs.resize(study.runs.size());
+  const CampaignPlan plan = plan_runs(study, campaign_file, options, result);
+  if (options.status_only) return result;
+  if (options.slurm) write_slurm_array(study, campaign_file, options, exe, plan.pending, result);
+  else run_locally(study, options, exe, plan, result);
+  write_campaign_tables(options, result);
   return result;
 }
 

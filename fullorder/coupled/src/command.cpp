@@ -44,132 +44,145 @@ bool single_body_complete(const std::filesystem::path& forces) {
   }
 }
 
+// What `overtake fom` was given on the command line.
+struct FomArguments {
+  std::string file;
+  io::CommonOverrides common;
+  bool resume = false;
+  int threads = 1;
+  io::ProgressStyle progress = io::ProgressStyle::bar;
+  std::string compare;
+  long stop_after = 0;
+  std::vector<double> window;
+};
+
+int fom_overtaking(const base::Scenario& sc, const FomArguments& a) {
+  const std::filesystem::path dataset = sc.output.directory / (sc.name + ".h5");
+  const std::filesystem::path checkpoints = io::checkpoint_folder_path(sc.output.directory, sc.name);
+  if (a.resume && !std::filesystem::exists(checkpoints) && std::filesystem::exists(dataset)) {
+    std::string status;
+    try {
+      status = io::SnapshotReader(dataset).run().status;
+    } catch (const std::exception&) {
+      status = "unreadable";
+    }
+    if (status == "complete") {
+      std::printf("%s: nothing to resume, the run is complete\ndataset: %s\n", sc.name.c_str(), dataset.c_str());
+      if (!a.compare.empty()) {
+        print_comparison(dataset, a.compare, a.window);
+        if (sc.output.plots) {
+          std::vector<double> y0;
+          for (const auto& car : sc.overtaking.cars) y0.push_back(car.y);
+          write_run_plots(sc.name, base::to_string(sc.overtaking.coupling), sc.cfd.grid, io::plot_series(dataset, y0), a.compare,
+                          sc.output.directory);
+          std::printf("plots (with %s overlaid): %s, %s\n", a.compare.c_str(), (sc.output.directory / "forces_vs_XL.png").c_str(),
+                      (sc.output.directory / "motion.png").c_str());
+        }
+      }
+      return 0;
+    }
+  }
+  CoupledControl control{a.progress, a.threads};
+  control.resume = a.resume;
+  control.stop_after_steps = a.stop_after;
+  control.compare = a.compare;
+  const CoupledSummary r = run_coupled(sc, control);
+  if (a.resume && r.resumed_from == 0)
+    std::printf("%s: no checkpoint in %s: started from the beginning\n", sc.name.c_str(), checkpoints.c_str());
+  else if (r.resumed_from > 0)
+    std::printf("%s: resumed from the checkpoint at step %ld\n", sc.name.c_str(), r.resumed_from);
+  std::printf("%s: %ld steps on %zu cells in %.1f s (%.3g x real time)\n", sc.name.c_str(), r.steps, r.cells, r.wall_seconds,
+              r.realtime_factor);
+  std::printf("flow steps per exchange %.2f; minimum lateral clearance %.3f m\ndataset: %s\n", r.mean_substeps, r.min_clearance,
+              r.dataset.c_str());
+  if (r.ended_at_contact)
+    std::printf("cars %s touch at t = %.3f s: the run ended there (time.end_at_contact)\n", r.contact_cars.c_str(), r.contact_time);
+  else if (!std::isnan(r.contact_time))
+    std::printf("cars %s touch at t = %.3f s: the steps after it are not aerodynamics (no contact model)\n",
+                r.contact_cars.c_str(), r.contact_time);
+  if (r.diverged) {
+    std::fprintf(stderr, "overtake fom: diverged: %s\n", r.message.c_str());
+    return base::to_int(base::ExitCode::diverged);
+  }
+  if (r.interrupted) {
+    std::fprintf(stderr, "overtake fom: %s\n", r.message.c_str());
+    return base::to_int(base::ExitCode::interrupted);
+  }
+  if (!a.compare.empty()) print_comparison(r.dataset, a.compare, a.window);
+  return 0;
+}
+
+int fom_single_body(const base::Scenario& sc, const FomArguments& a) {
+  const std::filesystem::path checkpoints = io::checkpoint_folder_path(sc.output.directory, sc.name);
+  if (a.resume && !std::filesystem::exists(checkpoints) && single_body_complete(sc.output.directory / "forces.h5")) {
+    std::printf("%s: nothing to resume, the run is complete\nforces: %s\n", sc.name.c_str(),
+                (sc.output.directory / "forces.h5").c_str());
+    return 0;
+  }
+  coupled::SingleBodyControl control{a.progress, a.threads};
+  control.resume = a.resume;
+  control.stop_after_steps = a.stop_after;
+  const coupled::SingleBodySummary r = coupled::run_single_body(sc, control);
+  if (a.resume && r.resumed_from == 0)
+    std::printf("%s: no checkpoint in %s: started from the beginning\n", sc.name.c_str(), checkpoints.c_str());
+  else if (r.resumed_from > 0)
+    std::printf("%s: resumed from the checkpoint at step %ld\n", sc.name.c_str(), r.resumed_from);
+  std::printf("%s: %ld steps on %zu cells in %.1f s\n", sc.name.c_str(), r.steps, r.cells, r.wall_seconds);
+  std::printf("mean Cd %.4f  rms Cl %.4f  Strouhal %.4f  drag high-pass rms %.3g %% of mean (moving average over %.3g s removed)\n",
+              r.mean_drag, r.rms_lift, r.strouhal, 100.0 * r.drag_highpass_rms, r.highpass_window);
+  std::printf("forces: %s\n", r.forces_file.c_str());
+  if (r.diverged) {
+    std::fprintf(stderr, "overtake fom: diverged: %s (forces up to there are in %s)\n", r.message.c_str(), r.forces_file.c_str());
+    return base::to_int(base::ExitCode::diverged);
+  }
+  if (r.interrupted) {
+    std::fprintf(stderr, "overtake fom: %s\n", r.message.c_str());
+    return base::to_int(base::ExitCode::interrupted);
+  }
+  return 0;
+}
+
+int run_fom(const FomArguments& a) {
+  if (a.window.size() == 2 && !(a.window[0] < a.window[1]))
+    throw base::InputError("--compare-window", "MIN MAX", "expected MIN < MAX, got " + std::to_string(a.window[0]) + " " +
+                                                           std::to_string(a.window[1]));
+  const base::Scenario sc = io::load_scenario(a.file, io::to_overrides(a.common));
+  // The turbulence model's coefficients, echoed as the run starts (they are the defaults
+  // of cfd::RngKEpsilonCoefficients; docs/cfd.md).
+  if (sc.kind != base::ScenarioKind::vehicle_only && sc.cfd.turbulence == base::TurbulenceModel::rng_k_epsilon)
+    std::printf("%s: %s\n", sc.name.c_str(), scenario_flow_options(sc, 1).k_epsilon.describe().c_str());
+  if (sc.kind == base::ScenarioKind::vehicle_only)
+    throw base::InputError(a.file, "kind", "overtake fom runs 'overtaking' or 'single_body' scenarios; use overtake vehicle");
+  if (sc.kind == base::ScenarioKind::overtaking) return fom_overtaking(sc, a);
+  return fom_single_body(sc, a);
+}
+
 }  // namespace
 
 io::Command add_fom_command(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("fom", "Full-order run: coupled URANS + vehicle models (or a single body in a stream)");
-  auto file = std::make_shared<std::string>();
-  auto common = std::make_shared<io::CommonOverrides>();
-  auto resume = std::make_shared<bool>(false);
-  auto threads = std::make_shared<int>(1);
-  auto progress = std::make_shared<io::ProgressStyle>(io::ProgressStyle::bar);
-  auto compare = std::make_shared<std::string>();
-  auto stop_after = std::make_shared<long>(0);
-  cmd->add_option("scenario", *file, "Scenario file (kind overtaking or single_body)")->required()->check(CLI::ExistingFile);
-  io::add_common_overrides(*cmd, *common);
-  cmd->add_flag("--resume", *resume,
+  auto a = std::make_shared<FomArguments>();
+  cmd->add_option("scenario", a->file, "Scenario file (kind overtaking or single_body)")->required()->check(CLI::ExistingFile);
+  io::add_common_overrides(*cmd, a->common);
+  cmd->add_flag("--resume", a->resume,
                 "Continue from the last checkpoint in <output>/<scenario>.checkpoints (docs/snapshot-schema.md); "
                 "without one, start from the beginning");
   // Testing (hidden): stop as if interrupted after N exchange steps (flow steps of a single-body
   // run), writing a checkpoint.
-  cmd->add_option("--stop-after-steps", *stop_after, "")->check(CLI::NonNegativeNumber)->group("");
-  cmd->add_option("--threads", *threads,
+  cmd->add_option("--stop-after-steps", a->stop_after, "")->check(CLI::NonNegativeNumber)->group("");
+  cmd->add_option("--threads", a->threads,
                   "OpenMP threads (0: all cores). Default 1: with the other cores busy, OpenMP's spinning threads made a run "
                   "10 times slower on the 2-core box; use more only on idle cores")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--compare", *compare,
+  cmd->add_option("--compare", a->compare,
                   "An earlier result of the same cars (e.g. the uncoupled run, or the run at twice the exchange step): overlaid "
                   "in the plots, and their force differences printed")
       ->check(CLI::ExistingFile);
-  auto window = std::make_shared<std::vector<double>>();
-  cmd->add_option("--compare-window", *window, "X/L range of the --compare differences: MIN MAX (default -2 2)")
+  cmd->add_option("--compare-window", a->window, "X/L range of the --compare differences: MIN MAX (default -2 2)")
       ->expected(2)
       ->needs("--compare")
       ->check(CLI::Number);
-  io::add_progress_option(*cmd, *progress);
-  return {cmd, [file, common, threads, progress, resume, stop_after, compare, window]() -> int {
-            if (window->size() == 2 && !((*window)[0] < (*window)[1]))
-              throw base::InputError("--compare-window", "MIN MAX", "expected MIN < MAX, got " + std::to_string((*window)[0]) + " " +
-                                                                     std::to_string((*window)[1]));
-            const base::Scenario sc = io::load_scenario(*file, io::to_overrides(*common));
-            // The turbulence model's coefficients, echoed as the run starts (they are the defaults
-            // of cfd::RngKEpsilonCoefficients; docs/cfd.md).
-            if (sc.kind != base::ScenarioKind::vehicle_only && sc.cfd.turbulence == base::TurbulenceModel::rng_k_epsilon)
-              std::printf("%s: %s\n", sc.name.c_str(), scenario_flow_options(sc, 1).k_epsilon.describe().c_str());
-            if (sc.kind == base::ScenarioKind::vehicle_only)
-              throw base::InputError(*file, "kind", "overtake fom runs 'overtaking' or 'single_body' scenarios; use overtake vehicle");
-            if (sc.kind == base::ScenarioKind::overtaking) {
-              const std::filesystem::path dataset = sc.output.directory / (sc.name + ".h5");
-              const std::filesystem::path checkpoints = io::checkpoint_folder_path(sc.output.directory, sc.name);
-              if (*resume && !std::filesystem::exists(checkpoints) && std::filesystem::exists(dataset)) {
-                std::string status;
-                try {
-                  status = io::SnapshotReader(dataset).run().status;
-                } catch (const std::exception&) {
-                  status = "unreadable";
-                }
-                if (status == "complete") {
-                  std::printf("%s: nothing to resume, the run is complete\ndataset: %s\n", sc.name.c_str(), dataset.c_str());
-                  if (!compare->empty()) {
-                    print_comparison(dataset, *compare, *window);
-                    if (sc.output.plots) {
-                      std::vector<double> y0;
-                      for (const auto& car : sc.overtaking.cars) y0.push_back(car.y);
-                      write_run_plots(sc.name, base::to_string(sc.overtaking.coupling), sc.cfd.grid, io::plot_series(dataset, y0), *compare,
-                                      sc.output.directory);
-                      std::printf("plots (with %s overlaid): %s, %s\n", compare->c_str(), (sc.output.directory / "forces_vs_XL.png").c_str(),
-                                  (sc.output.directory / "motion.png").c_str());
-                    }
-                  }
-                  return 0;
-                }
-              }
-              CoupledControl control{*progress, *threads};
-              control.resume = *resume;
-              control.stop_after_steps = *stop_after;
-              control.compare = *compare;
-              const CoupledSummary r = run_coupled(sc, control);
-              if (*resume && r.resumed_from == 0)
-                std::printf("%s: no checkpoint in %s: started from the beginning\n", sc.name.c_str(), checkpoints.c_str());
-              else if (r.resumed_from > 0)
-                std::printf("%s: resumed from the checkpoint at step %ld\n", sc.name.c_str(), r.resumed_from);
-              std::printf("%s: %ld steps on %zu cells in %.1f s (%.3g x real time)\n", sc.name.c_str(), r.steps, r.cells, r.wall_seconds,
-                          r.realtime_factor);
-              std::printf("flow steps per exchange %.2f; minimum lateral clearance %.3f m\ndataset: %s\n", r.mean_substeps, r.min_clearance,
-                          r.dataset.c_str());
-              if (r.ended_at_contact)
-                std::printf("cars %s touch at t = %.3f s: the run ended there (time.end_at_contact)\n", r.contact_cars.c_str(), r.contact_time);
-              else if (!std::isnan(r.contact_time))
-                std::printf("cars %s touch at t = %.3f s: the steps after it are not aerodynamics (no contact model)\n",
-                            r.contact_cars.c_str(), r.contact_time);
-              if (r.diverged) {
-                std::fprintf(stderr, "overtake fom: diverged: %s\n", r.message.c_str());
-                return base::to_int(base::ExitCode::diverged);
-              }
-              if (r.interrupted) {
-                std::fprintf(stderr, "overtake fom: %s\n", r.message.c_str());
-                return base::to_int(base::ExitCode::interrupted);
-              }
-              if (!compare->empty()) print_comparison(r.dataset, *compare, *window);
-              return 0;
-            }
-            const std::filesystem::path checkpoints = io::checkpoint_folder_path(sc.output.directory, sc.name);
-            if (*resume && !std::filesystem::exists(checkpoints) && single_body_complete(sc.output.directory / "forces.h5")) {
-              std::printf("%s: nothing to resume, the run is complete\nforces: %s\n", sc.name.c_str(),
-                          (sc.output.directory / "forces.h5").c_str());
-              return 0;
-            }
-            coupled::SingleBodyControl control{*progress, *threads};
-            control.resume = *resume;
-            control.stop_after_steps = *stop_after;
-            const coupled::SingleBodySummary r = coupled::run_single_body(sc, control);
-            if (*resume && r.resumed_from == 0)
-              std::printf("%s: no checkpoint in %s: started from the beginning\n", sc.name.c_str(), checkpoints.c_str());
-            else if (r.resumed_from > 0)
-              std::printf("%s: resumed from the checkpoint at step %ld\n", sc.name.c_str(), r.resumed_from);
-            std::printf("%s: %ld steps on %zu cells in %.1f s\n", sc.name.c_str(), r.steps, r.cells, r.wall_seconds);
-            std::printf("mean Cd %.4f  rms Cl %.4f  Strouhal %.4f  drag high-pass rms %.3g %% of mean (moving average over %.3g s removed)\n",
-                        r.mean_drag, r.rms_lift, r.strouhal, 100.0 * r.drag_highpass_rms, r.highpass_window);
-            std::printf("forces: %s\n", r.forces_file.c_str());
-            if (r.diverged) {
-              std::fprintf(stderr, "overtake fom: diverged: %s (forces up to there are in %s)\n", r.message.c_str(), r.forces_file.c_str());
-              return base::to_int(base::ExitCode::diverged);
-            }
-            if (r.interrupted) {
-              std::fprintf(stderr, "overtake fom: %s\n", r.message.c_str());
-              return base::to_int(base::ExitCode::interrupted);
-            }
-            return 0;
-          }};
+  io::add_progress_option(*cmd, a->progress);
+  return {cmd, [a]() -> int { return run_fom(*a); }};
 }
 
 namespace {
