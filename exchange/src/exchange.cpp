@@ -126,14 +126,7 @@ void Exchange::see_cars(double t1) {
       base::prescribed_motion(*cars_[i].options, coupling_, t1, seen_[i]);
       inputs_[i].pose = prescribed_pose(seen_[i]);
     } else {
-      base::CarPlanarState& s = seen_[i];
-      const base::CarPlanarState& m = moved_[i];
-      s.x = m.x;
-      s.y = m.y;
-      s.yaw = m.yaw;
-      s.vx = m.vx;
-      s.vy = m.vy;
-      s.yaw_rate = m.yaw_rate;
+      base::planar_of(moved_pose_[i], seen_[i]);  // the same numbers as moved_[i], its body left alone
       inputs_[i].pose = moved_pose_[i];
     }
   }

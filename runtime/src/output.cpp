@@ -157,7 +157,7 @@ RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, co
     io::Panel& py = motion.add_panel("t [s]", "yaw angle [deg]");
     io::Panel& pr = motion.add_panel("t [s]", "yaw rate [deg/s]");
     io::Panel& pl = motion.add_panel("t [s]", "lateral displacement [m]");
-    const std::size_t xl_col = cols - 3;
+    const std::size_t xl_col = cols - 3;  // X_over_L, then the clearances (study.hpp)
     // As the full-order run's plots, from the end of the start-up load ramp on (unless that is all there is).
     const double from = study.series_row(rows - 1)[0] > 2.0 * base::kLoadRampSeconds ? base::kLoadRampSeconds : 0.0;
     for (std::size_t i = 0; i < study.car_count(); ++i) {
@@ -168,12 +168,12 @@ RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, co
         if (r[0] < from) continue;
         t.push_back(r[0]);
         xl.push_back(r[xl_col]);
-        drag.push_back(-r[c0 + 9]);
-        side.push_back(r[c0 + 10]);
-        mz.push_back(r[c0 + 14]);
-        yaw.push_back(r[c0 + 2] * deg);
-        rate.push_back(r[c0 + 5] * deg);
-        lat.push_back(r[c0 + 8]);
+        drag.push_back(-r[c0 + kFx]);
+        side.push_back(r[c0 + kFy]);
+        mz.push_back(r[c0 + kMz]);
+        yaw.push_back(r[c0 + kYaw] * deg);
+        rate.push_back(r[c0 + kYawRate] * deg);
+        lat.push_back(r[c0 + kLateral]);
       }
       const std::string& name = sc.overtaking.cars[i].name;
       pd.add_line(name, xl, drag);

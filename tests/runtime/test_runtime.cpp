@@ -135,7 +135,7 @@ TEST(Runtime, CouplingModes) {
     const StudySummary s = st.summary();
     const std::size_t c0 = st.car_column(0);
     // Loads from the ROM in every mode; in uncoupled mode the cars keep their straight paths.
-    EXPECT_NE(st.series_row(st.steps_done() - 1)[c0 + 10], 0.0) << mode;
+    EXPECT_NE(st.series_row(st.steps_done() - 1)[c0 + kFy], 0.0) << mode;
     if (std::string(mode) == "uncoupled") EXPECT_EQ(s.peak_lateral_displacement.value, 0.0);
     else EXPECT_GT(s.peak_lateral_displacement.value, 0.0) << mode;
   }
