@@ -4,11 +4,13 @@
 #include <cmath>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace overtake::io {
 
 ProgressBar::ProgressBar(std::string label, std::int64_t total, ProgressStyle style, std::FILE* out)
     : label_(std::move(label)), total_(std::max<std::int64_t>(total, 1)), style_(style), out_(out),
-      start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+      terminal_(out != nullptr && ::isatty(::fileno(out)) == 1), start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
 
 double ProgressBar::eta_seconds(std::int64_t done) const {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -30,7 +32,7 @@ void ProgressBar::update(std::int64_t done, const std::vector<ProgressField>& fi
   if (style_ == ProgressStyle::none) return;
   const auto now = std::chrono::steady_clock::now();
   const double since = std::chrono::duration<double>(now - last_draw_).count();
-  const double period = style_ == ProgressStyle::json ? 1.0 : 0.2;
+  const double period = style_ == ProgressStyle::json ? 1.0 : terminal_ ? 0.2 : kPlainLineSeconds;
   if (drawn_ && since < period) return;
   last_draw_ = now;
   draw(done, fields, false);
@@ -55,7 +57,7 @@ void ProgressBar::draw(std::int64_t done, const std::vector<ProgressField>& fiel
   } else {
     const int width = 28;
     const int filled = static_cast<int>(frac * width);
-    s << "\r" << label_ << " [" << std::string(static_cast<std::size_t>(filled), '#')
+    s << (terminal_ ? "\r" : "") << label_ << " [" << std::string(static_cast<std::size_t>(filled), '#')
       << std::string(static_cast<std::size_t>(width - filled), '.') << "] ";
     char pct[16];
     std::snprintf(pct, sizeof pct, "%5.1f%%", 100.0 * frac);
@@ -65,8 +67,9 @@ void ProgressBar::draw(std::int64_t done, const std::vector<ProgressField>& fiel
       std::snprintf(buf, sizeof buf, " %s=%.4g%s", f.name.c_str(), f.value, f.unit.c_str());
       s << buf;
     }
-    s << " elapsed " << format_duration(elapsed) << " ETA " << format_duration(eta) << "   ";
-    if (final) s << "\n";
+    s << " elapsed " << format_duration(elapsed) << " ETA " << format_duration(eta);
+    if (terminal_) s << "   ";
+    if (final || !terminal_) s << "\n";
   }
   const std::string text = s.str();
   std::fwrite(text.data(), 1, text.size(), out_);

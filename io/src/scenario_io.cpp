@@ -77,6 +77,7 @@ void read_output(Section& root, base::OutputOptions& out, const std::string& sce
     s->fail("surface_pressure_every_steps",
             "a single-body option: an overtaking run samples its cars' surface pressure with every snapshot (output.snapshot_every_steps)");
   s->optional("checkpoint_every_steps", out.checkpoint_every_steps, Range::at_least(1));
+  s->optional("log_every_steps", out.log_every_steps, Range::at_least(1));
   s->optional("keep_checkpoints", out.keep_checkpoints, Range::at_least(1));
   s->optional("plots", out.plots);
   s->finish();

@@ -126,7 +126,7 @@ TEST(Campaign, ARunThatLeftACheckpointIsResumed) {
   ASSERT_EQ(r.runs.size(), 1u);
   EXPECT_EQ(r.runs[0].status, "complete") << r.runs[0].message;
   EXPECT_TRUE(r.runs[0].resumed);
-  EXPECT_NE(read_text(run / "log.txt").find("resumed from the checkpoint at step 3"), std::string::npos) << read_text(run / "log.txt");
+  EXPECT_NE(read_text(run / "console.txt").find("resumed from the checkpoint at step 3"), std::string::npos) << read_text(run / "console.txt");
   EXPECT_EQ(io::SnapshotReader(r.runs[0].dataset).steps(), 10);
   // Complete now, with the pace of its last attempt: the dataset's wall time over steps 4-10.
   const coupled::CampaignResult after = coupled::run_campaign(file, status);
@@ -188,7 +188,7 @@ TEST(Campaign, ATerminatedCampaignStopsItsRunAtACheckpointAndStartsNoOther) {
   bool stepping = false;
   for (int k = 0; k < 600 && !stepping; ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    stepping = fs::exists(out / "first/log.txt") && read_text(out / "first/log.txt").find("\"done\":") != std::string::npos;
+    stepping = fs::exists(out / "first/console.txt") && read_text(out / "first/console.txt").find("\"done\":") != std::string::npos;
   }
   ASSERT_TRUE(stepping) << "the first run never started stepping";
   ::kill(pid, SIGTERM);
@@ -209,7 +209,7 @@ TEST(Campaign, ATerminatedCampaignStopsItsRunAtACheckpointAndStartsNoOther) {
   const std::string table = read_text(out / "campaign.csv");
   EXPECT_NE(table.find("first,interrupted,130"), std::string::npos) << table;
   EXPECT_NE(table.find("second,not started"), std::string::npos) << table;
-  EXPECT_FALSE(fs::exists(out / "second/log.txt")) << "the second run was started";
+  EXPECT_FALSE(fs::exists(out / "second/console.txt")) << "the second run was started";
   bool checkpoint = false;
   for (const auto& e : fs::recursive_directory_iterator(out / "first"))
     checkpoint = checkpoint || e.path().filename().string().rfind("checkpoint-", 0) == 0;

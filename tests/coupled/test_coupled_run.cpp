@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "overtake/io/scenario_io.hpp"
 #include "overtake/io/snapshots.hpp"
@@ -145,4 +147,35 @@ TEST(Coupled, MinimumFlowSubstepsRefineTheFlowStepAtTheSameExchangeStep) {
   EXPECT_GE(r.mean_substeps, 5.0);
   const coupled::CoupledSummary plain = coupled::run_coupled(coarse("substeps_plain", "two-way", 0.04), {io::ProgressStyle::none, 1});
   EXPECT_LT(plain.mean_substeps, r.mean_substeps);
+}
+
+// log.txt beside the dataset, as a CFD case keeps one: the effective configuration, the turbulence
+// model's constants, a line every output.log_every_steps steps with the Courant number, the
+// continuity residual and each car's loads, and the end with its status; a resumed run appends.
+TEST(Coupled, TheRunKeepsALogBesideItsDataset) {
+  base::Scenario sc = coarse("log", "two-way", 0.2);
+  sc.output.log_every_steps = 10;
+  sc.output.checkpoint_every_steps = 20;
+  coupled::CoupledControl stop{io::ProgressStyle::none, 1};
+  stop.stop_after_steps = 30;
+  const coupled::CoupledSummary first = coupled::run_coupled(sc, stop);
+  ASSERT_TRUE(first.interrupted);
+  coupled::CoupledControl resume{io::ProgressStyle::none, 1};
+  resume.resume = true;
+  const coupled::CoupledSummary rest = coupled::run_coupled(sc, resume);
+  ASSERT_EQ(rest.steps, 50) << rest.message;
+  std::ifstream in(sc.output.directory / "log.txt");
+  ASSERT_TRUE(in.good());
+  const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(log.find("overtake fom paper_overtaking"), std::string::npos) << log;
+  EXPECT_NE(log.find("effective configuration:\n  kind: overtaking"), std::string::npos) << log;
+  EXPECT_NE(log.find("RNG k-epsilon: C_mu 0.0845"), std::string::npos) << log;
+  EXPECT_NE(log.find("step 10  t = 0.0400 s"), std::string::npos) << log;
+  EXPECT_NE(log.find("max|div u| = "), std::string::npos) << log;
+  EXPECT_NE(log.find("| car2 Fx = "), std::string::npos) << log;
+  EXPECT_NE(log.find("end: interrupted after 30 of 50 steps"), std::string::npos) << log;
+  EXPECT_NE(log.find("resumed from the checkpoint at step 30"), std::string::npos) << log;
+  EXPECT_NE(log.find("step 50  t = 0.2000 s"), std::string::npos) << log;
+  EXPECT_NE(log.find("end: complete after 50 of 50 steps"), std::string::npos) << log;
+  EXPECT_EQ(log.find("step 35 "), std::string::npos) << "a line only every 10 steps";
 }

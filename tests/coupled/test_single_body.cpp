@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 
 #include "overtake/base/error.hpp"
@@ -46,6 +48,13 @@ TEST(SingleBody, ShortCoarseRunWritesForcesFieldsAndPlot) {
   EXPECT_TRUE(fs::exists(out / "fields.xmf"));
   io::h5::File fields = io::h5::File::open(out / "fields.h5", "overtake.cfd.fields", 1);
   EXPECT_EQ(fields.group("fields").children().size(), 2u);
+  // log.txt: the configuration, a line every output.log_every_steps (default 10) steps, the end.
+  std::ifstream in(out / "log.txt");
+  const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(log.find("effective configuration:\n  kind: single_body"), std::string::npos) << log;
+  EXPECT_NE(log.find("step 100  t = 2.0000 s  Co = "), std::string::npos) << log;
+  EXPECT_NE(log.find("Cd = "), std::string::npos) << log;
+  EXPECT_NE(log.find("end: complete after 100 of 100 steps"), std::string::npos) << log;
 }
 
 // The surface pressure at the stations (output.surface_pressure_every_steps) of the cylinder at

@@ -1,5 +1,8 @@
 // Plots are written as real PNG files, atomically; the progress bar reports fraction and ETA.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iterator>
 #include <unistd.h>
 
 #include <cmath>
@@ -95,6 +98,27 @@ TEST(Progress, JsonLinesCarryFractionFieldsAndEta) {
   EXPECT_NE(first.find("\"fraction\":0.25"), std::string::npos) << first;
   EXPECT_NE(first.find("\"X/L\":-3.5"), std::string::npos) << first;
   EXPECT_NE(last.find("\"final\":true"), std::string::npos) << last;
+}
+
+// Written to a file (a log, a batch job's output), the bar is plain lines, not redraws: no
+// carriage return, and not one line per update.
+TEST(Progress, ABarIntoAFileIsPlainLines) {
+  const fs::path path = scratch("bar.txt");
+  FILE* f = std::fopen(path.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  {
+    ProgressBar bar("fom", 1000, ProgressStyle::bar, f);
+    for (int k = 1; k <= 1000; ++k) bar.update(k, {{"t", 0.001 * k, "s"}});
+    bar.finish();
+  }
+  std::fclose(f);
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.find('\r'), std::string::npos) << text;
+  const auto lines = std::count(text.begin(), text.end(), '\n');
+  EXPECT_GE(lines, 2) << text;  // the first update and the last line
+  EXPECT_LE(lines, 3) << text;  // not 1000: one line per ProgressBar::kPlainLineSeconds
+  EXPECT_NE(text.find("100.0%"), std::string::npos) << text;
 }
 
 TEST(Progress, EtaIsUnknownBeforeAnyProgressAndFormatsDurations) {

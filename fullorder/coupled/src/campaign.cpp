@@ -87,7 +87,7 @@ void fill_status(CampaignRunResult& r, const base::Scenario& sc, const std::file
   if (left.status == "complete") {
     r.status = "complete";
     r.steps_done = r.steps_total;
-    const long attempt = r.steps_total - resumed_from_in_log(dir / "log.txt");
+    const long attempt = r.steps_total - resumed_from_in_log(dir / "console.txt");
     if (left.wall_seconds && attempt > 0) {
       r.wall_seconds = *left.wall_seconds;
       r.seconds_per_step = *left.wall_seconds / static_cast<double>(attempt);
@@ -102,7 +102,7 @@ void fill_status(CampaignRunResult& r, const base::Scenario& sc, const std::file
     // A run that stopped on its own says so (its dataset's status): a rerun resumes it, and a
     // diverged one may diverge again (see its log).
     if (left.status == "diverged" || left.status == "interrupted" || left.status == "failed")
-      r.message = left.status + " after step " + std::to_string(left.steps) + " (" + (dir / "log.txt").string() + "); " + r.message;
+      r.message = left.status + " after step " + std::to_string(left.steps) + " (" + (dir / "console.txt").string() + "); " + r.message;
     return;
   }
   r.status = left.status.empty() ? "not started" : left.status;  // e.g. running, before its first checkpoint
@@ -191,13 +191,14 @@ void write_slurm_array(const io::Study& study, const std::filesystem::path& camp
 }
 
 // Starts `overtake fom` on the run in `dir` (its scenario.yaml) as a child process writing its
-// log.txt there; `resume`: it continues from its checkpoint.
+// console (stdout and stderr) to console.txt there, beside the run's own log.txt; `resume`: it
+// continues from its checkpoint.
 pid_t start_run(const std::filesystem::path& exe, const std::filesystem::path& dir, int threads_per_run, bool resume,
                 const std::filesystem::path& out_dir) {
   const pid_t pid = ::fork();
   if (pid < 0) throw base::FileError(out_dir.string(), "cannot start a run (fork failed)");
   if (pid == 0) {
-    const int fd = ::open((dir / "log.txt").c_str(), O_WRONLY | O_CREAT | (resume ? O_APPEND : O_TRUNC), 0644);
+    const int fd = ::open((dir / "console.txt").c_str(), O_WRONLY | O_CREAT | (resume ? O_APPEND : O_TRUNC), 0644);
     if (fd >= 0) {
       ::dup2(fd, 1);
       ::dup2(fd, 2);
@@ -267,7 +268,7 @@ void run_locally(const io::Study& study, const CampaignOptions& options, const s
         r.status = "complete";
       } else {
         r.status = r.exit_code == 4 ? "diverged" : r.exit_code == 130 ? "interrupted" : "failed";
-        r.message = "exit status " + std::to_string(r.exit_code) + "; see " + (options.out / r.name / "log.txt").string();
+        r.message = "exit status " + std::to_string(r.exit_code) + "; see " + (options.out / r.name / "console.txt").string() + " and log.txt";
       }
       running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
       ++done;

@@ -130,6 +130,7 @@ class CoupledRun {
   void write_snapshots(long step);
   void save_checkpoint(long step);
   void finish();
+  std::string log_line(long step, double xl) const;
 
   const base::Scenario& sc_;
   const CoupledControl& control_;
@@ -175,6 +176,7 @@ void CoupledRun::resume() {
   if (const auto latest = loop_.checkpoint_to_resume()) ck = read_checkpoint(*latest, sc_.effective_yaml, flow_.flow().grid().describe());
   const long first_step = ck ? ck->step : 0;
   loop_.start(first_step, exchange_.total_steps(), control_.progress);
+  if (flow_.options().turbulence == cfd::Turbulence::rng_k_epsilon) loop_.log(flow_.options().k_epsilon.describe());
   writer_.emplace(loop_.folder(), run_info(sc_, flow_, factors_.front()), car_info_, first_step);
   if (!ck) return;
   writer_->check_segments(first_step, ck->snapshots);
@@ -237,7 +239,9 @@ CoupledSummary CoupledRun::run() {
     const double t1 = exchange_.time(), elapsed = loop_.elapsed();
     const double xl_now = exchange_.car_count() > 1 ? base::x_over_L(exchange_.seen(0), exchange_.seen(1), exchange_.reference_length()) : 0.0;
     loop_.progress().update(n + 1, {{"t", t1, "s"}, {"X/L", xl_now, ""}, {"Co", flow_.courant(), ""},
-                                    {"sub", static_cast<double>(flow_.substeps()), ""}, {"RTF", elapsed > 0 ? t1 / elapsed : 0.0, ""}});
+                                    {"sub", static_cast<double>(flow_.substeps()), ""}, {"div", flow_.divergence(), "/s"},
+                                    {"RTF", elapsed > 0 ? t1 / elapsed : 0.0, ""}});
+    if (loop_.log_due(n + 1)) loop_.log(log_line(n + 1, xl_now));
     summary_.steps = n + 1;
     if (exchange_.contact_in_last_step() && sc_.time.end_at_contact) {
       summary_.ended_at_contact = true;
@@ -250,7 +254,24 @@ CoupledSummary CoupledRun::run() {
   summary_.mean_substeps = summary_.steps > 0 ? static_cast<double>(flow_.total_substeps()) / static_cast<double>(summary_.steps) : 0.0;
   summary_.realtime_factor = summary_.wall_seconds > 0 ? static_cast<double>(summary_.steps) * exchange_.time_step() / summary_.wall_seconds : 0.0;
   finish();
+  loop_.log_end(summary_.diverged ? "diverged" : summary_.interrupted ? "interrupted" : "complete", summary_.steps, summary_.message);
   return summary_;
+}
+
+// One line of log.txt: the step, time, X/L, Courant number, flow sub-steps, the continuity
+// residual, and every car's drag force, side force and yaw moment (body axes at the reference point).
+std::string CoupledRun::log_line(long step, double xl) const {
+  char text[192];
+  std::snprintf(text, sizeof text, "step %ld  t = %.4f s  X/L = %.3f  Co = %.3f  sub = %d  max|div u| = %.3g 1/s", step, exchange_.time(), xl,
+                flow_.courant(), flow_.substeps(), flow_.divergence());
+  std::string line = text;
+  for (std::size_t i = 0; i < exchange_.car_count(); ++i) {
+    const base::AeroLoads& l = exchange_.record(i).aero.loads;
+    std::snprintf(text, sizeof text, "  | %s Fx = %.2f N  Fy = %.2f N  Mz = %.2f N m", exchange_.car_options(i).name.c_str(), l.force.x(),
+                  l.force.y(), l.moment.z());
+    line += text;
+  }
+  return line;
 }
 
 // The dataset's rows, the plot series (from the end of the start-up ramp on), the clearance and

@@ -109,7 +109,11 @@ void PlanViewFlow::advance(double t1) {
     const long step = std::lround(t1 / dt_);
     if (step == diverge_in_step_) throw cfd::DivergenceError("divergence forced in step " + std::to_string(step) + " (testing)");
     flow_.set_time_step(dt_ / substeps_);
-    for (int sub = 0; sub < substeps_; ++sub) courant_ = flow_.step().max_courant;
+    for (int sub = 0; sub < substeps_; ++sub) {
+      const cfd::StepReport r = flow_.step();
+      courant_ = r.max_courant;
+      divergence_ = r.max_divergence;
+    }
   } catch (const cfd::DivergenceError& e) {
     throw exchange::AeroDiverged(e.what());
   }

@@ -48,10 +48,13 @@ class PlanViewFlow final : public exchange::AeroModel {
   void diverge_in_step(long step) { diverge_in_step_ = step; }
 
   const cfd::FlowSolver& flow() const { return flow_; }
+  const cfd::FlowOptions& options() const { return options_; }
   /// Grid-frame speed along ground x [m/s].
   double frame_speed() const { return frame_speed_; }
   double cell_size() const { return h_; }
   double courant() const { return courant_; }
+  /// The continuity residual of the last flow step: max |div u| after the projection [1/s].
+  double divergence() const { return divergence_; }
   int substeps() const { return substeps_; }
   long total_substeps() const { return total_substeps_; }
   /// The outline's stations, body frame [m]: [kStations, 2], counter-clockwise from the foremost point.
@@ -91,6 +94,7 @@ class PlanViewFlow final : public exchange::AeroModel {
   std::vector<exchange::AeroOutput> out_;
   int substeps_;
   double courant_ = 0.0;
+  double divergence_ = 0.0;
   long total_substeps_ = 0;
   double dt_;
   long diverge_in_step_ = 0;

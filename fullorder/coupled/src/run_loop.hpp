@@ -7,10 +7,14 @@
 //   - Ctrl-C and SIGTERM (io::InterruptGuard) and the testing stop after N steps: the run stops
 //     between two steps, where its state is consistent, with a checkpoint;
 //   - the periodic checkpoints (output.checkpoint_every_steps, the last keep_checkpoints kept);
-//   - the progress bar and the wall time.
+//   - the progress bar and the wall time;
+//   - log.txt in the output folder, as a CFD case keeps one: the effective configuration, the
+//     start, a line every output.log_every_steps steps (what the driver reports: time, Courant
+//     number, continuity residual, loads), the end and its status. A resumed run appends to it.
 #pragma once
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -27,6 +31,9 @@ class RunLoop {
   /// `resume`: look for a checkpoint to continue from; `stop_after_steps` (testing): stop as if
   /// interrupted once that many steps are done (0: never).
   RunLoop(const base::Scenario& scenario, bool resume, long stop_after_steps);
+  ~RunLoop();
+  RunLoop(const RunLoop&) = delete;
+  RunLoop& operator=(const RunLoop&) = delete;
 
   const io::CheckpointFolder& folder() const { return folder_; }
   /// The newest checkpoint when the run is to resume and has one.
@@ -45,6 +52,14 @@ class RunLoop {
   /// The message of a run stopped before step `done` + 1 at time t [s].
   std::string interrupted_message(double t, long done) const;
 
+  /// After `done` steps: is a log line due (every output.log_every_steps, and the last step)?
+  bool log_due(long done) const { return done % log_every_ == 0 || done == total_steps_; }
+  /// One line into log.txt, flushed.
+  void log(const std::string& line);
+  /// The end of the run: its status ("complete", "interrupted", "diverged"), the steps done and
+  /// the message, into log.txt.
+  void log_end(const std::string& status, long steps, const std::string& message);
+
   io::ProgressBar& progress() { return *bar_; }
   /// Wall time since start() [s].
   double elapsed() const;
@@ -55,11 +70,16 @@ class RunLoop {
   void finish(bool complete);
 
  private:
+  void open_log(long first_step);
+
   io::CheckpointFolder folder_;
   std::string label_;
   bool resume_;
   long stop_after_steps_;
   long checkpoint_every_;
+  long log_every_;
+  const base::Scenario& scenario_;
+  std::FILE* log_ = nullptr;
   long total_steps_ = 0;
   long last_checkpoint_ = 0;
   io::InterruptGuard interrupt_;

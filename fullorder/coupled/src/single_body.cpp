@@ -492,6 +492,7 @@ void SingleBodyRun::resume() {
     summary_.resumed_from = first_step_;
   }
   loop_.start(first_step_, std::lround(sc_.time.duration / sc_.time.step), control_.progress);
+  if (fo_.turbulence == cfd::Turbulence::rng_k_epsilon) loop_.log(fo_.k_epsilon.describe());
   if (sc_.output.field_every_steps > 0) std::filesystem::create_directories(loop_.folder().directory());
   for (std::size_t r = 0; r < rows_.size(); r += n_columns) {
     series_.t.push_back(rows_[r]);
@@ -538,6 +539,7 @@ SingleBodySummary SingleBodyRun::run() {
   loop_.finish(!summary_.diverged && !summary_.interrupted);
   if (sc_.output.plots && !series_.t.empty()) write_plots();
   if (sc_.output.plots && !mean_cp_.empty()) write_surface_pressure_plot();
+  loop_.log_end(summary_.diverged ? "diverged" : summary_.interrupted ? "interrupted" : "complete", summary_.steps, summary_.message);
   return summary_;
 }
 
@@ -550,9 +552,9 @@ bool SingleBodyRun::step(long k) {
     state_ = oscillation_pose(b_, s.time() + sc_.time.step);
   }
   s.set_body_state(0, state_);
-  double courant = 0.0;
+  cfd::StepReport report;
   try {
-    courant = s.step().max_courant;
+    report = s.step();
   } catch (const cfd::DivergenceError& e) {
     const long last = loop_.last_checkpoint();
     summary_.diverged = true;
@@ -577,7 +579,14 @@ bool SingleBodyRun::step(long k) {
   if (three_d_) series_.cz.push_back(l.force_z / qa_);
   if (sc_.output.field_every_steps > 0 && (k + 1) % sc_.output.field_every_steps == 0)
     write_field_frame(loop_.folder().frame_path(k + 1), s, sc_.effective_yaml);
-  loop_.progress().update(k + 1, {{"t", s.time(), "s"}, {"Co", courant, ""}, {"Cd", cd, ""}, {"Cl", cl, ""}});
+  loop_.progress().update(k + 1, {{"t", s.time(), "s"}, {"Co", report.max_courant, ""}, {"div", report.max_divergence, "/s"}, {"Cd", cd, ""},
+                                  {"Cl", cl, ""}});
+  if (loop_.log_due(k + 1)) {
+    char line[192];
+    std::snprintf(line, sizeof line, "step %ld  t = %.4f s  Co = %.3f  max|div u| = %.3g 1/s  Cd = %.5f  Cl = %.5f  Cm = %.5f", k + 1, s.time(),
+                  report.max_courant, report.max_divergence, cd, cl, cm);
+    loop_.log(line);
+  }
   return true;
 }
 

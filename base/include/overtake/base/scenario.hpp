@@ -161,6 +161,7 @@ struct OutputOptions {
   /// /surface_pressure, surface_pressure.png (fullorder/coupled/single_body.hpp)
   int surface_pressure_every_steps = 0;
   int checkpoint_every_steps = 500; ///< checkpoints every N steps
+  int log_every_steps = 10;         ///< full-order runs: a line in log.txt every N steps
   int keep_checkpoints = 3;         ///< checkpoints kept
   bool plots = true;                ///< write PNG plots
 };

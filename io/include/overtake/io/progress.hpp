@@ -22,10 +22,14 @@ struct ProgressField {
   std::string unit;
 };
 
+/// Progress on `out`. The bar redraws in place only on a terminal; written to a file or a pipe
+/// (a log, a batch job) it becomes plain lines, one every kPlainLineSeconds.
 class ProgressBar {
  public:
+  static constexpr double kPlainLineSeconds = 10.0;
   ProgressBar(std::string label, std::int64_t total, ProgressStyle style, std::FILE* out = stderr);
-  /// Reports `done` of `total` units; redraws at most 5 times a second (JSON: once a second).
+  /// Reports `done` of `total` units; redraws at most 5 times a second (JSON: once a second,
+  /// plain lines: once every kPlainLineSeconds).
   void update(std::int64_t done, const std::vector<ProgressField>& fields = {});
   /// Units already done when the work was resumed (they do not count toward the rate).
   void set_resumed_from(std::int64_t done) { resumed_from_ = done; }
@@ -40,6 +44,7 @@ class ProgressBar {
   std::int64_t resumed_from_ = 0;
   ProgressStyle style_;
   std::FILE* out_;
+  bool terminal_;  // out_ is a terminal: the bar redraws in place
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_draw_;
   bool drawn_ = false;

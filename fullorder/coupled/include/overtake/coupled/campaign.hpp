@@ -2,7 +2,8 @@
 // independent `overtake fom` processes, in parallel on the local cores.
 //
 // Every run gets a folder <out>/<run name>/ with its effective scenario (scenario.yaml), its log
-// (log.txt) and its dataset: <scenario name>.h5 for an overtaking scenario, forces.h5 (and
+// (log.txt, written by the run), its console (console.txt: what `overtake fom` printed) and its
+// dataset: <scenario name>.h5 for an overtaking scenario, forces.h5 (and
 // fields.h5) for a single body (the validation sweeps: data/scenarios/calibration_yaw_3d.yaml). Re-running the campaign skips runs whose dataset
 // is complete (status "complete"), continues those that left a checkpoint (interrupted, killed or
 // diverged: `overtake fom --resume`, the log appended to) and starts the others again; a run whose scenario is invalid,
@@ -40,7 +41,7 @@ struct CampaignRunResult {
   long steps_done = 0;   ///< status_only: exchange steps done (complete: all; else the last checkpoint's)
   long steps_total = 0;  ///< status_only: the scenario's exchange steps
   /// status_only, complete runs: wall seconds per step of their last attempt (the dataset's wall
-  /// time over the steps after the checkpoint it resumed from, from log.txt); 0 when unknown.
+  /// time over the steps after the checkpoint it resumed from, from console.txt); 0 when unknown.
   double seconds_per_step = 0.0;
 };
 
