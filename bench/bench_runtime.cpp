@@ -1,6 +1,6 @@
 // bench_runtime: the ROM runtime on the shipped default model (data/rom/default.h5: quasi-steady
 // maps and the remainder library of its training campaign), or, when that file is absent, on a
-// model trained here from synthetic datasets at the 1 ms exchange step. Counters (issue #7 targets):
+// model trained here from synthetic datasets at the 1 ms exchange step. Counters (targets):
 //   realtime_factor  one 10 s two-car study at 1 ms steps, simulated / wall time of the steps (>= 100)
 //   scenarios_per_s  a sweep of five-second two-car scenarios on 2 threads, construction included
 //                    (>= 16.7, i.e. 1000 scenarios in 60 s)

@@ -1,5 +1,5 @@
 // bench_training: (1) `overtake train` (leave-one-out CV included) on a synthetic campaign of six
-// runs differing in crosswind speed and lateral spacing: counter train_seconds (target, issue #6:
+// runs differing in crosswind speed and lateral spacing: counter train_seconds (target:
 // at most 5 minutes on the default campaign). (2) The streaming SVD of a generated snapshot set
 // ten times larger than its memory budget: counters data_gib, budget_gib, svd_peak_gib (the SVD's
 // live arrays) and peak_rss_gib (the process's VmHWM). Sizes: OVERTAKE_BENCH_BUDGET_GIB (default

@@ -1,6 +1,6 @@
 // bench_vehicle: one car, 10 s of driving at 20 m/s with the aero load updated every 1 ms (the
 // coupled solver's and the runtime's exchange step). Counter realtime_factor = simulated time /
-// wall time. Target (issue #3): >= 200 on one core.
+// wall time. Target: >= 200 on one core.
 #include <benchmark/benchmark.h>
 
 #include <chrono>

@@ -44,11 +44,6 @@ void add_progress_option(CLI::App& command, ProgressStyle& style) {
       ->transform(CLI::CheckedTransformer(names, CLI::ignore_case));
 }
 
-int not_built(const std::string& command, const std::string& what, int issue) {
-  std::cerr << "overtake " << command << ": " << what << " is not built yet (issue #" << issue << "); nothing was run.\n";
-  return base::to_int(base::ExitCode::not_built);
-}
-
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;

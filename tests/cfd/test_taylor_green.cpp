@@ -2,7 +2,7 @@
 //   u = -cos x sin y F(t),  v = sin x cos y F(t),  F = exp(-2 nu t)
 // Space: errors on 16^2, 32^2, 64^2 with a time step small enough for the time error not to
 // matter. Time: errors of dt, dt/2, dt/4 against a run with dt/16 on the same grid, which removes
-// the spatial error. Both observed orders must be >= 1.8 (issue #4).
+// the spatial error. Both observed orders must be >= 1.8.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -6,7 +6,7 @@
 // up by the pressure, and every velocity component depends on two coordinates: the convection and
 // diffusion of all three components along all three axes are exercised. Space: errors on 8^3,
 // 16^3, 32^3 with a small time step; time: dt, dt/2, dt/4 against dt/16 on one grid. Both observed
-// orders must be >= 1.8 (issue #4), as in 2D (test_taylor_green.cpp).
+// orders must be >= 1.8, as in 2D (test_taylor_green.cpp).
 // Consistency: a plan-view flow set up on a 3D grid with w = 0 and slip or periodic top and bottom
 // stays in its planes, and every plane equals the 2D solver's result to round-off.
 // Bodies: a cylinder given as a 3D surface equals the plan-view cylinder; a sphere at Re = 20.

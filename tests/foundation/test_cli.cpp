@@ -1,9 +1,12 @@
-// The overtake executable: help for every subcommand, version, check, and honest not-built exits.
+// The overtake executable: help for every subcommand, version, check, and honest exits for what is
+// not available yet.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 namespace {
@@ -81,4 +84,18 @@ TEST(Cli, CampaignCheckListsItsRuns) {
   const Result r = run("check data/scenarios/campaign_example.yaml");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("5 runs"), std::string::npos) << r.output;
+}
+
+// A 3D overtaking run is a valid request the product cannot do yet: exit status 3, a message that
+// names the key and says what runs instead, and nothing written.
+TEST(Cli, WhatIsNotAvailableYetExitsWithThreeAndSaysWhatRunsInstead) {
+  const std::string out = "/tmp/overtake_test_cli_not_available_" + std::to_string(::getpid());
+  const Result r = run("fom data/scenarios/paper_overtaking.yaml --grid coarse --set cfd.dimension=3 --out " + out + " --progress none");
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("cfd.dimension"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("3D overtaking runs are not available yet"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("cfd.dimension: 2"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("issue #"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out + "/paper_overtaking.h5"));
+  std::filesystem::remove_all(out);
 }

@@ -93,7 +93,7 @@ TEST(RemainderLibrary, ARunLeavesTheBlendContinuously) {
   EXPECT_NEAR(at(l, -1.0, 0.5, 0.3)[0], 1.0, 1e-12);
 }
 
-// Keyed on the gap's drift too (session 15): two runs from the same start, a two-way one whose gap
+// Keyed on the gap's drift too: two runs from the same start, a two-way one whose gap
 // grows by 2 m from X/L -1 to 1 and a straight one (uncoupled) that keeps it; remainders 1 and 2.
 // A study that drifts as the two-way run did gets the two-way run's remainder, one on the straight
 // path the straight run's; keyed on the start alone both got their mean.

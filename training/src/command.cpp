@@ -62,7 +62,7 @@ io::Command add_train_command(CLI::App& parent) {
   auto drift = std::make_shared<double>(LibraryOptions{}.drift_scale);
   cmd->add_option("--library-drift-scale", *drift,
                   "METRES of the lateral gap's drift since the start that count as one step between runs in the library's "
-                  "blend; 0 keys it on the start alone (the models before session 15), and then uncoupled and one-way "
+                  "blend; 0 keys it on the start alone, and then uncoupled and one-way "
                   "runs teach the map only")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

@@ -360,10 +360,12 @@ void CoupledRun::finish() {
 CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& control) {
   OVERTAKE_CHECK(sc.kind == base::ScenarioKind::overtaking, "run_coupled needs an overtaking scenario");
   const base::OvertakingOptions& ot = sc.overtaking;
-  if (sc.cfd.dimension != 2) throw base::InputError(sc.source_file.string(), "cfd.dimension", "the 3D solver is not built yet (issue #4): use 2");
+  if (sc.cfd.dimension != 2)
+    throw base::NotAvailable(sc.source_file.string() + ": cfd.dimension: 3D overtaking runs are not available yet (the 3D solver runs one "
+                             "body in a stream: kind single_body); run the overtaking scenario with cfd.dimension: 2");
   if (ot.wind.temporal != base::WindTemporal::constant || ot.wind.zone || ot.wind.turbulence)
-    throw base::InputError(sc.source_file.string(), "wind.profile",
-                           "the full-order solver takes a constant, uniform crosswind so far (gusts, zones and turbulent wind: issue #5)");
+    throw base::NotAvailable(sc.source_file.string() + ": wind.profile: the full-order model takes a constant, uniform crosswind; gusts, "
+                             "wind zones and turbulent wind are not available in it yet (the ROM runtime, overtake run, has them)");
   CoupledRun run(sc, control);
   return run.run();
 }

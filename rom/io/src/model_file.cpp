@@ -109,7 +109,7 @@ rom::RemainderLibrary read_library(const h5::Group& car) {
   if (g.exists("reach_scores")) l.reach_scores = read_checked(g, "reach_scores", -1, 2);
   l.covered = read_checked(g, "covered", n, l.points);
   l.values = read_checked(g, "values", 6 * n, l.points);
-  // The drift key (session 15); a library without it is keyed on the start alone.
+  // The drift key; a library without it (an older model file) is keyed on the start alone.
   if (g.has_attribute("drift_scale")) {
     l.drift_scale = g.attribute_double("drift_scale");
     positive(l.drift_scale, "drift_scale");

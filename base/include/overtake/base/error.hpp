@@ -16,7 +16,7 @@ enum class ExitCode : int {
   ok = 0,
   failure = 1,          ///< a run failed for a reason other than the ones below
   bad_input = 2,        ///< bad command line, scenario, spec or model file
-  not_built = 3,        ///< the subcommand's module is not built yet
+  not_available = 3,    ///< what was asked for is not available yet (NotAvailable); nothing was run
   diverged = 4,         ///< a simulation diverged; its last good checkpoint is kept
   check_failed = 5,     ///< verification errors beyond their thresholds
   interrupted = 130,    ///< stopped by SIGINT/SIGTERM after writing a checkpoint
@@ -44,6 +44,13 @@ class FileError : public std::runtime_error {
 
  private:
   std::string file_;
+};
+
+/// A valid request for what the product cannot do yet (a 3D overtaking run, say): exit status 3,
+/// nothing run. The message says what is not available and what can be done instead.
+class NotAvailable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// A broken internal invariant (a bug, not bad input).

@@ -35,10 +35,6 @@ std::vector<Override> to_overrides(const CommonOverrides& overrides);
 /// --progress bar|json|none
 void add_progress_option(CLI::App& command, ProgressStyle& style);
 
-/// Prints "overtake <command>: <what> is not built yet (issue #N); nothing was run." and returns
-/// ExitCode::not_built. For subcommands whose module has not landed.
-int not_built(const std::string& command, const std::string& what, int issue);
-
 /// `overtake check FILE`: validates a scenario, campaign or sweep file and prints the effective
 /// configuration and the derived initial state.
 Command add_check_command(CLI::App& parent);

@@ -1,5 +1,5 @@
 // Snapshot datasets, schema `overtake.snapshots` version 1 (docs/snapshot-schema.md): one HDF5 file
-// per full-order run. The coupled writer (issue #5) and the trainer (issue #6) share this one
+// per full-order run. The coupled writer and the trainer share this one
 // definition.
 //
 // Writing: SnapshotWriter creates the file through h5::File::create (atomic: it carries its final

@@ -19,8 +19,8 @@
 // library to the training scenarios' starts. dg(x) = g(x) - g0 is how far the gap has drifted since
 // the start (the cars' own motion: 2-3 m by X/L = 1.5 in a two-way run, none on straight paths):
 // with s_d > 0 a two-way study blends the two-way runs and a study on straight paths (uncoupled,
-// one-way) the straight-path runs of the same start, where keyed on the start alone (s_d = 0, the
-// models before session 15) both got the two-way runs' remainders. A run enters and leaves the
+// one-way) the straight-path runs of the same start, where keyed on the start alone (s_d = 0, as
+// older model files are) both would get the two-way runs' remainders. A run enters and leaves the
 // blend gradually over 0.1 X/L at the ends of its coverage (its weight and its share of the fade
 // taper to zero there; not at the grid's boundary), so the blend is continuous in X/L where runs
 // end. The start, not the current gap, is the main key so that a rerun of a training scenario
@@ -50,7 +50,7 @@ struct RemainderLibrary {
   Eigen::VectorXd gap0;      ///< [runs] g0_i: the run's lateral gap at its first step [m]
   Eigen::VectorXd yaw0;      ///< [runs] beta0_i: its apparent yaw at its first step [rad]
   /// s_d [m]: the scale of the gap's drift since the start in the distance; 0: the blend is keyed
-  /// on the start alone (models written before session 15).
+  /// on the start alone (as in older model files, which have no drift key).
   double drift_scale = 0.0;
   Eigen::MatrixXd drift;     ///< [runs, points] dg_i(x) = g_i(x) - g0_i [m] (empty when drift_scale is 0)
   Eigen::MatrixXd covered;   ///< [runs, points] 1 where run i passed x, else 0

@@ -1,4 +1,4 @@
-// `overtake verify`: a ROM run scored against a full-order run of the same scenario (issue #8).
+// `overtake verify`: a ROM run scored against a full-order run of the same scenario.
 //
 // 1. Histories. The ROM runs the scenario on the runtime (runtime::RomStudy); the full-order run
 //    is read from its snapshot dataset (or rerun on the grid the ROM was trained on). A dataset

@@ -21,7 +21,7 @@ inline constexpr const char* kModelSchema = "overtake.rom";
 inline constexpr int kModelSchemaVersion = 2;  ///< 2: the optional remainder library (v1 files read as before)
 inline constexpr const char* kModesSchema = "overtake.rom.modes";
 inline constexpr int kModesSchemaVersion = 1;
-/// The largest model file the runtime accepts [bytes] (issue #6: at most 20 MB).
+/// The largest model file the runtime accepts [bytes] (a model of the campaign sizes is well under it).
 inline constexpr std::uintmax_t kMaxModelBytes = 20'000'000;
 
 /// POD modes of one car: mean and modes as columns, for the flow field (u, v, p stacked, box
