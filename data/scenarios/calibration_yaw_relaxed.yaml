@@ -2,7 +2,7 @@
 # campaign (cfd.plan_view_relaxation_rate: 5, docs/cfd.md "The plan-view relaxation"): the same
 # eleven angles as calibration_yaw.yaml (W = 20 tan(psi), psi from -30 to 30 deg), whose factors
 # and car-alone curve sit in the calibration file under "medium+relaxation5" (2 min per angle on
-# a free core) and "default+relaxation5" (7 min per angle; session 15):
+# a free core) and "default+relaxation5" (7 min per angle):
 #   overtake campaign data/scenarios/calibration_yaw_relaxed.yaml --out DIR --parallel 2
 #   overtake calibrate DIR/manifest.txt --reference data/aero/sedan_3d_yaw.yaml \
 #       --out data/geometry/sedan_2d3d.yaml --update          # keeps the other grids' factors

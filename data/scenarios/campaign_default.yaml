@@ -10,7 +10,7 @@
 #     learns how the cars' own motion changes their forces;
 #   - five uncoupled runs (straight paths, the grid's corners and centre): in a two-way run the gap
 #     grows with X/L as the cars drift (by 2-3 m at X/L = 1.5), so gap and position change together
-#     and the map cannot tell their effects apart; at a fixed gap it can (session 15, docs/rom.md).
+#     and the map cannot tell their effects apart; at a fixed gap it can (docs/rom.md).
 #     Like the forced runs they teach the map only.
 # Held out for verification, fixed before training (data/scenarios/verify_heldout.yaml): the
 # reference scenario itself (10 m/s, 1.0 m), 8 m/s at 1.5 m, 12 m/s at 1.0 m; and 17 m/s, outside
@@ -19,9 +19,9 @@
 #   overtake train DIR/manifest.txt --out data/rom/default.h5 --skip-start 1.5
 #
 # The plan view relaxed toward the freestream (cfd.plan_view_relaxation_rate: 5, docs/cfd.md "The
-# plan-view relaxation", since session 14): without it the 2D wake was chaotic (replicas 1 mm
-# apart differed by 9-108 % of the loads' peak-to-peak), so the campaign ran every scenario three
-# times (42 runs) and fitted their mean; with it a 1 mm replica agrees to below 0.05 %, and each
+# plan-view relaxation"): without it the 2D wake is chaotic (replicas 1 mm apart differ by
+# 9-108 % of the loads' peak-to-peak), and a campaign would have to run every scenario several
+# times (replicas: N) and fit their mean; with it a 1 mm replica agrees to below 0.05 %, and each
 # scenario runs once: 19 runs, 4-8 minutes each on one core, about an hour two at a time, resumable.
 kind: campaign
 name: default

@@ -1,6 +1,6 @@
 # The reference scenario run uncoupled on the held-out campaign's grid and model (as
 # data/scenarios/verify_heldout.yaml runs it two-way): the full-order side of the coupling effect
-# (two-way minus uncoupled, issue #8; docs/verification.md).
+# (two-way minus uncoupled; docs/verification.md).
 #   overtake campaign data/scenarios/verify_coupling.yaml --out DIR/coupling
 #   overtake verify DIR/heldout/reference_w10_gap1.0/scenario.yaml --rom data/rom/default.h5 \
 #     --fom DIR/heldout/reference_w10_gap1.0/heldout_reference_w10_gap1.0.h5 \

@@ -4,9 +4,10 @@
 #   overtake campaign data/scenarios/verify_heldout.yaml --out DIR          (the full-order reruns)
 #   overtake verify --campaign data/scenarios/verify_heldout.yaml --rom data/rom/default.h5 --fom-dir DIR
 #
-# Once each (since session 14): the full-order model's plan view is relaxed toward the freestream
+# Once each: the full-order model's plan view is relaxed toward the freestream
 # (cfd.plan_view_relaxation_rate: 5, as the training campaign), and a 1 mm replica agrees with its
-# run to below 0.05 %; before, the wake was chaotic and each scenario ran three times (docs/verification.md).
+# run to below 0.05 %; without the relaxation the wake is chaotic and a verification needs several
+# replicas per scenario (replicas: N, docs/verification.md "The full-order ensemble").
 kind: campaign
 name: heldout
 base: paper_overtaking.yaml

@@ -1,6 +1,6 @@
-# The reference scenario on the training grid, run twelve times (replicas 1-6 mm apart in car 2's
-# initial gap, `replica: k`): a finer full-order answer for issue #8 than the three replicas of
-# verify_heldout.yaml. The 2D wake is chaotic, so one full-order run is one draw and the
+# The reference scenario on the training grid without the plan-view relaxation, run twelve times
+# (replicas 1-6 mm apart in car 2's initial gap, `replica: k`): a full-order ensemble for the
+# verification. The unrelaxed 2D wake is chaotic, so one full-order run is one draw and the
 # verification scores the ROM against an ensemble's mean; with twelve members the mean's own
 # scatter can be measured (scripts/analysis/ensemble_floor.py: each disjoint triple's mean against
 # the mean of the other nine) and the ROM's error set beside it (docs/verification.md).

@@ -8,6 +8,7 @@
 #include "overtake/base/error.hpp"
 #include "overtake/io/hdf5.hpp"
 #include "overtake/io/plot.hpp"
+#include "overtake/io/text_file.hpp"
 #include "overtake/rom_io/model_file.hpp"
 
 namespace overtake::runtime {
@@ -124,12 +125,12 @@ RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, co
     }
     f.commit();
   }
-  // CSV: header of names, then rows.
+  // CSV: a header of names with their units, then the rows.
   {
     const fs::path tmp = files.csv.string() + ".tmp";
     std::ofstream out(tmp);
     if (!out) throw base::FileError(tmp.string(), "cannot write");
-    for (std::size_t c = 0; c < cols; ++c) out << (c ? "," : "") << study.columns()[c];
+    for (std::size_t c = 0; c < cols; ++c) out << (c ? "," : "") << io::csv_header(study.columns()[c], study.units()[c]);
     out << '\n';
     char buf[32];
     for (long n = 0; n < rows; ++n) {

@@ -11,6 +11,7 @@
 
 #include "overtake/base/error.hpp"
 #include "overtake/io/plot.hpp"
+#include "overtake/io/text_file.hpp"
 #include <yaml-cpp/yaml.h>
 
 namespace overtake::runtime {
@@ -146,7 +147,11 @@ SweepFiles write_sweep_outputs(const io::Study& study, const std::vector<SweepRo
     if (!out) throw base::FileError(tmp.string(), "cannot write");
     out << "run";
     for (const std::string& k : study.grid_keys) out << ',' << k;
-    out << ",min_clearance,peak_yaw_rate,peak_yaw,peak_lateral_displacement,min_edge_clearance,envelope_steps_outside,error\n";
+    for (const auto& [name, unit] : {std::pair{"min_clearance", "m"}, std::pair{"peak_yaw_rate", "deg/s"}, std::pair{"peak_yaw", "deg"},
+                                     std::pair{"peak_lateral_displacement", "m"}, std::pair{"min_edge_clearance", "m"},
+                                     std::pair{"envelope_steps_outside", "steps"}})
+      out << ',' << io::csv_header(name, unit);
+    out << ",error\n";
     char buf[256];
     for (const SweepRow& r : rows) {
       out << r.name;

@@ -206,7 +206,8 @@ TEST(Runtime, SweepRowsEqualRunsOneByOne) {
   std::ifstream csv(files.csv);
   std::string header;
   std::getline(csv, header);
-  EXPECT_EQ(header.rfind("run,wind.speed,cars[1].gap,min_clearance,peak_yaw_rate,peak_yaw,peak_lateral_displacement", 0), 0u) << header;
+  EXPECT_EQ(header.rfind("run,wind.speed,cars[1].gap,min_clearance [m],peak_yaw_rate [deg/s],peak_yaw [deg],peak_lateral_displacement [m]", 0), 0u)
+      << header;
 }
 
 TEST(Runtime, LeavingTheEnvelopeIsFlagged) {
@@ -293,6 +294,16 @@ TEST(Runtime, CommandLine) {
   EXPECT_NE(out.find("min clearance between cars"), std::string::npos) << out;
   EXPECT_TRUE(fs::exists(dir / "res" / "rt_rom.h5"));
   EXPECT_TRUE(fs::exists(dir / "res" / "rt_rom.csv"));
+  {
+    // The CSV's header carries every column's unit.
+    std::ifstream csv(dir / "res" / "rt_rom.csv");
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_EQ(header.rfind("time [s],car1.x [m],car1.y [m],car1.yaw [rad],", 0), 0u) << header;
+    for (const char* column : {"car1.Fy [N]", "car2.Mz [N m]", "car1.C_S [-]", "car1.feature.dynamic_pressure [Pa]", "X_over_L [-]", "clearance [m]"})
+      EXPECT_NE(header.find(column), std::string::npos) << column << " in " << header;
+    EXPECT_EQ(header.find("[]"), std::string::npos) << header;
+  }
   EXPECT_TRUE(fs::exists(dir / "res" / "forces_vs_XL.png"));
   EXPECT_TRUE(fs::exists(dir / "res" / "motion.png"));
   // Real-time pace: JSON lines on stdout, paced to the wall clock.

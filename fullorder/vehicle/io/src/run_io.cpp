@@ -10,6 +10,7 @@
 #include "overtake/base/error.hpp"
 #include "overtake/io/hdf5.hpp"
 #include "overtake/io/plot.hpp"
+#include "overtake/io/text_file.hpp"
 #include "overtake/vehicle_io/spec_io.hpp"
 
 namespace overtake::vehicle_io {
@@ -112,7 +113,7 @@ VehicleRunSummary run_vehicle_only(const base::Scenario& sc) {
   std::ofstream csv(csv_tmp);
   if (!csv) throw base::FileError(csv_tmp, "cannot write the CSV time series");
   for (std::size_t k = 0; k < time_series_columns().size(); ++k)
-    csv << (k ? "," : "") << time_series_columns()[k] << " [" << time_series_units()[k] << "]";
+    csv << (k ? "," : "") << io::csv_header(time_series_columns()[k], time_series_units()[k]);
   csv << "\n";
   csv.precision(10);
 
