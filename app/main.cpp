@@ -12,6 +12,7 @@
 #include "overtake/coupled/command.hpp"
 #include "overtake/coupled/coupled_run.hpp"
 #include "overtake/runtime/command.hpp"
+#include "overtake/runtime/model_info.hpp"
 #include "overtake/training/command.hpp"
 #include "overtake/vehicle_io/command.hpp"
 #include "overtake/verify/command.hpp"
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   commands.push_back(overtake::training::add_train_command(app));
   commands.push_back(overtake::runtime::add_run_command(app));
   commands.push_back(overtake::runtime::add_sweep_command(app));
+  commands.push_back(overtake::runtime::add_model_command(app));
   // Verify reruns the full order through the coupled driver when it is given no dataset.
   commands.push_back(overtake::verify::add_verify_command(app, [](const overtake::base::Scenario& sc, overtake::io::ProgressStyle progress) {
     const overtake::coupled::CoupledSummary s = overtake::coupled::run_coupled(sc, {progress, 1});

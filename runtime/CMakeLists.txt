@@ -2,6 +2,7 @@
 overtake_module(runtime
   SOURCES
     src/command.cpp
+    src/model_info.cpp
     src/output.cpp
     src/study.cpp
     src/sweep.cpp

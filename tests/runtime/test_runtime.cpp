@@ -18,6 +18,7 @@
 #include "overtake/base/error.hpp"
 #include "overtake/io/hdf5.hpp"
 #include "overtake/io/scenario_io.hpp"
+#include "overtake/runtime/model_info.hpp"
 #include "overtake/runtime/output.hpp"
 #include "overtake/runtime/study.hpp"
 #include "overtake/runtime/sweep.hpp"
@@ -208,6 +209,24 @@ TEST(Runtime, SweepRowsEqualRunsOneByOne) {
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("run,wind.speed,cars[1].gap,min_clearance [m],peak_yaw_rate [deg/s],peak_yaw [deg],peak_lateral_displacement [m]", 0), 0u)
       << header;
+}
+
+// `overtake model info`: provenance, the body and the envelope of every car slot, from the file.
+TEST(Runtime, ModelInfoSaysWhatTheModelWasTrainedOnAndForWhat) {
+  const std::string info = describe_model(model_path());
+  for (const char* part : {"fnv1a64 ", "schema overtake.rom", "written by overtake ", "exchange step 0.01 s", "2 car slots",
+                           "car slot 0 'car1'", "car slot 1 'car2'", "frontal area 2.334 m^2", "training envelope",
+                           "apparent_yaw [rad]: ", "lateral_gap [m]: ", "training runs (2):", "synthetic0", "synthetic1",
+                           "training settings:", "no report beside the model"})
+    EXPECT_NE(info.find(part), std::string::npos) << part << " missing from:\n" << info;
+  // The envelope printed is the model's own: car 1's lateral gap range, as read.
+  const rom::Envelope& e = model().cars[0].envelope;
+  char range[96];
+  std::snprintf(range, sizeof range, "lateral_gap [m]: %.4g .. %.4g", e.min[base::kLateralGap], e.max[base::kLateralGap]);
+  EXPECT_NE(info.find(range), std::string::npos) << range << "\n" << info;
+  // The training datasets are still there: their grid and coupling are read from them.
+  EXPECT_NE(info.find("2D plan view"), std::string::npos) << info;
+  EXPECT_THROW(describe_model(work_dir() / "no_such_model.h5"), std::exception);
 }
 
 TEST(Runtime, LeavingTheEnvelopeIsFlagged) {

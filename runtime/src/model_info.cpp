@@ -1,0 +1,121 @@
+#include "overtake/runtime/model_info.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "overtake/base/error.hpp"
+#include "overtake/base/relative_state.hpp"
+#include "overtake/io/hdf5.hpp"
+#include "overtake/io/snapshots.hpp"
+#include "overtake/rom/model.hpp"
+#include "overtake/rom_io/model_file.hpp"
+
+namespace overtake::runtime {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
+  char text[160];
+  std::snprintf(text, sizeof text, fmt, a, b, c, d);
+  return text;
+}
+
+// One training run: what the model recorded, and what its dataset says where it still is.
+std::string describe_source(const rom::SourceDataset& s) {
+  std::string line = "  " + s.scenario + "  " + std::to_string(s.bytes) + " bytes, fnv1a64 " + rom_io::to_hex(s.fnv1a64) + "\n    " + s.path;
+  std::error_code ec;
+  if (!fs::is_regular_file(s.path, ec)) return line + " (not at this path now)\n";
+  if (fs::file_size(s.path, ec) != s.bytes) return line + " (there, but of another size: changed since training)\n";
+  try {
+    const io::SnapshotReader r(s.path);
+    line += "\n    " + r.run().grid + " grid, " + std::to_string(r.run().dimension) + "D" + (r.run().dimension == 2 ? " plan view" : "") +
+            ", " + r.run().coupling + ", " + std::to_string(r.steps()) + " steps of " + format("%g s", r.run().time_step) + ", status " +
+            r.run().status;
+  } catch (const std::exception& e) {
+    line += " (there, but not readable: " + std::string(e.what()) + ")";
+  }
+  return line + "\n";
+}
+
+std::string describe_car(const rom::CarModel& c, std::size_t slot) {
+  std::ostringstream out;
+  out << "car slot " << slot << " '" << c.name << "'\n"
+      << "  trained for: frontal area " << format("%.4g", c.frontal_area) << " m^2, wheelbase " << format("%.4g", c.wheelbase)
+      << " m (the coefficients' reference area and length)\n"
+      << "  training envelope (every input the model reads; outside it the model extrapolates):\n";
+  for (std::size_t k = 0; k < base::kFeatureCount; ++k) {
+    const std::string unit = base::kFeatureUnits[k];
+    out << "    " << base::kFeatureColumns[k] << " [" << unit << "]: " << format("%.4g .. %.4g", c.envelope.min[k], c.envelope.max[k]);
+    if (unit == "rad") out << format("  (%.3g .. %.3g deg)", c.envelope.min[k] * 180.0 / std::numbers::pi, c.envelope.max[k] * 180.0 / std::numbers::pi);
+    out << "\n";
+  }
+  out << "  POD: field " << c.field_amplitude_map.rows() << " modes of " << c.field_dofs << " dofs, energy " << format("%.6f", c.field_energy)
+      << "; surface " << c.surface_amplitude_map.rows() << " modes of " << c.surface_dofs << " stations, energy "
+      << format("%.6f", c.surface_energy) << "\n";
+  const rom::RemainderLibrary& l = c.library;
+  if (l.runs.empty()) {
+    out << "  remainder: " << (c.A.size() > 0 && c.A.norm() > 0.0 ? "DMDc" : "none (the quasi-steady map alone)") << "\n";
+    return out.str();
+  }
+  out << "  remainder library: " << l.runs.size() << " runs over X/L " << format("%.2f .. %.2f", l.x0, l.x0 + static_cast<double>(l.points - 1) * l.dx)
+      << ", reach R = " << format("%.2f", l.reach) << ", drift scale " << format("%.2f", l.drift_scale) << " m\n";
+  if (l.reach_scores.rows() > 0) {
+    out << "  leave-one-run-out error of the library (RMS / range of C_D, C_S, C_Mz, -2 <= X/L <= 2):";
+    for (Eigen::Index i = 0; i < l.reach_scores.rows(); ++i)
+      out << format(" R %.2f: %.4f", l.reach_scores(i, 0), l.reach_scores(i, 1)) << (i + 1 < l.reach_scores.rows() ? "," : "");
+    out << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+std::string describe_model(const fs::path& file) {
+  const rom::Model m = rom_io::read_model(file);  // checks the schema and every array
+  const io::h5::File f = io::h5::File::open_any(file);
+  std::ostringstream out;
+  out << "model " << file.string() << "\n"
+      << "  " << fs::file_size(file) << " bytes, fnv1a64 " << rom_io::to_hex(rom_io::fnv1a64_file(file)) << ", schema " << f.schema() << " v"
+      << f.schema_version() << "\n"
+      << "  written by overtake " << f.attribute_string("build_version") << " at " << f.attribute_string("created_utc") << "\n"
+      << "  exchange step " << format("%g", m.time_step) << " s (studies must use it), X/L measured in L = " << format("%g", m.reference_length)
+      << " m\n"
+      << m.cars.size() << " car slots (a scenario's cars take them by index)\n";
+  for (std::size_t i = 0; i < m.cars.size(); ++i) out << describe_car(m.cars[i], i);
+  out << "training runs (" << m.sources.size() << "):\n";
+  for (const rom::SourceDataset& s : m.sources) out << describe_source(s);
+  out << "training settings:\n";
+  std::istringstream settings(m.settings);
+  for (std::string line; std::getline(settings, line);) out << "  " << line << "\n";
+  fs::path report = file;
+  report.replace_extension();
+  report = fs::path(report.string() + "_report") / "report.md";
+  std::error_code ec;
+  out << "cross-validation and the training report: "
+      << (fs::is_regular_file(report, ec) ? report.string() : "no report beside the model (`overtake train` writes it)") << "\n"
+      << "verification against held-out full-order runs: `overtake verify --campaign HELDOUT.yaml --rom " << file.string()
+      << " --fom-dir DIR` (scores of the shipped model: docs/verification.md)\n";
+  return out.str();
+}
+
+io::Command add_model_command(CLI::App& parent) {
+  auto* cmd = parent.add_subcommand("model", "What a reduced-order model file holds: `overtake model info MODEL.h5`");
+  cmd->require_subcommand(1);
+  auto* info = cmd->add_subcommand("info",
+                                   "Its checksum and version, the training runs and settings, the body and training envelope of every "
+                                   "car slot, the remainder library's cross-validation and where the training report is");
+  auto file = std::make_shared<std::string>();
+  info->add_option("model", *file, "Model file (HDF5, written by overtake train)")->required()->check(CLI::ExistingFile);
+  return {cmd, [file]() -> int {
+            std::fputs(describe_model(*file).c_str(), stdout);
+            return 0;
+          }};
+}
+
+}  // namespace overtake::runtime
