@@ -229,6 +229,26 @@ TEST(Runtime, ModelInfoSaysWhatTheModelWasTrainedOnAndForWhat) {
   EXPECT_THROW(describe_model(work_dir() / "no_such_model.h5"), std::exception);
 }
 
+// The shipped reference scenario on the shipped model, as the README describes it: without drivers
+// (the reference study's fixed steering wheels) car 2 is pushed off the road; with lane-keeping
+// drivers both cars stay in their lanes, inside the model's training envelope.
+TEST(Runtime, TheReferenceScenarioDriftsOffTheRoadWithoutDriversAndStaysWithThem) {
+  const rom::Model shipped = load_model(fs::path(OVERTAKE_SOURCE_DIR) / "data/rom/default.h5");
+  const fs::path scenarios = fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios";
+  const std::vector<io::Override> out{{"output.directory", YAML::Node((work_dir() / "reference").string()), "test"}};
+  RomStudy open_loop(io::load_scenario(scenarios / "paper_overtaking.yaml", out), shipped);
+  open_loop.run();
+  RomStudy drivers(io::load_scenario(scenarios / "paper_overtaking_lane_keeping.yaml", out), shipped);
+  drivers.run();
+  const StudySummary a = open_loop.summary(), b = drivers.summary();
+  EXPECT_GT(a.peak_lateral_displacement.value, 3.0);
+  EXPECT_LT(a.min_edge_clearance.value, 0.0) << "the open-loop car 2 should leave the road";
+  EXPECT_LT(b.peak_lateral_displacement.value, 1.0);
+  EXPECT_GT(b.min_edge_clearance.value, 0.0);
+  EXPECT_GT(b.min_clearance.value, 0.5);
+  EXPECT_FALSE(b.envelope.left()) << b.envelope.describe().front();
+}
+
 TEST(Runtime, LeavingTheEnvelopeIsFlagged) {
   RomStudy inside(scenario(10.0, "uncoupled"), model()), outside(scenario(25.0, "uncoupled"), model());
   inside.run();
