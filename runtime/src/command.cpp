@@ -1,6 +1,7 @@
 #include "overtake/runtime/command.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -41,15 +42,21 @@ io::Command add_run_command(CLI::App& parent) {
   auto rom = std::make_shared<std::string>(kDefaultModelPath);
   auto pace = std::make_shared<std::string>("asap");
   auto common = std::make_shared<io::CommonOverrides>();
+  auto after_contact = std::make_shared<bool>(false);
   cmd->add_option("scenario", *file, "Scenario file (kind overtaking)")->required()->check(CLI::ExistingFile);
+  cmd->add_flag("--continue-after-contact", *after_contact,
+                "Go on past the first contact of two cars (the study ends there by default: neither model has contact, and "
+                "past it the loads are not aerodynamics); the scenario's time.end_at_contact: true still ends it");
   cmd->add_option("--rom", *rom, "Reduced-order model file")->capture_default_str();
   cmd->add_option("--pace", *pace, "asap: as fast as possible; realtime: paced to the wall clock, state as JSON lines on stdout")->capture_default_str()
       ->check(CLI::IsMember({"asap", "realtime"}));
   io::add_common_overrides(*cmd, *common, false);
-  return {cmd, [file, rom, pace, common]() -> int {
+  return {cmd, [file, rom, pace, common, after_contact]() -> int {
             const base::Scenario sc = io::load_scenario(*file, io::to_overrides(*common));
             const rom::Model model = load_model(*rom);
-            RomStudy study(sc, model);
+            StudyOptions options;
+            options.end_at_contact = !*after_contact;
+            RomStudy study(sc, model, options);
             const bool realtime = *pace == "realtime";
             const io::InterruptGuard interrupt;
             const auto t0 = std::chrono::steady_clock::now();
@@ -113,19 +120,25 @@ io::Command add_sweep_command(CLI::App& parent) {
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             const std::filesystem::path dir = out->empty() ? std::filesystem::path("out") / st.name : std::filesystem::path(*out);
             const SweepFiles files = write_sweep_outputs(st, rows, dir);
-            long failed = 0, outside = 0;
+            long failed = 0, outside = 0, contact = 0, off_road = 0;
             for (const SweepRow& r : rows) {
               if (!r.error.empty()) {
                 ++failed;
                 std::printf("run %s failed: %s\n", r.name.c_str(), r.error.c_str());
               }
               if (r.envelope_steps_outside > 0) ++outside;
+              if (!std::isnan(r.contact_time)) ++contact;
+              if (!std::isnan(r.left_road_time)) ++off_road;
             }
             std::printf("overtake sweep %s: %zu runs in %.2f s (%.1f runs/s), %ld failed\n", st.name.c_str(), rows.size(), wall,
                         wall > 0 ? static_cast<double>(rows.size()) / wall : 0.0, failed);
             if (outside > 0)
               std::printf("warning: %ld of %zu runs left the model's training envelope (column envelope_steps_outside)\n", outside,
                           rows.size());
+            if (contact > 0)
+              std::printf("warning: in %ld of %zu runs two cars touch (column contact_time); those runs end there\n", contact, rows.size());
+            if (off_road > 0)
+              std::printf("warning: in %ld of %zu runs a car leaves the road (column left_road_time)\n", off_road, rows.size());
             std::printf("  wrote %s\n", files.csv.string().c_str());
             for (const auto& m : files.maps) std::printf("  wrote %s\n", m.string().c_str());
             return failed > 0 ? base::to_int(base::ExitCode::failure) : 0;

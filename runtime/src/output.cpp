@@ -55,8 +55,15 @@ std::string summary_text(const StudySummary& s) {
   if (!std::isnan(s.contact_time)) {
     char buf[256];
     std::snprintf(buf, sizeof buf, "warning: cars %s touch at t = %.3f s; %s\n", s.contact_cars.c_str(), s.contact_time,
-                  s.ended_at_contact ? "the study ended there (time.end_at_contact)"
+                  s.ended_at_contact ? "the study ended there (there is no contact model)"
                                      : "there is no contact model: from there on the loads are not aerodynamics");
+    out += buf;
+  }
+  if (!std::isnan(s.left_road_time)) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "warning: %s leaves the road (its footprint crosses the %s) at t = %.3f s\n",
+                  s.left_road.substr(0, s.left_road.find(' ')).c_str(), s.left_road.substr(s.left_road.find(' ') + 1).c_str(),
+                  s.left_road_time);
     out += buf;
   }
   if (s.envelope.left()) {
@@ -122,6 +129,8 @@ RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, co
     sum.set_attribute("contact_time", s.contact_time);  // NaN: the cars never touched
     sum.set_attribute("contact_cars", s.contact_cars);
     sum.set_attribute("ended_at_contact", static_cast<std::int64_t>(s.ended_at_contact ? 1 : 0));
+    sum.set_attribute("left_road_time", s.left_road_time);  // NaN: every car stayed on the road
+    sum.set_attribute("left_road", s.left_road);
     }
     f.commit();
   }

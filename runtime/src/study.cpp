@@ -113,6 +113,7 @@ RomStudy::RomStudy(const base::Scenario& scenario, const rom::Model& model, cons
       }
     }
   exchange_ = std::make_unique<exchange::Exchange>(scenario_, specs);
+  exchange_->end_at_contact(scenario_.time.end_at_contact || options_.end_at_contact);
   aero_ = std::make_unique<RomAero>(model_, ot);
   own_specs_.clear();  // the vehicle models keep their own copies
   outside_.assign(n, {});
@@ -194,6 +195,11 @@ void RomStudy::record(double t1) {
     if (left < min_edge_.value) {
       min_edge_ = {left, t1, i, i};
       min_edge_right_ = false;
+    }
+    if (std::isnan(left_road_time_) && std::min(right, left) < 0.0) {
+      left_road_time_ = t1;
+      left_road_car_ = i;
+      left_road_right_ = right < left;
     }
     for (std::size_t j = i + 1; j < n; ++j) {
       const double d = clearance(s, ex.moved(j), e, ex.extent(j));
@@ -280,7 +286,9 @@ StudySummary RomStudy::summary() const {
   s.min_edge_clearance = {min_edge_.value, min_edge_.time, name(min_edge_.a) + (min_edge_right_ ? " right edge" : " left edge")};
   s.contact_time = ex.contact().time;
   s.contact_cars = ex.contact_cars();
-  s.ended_at_contact = ex.contact().happened() && scenario_.time.end_at_contact;
+  s.ended_at_contact = ex.contact().happened() && ex.ends_at_contact();
+  s.left_road_time = left_road_time_;
+  if (!std::isnan(left_road_time_)) s.left_road = name(left_road_car_) + (left_road_right_ ? " right edge" : " left edge");
   s.envelope.steps = ex.steps_done();
   s.envelope.steps_any_outside = steps_any_outside_;
   s.envelope.steps_outside = outside_;

@@ -27,6 +27,8 @@ SweepRow sweep_row(const StudySummary& s) {
   r.peak_lateral_displacement = s.peak_lateral_displacement.value;
   r.min_edge_clearance = s.min_edge_clearance.value;
   r.envelope_steps_outside = s.envelope.steps_any_outside;
+  r.contact_time = s.contact_time;
+  r.left_road_time = s.left_road_time;
   return r;
 }
 
@@ -149,7 +151,8 @@ SweepFiles write_sweep_outputs(const io::Study& study, const std::vector<SweepRo
     for (const std::string& k : study.grid_keys) out << ',' << k;
     for (const auto& [name, unit] : {std::pair{"min_clearance", "m"}, std::pair{"peak_yaw_rate", "deg/s"}, std::pair{"peak_yaw", "deg"},
                                      std::pair{"peak_lateral_displacement", "m"}, std::pair{"min_edge_clearance", "m"},
-                                     std::pair{"envelope_steps_outside", "steps"}})
+                                     std::pair{"envelope_steps_outside", "steps"}, std::pair{"contact_time", "s"},
+                                     std::pair{"left_road_time", "s"}})
       out << ',' << io::csv_header(name, unit);
     out << ",error\n";
     char buf[256];
@@ -159,12 +162,21 @@ SweepFiles write_sweep_outputs(const io::Study& study, const std::vector<SweepRo
       if (r.error.empty()) {
         std::snprintf(buf, sizeof buf, ",%.10g,%.10g,%.10g,%.10g,%.10g,%ld,", r.min_clearance, r.peak_yaw_rate, r.peak_yaw,
                       r.peak_lateral_displacement, r.min_edge_clearance, r.envelope_steps_outside);
-        out << buf << '\n';
+        out << buf;
+        // Events: empty when they did not happen.
+        for (const double t : {r.contact_time, r.left_road_time}) {
+          if (!std::isnan(t)) {
+            std::snprintf(buf, sizeof buf, "%.10g", t);
+            out << buf;
+          }
+          out << ',';
+        }
+        out << '\n';
       } else {
         std::string e = r.error;
         std::replace(e.begin(), e.end(), '"', '\'');
         std::replace(e.begin(), e.end(), '\n', ' ');
-        out << ",,,,,,,\"" << e << "\"\n";
+        out << ",,,,,,,,,\"" << e << "\"\n";
       }
     }
     out.close();

@@ -150,7 +150,9 @@ TEST(Runtime, ContactIsReportedAndEndsTheStudyWhenAsked) {
   const std::string path = "x_over_L: -6.0, gap: 1.0, side: left";
   ASSERT_NE(yaml.find(path), std::string::npos);
   yaml.replace(yaml.find(path), path.size(), "x_over_L: -1.6, y: 1.5");
-  RomStudy on(io::parse_scenario(yaml, "test.yaml", work_dir()), model());
+  StudyOptions going_on;
+  going_on.end_at_contact = false;  // what `overtake run --continue-after-contact` and verify ask for
+  RomStudy on(io::parse_scenario(yaml, "test.yaml", work_dir()), model(), going_on);
   on.run();
   const StudySummary s = on.summary();
   ASSERT_FALSE(std::isnan(s.contact_time)) << "the cars never touched";
@@ -160,10 +162,15 @@ TEST(Runtime, ContactIsReportedAndEndsTheStudyWhenAsked) {
   EXPECT_LT(s.min_clearance.value, 0.0);
   EXPECT_NE(summary_text(s).find("touch at t = "), std::string::npos) << summary_text(s);
 
+  // By default the study ends at contact, as the scenario's time.end_at_contact makes it do.
+  RomStudy by_default(io::parse_scenario(yaml, "test.yaml", work_dir()), model());
+  by_default.run();
+  EXPECT_TRUE(by_default.summary().ended_at_contact);
+  EXPECT_EQ(by_default.steps_done(), std::lround(s.contact_time / kStep));
   const std::string time = "duration: 1";
   ASSERT_NE(yaml.find(time), std::string::npos);
   yaml.insert(yaml.find(time) + time.size(), ", end_at_contact: true");
-  RomStudy ending(io::parse_scenario(yaml, "test.yaml", work_dir()), model());
+  RomStudy ending(io::parse_scenario(yaml, "test.yaml", work_dir()), model(), going_on);  // the scenario's flag wins
   ending.run();
   const StudySummary e = ending.summary();
   EXPECT_TRUE(e.ended_at_contact);
@@ -209,6 +216,7 @@ TEST(Runtime, SweepRowsEqualRunsOneByOne) {
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("run,wind.speed,cars[1].gap,min_clearance [m],peak_yaw_rate [deg/s],peak_yaw [deg],peak_lateral_displacement [m]", 0), 0u)
       << header;
+  EXPECT_NE(header.find(",contact_time [s],left_road_time [s],error"), std::string::npos) << header;
 }
 
 // `overtake model info`: provenance, the body and the envelope of every car slot, from the file.
@@ -243,6 +251,13 @@ TEST(Runtime, TheReferenceScenarioDriftsOffTheRoadWithoutDriversAndStaysWithThem
   const StudySummary a = open_loop.summary(), b = drivers.summary();
   EXPECT_GT(a.peak_lateral_displacement.value, 3.0);
   EXPECT_LT(a.min_edge_clearance.value, 0.0) << "the open-loop car 2 should leave the road";
+  // Leaving the road is an event with its time and edge: car 2, over the left edge (it drifts toward +y).
+  ASSERT_FALSE(std::isnan(a.left_road_time));
+  EXPECT_EQ(a.left_road, "car2 left edge");
+  EXPECT_GT(a.left_road_time, 1.0);
+  EXPECT_LE(a.left_road_time, a.min_edge_clearance.time);
+  EXPECT_NE(summary_text(a).find("car2 leaves the road (its footprint crosses the left edge) at t = "), std::string::npos) << summary_text(a);
+  EXPECT_TRUE(std::isnan(b.left_road_time)) << b.left_road;
   EXPECT_LT(b.peak_lateral_displacement.value, 1.0);
   EXPECT_GT(b.min_edge_clearance.value, 0.0);
   EXPECT_GT(b.min_clearance.value, 0.5);

@@ -302,6 +302,7 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
   // run's first 0.2 s, so the start of every scenario lies just outside the trained X/L range).
   runtime::StudyOptions so;
   so.envelope_tolerance = 0.02;
+  so.end_at_contact = false;  // as the scenario says, like the full-order run it is compared with
   runtime::RomStudy study(sc, model, so);
   study.run();
   History rh = rom_history(study);
@@ -346,7 +347,9 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
     // The reference study's central result: the difference between coupled and uncoupled forces.
     const FullOrder ufo = read_full_order(uncoupled_files, *uncoupled);
     const History& uf = ufo.mean;
-    runtime::RomStudy ustudy(*uncoupled, model);
+    runtime::StudyOptions uo;
+    uo.end_at_contact = false;
+    runtime::RomStudy ustudy(*uncoupled, model, uo);
     ustudy.run();
     const History ur = rom_history(ustudy);
     io::Figure fig;

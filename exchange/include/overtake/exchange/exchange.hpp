@@ -67,8 +67,11 @@ class Exchange {
   /// One exchange step, t^n -> t^{n+1} (allocates nothing). Precondition: !finished(). Throws
   /// VehicleDiverged, or the aerodynamic model's AeroDiverged; the step is then not counted.
   void step(AeroModel& aero);
-  /// After the last step, or after the contact step when the scenario has time.end_at_contact.
+  /// After the last step, or after the contact step when the study ends at contact.
   bool finished() const { return (contact_.happened() && end_at_contact_) || steps_ >= total_steps_; }
+  /// Whether the study ends at the first contact: the scenario's time.end_at_contact unless set here.
+  void end_at_contact(bool end) { end_at_contact_ = end; }
+  bool ends_at_contact() const { return end_at_contact_; }
 
   long steps_done() const { return steps_; }
   long total_steps() const { return total_steps_; }

@@ -71,6 +71,10 @@ struct StudyOptions {
   double envelope_magnitude_margin = 0.01;
   /// Keep the time series (run); a sweep needs the metrics only.
   bool record_series = true;
+  /// End the study at the first contact of two cars even when the scenario's time.end_at_contact
+  /// does not ask for it: the model has no contact either, and past it the loads are not
+  /// aerodynamics. False: the scenario decides (verify, which compares with the full order's run).
+  bool end_at_contact = true;
   /// Specs shared between studies; null: each study reads its own.
   SpecCache* specs = nullptr;
 };
@@ -109,7 +113,11 @@ struct StudySummary {
   /// contact either: past it the loads are not aerodynamics.
   double contact_time = std::numeric_limits<double>::quiet_NaN();
   std::string contact_cars;
-  bool ended_at_contact = false;  ///< time.end_at_contact ended the study at contact_time
+  bool ended_at_contact = false;  ///< the study ended at contact_time (StudyOptions::end_at_contact, time.end_at_contact)
+  /// The first step at which a car's footprint crosses a road edge: its time [s] (NaN: none),
+  /// the car and the edge ("car2 left edge").
+  double left_road_time = std::numeric_limits<double>::quiet_NaN();
+  std::string left_road;
   EnvelopeReport envelope;
 };
 
@@ -181,6 +189,9 @@ class RomStudy {
   };
   Running peak_yaw_, peak_rate_, peak_lateral_, min_clearance_, min_edge_;
   bool min_edge_right_ = true;
+  double left_road_time_ = std::numeric_limits<double>::quiet_NaN();
+  std::size_t left_road_car_ = 0;
+  bool left_road_right_ = true;
 };
 
 }  // namespace overtake::runtime

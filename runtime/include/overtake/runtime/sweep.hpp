@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,8 @@ struct SweepRow {
   double peak_lateral_displacement = 0.0;  ///< [m]
   double min_edge_clearance = 0.0;         ///< [m]
   long envelope_steps_outside = 0;
+  double contact_time = std::numeric_limits<double>::quiet_NaN();    ///< first contact [s] (NaN: none); the run ended there
+  double left_road_time = std::numeric_limits<double>::quiet_NaN();  ///< first step off the road [s] (NaN: none)
   std::string error;  ///< set when the run could not be run (bad scenario, does not fit the model)
 };
 
