@@ -77,7 +77,7 @@ runs:
 TEST(Study, SweepMapsAndStudyErrors) {
   const Study sw = load_study(kScenarios / "sweep_example.yaml");
   EXPECT_EQ(sw.kind, StudyKind::sweep);
-  EXPECT_EQ(sw.runs.size(), 20u);
+  EXPECT_EQ(sw.runs.size(), 25u);
   ASSERT_EQ(sw.maps.size(), 2u);
   EXPECT_EQ(sw.maps[0].metric, "min_clearance");
   EXPECT_THROW(load_study(write_study("empty.yaml", "kind: sweep\nname: s\n")), InputError);
