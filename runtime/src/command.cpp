@@ -43,19 +43,24 @@ io::Command add_run_command(CLI::App& parent) {
   auto pace = std::make_shared<std::string>("asap");
   auto common = std::make_shared<io::CommonOverrides>();
   auto after_contact = std::make_shared<bool>(false);
+  auto other_vehicle = std::make_shared<bool>(false);
   cmd->add_option("scenario", *file, "Scenario file (kind overtaking)")->required()->check(CLI::ExistingFile);
   cmd->add_flag("--continue-after-contact", *after_contact,
                 "Go on past the first contact of two cars (the study ends there by default: neither model has contact, and "
                 "past it the loads are not aerodynamics); the scenario's time.end_at_contact: true still ends it");
+  cmd->add_flag("--allow-other-vehicle", *other_vehicle,
+                "Run a car whose body (frontal area, wheelbase) differs from the one the model was trained for; every output "
+                "then says so. Without it such a car is refused");
   cmd->add_option("--rom", *rom, "Reduced-order model file")->capture_default_str();
   cmd->add_option("--pace", *pace, "asap: as fast as possible; realtime: paced to the wall clock, state as JSON lines on stdout")->capture_default_str()
       ->check(CLI::IsMember({"asap", "realtime"}));
   io::add_common_overrides(*cmd, *common, false);
-  return {cmd, [file, rom, pace, common, after_contact]() -> int {
+  return {cmd, [file, rom, pace, common, after_contact, other_vehicle]() -> int {
             const base::Scenario sc = io::load_scenario(*file, io::to_overrides(*common));
             const rom::Model model = load_model(*rom);
             StudyOptions options;
             options.end_at_contact = !*after_contact;
+            options.allow_other_vehicle = *other_vehicle;
             RomStudy study(sc, model, options);
             const bool realtime = *pace == "realtime";
             const io::InterruptGuard interrupt;

@@ -66,6 +66,8 @@ std::string summary_text(const StudySummary& s) {
                   s.left_road_time);
     out += buf;
   }
+  for (const std::string& v : s.other_vehicles)
+    out += "warning: not the vehicle the model was trained for (--allow-other-vehicle): " + v + "\n";
   if (s.envelope.left()) {
     out += "warning: the run left the model's training envelope on " + std::to_string(s.envelope.steps_any_outside) + " of " +
            std::to_string(s.envelope.steps) + " steps (results there are extrapolated):\n";
@@ -131,6 +133,10 @@ RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, co
     sum.set_attribute("ended_at_contact", static_cast<std::int64_t>(s.ended_at_contact ? 1 : 0));
     sum.set_attribute("left_road_time", s.left_road_time);  // NaN: every car stayed on the road
     sum.set_attribute("left_road", s.left_road);
+    // Cars run on a model trained for another body (--allow-other-vehicle): one line each, empty when none.
+    std::string other;
+    for (const std::string& v : s.other_vehicles) other += (other.empty() ? "" : "; ") + v;
+    sum.set_attribute("other_vehicles", other);
     }
     f.commit();
   }

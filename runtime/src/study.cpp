@@ -99,6 +99,7 @@ RomStudy::RomStudy(const base::Scenario& scenario, const rom::Model& model, cons
     throw base::InputError(file, "time.step",
                            std::to_string(dt) + " s, but the ROM's unsteady part was identified at " + std::to_string(model_.time_step) +
                                " s: set time.step to the model's step");
+  check_vehicles();
   total_steps_ = std::lround(scenario_.time.duration / dt);
   L_ = ot.cars.front().body.length;
 
@@ -251,6 +252,32 @@ void RomStudy::run() {
   while (!finished()) step();
 }
 
+// A ROM knows the body it was trained for only by its coefficients' reference area and length: a
+// car of another frontal area or wheelbase (another vehicle) would get the trained body's loads.
+void RomStudy::check_vehicles() {
+  for (std::size_t i = 0; i < scenario_.overtaking.cars.size(); ++i) {
+    const base::CarOptions& c = scenario_.overtaking.cars[i];
+    const rom::CarModel& m = model_.cars[i];
+    std::string differs;
+    auto compare = [&](const char* what, double car, double trained, const char* unit) {
+      if (std::fabs(car - trained) <= 0.01 * std::fabs(trained)) return;
+      char text[160];
+      std::snprintf(text, sizeof text, "%s%s %.4g %s (the model's %.4g %s)", differs.empty() ? "" : ", ", what, car, unit, trained, unit);
+      differs += text;
+    };
+    compare("frontal area", c.body.frontal_area, m.frontal_area, "m^2");
+    compare("wheelbase", c.body.wheelbase, m.wheelbase, "m");
+    if (differs.empty()) continue;
+    if (!options_.allow_other_vehicle)
+      throw base::InputError(c.vehicle_file.string(), "body",
+                             "car '" + c.name + "' is not the vehicle the ROM's car slot " + std::to_string(i) + " ('" + m.name +
+                                 "') was trained for: " + differs +
+                                 "; train a model on this vehicle's full-order runs, or run it anyway with --allow-other-vehicle "
+                                 "(the loads are then the trained vehicle's, scaled by its area)");
+    other_vehicles_.push_back(c.name + ": " + differs);
+  }
+}
+
 base::CarSeries RomStudy::car_series(std::size_t car) const {
   OVERTAKE_CHECK(has_series(), "RomStudy::car_series needs a study that recorded its series");
   base::CarSeries c;
@@ -288,6 +315,7 @@ StudySummary RomStudy::summary() const {
   s.contact_cars = ex.contact_cars();
   s.ended_at_contact = ex.contact().happened() && ex.ends_at_contact();
   s.left_road_time = left_road_time_;
+  s.other_vehicles = other_vehicles_;
   if (!std::isnan(left_road_time_)) s.left_road = name(left_road_car_) + (left_road_right_ ? " right edge" : " left edge");
   s.envelope.steps = ex.steps_done();
   s.envelope.steps_any_outside = steps_any_outside_;

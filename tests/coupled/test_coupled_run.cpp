@@ -179,3 +179,30 @@ TEST(Coupled, TheRunKeepsALogBesideItsDataset) {
   EXPECT_NE(log.find("end: complete after 50 of 50 steps"), std::string::npos) << log;
   EXPECT_EQ(log.find("step 35 "), std::string::npos) << "a line only every 10 steps";
 }
+
+// The outline must be the car's: a spec 7 m long with the 5 m sedan's outline is refused, naming
+// the spec file, the key and both sizes.
+TEST(Coupled, AnOutlineOfAnotherSizeThanTheSpecIsRefused) {
+  std::ifstream in(fs::path(OVERTAKE_SOURCE_DIR) / "data/vehicles/sedan.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t at = text.find("../"); at != std::string::npos; at = text.find("../", at))
+    text.replace(at, 3, std::string(OVERTAKE_SOURCE_DIR) + "/data/");
+  const std::string length = "length: 5.0";
+  ASSERT_NE(text.find(length), std::string::npos);
+  text.replace(text.find(length), length.size(), "length: 7.0");
+  const fs::path dir = fs::temp_directory_path() / ("overtake_test_coupled_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "long_car.yaml") << text;
+  base::Scenario sc = coarse("outline", "two-way", 0.02);
+  sc.overtaking.cars[1].vehicle_file = dir / "long_car.yaml";
+  sc.overtaking.cars[1].body.length = 7.0;
+  try {
+    coupled::run_coupled(sc, {io::ProgressStyle::none, 1});
+    FAIL() << "the outline of another size was accepted";
+  } catch (const base::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("long_car.yaml"), std::string::npos) << m;
+    EXPECT_NE(m.find("body.outline"), std::string::npos) << m;
+    EXPECT_NE(m.find("the spec's body 7.0"), std::string::npos) << m;
+  }
+}

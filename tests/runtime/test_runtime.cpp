@@ -264,6 +264,53 @@ TEST(Runtime, TheReferenceScenarioDriftsOffTheRoadWithoutDriversAndStaysWithThem
   EXPECT_FALSE(b.envelope.left()) << b.envelope.describe().front();
 }
 
+// Another vehicle than the model's: the sedan's spec with a van's height and frontal area.
+fs::path van_spec() {
+  std::ifstream in(sedan());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t at = text.find("../"); at != std::string::npos; at = text.find("../", at))
+    text.replace(at, 3, std::string(OVERTAKE_SOURCE_DIR) + "/data/");
+  const std::string area = "frontal_area: 2.334";
+  EXPECT_NE(text.find(area), std::string::npos);
+  text.replace(text.find(area), area.size(), "frontal_area: 4.2");
+  const std::string height = "height: 1.45";
+  EXPECT_NE(text.find(height), std::string::npos);
+  text.replace(text.find(height), height.size(), "height: 2.4");  // a van's: 1.85 x 2.4 m holds 4.2 m^2
+  fs::create_directories(work_dir());
+  const fs::path path = work_dir() / "van.yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+// A car whose body is not the one its model car slot was trained for is refused, saying what
+// differs; with allow_other_vehicle (`overtake run --allow-other-vehicle`) it runs and every
+// output says so.
+TEST(Runtime, AnotherVehicleThanTheModelsIsRefusedOrMarked) {
+  std::string yaml = scenario_yaml();
+  const std::string car2 = "  - {name: car2, vehicle: " + sedan();
+  ASSERT_NE(yaml.find(car2), std::string::npos);
+  yaml.replace(yaml.find(car2), car2.size(), "  - {name: car2, vehicle: " + van_spec().string());
+  const base::Scenario sc = io::parse_scenario(yaml, "test.yaml", work_dir());
+  try {
+    RomStudy refused(sc, model());
+    FAIL() << "another vehicle was accepted";
+  } catch (const base::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("van.yaml"), std::string::npos) << m;
+    EXPECT_NE(m.find("car 'car2'"), std::string::npos) << m;
+    EXPECT_NE(m.find("frontal area 4.2 m^2 (the model's 2.334 m^2)"), std::string::npos) << m;
+    EXPECT_NE(m.find("--allow-other-vehicle"), std::string::npos) << m;
+  }
+  StudyOptions o;
+  o.allow_other_vehicle = true;
+  RomStudy marked(sc, model(), o);
+  marked.run();
+  const StudySummary s = marked.summary();
+  ASSERT_EQ(s.other_vehicles.size(), 1u);
+  EXPECT_NE(s.other_vehicles[0].find("car2: frontal area 4.2"), std::string::npos) << s.other_vehicles[0];
+  EXPECT_NE(summary_text(s).find("not the vehicle the model was trained for"), std::string::npos) << summary_text(s);
+}
+
 TEST(Runtime, LeavingTheEnvelopeIsFlagged) {
   RomStudy inside(scenario(10.0, "uncoupled"), model()), outside(scenario(25.0, "uncoupled"), model());
   inside.run();

@@ -23,6 +23,24 @@ Eigen::MatrixXd stations_of(const cfd::Outline& o) {
   return out;
 }
 
+// The outline must be the car's: its plan-view extents within 10 % of the spec's length and
+// width (a mid-height section is a little shorter than the car: the sedan's is 4 % short).
+void check_outline(const cfd::Outline& o, const base::CarOptions& c) {
+  double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
+  for (const Eigen::Vector2d& p : o.stations(kStations)) {
+    x_lo = std::min(x_lo, p.x());
+    x_hi = std::max(x_hi, p.x());
+    y_lo = std::min(y_lo, p.y());
+    y_hi = std::max(y_hi, p.y());
+  }
+  const double length = x_hi - x_lo, width = y_hi - y_lo;
+  if (std::fabs(length - c.body.length) > 0.1 * c.body.length || std::fabs(width - c.body.width) > 0.1 * c.body.width)
+    throw base::InputError(c.vehicle_file.string(), "body.outline",
+                           "the outline " + c.body.outline_file.string() + " is " + std::to_string(length) + " m long and " +
+                               std::to_string(width) + " m wide, the spec's body " + std::to_string(c.body.length) + " by " +
+                               std::to_string(c.body.width) + " m (more than 10 % apart: another vehicle's outline?)");
+}
+
 }  // namespace
 
 // Flow solver in the grid frame: air at rest in the ground frame plus the crosswind.
@@ -63,6 +81,7 @@ PlanViewFlow::PlanViewFlow(const base::Scenario& sc, int threads, std::span<cons
     if (c.body.outline_file.empty())
       throw base::InputError(c.vehicle_file.string(), "body.outline", "the CFD needs the car's plan-view outline file");
     b.outline = cfd::Outline::load(c.body.outline_file);
+    check_outline(b.outline, c);
     b.stations = stations_of(b.outline);
     b.factors = factors[i];
     b.body = c.body;

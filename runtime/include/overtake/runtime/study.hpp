@@ -75,6 +75,9 @@ struct StudyOptions {
   /// does not ask for it: the model has no contact either, and past it the loads are not
   /// aerodynamics. False: the scenario decides (verify, which compares with the full order's run).
   bool end_at_contact = true;
+  /// Run a car whose body differs from the one its model car slot was trained for (frontal area or
+  /// wheelbase more than 1 % apart); the study says so in every output. False: refused.
+  bool allow_other_vehicle = false;
   /// Specs shared between studies; null: each study reads its own.
   SpecCache* specs = nullptr;
 };
@@ -118,14 +121,18 @@ struct StudySummary {
   /// the car and the edge ("car2 left edge").
   double left_road_time = std::numeric_limits<double>::quiet_NaN();
   std::string left_road;
+  /// With StudyOptions::allow_other_vehicle: one line per car whose body differs from its model
+  /// car slot's ("car2: frontal area 4.5 m^2, the model's 2.334 m^2"); empty when none does.
+  std::vector<std::string> other_vehicles;
   EnvelopeReport envelope;
 };
 
 class RomStudy {
  public:
   /// Throws base::InputError when the scenario does not fit the model: not an overtaking
-  /// scenario, more cars than the model has car slots, a partner the model never saw, or a time
-  /// step other than the one the model was identified at.
+  /// scenario, more cars than the model has car slots, a partner the model never saw, a time
+  /// step other than the one the model was identified at, or (unless
+  /// options.allow_other_vehicle) a car whose body differs from its car slot's.
   RomStudy(const base::Scenario& scenario, const rom::Model& model, const StudyOptions& options = {});
   ~RomStudy();
   RomStudy(const RomStudy&) = delete;
@@ -166,6 +173,7 @@ class RomStudy {
 
  private:
   class RomAero;
+  void check_vehicles();
   void check_envelope(std::size_t car, const base::FeatureRow& row);
   void record(double t1);
 
@@ -189,6 +197,7 @@ class RomStudy {
   };
   Running peak_yaw_, peak_rate_, peak_lateral_, min_clearance_, min_edge_;
   bool min_edge_right_ = true;
+  std::vector<std::string> other_vehicles_;
   double left_road_time_ = std::numeric_limits<double>::quiet_NaN();
   std::size_t left_road_car_ = 0;
   bool left_road_right_ = true;
