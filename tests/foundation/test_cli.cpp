@@ -34,7 +34,7 @@ Result run(const std::string& args) {
 TEST(Cli, HelpListsEverySubcommand) {
   const Result r = run("--help");
   EXPECT_EQ(r.status, 0);
-  for (const char* sub : {"fom", "campaign", "train", "run", "sweep", "verify", "vehicle", "check"})
+  for (const char* sub : {"fom", "campaign", "train", "run", "sweep", "model", "verify", "vehicle", "check"})
     EXPECT_NE(r.output.find(std::string("  ") + sub + " "), std::string::npos) << sub << " missing from:\n" << r.output;
 }
 
