@@ -8,6 +8,7 @@
 #include <iterator>
 
 #include "overtake/io/scenario_io.hpp"
+#include "sedan_spec_text.hpp"
 #include "overtake/io/snapshots.hpp"
 #include "overtake/coupled/compare.hpp"
 #include "overtake/coupled/coupled_run.hpp"
@@ -183,13 +184,8 @@ TEST(Coupled, TheRunKeepsALogBesideItsDataset) {
 // The outline must be the car's: a spec 7 m long with the 5 m sedan's outline is refused, naming
 // the spec file, the key and both sizes.
 TEST(Coupled, AnOutlineOfAnotherSizeThanTheSpecIsRefused) {
-  std::ifstream in(fs::path(OVERTAKE_SOURCE_DIR) / "data/vehicles/sedan.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  for (std::size_t at = text.find("../"); at != std::string::npos; at = text.find("../", at))
-    text.replace(at, 3, std::string(OVERTAKE_SOURCE_DIR) + "/data/");
-  const std::string length = "length: 5.0";
-  ASSERT_NE(text.find(length), std::string::npos);
-  text.replace(text.find(length), length.size(), "length: 7.0");
+  std::string text = overtake::testing::sedan_spec_text();
+  overtake::testing::replace_once(text, "length: 5.0", "length: 7.0");
   const fs::path dir = fs::temp_directory_path() / ("overtake_test_coupled_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "long_car.yaml") << text;

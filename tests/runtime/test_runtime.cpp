@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "counting_allocator.hpp"
+#include "sedan_spec_text.hpp"
 
 #include <atomic>
 #include <cmath>
@@ -266,16 +267,9 @@ TEST(Runtime, TheReferenceScenarioDriftsOffTheRoadWithoutDriversAndStaysWithThem
 
 // Another vehicle than the model's: the sedan's spec with a van's height and frontal area.
 fs::path van_spec() {
-  std::ifstream in(sedan());
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  for (std::size_t at = text.find("../"); at != std::string::npos; at = text.find("../", at))
-    text.replace(at, 3, std::string(OVERTAKE_SOURCE_DIR) + "/data/");
-  const std::string area = "frontal_area: 2.334";
-  EXPECT_NE(text.find(area), std::string::npos);
-  text.replace(text.find(area), area.size(), "frontal_area: 4.2");
-  const std::string height = "height: 1.45";
-  EXPECT_NE(text.find(height), std::string::npos);
-  text.replace(text.find(height), height.size(), "height: 2.4");  // a van's: 1.85 x 2.4 m holds 4.2 m^2
+  std::string text = overtake::testing::sedan_spec_text();
+  overtake::testing::replace_once(text, "frontal_area: 2.334", "frontal_area: 4.2");
+  overtake::testing::replace_once(text, "height: 1.45", "height: 2.4");  // a van's: 1.85 x 2.4 m holds 4.2 m^2
   fs::create_directories(work_dir());
   const fs::path path = work_dir() / "van.yaml";
   std::ofstream(path) << text;

@@ -281,6 +281,16 @@ FullOrder read_full_order(const std::vector<fs::path>& files, const base::Scenar
   return f;
 }
 
+// The ROM study of a verification: it ends at contact only where the scenario says so, as the
+// full-order run it is compared with does; inputs within `tolerance` of a trained range count as
+// inside the envelope.
+runtime::StudyOptions study_options(double tolerance) {
+  runtime::StudyOptions o;
+  o.envelope_tolerance = tolerance;
+  o.end_at_contact = false;
+  return o;
+}
+
 Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std::vector<fs::path>& fom_files, const fs::path& out,
                    const VerifyOptions& o, io::ProgressStyle progress, const FullOrderRun& run_full_order,
                    const std::optional<base::Scenario>& uncoupled = std::nullopt,
@@ -300,10 +310,7 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
   const auto t0 = std::chrono::steady_clock::now();
   // Envelope: inputs within 2 % of a trained range count as inside (training leaves out each
   // run's first 0.2 s, so the start of every scenario lies just outside the trained X/L range).
-  runtime::StudyOptions so;
-  so.envelope_tolerance = 0.02;
-  so.end_at_contact = false;  // as the scenario says, like the full-order run it is compared with
-  runtime::RomStudy study(sc, model, so);
+  runtime::RomStudy study(sc, model, study_options(0.02));
   study.run();
   History rh = rom_history(study);
   rh.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -347,9 +354,7 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
     // The reference study's central result: the difference between coupled and uncoupled forces.
     const FullOrder ufo = read_full_order(uncoupled_files, *uncoupled);
     const History& uf = ufo.mean;
-    runtime::StudyOptions uo;
-    uo.end_at_contact = false;
-    runtime::RomStudy ustudy(*uncoupled, model, uo);
+    runtime::RomStudy ustudy(*uncoupled, model, study_options(0.0));
     ustudy.run();
     const History ur = rom_history(ustudy);
     io::Figure fig;
