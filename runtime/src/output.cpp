@@ -163,19 +163,21 @@ RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, co
   }
   if (plots && rows > 0) {
     const double deg = 180.0 / std::numbers::pi;
+    const std::size_t xl_col = cols - 3;  // X_over_L, then the clearances (study.hpp)
+    // As the full-order run's plots, from the end of the start-up load ramp on (unless that is all there is).
+    const double from = study.series_row(rows - 1)[0] > 2.0 * base::kLoadRampSeconds ? base::kLoadRampSeconds : 0.0;
+    char note[64] = "";
+    if (from > 0.0) std::snprintf(note, sizeof note, ", from t = %.1f s (after the start-up load ramp)", from);
     io::Figure forces;
-    forces.title = sc.name + ": aerodynamic loads from the ROM (" + base::to_string(sc.overtaking.coupling) + ")";
+    forces.title = sc.name + ": aerodynamic loads from the ROM (" + base::to_string(sc.overtaking.coupling) + note + ")";
     io::Panel& pd = forces.add_panel("X/L [-]", "drag [N]");
     io::Panel& ps = forces.add_panel("X/L [-]", "side force Fy [N]");
     io::Panel& pm = forces.add_panel("X/L [-]", "yaw moment Mz [N m]");
     io::Figure motion;
-    motion.title = sc.name + ": motion";
+    motion.title = sc.name + ": motion" + note;
     io::Panel& py = motion.add_panel("t [s]", "yaw angle [deg]");
     io::Panel& pr = motion.add_panel("t [s]", "yaw rate [deg/s]");
     io::Panel& pl = motion.add_panel("t [s]", "lateral displacement [m]");
-    const std::size_t xl_col = cols - 3;  // X_over_L, then the clearances (study.hpp)
-    // As the full-order run's plots, from the end of the start-up load ramp on (unless that is all there is).
-    const double from = study.series_row(rows - 1)[0] > 2.0 * base::kLoadRampSeconds ? base::kLoadRampSeconds : 0.0;
     for (std::size_t i = 0; i < study.car_count(); ++i) {
       const std::size_t c0 = study.car_column(i);
       std::vector<double> t, xl, drag, side, mz, yaw, rate, lat;
@@ -191,7 +193,7 @@ RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, co
         rate.push_back(r[c0 + kYawRate] * deg);
         lat.push_back(r[c0 + kLateral]);
       }
-      const std::string& name = sc.overtaking.cars[i].name;
+      const std::string name = base::car_label(sc.overtaking, i);
       pd.add_line(name, xl, drag);
       ps.add_line(name, xl, side);
       pm.add_line(name, xl, mz);

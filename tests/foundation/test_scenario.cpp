@@ -59,6 +59,16 @@ TEST(Scenario, PaperOvertakingIsTheReferenceStudy) {
   EXPECT_DOUBLE_EQ(c1.body.frontal_area, 2.334);
 }
 
+// Plots and reports say who overtakes whom, and at what speed.
+TEST(Scenario, CarLabelsSayWhoOvertakes) {
+  const Scenario sc = load_scenario(kData / "scenarios/paper_overtaking.yaml");
+  EXPECT_EQ(car_label(sc.overtaking, 0), "car1 (overtaken, 20 m/s)");
+  EXPECT_EQ(car_label(sc.overtaking, 1), "car2 (overtaking, 30 m/s)");
+  OvertakingOptions side_by_side = sc.overtaking;
+  side_by_side.cars[1].speed = 20.0;
+  EXPECT_EQ(car_label(side_by_side, 1), "car2 (20 m/s)");
+}
+
 TEST(Scenario, EffectiveConfigurationHoldsDefaults) {
   const Scenario sc = load_scenario(kData / "scenarios/vehicle_step_side_force.yaml");
   // air is not in the file: its defaults must be echoed.

@@ -72,9 +72,13 @@ int fom_overtaking(const base::Scenario& sc, const FomArguments& a) {
         print_comparison(dataset, a.compare, a.window);
         if (sc.output.plots) {
           std::vector<double> y0;
-          for (const auto& car : sc.overtaking.cars) y0.push_back(car.y);
+          std::vector<std::string> labels;
+          for (std::size_t i = 0; i < sc.overtaking.cars.size(); ++i) {
+            y0.push_back(sc.overtaking.cars[i].y);
+            labels.push_back(base::car_label(sc.overtaking, i));
+          }
           write_run_plots(sc.name, base::to_string(sc.overtaking.coupling), sc.cfd.grid, io::plot_series(dataset, y0), a.compare,
-                          sc.output.directory);
+                          sc.output.directory, labels);
           std::printf("plots (with %s overlaid): %s, %s\n", a.compare.c_str(), (sc.output.directory / "forces_vs_XL.png").c_str(),
                       (sc.output.directory / "motion.png").c_str());
         }
@@ -128,8 +132,15 @@ int fom_single_body(const base::Scenario& sc, const FomArguments& a) {
   else if (r.resumed_from > 0)
     std::printf("%s: resumed from the checkpoint at step %ld\n", sc.name.c_str(), r.resumed_from);
   std::printf("%s: %ld steps on %zu cells in %.1f s\n", sc.name.c_str(), r.steps, r.cells, r.wall_seconds);
-  std::printf("mean Cd %.4f  rms Cl %.4f  Strouhal %.4f  drag high-pass rms %.3g %% of mean (moving average over %.3g s removed)\n",
-              r.mean_drag, r.rms_lift, r.strouhal, 100.0 * r.drag_highpass_rms, r.highpass_window);
+  // Strouhal from lift up-crossings: "not available" when the run is too short to shed or does not shed.
+  std::string strouhal = "not available (no shedding in the run's second half)";
+  if (r.strouhal > 0.0) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4f", r.strouhal);
+    strouhal = text;
+  }
+  std::printf("mean Cd %.4f  rms Cl %.4f  Strouhal %s  drag high-pass rms %.3g %% of mean (moving average over %.3g s removed)\n",
+              r.mean_drag, r.rms_lift, strouhal.c_str(), 100.0 * r.drag_highpass_rms, r.highpass_window);
   std::printf("forces: %s\n", r.forces_file.c_str());
   if (r.diverged) {
     std::fprintf(stderr, "overtake fom: diverged: %s (forces up to there are in %s)\n", r.message.c_str(), r.forces_file.c_str());

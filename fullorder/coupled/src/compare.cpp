@@ -15,14 +15,16 @@
 namespace overtake::coupled {
 
 void write_run_plots(const std::string& name, const std::string& coupling, const std::string& grid, const std::vector<base::CarSeries>& own,
-                     const std::filesystem::path& compare, const std::filesystem::path& out) {
+                     const std::filesystem::path& compare, const std::filesystem::path& out, const std::vector<std::string>& labels) {
   io::Figure forces;
-  forces.title = name + ": aerodynamic loads (" + coupling + ", " + grid + " grid)";
+  // The series start after the start-up load ramp (io::plot_series, the run's own plot series).
+  const std::string from = ", from t = " + std::to_string(base::kLoadRampSeconds).substr(0, 3) + " s (after the start-up load ramp)";
+  forces.title = name + ": aerodynamic loads (" + coupling + ", " + grid + " grid" + from + ")";
   io::Panel& pd = forces.add_panel("X/L [-]", "drag [N]");
   io::Panel& ps = forces.add_panel("X/L [-]", "side force Fy [N]");
   io::Panel& pm = forces.add_panel("X/L [-]", "yaw moment Mz [N m]");
   io::Figure motion;
-  motion.title = name + ": motion";
+  motion.title = name + ": motion" + from;
   io::Panel& py = motion.add_panel("t [s]", "yaw angle [deg]");
   io::Panel& pl = motion.add_panel("t [s]", "lateral displacement [m]");
   auto add = [&](const base::CarSeries& c, const std::string& label, bool dashed) {
@@ -32,7 +34,7 @@ void write_run_plots(const std::string& name, const std::string& coupling, const
     py.add_line(label, c.t, c.yaw, dashed);
     pl.add_line(label, c.t, c.lateral, dashed);
   };
-  for (const base::CarSeries& c : own) add(c, c.car, false);
+  for (std::size_t i = 0; i < own.size(); ++i) add(own[i], i < labels.size() ? labels[i] : own[i].car, false);
   if (!compare.empty()) {
     const std::string other = io::SnapshotReader(compare).run().coupling;
     for (const base::CarSeries& c : io::plot_series(compare)) add(c, c.car + " (" + other + ", " + compare.filename().string() + ")", true);

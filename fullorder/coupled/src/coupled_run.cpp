@@ -26,6 +26,12 @@ namespace overtake::coupled {
 
 namespace {
 
+std::vector<std::string> car_labels(const base::OvertakingOptions& ot) {
+  std::vector<std::string> labels;
+  for (std::size_t i = 0; i < ot.cars.size(); ++i) labels.push_back(base::car_label(ot, i));
+  return labels;
+}
+
 bool prescribed_paths(base::CouplingMode mode) { return mode == base::CouplingMode::uncoupled || mode == base::CouplingMode::forced; }
 
 // The 2D-to-3D factors of every car (prescribed paths: they only scale what is recorded). The
@@ -352,7 +358,7 @@ void CoupledRun::finish() {
                   summary_.wall_seconds);
   loop_.finish(!summary_.diverged && !summary_.interrupted);
   if (sc_.output.plots && !plots_.front().t.empty())
-    write_run_plots(sc_.name, base::to_string(sc_.overtaking.coupling), sc_.cfd.grid, plots_, control_.compare, out_);
+    write_run_plots(sc_.name, base::to_string(sc_.overtaking.coupling), sc_.cfd.grid, plots_, control_.compare, out_, car_labels(sc_.overtaking));
 }
 
 }  // namespace

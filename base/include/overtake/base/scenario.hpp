@@ -181,6 +181,11 @@ struct OvertakingOptions {
 /// Lateral offset of replica k [m]: 0, +1, -1, +2, -2 mm, ... for k = 0, 1, 2, 3, 4, ...
 double replica_gap_offset(int k);
 
+/// How plots and reports name car `car`: its name, its part in the manoeuvre and its speed,
+/// "car2 (overtaking, 30 m/s)", "car1 (overtaken, 20 m/s)". Overtaking: it starts behind a
+/// slower car; overtaken: a faster car starts behind it (both: "overtaking and overtaken").
+std::string car_label(const OvertakingOptions& ot, std::size_t car);
+
 /// One body in a uniform stream (CFD validation cases).
 enum class BodyMotion { fixed, constant_velocity, oscillation };
 struct SingleBodyOptions {

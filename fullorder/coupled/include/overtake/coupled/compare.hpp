@@ -30,9 +30,10 @@ struct CompareOptions {
 
 /// forces_vs_XL.png (drag, side force, yaw moment of every car against X/L) and motion.png (yaw
 /// angle and lateral displacement against time) into `out`, for the series `own` (as io::plot_series
-/// gives them) of run `name`; with `compare` (a dataset; may be empty) overlaid dashed.
+/// gives them) of run `name`; with `compare` (a dataset; may be empty) overlaid dashed. The
+/// legend names car i `labels[i]` (base::car_label: who overtakes), or its name without labels.
 void write_run_plots(const std::string& name, const std::string& coupling, const std::string& grid, const std::vector<base::CarSeries>& own,
-                     const std::filesystem::path& compare, const std::filesystem::path& out);
+                     const std::filesystem::path& compare, const std::filesystem::path& out, const std::vector<std::string>& labels = {});
 
 /// Steps 1-3: `a` is this run, `b` the other; cars matched by name (a car missing in `b` is an
 /// InputError naming the file).
