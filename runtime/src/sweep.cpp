@@ -107,6 +107,37 @@ const char* metric_label(const std::string& m) {
   return "min clearance to lane edges [m]";
 }
 
+}  // namespace
+
+std::string key_label(const std::string& key) {
+  // cars[i].<field>: the car by its number as the plots count them (car i + 1).
+  std::string car, field = key;
+  if (key.rfind("cars[", 0) == 0 && key.find("].") != std::string::npos) {
+    const std::string index = key.substr(5, key.find("].") - 5);
+    char* end = nullptr;
+    const long i = std::strtol(index.c_str(), &end, 10);
+    if (end != index.c_str() && *end == '\0') {
+      car = "car " + std::to_string(i + 1) + "'s ";
+      field = key.substr(key.find("].") + 2);
+    }
+  }
+  static const std::vector<std::pair<std::string, std::string>> known = {
+      {"wind.speed", "crosswind speed [m/s]"},
+      {"wind.blows_toward_deg", "direction the wind blows toward [deg] (90: +y, to the left)"},
+      {"gap", "lateral gap [m]"},
+      {"speed", "speed [m/s]"},
+      {"y", "initial lateral position [m]"},
+      {"x_over_L", "initial X/L [-]"},
+      {"driver.steering_wheel_angle_deg", "steering-wheel angle [deg]"},
+      {"road.friction", "road friction [-]"},
+  };
+  for (const auto& [name, label] : known)
+    if (field == name) return car + label + " (" + key + ")";
+  return key;
+}
+
+namespace {
+
 // Axis values of a varied key: numbers sorted ascending, or (non-numeric) in order of appearance.
 std::vector<std::string> axis(const std::vector<SweepRow>& rows, std::size_t key, std::vector<double>& numeric) {
   std::vector<std::string> values;
@@ -205,8 +236,8 @@ SweepFiles write_sweep_outputs(const io::Study& study, const std::vector<SweepRo
       if (std::isnan(cell) || (lower_is_worse ? v < cell : v > cell)) cell = v;
     }
     map.title = study.name + ": " + metric_label(m.metric);
-    map.x_label = m.x;
-    map.y_label = m.y;
+    map.x_label = key_label(m.x);
+    map.y_label = key_label(m.y);
     map.value_label = metric_label(m.metric);
     std::string file = m.metric + "_" + m.x + "_" + m.y + ".png";
     for (char& c : file)

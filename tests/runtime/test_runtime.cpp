@@ -305,6 +305,14 @@ TEST(Runtime, AnotherVehicleThanTheModelsIsRefusedOrMarked) {
   EXPECT_NE(summary_text(s).find("not the vehicle the model was trained for"), std::string::npos) << summary_text(s);
 }
 
+// Risk-map axes say what the key is and its unit.
+TEST(Runtime, SweepAxesNameTheirQuantityAndUnit) {
+  EXPECT_EQ(key_label("wind.speed"), "crosswind speed [m/s] (wind.speed)");
+  EXPECT_EQ(key_label("cars[1].gap"), "car 2's lateral gap [m] (cars[1].gap)");
+  EXPECT_EQ(key_label("cars[0].speed"), "car 1's speed [m/s] (cars[0].speed)");
+  EXPECT_EQ(key_label("air.density"), "air.density");
+}
+
 TEST(Runtime, LeavingTheEnvelopeIsFlagged) {
   RomStudy inside(scenario(10.0, "uncoupled"), model()), outside(scenario(25.0, "uncoupled"), model());
   inside.run();

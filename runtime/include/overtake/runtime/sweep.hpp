@@ -30,6 +30,11 @@ struct SweepRow {
   std::string error;  ///< set when the run could not be run (bad scenario, does not fit the model)
 };
 
+/// An axis label for a varied scenario key: what it is and its unit, then the key itself,
+/// "crosswind speed [m/s] (wind.speed)", "car 2's lateral gap [m] (cars[1].gap)"; an unknown key
+/// as it is.
+std::string key_label(const std::string& key);
+
 /// Metrics of one finished study.
 SweepRow sweep_row(const StudySummary& summary);
 
