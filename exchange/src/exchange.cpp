@@ -33,8 +33,7 @@ base::CarPose prescribed_pose(const base::CarPlanarState& planar) { return base:
 }  // namespace
 
 Exchange::Exchange(const base::Scenario& scenario, std::span<const vehicle::VehicleSpec* const> specs)
-    : scenario_(scenario),
-      coupling_(scenario.overtaking.coupling),
+    : coupling_(scenario.overtaking.coupling),
       wind_(scenario.overtaking.wind),
       dt_(scenario.time.step),
       density_(scenario.air.density),

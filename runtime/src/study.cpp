@@ -100,8 +100,6 @@ RomStudy::RomStudy(const base::Scenario& scenario, const rom::Model& model, cons
                            std::to_string(dt) + " s, but the ROM's unsteady part was identified at " + std::to_string(model_.time_step) +
                                " s: set time.step to the model's step");
   check_vehicles();
-  total_steps_ = std::lround(scenario_.time.duration / dt);
-  L_ = ot.cars.front().body.length;
 
   std::vector<const vehicle::VehicleSpec*> specs;
   if (ot.coupling == base::CouplingMode::two_way || ot.coupling == base::CouplingMode::one_way)
@@ -134,7 +132,7 @@ RomStudy::RomStudy(const base::Scenario& scenario, const rom::Model& model, cons
   }
   for (const char* c : {"X_over_L", "clearance", "edge_clearance"}) columns_.emplace_back(c);
   for (const char* u : {"-", "m", "m"}) units_.emplace_back(u);
-  if (options_.record_series) series_.assign(static_cast<std::size_t>(total_steps_) * columns_.size(), 0.0);
+  if (options_.record_series) series_.assign(static_cast<std::size_t>(exchange_->total_steps()) * columns_.size(), 0.0);
 
   min_clearance_.value = kInf;
   min_edge_.value = kInf;
@@ -243,7 +241,7 @@ void RomStudy::record(double t1) {
     row += kPerCarValues;
     for (const double f : r.features) *row++ = f;
   }
-  *row++ = n > 1 ? base::x_over_L(ex.moved(0), ex.moved(1), L_) : 0.0;
+  *row++ = n > 1 ? base::x_over_L(ex.moved(0), ex.moved(1), ex.reference_length()) : 0.0;
   *row++ = pair_min;
   *row = edge_min;
 }

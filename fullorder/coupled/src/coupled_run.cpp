@@ -300,7 +300,8 @@ void CoupledRun::record_step() {
     p.lateral.push_back(exchange_.moved(i).y - exchange_.car_options(i).y);
   }
   if (exchange_.car_count() >= 2)
-    summary_.min_clearance = std::min(summary_.min_clearance, base::lateral_gap(exchange_.moved(0), exchange_.moved(1)));
+    summary_.min_clearance = std::min(summary_.min_clearance, base::lateral_gap(exchange_.moved(0), exchange_.moved(1), exchange_.extent(0),
+                                                                               exchange_.extent(1)));
   // Contact: the first step at which two cars' footprints overlap, said once on stderr; with
   // time.end_at_contact the run ends with this step.
   if (exchange_.contact_in_last_step()) {

@@ -26,14 +26,8 @@ Eigen::MatrixXd stations_of(const cfd::Outline& o) {
 // The outline must be the car's: its plan-view extents within 10 % of the spec's length and
 // width (a mid-height section is a little shorter than the car: the sedan's is 4 % short).
 void check_outline(const cfd::Outline& o, const base::CarOptions& c) {
-  double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
-  for (const Eigen::Vector2d& p : o.stations(kStations)) {
-    x_lo = std::min(x_lo, p.x());
-    x_hi = std::max(x_hi, p.x());
-    y_lo = std::min(y_lo, p.y());
-    y_hi = std::max(y_hi, p.y());
-  }
-  const double length = x_hi - x_lo, width = y_hi - y_lo;
+  const Eigen::Vector2d extent = o.upper() - o.lower();
+  const double length = extent.x(), width = extent.y();
   if (std::fabs(length - c.body.length) > 0.1 * c.body.length || std::fabs(width - c.body.width) > 0.1 * c.body.width)
     throw base::InputError(c.vehicle_file.string(), "body.outline",
                            "the outline " + c.body.outline_file.string() + " is " + std::to_string(length) + " m long and " +

@@ -121,7 +121,6 @@ class Exchange {
   void see_cars(double t1);
   void detect_contact(double t1);
 
-  const base::Scenario& scenario_;
   base::CouplingMode coupling_;
   base::CrosswindField wind_;
   double dt_ = 0.0;

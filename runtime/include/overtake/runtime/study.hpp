@@ -145,7 +145,7 @@ class RomStudy {
   /// After the last step, or at the step the cars touched when the scenario has time.end_at_contact.
   bool finished() const { return exchange_->finished(); }
   long steps_done() const { return exchange_->steps_done(); }
-  long total_steps() const { return total_steps_; }
+  long total_steps() const { return exchange_->total_steps(); }
   double time_step() const { return exchange_->time_step(); }
   double time() const { return exchange_->time(); }
 
@@ -183,8 +183,6 @@ class RomStudy {
   std::vector<std::unique_ptr<vehicle::VehicleSpec>> own_specs_;  // when options.specs is null
   std::unique_ptr<exchange::Exchange> exchange_;
   std::unique_ptr<RomAero> aero_;
-  double L_ = 5.0;
-  long total_steps_ = 0;
   std::vector<std::string> columns_, units_;
   std::vector<double> series_;
   // Envelope and extremes, indexed by car (pairs: i * n + j).
