@@ -20,7 +20,7 @@
 int main(int argc, char** argv) {
   using overtake::base::ExitCode;
   CLI::App app{"overtake: overtaking cars in crosswind - coupled URANS + multibody full-order model, reduced-order model "
-               "and real-time runtime.\nExit status: 0 ok, 1 failure, 2 bad input, 3 not available yet, 4 diverged, "
+               "and real-time runtime.\nExit status: 0 ok, 1 failure (an output could not be written, say), 2 bad input (unusable input file included), 3 not available yet, 4 diverged, "
                "5 verification thresholds exceeded, 130 interrupted."};
   app.set_version_flag("--version", std::string("overtake ") + overtake::base::kBuildVersion);
   app.require_subcommand(1);
@@ -59,6 +59,9 @@ int main(int argc, char** argv) {
     } catch (const overtake::base::NotAvailable& e) {
       std::cerr << "overtake " << c.app->get_name() << ": not available: " << e.what() << "; nothing was run\n";
       return overtake::base::to_int(ExitCode::not_available);
+    } catch (const overtake::base::BadFile& e) {
+      std::cerr << "overtake " << c.app->get_name() << ": error: " << e.what() << "\n";
+      return overtake::base::to_int(ExitCode::bad_input);
     } catch (const overtake::base::FileError& e) {
       std::cerr << "overtake " << c.app->get_name() << ": error: " << e.what() << "\n";
       return overtake::base::to_int(ExitCode::failure);

@@ -10,6 +10,7 @@ overtake_module(base
     src/car_series.cpp
     src/conventions.cpp
     src/error.cpp
+    src/input_file.cpp
     src/relative_state.cpp
     src/scenario.cpp
     src/signal.cpp

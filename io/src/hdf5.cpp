@@ -2,16 +2,23 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <system_error>
 
 #include "overtake/base/build_info.hpp"
 #include "overtake/base/error.hpp"
+#include "overtake/base/input_file.hpp"
 
 namespace overtake::io::h5 {
 
 namespace {
+
+// HDF5 closes the files still open in an exit handler; a file whose last flush failed (a full
+// disk) makes that handler crash. Every file here is closed by its owner, so the handler is not
+// needed: it is turned off before the library first initialises.
+const bool kNoExitHandler = (H5dont_atexit(), true);
 
 // HDF5 prints its error stack to stderr by default; we turn that off once and put HDF5's
 // innermost message into our own exceptions instead.
@@ -23,20 +30,40 @@ void silence_hdf5_printing() {
   (void)done;
 }
 
-herr_t collect_message(unsigned n, const H5E_error2_t* err, void* client) {
-  auto* out = static_cast<std::string*>(client);
-  if (n == 0 && err && err->desc) *out = err->desc;
+herr_t collect_messages(unsigned, const H5E_error2_t* err, void* client) {
+  auto* out = static_cast<std::vector<std::string>*>(client);
+  if (err && err->desc) out->emplace_back(err->desc);
   return 0;
 }
 
+// HDF5's error stack, outermost first, as one parenthesised note that leads with the cause a user
+// can act on: a full or size-limited disk, a failed checksum (a corrupt file), a system error.
 std::string hdf5_message() {
-  std::string msg;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, collect_message, &msg);
+  std::vector<std::string> stack;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, collect_messages, &stack);
   H5Eclear2(H5E_DEFAULT);
-  return msg.empty() ? std::string() : " (HDF5: " + msg + ")";
+  if (stack.empty()) return {};
+  auto any = [&](const char* text) {
+    return std::any_of(stack.begin(), stack.end(), [&](const std::string& m) { return m.find(text) != std::string::npos; });
+  };
+  std::string cause;
+  if (any("No space left on device") || any("errno = 28,"))
+    cause = "no space left on the device: ";
+  else if (any("File too large") || any("errno = 27,"))
+    cause = "the file would exceed the size limit: ";
+  else if (any("Fletcher32") || any("filter returned failure during read") || any("checksum"))
+    cause = "checksum mismatch, the file is corrupt: ";
+  std::string detail = stack.front();
+  if (cause.empty() && stack.back() != stack.front()) detail += "; " + stack.back();
+  return " (" + cause + "HDF5: " + detail + ")";
 }
 
+}  // namespace
+
 [[noreturn]] void fail(const std::string& file, const std::string& what) { throw base::FileError(file, what + hdf5_message()); }
+[[noreturn]] void fail_reading(const std::string& file, const std::string& what) { throw base::BadFile(file, what + hdf5_message()); }
+
+namespace {
 
 hid_t check(hid_t id, const std::string& file, const std::string& what) {
   if (id < 0) fail(file, what);
@@ -100,8 +127,24 @@ const char* build_version() { return base::kBuildVersion; }
 
 // --- Group -------------------------------------------------------------------------------------
 
-Group::Group(Handle handle, std::string file, std::string path)
-    : handle_(std::move(handle)), file_(std::move(file)), path_(std::move(path)) {}
+Group::Group(Handle handle, std::string file, std::string path, bool input)
+    : handle_(std::move(handle)), file_(std::move(file)), path_(std::move(path)), input_(input) {}
+
+base::FileError Group::error(const std::string& what) const {
+  if (input_) return base::BadFile(file_, what);
+  return base::FileError(file_, what);
+}
+
+void Group::fail(const std::string&, const std::string& what) const { throw error(what + hdf5_message()); }
+
+hid_t Group::check(hid_t id, const std::string& file, const std::string& what) const {
+  if (id < 0) fail(file, what);
+  return id;
+}
+
+void Group::check(herr_t rc, const std::string& file, const std::string& what, int) const {
+  if (rc < 0) fail(file, what);
+}
 
 std::string Group::where(const std::string& name) const {
   if (path_ == "/") return "/" + name;
@@ -115,9 +158,9 @@ Group Group::create_group(const std::string& name) {
 }
 
 Group Group::group(const std::string& name) const {
-  if (!exists(name)) throw base::FileError(file_, "missing group '" + where(name) + "'");
+  if (!exists(name)) throw error("missing group '" + where(name) + "'");
   hid_t g = check(H5Gopen2(id(), name.c_str(), H5P_DEFAULT), file_, "cannot open group '" + where(name) + "'");
-  return Group(Handle(g, H5Gclose), file_, where(name));
+  return Group(Handle(g, H5Gclose), file_, where(name), input_);
 }
 
 bool Group::exists(const std::string& name) const {
@@ -149,15 +192,20 @@ void Group::write_numeric(const std::string& name, const T* data, const std::vec
   hsize_t count = 1;
   for (hsize_t s : shape) count *= s;
   Handle plist(check(H5Pcreate(H5P_DATASET_CREATE), file_, "cannot create a property list"), H5Pclose);
-  // Compress what is worth compressing; chunks are the whole dataset up to 1 Mi elements a row block.
-  if (count >= 4096) {
+  // Every non-empty array is chunked (the whole dataset up to 1 Mi elements a row block) and
+  // carries HDF5's Fletcher-32 checksum per chunk, which every read checks; what is worth
+  // compressing is compressed first, so the checksum covers the bytes on disk.
+  if (count > 0) {
     std::vector<hsize_t> chunk = shape;
     hsize_t per_row = 1;
-    for (std::size_t i = 1; i < chunk.size(); ++i) per_row *= chunk[i];
+    for (std::size_t i = 1; i < chunk.size(); ++i) per_row *= std::max<hsize_t>(1, chunk[i]);
     chunk[0] = std::max<hsize_t>(1, std::min<hsize_t>(chunk[0], (1u << 20) / std::max<hsize_t>(1, per_row)));
     check(H5Pset_chunk(plist.get(), static_cast<int>(chunk.size()), chunk.data()), file_, "cannot set chunking", 0);
-    check(H5Pset_shuffle(plist.get()), file_, "cannot set the shuffle filter", 0);
-    check(H5Pset_deflate(plist.get(), 4), file_, "cannot set deflate compression", 0);
+    if (count >= 4096) {
+      check(H5Pset_shuffle(plist.get()), file_, "cannot set the shuffle filter", 0);
+      check(H5Pset_deflate(plist.get(), 4), file_, "cannot set deflate compression", 0);
+    }
+    check(H5Pset_fletcher32(plist.get()), file_, "cannot set the Fletcher-32 checksum", 0);
   }
   Handle ds(check(H5Dcreate2(id(), name.c_str(), type, space.get(), H5P_DEFAULT, plist.get(), H5P_DEFAULT), file_,
                   "cannot create dataset '" + where(name) + "'"),
@@ -216,7 +264,7 @@ void Group::write_strings(const std::string& name, const std::vector<std::string
 }
 
 std::vector<hsize_t> Group::shape(const std::string& name) const {
-  if (!exists(name)) throw base::FileError(file_, "missing dataset '" + where(name) + "'");
+  if (!exists(name)) throw error("missing dataset '" + where(name) + "'");
   Handle ds(check(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), file_, "cannot open dataset '" + where(name) + "'"), H5Dclose);
   Handle space(check(H5Dget_space(ds.get()), file_, "cannot get the dataspace of '" + where(name) + "'"), H5Sclose);
   const int rank = H5Sget_simple_extent_ndims(space.get());
@@ -229,12 +277,12 @@ std::vector<hsize_t> Group::shape(const std::string& name) const {
 template <class T>
 std::vector<T> Group::read_numeric(const std::string& name, hid_t type, H5T_class_t type_class,
                                    std::vector<hsize_t>* shape_out) const {
-  if (!exists(name)) throw base::FileError(file_, "missing dataset '" + where(name) + "'");
+  if (!exists(name)) throw error("missing dataset '" + where(name) + "'");
   Handle ds(check(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), file_, "cannot open dataset '" + where(name) + "'"), H5Dclose);
   Handle ftype(check(H5Dget_type(ds.get()), file_, "cannot get the type of '" + where(name) + "'"), H5Tclose);
   const H5T_class_t cls = H5Tget_class(ftype.get());
   if (cls != type_class)
-    throw base::FileError(file_, "dataset '" + where(name) + "' holds " + class_name(cls) + " values, expected " + class_name(type_class));
+    throw error("dataset '" + where(name) + "' holds " + class_name(cls) + " values, expected " + class_name(type_class));
   const std::vector<hsize_t> dims = shape(name);
   hsize_t count = 1;
   for (hsize_t d : dims) count *= d;
@@ -264,7 +312,7 @@ std::vector<std::uint8_t> Group::read_uint8(const std::string& name) const {
 Eigen::MatrixXd Group::read_matrix(const std::string& name) const {
   std::vector<hsize_t> dims;
   std::vector<double> v = read_numeric<double>(name, H5T_NATIVE_DOUBLE, H5T_FLOAT, &dims);
-  if (dims.size() != 2) throw base::FileError(file_, "dataset '" + where(name) + "' is not 2-D");
+  if (dims.size() != 2) throw error("dataset '" + where(name) + "' is not 2-D");
   using RM = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   return Eigen::Map<RM>(v.data(), static_cast<Eigen::Index>(dims[0]), static_cast<Eigen::Index>(dims[1]));
 }
@@ -272,17 +320,17 @@ Eigen::MatrixXd Group::read_matrix(const std::string& name) const {
 Eigen::MatrixXf Group::read_matrix_float(const std::string& name) const {
   std::vector<hsize_t> dims;
   std::vector<float> v = read_numeric<float>(name, H5T_NATIVE_FLOAT, H5T_FLOAT, &dims);
-  if (dims.size() != 2) throw base::FileError(file_, "dataset '" + where(name) + "' is not 2-D");
+  if (dims.size() != 2) throw error("dataset '" + where(name) + "' is not 2-D");
   using RM = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   return Eigen::Map<RM>(v.data(), static_cast<Eigen::Index>(dims[0]), static_cast<Eigen::Index>(dims[1]));
 }
 
 std::vector<std::string> Group::read_strings(const std::string& name) const {
-  if (!exists(name)) throw base::FileError(file_, "missing dataset '" + where(name) + "'");
+  if (!exists(name)) throw error("missing dataset '" + where(name) + "'");
   Handle ds(check(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), file_, "cannot open dataset '" + where(name) + "'"), H5Dclose);
   Handle ftype(check(H5Dget_type(ds.get()), file_, "cannot get the type of '" + where(name) + "'"), H5Tclose);
   if (H5Tget_class(ftype.get()) != H5T_STRING || H5Tis_variable_str(ftype.get()) <= 0)
-    throw base::FileError(file_, "dataset '" + where(name) + "' does not hold variable-length strings");
+    throw error("dataset '" + where(name) + "' does not hold variable-length strings");
   Handle space(check(H5Dget_space(ds.get()), file_, "cannot get a dataspace"), H5Sclose);
   const hssize_t n = H5Sget_simple_extent_npoints(space.get());
   if (n < 0) fail(file_, "cannot count '" + where(name) + "'");
@@ -298,7 +346,7 @@ std::vector<std::string> Group::read_strings(const std::string& name) const {
 
 std::string Group::read_string(const std::string& name) const {
   std::vector<std::string> v = read_strings(name);
-  if (v.size() != 1) throw base::FileError(file_, "dataset '" + where(name) + "' is not a single string");
+  if (v.size() != 1) throw error("dataset '" + where(name) + "' is not a single string");
   return v.front();
 }
 
@@ -309,7 +357,7 @@ Handle Group::open_object(const std::string& object) const {
     hid_t self = check(H5Oopen(id(), ".", H5P_DEFAULT), file_, "cannot open '" + path_ + "'");
     return Handle(self, H5Oclose);
   }
-  if (!exists(object)) throw base::FileError(file_, "missing object '" + where(object) + "'");
+  if (!exists(object)) throw error("missing object '" + where(object) + "'");
   return Handle(check(H5Oopen(id(), object.c_str(), H5P_DEFAULT), file_, "cannot open '" + where(object) + "'"), H5Oclose);
 }
 
@@ -382,7 +430,7 @@ struct OpenedAttribute {
 };
 
 OpenedAttribute open_attribute(hid_t obj, const std::string& attr, const std::string& file, const std::string& where) {
-  if (H5Aexists(obj, attr.c_str()) <= 0) throw base::FileError(file, "missing attribute '" + attr + "' of '" + where + "'");
+  if (H5Aexists(obj, attr.c_str()) <= 0) throw base::BadFile(file, "missing attribute '" + attr + "' of '" + where + "'");
   OpenedAttribute o;
   o.attr = Handle(check(H5Aopen(obj, attr.c_str(), H5P_DEFAULT), file, "cannot open attribute '" + attr + "'"), H5Aclose);
   o.type = Handle(check(H5Aget_type(o.attr.get()), file, "cannot get the type of attribute '" + attr + "'"), H5Tclose);
@@ -398,7 +446,7 @@ std::vector<double> Group::attribute_doubles(const std::string& attr, const std:
   OpenedAttribute a = open_attribute(obj.get(), attr, file_, where(object));
   const H5T_class_t cls = H5Tget_class(a.type.get());
   if (cls != H5T_FLOAT && cls != H5T_INTEGER)
-    throw base::FileError(file_, "attribute '" + attr + "' of '" + where(object) + "' is not numeric");
+    throw error("attribute '" + attr + "' of '" + where(object) + "' is not numeric");
   std::vector<double> out(static_cast<std::size_t>(a.count));
   if (a.count > 0) check(H5Aread(a.attr.get(), H5T_NATIVE_DOUBLE, out.data()), file_, "cannot read attribute '" + attr + "'", 0);
   return out;
@@ -406,7 +454,7 @@ std::vector<double> Group::attribute_doubles(const std::string& attr, const std:
 
 double Group::attribute_double(const std::string& attr, const std::string& object) const {
   const std::vector<double> v = attribute_doubles(attr, object);
-  if (v.size() != 1) throw base::FileError(file_, "attribute '" + attr + "' of '" + where(object) + "' is not a single number");
+  if (v.size() != 1) throw error("attribute '" + attr + "' of '" + where(object) + "' is not a single number");
   return v.front();
 }
 
@@ -414,7 +462,7 @@ std::int64_t Group::attribute_int(const std::string& attr, const std::string& ob
   Handle obj = open_object(object);
   OpenedAttribute a = open_attribute(obj.get(), attr, file_, where(object));
   if (H5Tget_class(a.type.get()) != H5T_INTEGER || a.count != 1)
-    throw base::FileError(file_, "attribute '" + attr + "' of '" + where(object) + "' is not a single integer");
+    throw error("attribute '" + attr + "' of '" + where(object) + "' is not a single integer");
   std::int64_t v = 0;
   check(H5Aread(a.attr.get(), H5T_NATIVE_INT64, &v), file_, "cannot read attribute '" + attr + "'", 0);
   return v;
@@ -424,7 +472,7 @@ std::vector<std::string> Group::attribute_strings(const std::string& attr, const
   Handle obj = open_object(object);
   OpenedAttribute a = open_attribute(obj.get(), attr, file_, where(object));
   if (H5Tget_class(a.type.get()) != H5T_STRING || H5Tis_variable_str(a.type.get()) <= 0)
-    throw base::FileError(file_, "attribute '" + attr + "' of '" + where(object) + "' is not a variable-length string");
+    throw error("attribute '" + attr + "' of '" + where(object) + "' is not a variable-length string");
   std::vector<char*> ptrs(static_cast<std::size_t>(a.count), nullptr);
   Handle type = string_type(file_);
   if (a.count > 0) check(H5Aread(a.attr.get(), type.get(), ptrs.data()), file_, "cannot read attribute '" + attr + "'", 0);
@@ -436,7 +484,7 @@ std::vector<std::string> Group::attribute_strings(const std::string& attr, const
 
 std::string Group::attribute_string(const std::string& attr, const std::string& object) const {
   const std::vector<std::string> v = attribute_strings(attr, object);
-  if (v.size() != 1) throw base::FileError(file_, "attribute '" + attr + "' of '" + where(object) + "' is not a single string");
+  if (v.size() != 1) throw error("attribute '" + attr + "' of '" + where(object) + "' is not a single string");
   return v.front();
 }
 
@@ -453,6 +501,7 @@ TimeSeries Group::create_time_series(const std::string& name, const std::vector<
   check(H5Pset_chunk(plist.get(), 2, chunk), file_, "cannot set chunking", 0);
   check(H5Pset_shuffle(plist.get()), file_, "cannot set the shuffle filter", 0);
   check(H5Pset_deflate(plist.get(), 4), file_, "cannot set deflate compression", 0);
+  check(H5Pset_fletcher32(plist.get()), file_, "cannot set the Fletcher-32 checksum", 0);
   Handle ds(check(H5Dcreate2(id(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, plist.get(), H5P_DEFAULT), file_,
                   "cannot create time series '" + where(name) + "'"),
             H5Dclose);
@@ -522,7 +571,7 @@ void TimeSeries::flush() {
 // --- File --------------------------------------------------------------------------------------
 
 File::File(Handle handle, std::filesystem::path final_path, std::filesystem::path temporary_path, bool writable)
-    : Group(std::move(handle), final_path.string(), "/"),
+    : Group(std::move(handle), final_path.string(), "/", !writable),
       final_path_(std::move(final_path)),
       temporary_path_(std::move(temporary_path)),
       writable_(writable) {}
@@ -537,7 +586,7 @@ File File::create(const std::filesystem::path& final_path, const FileIdentity& i
   std::filesystem::path tmp = final_path;
   tmp += ".tmp-" + std::to_string(::getpid());
   const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (f < 0) fail(final_path.string(), "cannot create (temporary " + tmp.string() + ")");
+  if (f < 0) h5::fail(final_path.string(), "cannot create (temporary " + tmp.string() + ")");
   File file(Handle(f, H5Fclose), final_path, tmp, true);
   file.set_attribute("schema", identity.schema);
   file.set_attribute("schema_version", static_cast<std::int64_t>(identity.schema_version));
@@ -549,24 +598,25 @@ File File::create(const std::filesystem::path& final_path, const FileIdentity& i
 
 File File::open_any(const std::filesystem::path& path) {
   silence_hdf5_printing();
-  if (!std::filesystem::exists(path)) throw base::FileError(path.string(), "no such file");
+  if (const std::string problem = base::input_file_problem(path, "HDF5 file"); !problem.empty())
+    throw base::BadFile(path.string(), problem);
   const htri_t is_h5 = H5Fis_hdf5(path.c_str());
-  if (is_h5 <= 0) throw base::FileError(path.string(), "not an HDF5 file (corrupt or truncated?)");
+  if (is_h5 <= 0) throw base::BadFile(path.string(), "not an HDF5 file (corrupt or truncated?)");
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) fail(path.string(), "cannot open (corrupt or truncated?)");
+  if (f < 0) throw base::BadFile(path.string(), "cannot open (corrupt or truncated?)" + hdf5_message());
   return File(Handle(f, H5Fclose), path, path, false);
 }
 
 File File::open(const std::filesystem::path& path, const std::string& schema, int max_version) {
   File file = open_any(path);
   if (!file.has_attribute("schema") || !file.has_attribute("schema_version"))
-    throw base::FileError(path.string(), "has no 'schema'/'schema_version' attributes: not written by overtake (expected schema '" +
+    throw base::BadFile(path.string(), "has no 'schema'/'schema_version' attributes: not written by overtake (expected schema '" +
                                        schema + "')");
   const std::string found = file.schema();
-  if (found != schema) throw base::FileError(path.string(), "holds schema '" + found + "', expected '" + schema + "'");
+  if (found != schema) throw base::BadFile(path.string(), "holds schema '" + found + "', expected '" + schema + "'");
   const int version = file.schema_version();
   if (version < 1 || version > max_version)
-    throw base::FileError(path.string(), "schema '" + schema + "' version " + std::to_string(version) +
+    throw base::BadFile(path.string(), "schema '" + schema + "' version " + std::to_string(version) +
                                        " is not supported (this build reads versions 1 to " + std::to_string(max_version) + ")");
   return file;
 }

@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <memory>
 
 #include "overtake/base/error.hpp"
+#include "overtake/io/text_file.hpp"
 
 namespace overtake::io {
 
@@ -31,17 +33,24 @@ constexpr int kPalette[][3] = {{0, 114, 178}, {213, 94, 0}, {0, 158, 115}, {204,
 constexpr int kPaletteSize = 8;
 constexpr int kGridColour = 10;
 
-std::filesystem::path temporary_for(const std::filesystem::path& path) {
-  std::filesystem::path tmp = path;
-  tmp += ".tmp-" + std::to_string(::getpid());
-  return tmp;
+// The plot library reports no write errors: a PNG is complete when its last chunk is IEND.
+bool complete_png(const std::filesystem::path& file) {
+  static const unsigned char kEnd[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return false;
+  in.seekg(-12, std::ios::end);
+  unsigned char tail[12];
+  if (!in.read(reinterpret_cast<char*>(tail), 12)) return false;
+  return std::equal(std::begin(kEnd), std::end(kEnd), tail);
 }
 
 void commit(const std::filesystem::path& tmp, const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(tmp)) throw base::FileError(path.string(), "the plot was not written");
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw base::FileError(path.string(), "cannot rename the plot into place: " + ec.message());
+  if (!complete_png(tmp)) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw base::FileError(path.string(), "the plot could not be written completely (a full disk or a size limit?)");
+  }
+  commit_temporary(tmp, path);
 }
 
 std::unique_ptr<plstream> open_stream(const std::filesystem::path& tmp, int width, int height) {
@@ -113,7 +122,7 @@ LegendPlace legend_corner(const Panel& panel, double x0, double x1, double y0, d
 
 void write_png(const Figure& figure, const std::filesystem::path& path) {
   OVERTAKE_CHECK(!figure.panels.empty(), "a figure needs at least one panel");
-  const auto tmp = temporary_for(path);
+  const auto tmp = temporary_path_for(path);
   {
     const int rows = static_cast<int>(figure.panels.size());
     auto pls = open_stream(tmp, figure.width_px, figure.height_px_per_panel * rows);
@@ -213,7 +222,7 @@ void write_png(const Figure& figure, const std::filesystem::path& path) {
 void write_png(const ColourMap& map, const std::filesystem::path& path) {
   const std::size_t nx = map.x.size(), ny = map.y.size();
   OVERTAKE_CHECK(nx >= 1 && ny >= 1 && map.value.size() == nx * ny, "colour map needs nx * ny values");
-  const auto tmp = temporary_for(path);
+  const auto tmp = temporary_path_for(path);
   {
     auto pls = open_stream(tmp, 900, 700);
     pls->schr(0.0, 0.8);

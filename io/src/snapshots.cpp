@@ -1,28 +1,20 @@
 #include "overtake/io/snapshots.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <numeric>
+#include <sstream>
 #include <utility>
 
 #include "overtake/base/error.hpp"
+#include "overtake/base/input_file.hpp"
 
 namespace overtake::io {
 
 namespace {
 
-herr_t first_message(unsigned n, const H5E_error2_t* err, void* client) {
-  auto* out = static_cast<std::string*>(client);
-  if (n == 0 && err && err->desc) *out = err->desc;
-  return 0;
-}
-
-[[noreturn]] void fail(const std::string& file, const std::string& what) {
-  std::string msg;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, first_message, &msg);
-  H5Eclear2(H5E_DEFAULT);
-  throw base::FileError(file, what + (msg.empty() ? std::string() : " (HDF5: " + msg + ")"));
-}
+using h5::fail;
 
 hid_t checked(hid_t id, const std::string& file, const std::string& what) {
   if (id < 0) fail(file, what);
@@ -31,8 +23,15 @@ hid_t checked(hid_t id, const std::string& file, const std::string& what) {
 void checked_rc(herr_t rc, const std::string& file, const std::string& what) {
   if (rc < 0) fail(file, what);
 }
+hid_t read_checked(hid_t id, const std::string& file, const std::string& what) {
+  if (id < 0) h5::fail_reading(file, what);
+  return id;
+}
+void read_checked_rc(herr_t rc, const std::string& file, const std::string& what) {
+  if (rc < 0) h5::fail_reading(file, what);
+}
 
-// A chunked, deflate-compressed dataset that grows along one axis ("rows appended as the run goes").
+// A chunked, deflate-compressed, Fletcher-32-checksummed dataset that grows along one axis ("rows appended as the run goes").
 class Appendable {
  public:
   Appendable() = default;
@@ -50,6 +49,7 @@ class Appendable {
     checked_rc(H5Pset_chunk(plist.get(), rank, chunk.data()), file_, "cannot set chunking of '" + path_ + "'");
     checked_rc(H5Pset_shuffle(plist.get()), file_, "cannot set shuffle of '" + path_ + "'");
     checked_rc(H5Pset_deflate(plist.get(), 4), file_, "cannot set compression of '" + path_ + "'");
+    checked_rc(H5Pset_fletcher32(plist.get()), file_, "cannot set the checksum of '" + path_ + "'");
     dataset_ = h5::Handle(checked(H5Dcreate2(location, name.c_str(), type_, space.get(), H5P_DEFAULT, plist.get(), H5P_DEFAULT),
                                   file_, "cannot create dataset '" + path_ + "'"),
                           H5Dclose);
@@ -88,24 +88,24 @@ class Appendable {
 template <class T>
 void read_leading_slice(const h5::Group& group, const std::string& name, hid_t type, std::int64_t k, std::vector<T>& out) {
   const std::string path = group.path() + "/" + name;
-  h5::Handle ds(checked(H5Dopen2(group.id(), name.c_str(), H5P_DEFAULT), group.file(), "cannot open dataset '" + path + "'"), H5Dclose);
-  h5::Handle space(checked(H5Dget_space(ds.get()), group.file(), "cannot get the dataspace of '" + path + "'"), H5Sclose);
+  h5::Handle ds(read_checked(H5Dopen2(group.id(), name.c_str(), H5P_DEFAULT), group.file(), "cannot open dataset '" + path + "'"), H5Dclose);
+  h5::Handle space(read_checked(H5Dget_space(ds.get()), group.file(), "cannot get the dataspace of '" + path + "'"), H5Sclose);
   const int rank = H5Sget_simple_extent_ndims(space.get());
-  if (rank < 1) fail(group.file(), "dataset '" + path + "' has no leading axis");
+  if (rank < 1) h5::fail_reading(group.file(), "dataset '" + path + "' has no leading axis");
   std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
   H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
   if (k < 0 || static_cast<hsize_t>(k) >= dims[0])
-    throw base::FileError(group.file(), "snapshot " + std::to_string(k) + " of '" + path + "' is out of range (" +
+    throw base::BadFile(group.file(), "snapshot " + std::to_string(k) + " of '" + path + "' is out of range (" +
                                       std::to_string(dims[0]) + " stored)");
   std::vector<hsize_t> start(dims.size(), 0), count = dims;
   start[0] = static_cast<hsize_t>(k);
   count[0] = 1;
   const hsize_t n = std::accumulate(count.begin(), count.end(), hsize_t{1}, std::multiplies<>());
   out.resize(static_cast<std::size_t>(n));
-  checked_rc(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), group.file(),
+  read_checked_rc(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), group.file(),
              "cannot select snapshot of '" + path + "'");
-  h5::Handle memory(checked(H5Screate_simple(1, &n, nullptr), group.file(), "cannot create a dataspace"), H5Sclose);
-  checked_rc(H5Dread(ds.get(), type, memory.get(), space.get(), H5P_DEFAULT, out.data()), group.file(),
+  h5::Handle memory(read_checked(H5Screate_simple(1, &n, nullptr), group.file(), "cannot create a dataspace"), H5Sclose);
+  read_checked_rc(H5Dread(ds.get(), type, memory.get(), space.get(), H5P_DEFAULT, out.data()), group.file(),
              "cannot read snapshot " + std::to_string(k) + " of '" + path + "' (corrupt or truncated?)");
 }
 
@@ -170,6 +170,8 @@ SnapshotWriter::SnapshotWriter(const std::filesystem::path& path, SnapshotRunInf
   f.set_attribute("scenario", r.scenario);
   f.set_attribute("coupling", r.coupling);
   f.set_attribute("dimension", std::int64_t{r.dimension});
+  f.set_attribute("fidelity", r.fidelity.empty() ? fidelity_of_dimension(r.dimension) : r.fidelity);
+  f.set_attribute("solver", r.solver);
   f.set_attribute("grid", r.grid);
   f.set_attribute("grid_description", r.grid_description);
   f.set_attribute("time_step", r.time_step);
@@ -353,15 +355,20 @@ struct SnapshotReader::Impl {
   explicit Impl(h5::File f) : file(std::move(f)) {}
   h5::Group car(std::size_t c) const {
     if (c >= group_names.size())
-      throw base::FileError(path.string(), "has " + std::to_string(group_names.size()) + " cars, asked for car " + std::to_string(c));
+      throw base::BadFile(path.string(), "has " + std::to_string(group_names.size()) + " cars, asked for car " + std::to_string(c));
     return file.group("cars").group(group_names[c]);
   }
   Eigen::MatrixXd series(std::size_t c, const std::string& name, Eigen::Index columns) const {
     Eigen::MatrixXd m = car(c).read_matrix(name);
     if ((columns > 0 && m.cols() != columns) || m.rows() != steps)
-      throw base::FileError(path.string(), "'/cars/" + group_names[c] + "/" + name + "' is " + std::to_string(m.rows()) + " x " +
+      throw base::BadFile(path.string(), "'/cars/" + group_names[c] + "/" + name + "' is " + std::to_string(m.rows()) + " x " +
                                          std::to_string(m.cols()) + ", expected " + std::to_string(steps) + " x " +
                                          (columns > 0 ? std::to_string(columns) : std::string("n")));
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+      if (!m.row(i).allFinite())
+        throw base::BadFile(path.string(), "'/cars/" + group_names[c] + "/" + name + "' holds non-finite values from row " +
+                                           std::to_string(i) + " (t = step " + std::to_string(i + 1) +
+                                           "): a diverged run or a corrupt file");
     return m;
   }
 };
@@ -374,6 +381,8 @@ SnapshotReader::SnapshotReader(const std::filesystem::path& path) {
   r.scenario = f.attribute_string("scenario");
   r.coupling = f.attribute_string("coupling");
   r.dimension = static_cast<int>(f.attribute_int("dimension"));
+  r.fidelity = f.has_attribute("fidelity") ? f.attribute_string("fidelity") : fidelity_of_dimension(r.dimension);
+  r.solver = f.has_attribute("solver") ? f.attribute_string("solver") : "";
   r.grid = f.attribute_string("grid");
   r.grid_description = f.has_attribute("grid_description") ? f.attribute_string("grid_description") : "";
   r.time_step = f.attribute_double("time_step");
@@ -401,6 +410,17 @@ SnapshotReader::SnapshotReader(const std::filesystem::path& path) {
     r.calibrated = f.has_attribute("calibrated", "calibration") && f.attribute_int("calibrated", "calibration") != 0;
     if (f.has_attribute("source", "calibration")) r.calibration_source = f.attribute_string("source", "calibration");
   }
+  auto positive = [&](const char* name, double value) {
+    if (!(std::isfinite(value) && value > 0.0))
+      throw base::BadFile(path.string(), "attribute '" + std::string(name) + "' is " + std::to_string(value) + ", expected a finite number > 0");
+  };
+  positive("time_step", r.time_step);
+  positive("reference_length", r.reference_length);
+  positive("density", r.density);
+  positive("kinematic_viscosity", r.kinematic_viscosity);
+  positive("snapshot_every_steps", r.snapshot_every_steps);
+  if (r.dimension != 2 && r.dimension != 3)
+    throw base::BadFile(path.string(), "attribute 'dimension' is " + std::to_string(r.dimension) + ", expected 2 or 3");
   const std::vector<hsize_t> time_shape = f.shape("time");
   impl_->steps = time_shape.empty() ? 0 : static_cast<std::int64_t>(time_shape[0]);
 
@@ -439,12 +459,18 @@ const std::filesystem::path& SnapshotReader::path() const { return impl_->path; 
 const SnapshotRunInfo& SnapshotReader::run() const { return impl_->run; }
 const std::vector<SnapshotCarInfo>& SnapshotReader::cars() const { return impl_->cars; }
 std::int64_t SnapshotReader::steps() const { return impl_->steps; }
-std::vector<double> SnapshotReader::time() const { return impl_->file.read_doubles("time"); }
+std::vector<double> SnapshotReader::time() const {
+  std::vector<double> t = impl_->file.read_doubles("time");
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (!std::isfinite(t[i]) || (i > 0 && t[i] <= t[i - 1]))
+      throw base::BadFile(impl_->path.string(), "'/time' is not finite and increasing at row " + std::to_string(i));
+  return t;
+}
 
 std::size_t SnapshotReader::car_index(const std::string& name) const {
   for (std::size_t c = 0; c < impl_->cars.size(); ++c)
     if (impl_->cars[c].name == name) return c;
-  throw base::FileError(impl_->path.string(), "has no car '" + name + "'");
+  throw base::BadFile(impl_->path.string(), "has no car '" + name + "'");
 }
 
 Eigen::MatrixXd SnapshotReader::loads(std::size_t car) const { return impl_->series(car, "loads", 6); }
@@ -458,7 +484,7 @@ Eigen::MatrixXd SnapshotReader::wind(std::size_t car) const {
   std::vector<hsize_t> shape = impl_->file.group("wind").shape("velocity_at_car");
   const std::vector<double> all = impl_->file.group("wind").read_doubles("velocity_at_car");
   if (shape.size() != 3 || shape[0] != impl_->cars.size() || shape[2] != 2 || car >= shape[0])
-    throw base::FileError(impl_->path.string(), "'/wind/velocity_at_car' is not [n_cars, n_steps, 2]");
+    throw base::BadFile(impl_->path.string(), "'/wind/velocity_at_car' is not [n_cars, n_steps, 2]");
   const auto n = static_cast<Eigen::Index>(shape[1]);
   Eigen::MatrixXd out(n, 2);
   for (Eigen::Index i = 0; i < n; ++i)
@@ -471,7 +497,14 @@ std::int64_t SnapshotReader::snapshots(std::size_t car) const {
   return s.empty() ? 0 : static_cast<std::int64_t>(s[0]);
 }
 std::vector<std::int64_t> SnapshotReader::snapshot_steps(std::size_t car) const {
-  return impl_->car(car).group("snapshots").read_int64("step");
+  std::vector<std::int64_t> steps = impl_->car(car).group("snapshots").read_int64("step");
+  for (std::size_t k = 0; k < steps.size(); ++k)
+    // A segment's steps count from its run's first step, not its own.
+    if (steps[k] < 1 || (impl_->run.status != "segment" && steps[k] > impl_->steps) || (k > 0 && steps[k] <= steps[k - 1]))
+      throw base::BadFile(impl_->path.string(), "'/cars/" + impl_->group_names[car] + "/snapshots/step' holds step " +
+                                                    std::to_string(steps[k]) + " at snapshot " + std::to_string(k) +
+                                                    ": expected increasing steps from 1 to the run's " + std::to_string(impl_->steps));
+  return steps;
 }
 std::vector<double> SnapshotReader::snapshot_times(std::size_t car) const {
   return impl_->car(car).group("snapshots").read_doubles("time");
@@ -486,18 +519,22 @@ void SnapshotReader::read_snapshot(std::size_t car, std::int64_t k, CarSnapshot&
   read_leading_slice(s, "p", H5T_NATIVE_FLOAT, k, out.p);
   if (impl_->cars[car].has_nu_t) read_leading_slice(s, "nu_t", H5T_NATIVE_FLOAT, k, out.nu_t);
   read_leading_slice(s, "surface_pressure", H5T_NATIVE_FLOAT, k, out.surface_pressure);
+  for (const std::vector<float>* field : {&out.u, &out.v, &out.w, &out.p, &out.nu_t, &out.surface_pressure})
+    if (!std::all_of(field->begin(), field->end(), [](float x) { return std::isfinite(x); }))
+      throw base::BadFile(impl_->path.string(), "snapshot " + std::to_string(k) + " of car '" + impl_->group_names[car] +
+                                                    "' holds non-finite values (a diverged run, or a corrupt file)");
 }
 
 std::vector<std::filesystem::path> expand_dataset_inputs(const std::vector<std::string>& inputs) {
   std::vector<std::filesystem::path> out;
   for (const std::string& s : inputs) {
     const std::filesystem::path p(s);
-    if (!std::filesystem::exists(p)) throw base::InputError(s, "", "no such dataset or manifest file");
+    base::check_input_file(p, "dataset or manifest file");
     if (H5Fis_hdf5(s.c_str()) > 0) {
       out.push_back(p);
       continue;
     }
-    std::ifstream in(p);
+    std::istringstream in(base::read_input_file(p, "dataset manifest"));
     std::string line;
     int number = 0;
     while (std::getline(in, line)) {

@@ -1,5 +1,7 @@
 #include "overtake/io/yaml_reader.hpp"
 
+#include "overtake/base/input_file.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -45,11 +47,7 @@ YamlDocument::YamlDocument(YAML::Node node, std::string name, std::filesystem::p
     : node_(std::move(node)), name_(std::move(name)), directory_(std::move(directory)) {}
 
 YamlDocument YamlDocument::load(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw base::InputError(path.string(), "", "cannot open the file (does it exist and is it readable?)");
-  std::stringstream text;
-  text << in.rdbuf();
-  auto doc = from_string(text.str(), path.string());
+  auto doc = from_string(base::read_input_file(path, "YAML file"), path.string());
   doc.directory_ = path.parent_path();
   return doc;
 }

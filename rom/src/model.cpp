@@ -115,4 +115,31 @@ base::AeroCoefficients Model::step(std::size_t car, const base::CarFeatures& f, 
   return to_struct(c.data());
 }
 
+std::string model_problem(const Model& model) {
+  if (!(std::isfinite(model.time_step) && model.time_step > 0.0)) return "its time step is not a finite number > 0";
+  if (!(std::isfinite(model.reference_length) && model.reference_length > 0.0)) return "its reference length is not a finite number > 0";
+  if (model.cars.empty()) return "it has no car";
+  for (const CarModel& m : model.cars) {
+    const std::string car = "car '" + m.name + "': ";
+    auto finite = [](const auto& a) { return a.size() == 0 || a.allFinite(); };
+    const std::pair<const char*, const Eigen::MatrixXd*> arrays[] = {
+        {"coefficient_map", &m.coefficient_map}, {"field_amplitude_map", &m.field_amplitude_map},
+        {"surface_amplitude_map", &m.surface_amplitude_map}, {"A", &m.A}, {"B", &m.B},
+        {"library/values", &m.library.values}, {"library/covered", &m.library.covered}, {"library/drift", &m.library.drift},
+        {"library/reach_scores", &m.library.reach_scores}};
+    for (const auto& [name, a] : arrays)
+      if (!finite(*a)) return car + "'" + name + "' holds non-finite values";
+    if (m.coefficient_map.size() == 0) return car + "'coefficient_map' is empty";
+    if (!finite(m.eigenvalues.real()) || !finite(m.eigenvalues.imag())) return car + "'eigenvalues' hold non-finite values";
+    if (!finite(m.field_singular_values) || !finite(m.surface_singular_values)) return car + "the singular values are not finite";
+    if (!finite(m.library.gap0) || !finite(m.library.yaw0)) return car + "'library/gap0' or 'yaw0' holds non-finite values";
+    if (!(std::isfinite(m.frontal_area) && m.frontal_area > 0.0 && std::isfinite(m.wheelbase) && m.wheelbase > 0.0))
+      return car + "its frontal area and wheelbase must be finite numbers > 0";
+    for (std::size_t f = 0; f < base::kFeatureCount; ++f)
+      if (std::isnan(m.envelope.min[f]) || std::isnan(m.envelope.max[f]))
+        return car + "its envelope of feature '" + std::string(base::kFeatureColumns[f]) + "' is not a number";
+  }
+  return {};
+}
+
 }  // namespace overtake::rom

@@ -84,6 +84,14 @@ std::string describe_model(const fs::path& file) {
       << "  " << fs::file_size(file) << " bytes, fnv1a64 " << rom_io::to_hex(rom_io::fnv1a64_file(file)) << ", schema " << f.schema() << " v"
       << f.schema_version() << "\n"
       << "  written by overtake " << f.attribute_string("build_version") << " at " << f.attribute_string("created_utc") << "\n"
+      << "  fidelity: " << m.fidelity << (m.fidelity == "plan-view-2d" ? " (trained on the 2D plan view, its loads scaled to 3D)" : "") << "\n"
+      << "  integrity: "
+      << (f.schema_version() >= 3 ? std::string("every array checked against its Fletcher-32 checksum") +
+                                        (m.modes_fnv1a64 ? ", modes file " + rom_io::modes_path_for(file).filename().string() +
+                                                               " checked against fnv1a64 " + rom_io::to_hex(m.modes_fnv1a64)
+                                                         : std::string(", no modes file recorded"))
+                                  : std::string("no checksums (an older schema version: `overtake model upgrade` adds them)"))
+      << "\n"
       << "  exchange step " << format("%g", m.time_step) << " s (studies must use it), X/L measured in L = " << format("%g", m.reference_length)
       << " m\n"
       << m.cars.size() << " car slots (a scenario's cars take them by index)\n";
@@ -104,6 +112,23 @@ std::string describe_model(const fs::path& file) {
   return out.str();
 }
 
+void upgrade_model(const std::filesystem::path& from, const std::filesystem::path& to) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(to, ec) || fs::exists(rom_io::modes_path_for(to), ec))
+    throw base::InputError("command line", "--out", to.string() + " or its modes file exists: upgrade into a new file");
+  rom::Model model = rom_io::read_model(from);
+  const std::vector<rom_io::CarModes> modes = rom_io::read_modes(rom_io::modes_path_for(from));
+  rom_io::write_modes(modes, rom_io::modes_path_for(to), model.settings);
+  model.modes_fnv1a64 = rom_io::fnv1a64_file(rom_io::modes_path_for(to));
+  try {
+    rom_io::write_model(model, to);
+  } catch (...) {
+    fs::remove(rom_io::modes_path_for(to), ec);
+    throw;
+  }
+}
+
 io::Command add_model_command(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("model", "What a reduced-order model file holds: `overtake model info MODEL.h5`");
   cmd->require_subcommand(1);
@@ -112,8 +137,22 @@ io::Command add_model_command(CLI::App& parent) {
                                    "car slot, the remainder library's cross-validation and where the training report is");
   auto file = std::make_shared<std::string>();
   info->add_option("model", *file, "Model file (HDF5, written by overtake train)")->required()->check(CLI::ExistingFile);
-  return {cmd, [file]() -> int {
-            std::fputs(describe_model(*file).c_str(), stdout);
+  auto* upgrade = cmd->add_subcommand("upgrade",
+                                      "Rewrite a model of an older schema version, and its modes file, in the current one (array "
+                                      "checksums, the modes file's checksum), value for value");
+  auto from = std::make_shared<std::string>();
+  auto to = std::make_shared<std::string>();
+  upgrade->add_option("model", *from, "Model file of an older version")->required()->check(CLI::ExistingFile);
+  upgrade->add_option("--out", *to, "New model file (its modes file goes beside it); never the old one")->required();
+  return {cmd, [info, file, upgrade, from, to]() -> int {
+            if (info->parsed()) {
+              std::fputs(describe_model(*file).c_str(), stdout);
+              return 0;
+            }
+            (void)upgrade;
+            upgrade_model(*from, *to);
+            std::printf("%s (modes %s): schema '%s' version %d\n", to->c_str(), rom_io::modes_path_for(*to).string().c_str(),
+                        rom_io::kModelSchema, rom_io::kModelSchemaVersion);
             return 0;
           }};
 }

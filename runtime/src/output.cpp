@@ -142,9 +142,8 @@ RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, co
   }
   // CSV: a header of names with their units, then the rows.
   {
-    const fs::path tmp = files.csv.string() + ".tmp";
-    std::ofstream out(tmp);
-    if (!out) throw base::FileError(tmp.string(), "cannot write");
+    io::OutputFile file(files.csv);
+    std::ostream& out = file.stream();
     for (std::size_t c = 0; c < cols; ++c) out << (c ? "," : "") << io::csv_header(study.columns()[c], study.units()[c]);
     out << '\n';
     char buf[32];
@@ -157,9 +156,7 @@ RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, co
       }
       out << '\n';
     }
-    out.close();
-    if (!out) throw base::FileError(tmp.string(), "write failed");
-    fs::rename(tmp, files.csv);
+    file.commit();
   }
   if (plots && rows > 0) {
     const double deg = 180.0 / std::numbers::pi;

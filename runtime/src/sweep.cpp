@@ -175,9 +175,8 @@ SweepFiles write_sweep_outputs(const io::Study& study, const std::vector<SweepRo
   SweepFiles files;
   files.csv = directory / (study.name + "_results.csv");
   {
-    const fs::path tmp = files.csv.string() + ".tmp";
-    std::ofstream out(tmp);
-    if (!out) throw base::FileError(tmp.string(), "cannot write");
+    io::OutputFile file(files.csv);
+    std::ostream& out = file.stream();
     out << "run";
     for (const std::string& k : study.grid_keys) out << ',' << k;
     for (const auto& [name, unit] : {std::pair{"min_clearance", "m"}, std::pair{"peak_yaw_rate", "deg/s"}, std::pair{"peak_yaw", "deg"},
@@ -210,9 +209,7 @@ SweepFiles write_sweep_outputs(const io::Study& study, const std::vector<SweepRo
         out << ",,,,,,,,,\"" << e << "\"\n";
       }
     }
-    out.close();
-    if (!out) throw base::FileError(tmp.string(), "write failed");
-    fs::rename(tmp, files.csv);
+    file.commit();
   }
   for (const io::SweepMap& m : study.maps) {
     const auto kx = std::find(study.grid_keys.begin(), study.grid_keys.end(), m.x);

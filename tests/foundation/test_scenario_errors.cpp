@@ -140,7 +140,7 @@ TEST(ScenarioErrors, UnreadableAndMalformedFiles) {
     load_scenario("/nonexistent/scenario.yaml");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/scenario.yaml: cannot open"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scenario.yaml: no such YAML file"), std::string::npos) << e.what();
   }
   try {
     parse_scenario("kind: [overtaking\n", "broken.yaml", kScenarios);

@@ -93,11 +93,14 @@ io::Command add_train_command(CLI::App& parent) {
               }
               return base::to_int(base::ExitCode::ok);
             } catch (const base::InputError& err) {
-              std::cerr << "overtake train: " << err.what() << "\n";
+              std::cerr << "overtake train: error: " << err.what() << "\n";
               return base::to_int(base::ExitCode::bad_input);
-            } catch (const base::FileError& err) {
-              std::cerr << "overtake train: " << err.what() << "\n";
+            } catch (const base::BadFile& err) {
+              std::cerr << "overtake train: error: " << err.what() << "\n";
               return base::to_int(base::ExitCode::bad_input);
+            } catch (const base::FileError& err) {  // an output could not be written
+              std::cerr << "overtake train: error: " << err.what() << "\n";
+              return base::to_int(base::ExitCode::failure);
             }
           }};
 }

@@ -18,6 +18,7 @@
 
 #include "overtake/base/error.hpp"
 #include "overtake/io/plot.hpp"
+#include "overtake/io/text_file.hpp"
 #include "overtake/io/scenario_io.hpp"
 #include "overtake/base/signal.hpp"
 #include "overtake/io/snapshots.hpp"
@@ -86,6 +87,16 @@ std::vector<Run> read_runs(const std::vector<std::filesystem::path>& paths, doub
     r.path = p;
     r.reader = std::make_unique<io::SnapshotReader>(p);
     r.scenario = r.reader->run().scenario;
+    // A run that ended early at a recorded contact is complete; one that diverged, was
+    // interrupted or is one segment of a run still in progress is not training data.
+    if (const std::string& status = r.reader->run().status; status != "complete")
+      throw base::InputError(p.string(), "status",
+                             "the run's status is '" + status + "', expected 'complete': " +
+                                 (status == "segment" ? std::string("this is one segment of a run in progress (train on its dataset when it ends)")
+                                                      : std::string("resume or rerun it, or leave it out")));
+    if (!runs.empty() && r.reader->run().fidelity != runs.front().reader->run().fidelity)
+      throw base::NotAvailable(p.string() + ": its fidelity is '" + r.reader->run().fidelity + "', " + runs.front().path.string() +
+                               "'s '" + runs.front().reader->run().fidelity + "': training on datasets of two fidelities");
     r.group = r.reader->run().configuration.empty() ? "file:" + p.string() : io::comparable_configuration(r.reader->run().configuration);
     r.time = r.reader->time();
     const auto all_steps = static_cast<std::int64_t>(r.time.size());
@@ -437,7 +448,11 @@ void choose_reach(const std::vector<LibrarySeries>& kept, rom::RemainderLibrary&
         }
       }
     }
-    const double score = scored > 0 ? total / scored : std::numeric_limits<double>::infinity();
+    if (scored == 0)
+      throw base::InputError("", "datasets", "no training run covers the window the remainder library is scored on (-2 <= X/L <= 2, "
+                                             "over at least two steps with a varying load): run the campaign's scenarios through that "
+                                             "window, or train with --remainder dmdc or none");
+    const double score = total / scored;
     l.reach_scores(static_cast<Eigen::Index>(ci), 0) = candidates[ci];
     l.reach_scores(static_cast<Eigen::Index>(ci), 1) = score;
     if (score < best - 1e-12) {
@@ -828,8 +843,8 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
                   const std::vector<std::pair<std::size_t, std::vector<Prediction>>>& predictions, const TrainOptions& o) {
   const std::filesystem::path dir = result.report_path.parent_path();
   std::filesystem::create_directories(dir);
-  std::ofstream md(result.report_path);
-  if (!md) throw base::FileError(result.report_path.string(), "cannot write the training report");
+  io::OutputFile report(result.report_path);
+  std::ostream& md = report.stream();
   md << "# ROM training report\n\n"
      << "Model: `" << result.model_path.filename().string() << "` (modes: `" << result.modes_path.filename().string() << "`), "
      << runs.size() << " datasets, trained in " << fixed(result.seconds, 1) << " s.\n\n"
@@ -843,6 +858,7 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
   report_pod(md, dir, final_model, o);
   report_remainder(md, result, final_model, o);
   report_cross_validation(md, dir, result, final_model, runs, predictions);
+  report.commit();
 }
 
 
@@ -887,6 +903,41 @@ void run_jobs(std::size_t jobs, std::size_t threads, const std::function<void(st
 
 }  // namespace
 
+// Every output is complete or absent: the report is written into a fresh folder that replaces the
+// old one when the rest is done (so no figure of an earlier model stays beside the new report),
+// the modes file goes before the model, and the model, which names its modes file's checksum,
+// last. A failure on the way removes what this run had put in place.
+void write_outputs(const TrainResult& result, const FoldModel& final_model, const std::vector<Run>& runs,
+                   const std::vector<std::pair<std::size_t, std::vector<Prediction>>>& predictions, const TrainOptions& o) {
+  namespace fs = std::filesystem;
+  const fs::path report_dir = result.report_path.parent_path();
+  const fs::path fresh = io::temporary_path_for(report_dir);
+  std::error_code ec;
+  fs::remove_all(fresh, ec);
+  bool modes_written = false;
+  try {
+    if (o.write_report) {
+      TrainResult in_fresh = result;
+      in_fresh.report_path = fresh / result.report_path.filename();
+      write_report(in_fresh, final_model, runs, predictions, o);
+    }
+    rom_io::write_modes(final_model.modes, result.modes_path, final_model.model.settings);
+    modes_written = true;
+    rom::Model model = final_model.model;
+    model.modes_fnv1a64 = rom_io::fnv1a64_file(result.modes_path);
+    rom_io::write_model(model, result.model_path);
+  } catch (...) {
+    fs::remove_all(fresh, ec);
+    if (modes_written) fs::remove(result.modes_path, ec);
+    throw;
+  }
+  if (o.write_report) {
+    fs::remove_all(report_dir, ec);
+    fs::rename(fresh, report_dir, ec);
+    if (ec) throw base::FileError(report_dir.string(), "cannot move the training report into place: " + ec.message());
+  }
+}
+
 TrainResult train(const std::vector<std::filesystem::path>& datasets, const std::filesystem::path& model_path,
                   const TrainOptions& o) {
   const auto start = std::chrono::steady_clock::now();
@@ -903,7 +954,7 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
   result.model_path = model_path;
   std::filesystem::path stem = model_path;
   stem.replace_extension();
-  result.modes_path = stem.string() + ".modes.h5";
+  result.modes_path = rom_io::modes_path_for(model_path);
   result.report_path = std::filesystem::path(stem.string() + "_report") / "report.md";
 
   // Cross-validation folds: one per scenario, holding out the run with its replicas (Run::group).
@@ -962,17 +1013,23 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
   }
   bar.finish();
   final_model.model.settings = settings_yaml(o, runs);
+  final_model.model.fidelity = runs.front().reader->run().fidelity;
   for (const Run& r : runs) {
     const auto bytes = std::filesystem::file_size(r.path);
     final_model.model.sources.push_back({std::filesystem::absolute(r.path).string(), r.scenario, rom_io::fnv1a64_file(r.path), bytes});
   }
   result.warnings = read_warnings;
   result.warnings.insert(result.warnings.end(), final_model.warnings.begin(), final_model.warnings.end());
-  rom_io::write_model(final_model.model, model_path);
-  rom_io::write_modes(final_model.modes, result.modes_path, final_model.model.settings);
+  if (const std::string problem = rom::model_problem(final_model.model); !problem.empty())
+    throw base::InputError(datasets.front().string(), "datasets", "these datasets give a model that cannot be used (" + problem +
+                                                                      "): nothing was written");
+  for (const rom_io::CarModes& m : final_model.modes)
+    if (!m.field_modes.allFinite() || !m.surface_modes.allFinite() || !m.field_mean.allFinite() || !m.surface_mean.allFinite())
+      throw base::InputError(datasets.front().string(), "datasets", "these datasets give POD modes of car '" + m.name +
+                                                                        "' that are not finite: nothing was written");
   result.model = final_model.model;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (o.write_report) write_report(result, final_model, runs, predictions, o);
+  write_outputs(result, final_model, runs, predictions, o);
   return result;
 }
 

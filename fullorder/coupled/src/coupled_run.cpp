@@ -72,6 +72,8 @@ io::SnapshotRunInfo run_info(const base::Scenario& sc, const PlanViewFlow& flow,
   info.scenario = sc.name;
   info.coupling = base::to_string(sc.overtaking.coupling);
   info.dimension = 2;
+  info.fidelity = io::fidelity_of_dimension(2);
+  info.solver = "overtake URANS, plan view: RNG k-epsilon, immersed boundaries, wake relaxation; loads scaled to 3D by the calibration";
   info.grid = sc.cfd.grid;
   info.grid_description = flow.flow().grid().describe();
   info.time_step = sc.time.step;

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <numbers>
 #include <optional>
 
@@ -14,6 +13,7 @@
 #include "overtake/io/interrupt.hpp"
 #include "overtake/io/hdf5.hpp"
 #include "overtake/io/plot.hpp"
+#include "overtake/io/text_file.hpp"
 #include "overtake/coupled/checkpoint_file.hpp"
 #include "overtake/cfd/flow_solver.hpp"
 #include "overtake/coupled/grid_presets.hpp"
@@ -140,9 +140,9 @@ void summarize(const Series& s, double L, double U, SingleBodySummary& out) {
 
 void write_xdmf(const std::filesystem::path& path, const std::string& h5_name, const cfd::Grid& g,
                 const std::vector<std::pair<std::string, double>>& frames) {
-  const auto tmp = std::filesystem::path(path.string() + ".tmp");
   {
-    std::ofstream x(tmp);
+    io::OutputFile file(path);
+    std::ostream& x = file.stream();
     x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n<Grid Name=\"flow\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (const auto& [name, t] : frames) {
       x << "<Grid Name=\"" << name << "\" GridType=\"Uniform\">\n<Time Value=\"" << t << "\"/>\n";
@@ -159,8 +159,8 @@ void write_xdmf(const std::filesystem::path& path, const std::string& h5_name, c
       x << "</Grid>\n";
     }
     x << "</Grid>\n</Domain>\n</Xdmf>\n";
+    file.commit();
   }
-  std::filesystem::rename(tmp, path);
 }
 
 // The pose of an oscillating body at time t: sway, heave, roll, pitch and yaw about yaw_deg, all

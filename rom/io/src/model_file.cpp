@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include "overtake/base/error.hpp"
+#include "overtake/base/input_file.hpp"
 #include "overtake/io/hdf5.hpp"
 #include "overtake/io/snapshots.hpp"
 
@@ -24,22 +25,22 @@ Eigen::VectorXd to_eigen(const std::vector<double>& v) {
 
 // Reads a matrix and checks its shape (-1: any).
 Eigen::MatrixXd read_checked(const h5::Group& g, const std::string& name, Eigen::Index rows, Eigen::Index cols) {
-  if (!g.exists(name)) throw base::FileError(g.file(), "model file is missing '" + g.path() + "/" + name + "'");
+  if (!g.exists(name)) throw base::BadFile(g.file(), "model file is missing '" + g.path() + "/" + name + "'");
   Eigen::MatrixXd m = g.read_matrix(name);
   if ((rows >= 0 && m.rows() != rows) || (cols >= 0 && m.cols() != cols))
-    throw base::FileError(g.file(), "'" + g.path() + "/" + name + "' is " + std::to_string(m.rows()) + " x " +
+    throw base::BadFile(g.file(), "'" + g.path() + "/" + name + "' is " + std::to_string(m.rows()) + " x " +
                                         std::to_string(m.cols()) + ", expected " +
                                         (rows >= 0 ? std::to_string(rows) : std::string("n")) + " x " +
                                         (cols >= 0 ? std::to_string(cols) : std::string("n")) + " (corrupt model file?)");
-  if (!m.allFinite()) throw base::FileError(g.file(), "'" + g.path() + "/" + name + "' holds non-finite values (corrupt model file?)");
+  if (!m.allFinite()) throw base::BadFile(g.file(), "'" + g.path() + "/" + name + "' holds non-finite values (corrupt model file?)");
   return m;
 }
 
 Eigen::VectorXd read_vector(const h5::Group& g, const std::string& name, Eigen::Index size) {
-  if (!g.exists(name)) throw base::FileError(g.file(), "model file is missing '" + g.path() + "/" + name + "'");
+  if (!g.exists(name)) throw base::BadFile(g.file(), "model file is missing '" + g.path() + "/" + name + "'");
   Eigen::VectorXd v = to_eigen(g.read_doubles(name));
   if (size >= 0 && v.size() != size)
-    throw base::FileError(g.file(), "'" + g.path() + "/" + name + "' has " + std::to_string(v.size()) + " values, expected " +
+    throw base::BadFile(g.file(), "'" + g.path() + "/" + name + "' has " + std::to_string(v.size()) + " values, expected " +
                                         std::to_string(size) + " (corrupt model file?)");
   return v;
 }
@@ -91,21 +92,21 @@ rom::RemainderLibrary read_library(const h5::Group& car) {
   l.runs = g.read_strings("runs");
   auto positive = [&](double v, const char* name) {
     if (!(v > 0.0) || !std::isfinite(v))
-      throw base::FileError(g.file(), "'" + g.path() + "' attribute '" + name + "' must be > 0 (corrupt model file?)");
+      throw base::BadFile(g.file(), "'" + g.path() + "' attribute '" + name + "' must be > 0 (corrupt model file?)");
   };
   positive(l.dx, "dx");
   positive(l.gap_scale, "gap_scale");
   positive(l.yaw_scale, "yaw_scale");
   positive(l.nugget, "nugget");
   if (!(l.reach >= 0.0) || !std::isfinite(l.reach))
-    throw base::FileError(g.file(), "'" + g.path() + "' attribute 'reach' must be >= 0 (corrupt model file?)");
+    throw base::BadFile(g.file(), "'" + g.path() + "' attribute 'reach' must be >= 0 (corrupt model file?)");
   if (l.points < 2 || l.runs.empty())
-    throw base::FileError(g.file(), "'" + g.path() + "' needs at least 2 points and 1 run (corrupt model file?)");
+    throw base::BadFile(g.file(), "'" + g.path() + "' needs at least 2 points and 1 run (corrupt model file?)");
   const auto n = static_cast<Eigen::Index>(l.runs.size());
   l.gap0 = read_vector(g, "gap0", n);
   l.yaw0 = read_vector(g, "yaw0", n);
   if (!l.gap0.allFinite() || !l.yaw0.allFinite())
-    throw base::FileError(g.file(), "'" + g.path() + "/gap0' or 'yaw0' holds non-finite values (corrupt model file?)");
+    throw base::BadFile(g.file(), "'" + g.path() + "/gap0' or 'yaw0' holds non-finite values (corrupt model file?)");
   if (g.exists("reach_scores")) l.reach_scores = read_checked(g, "reach_scores", -1, 2);
   l.covered = read_checked(g, "covered", n, l.points);
   l.values = read_checked(g, "values", 6 * n, l.points);
@@ -114,7 +115,7 @@ rom::RemainderLibrary read_library(const h5::Group& car) {
     l.drift_scale = g.attribute_double("drift_scale");
     positive(l.drift_scale, "drift_scale");
     l.drift = read_checked(g, "drift", n, l.points);
-    if (!l.drift.allFinite()) throw base::FileError(g.file(), "'" + g.path() + "/drift' holds non-finite values (corrupt model file?)");
+    if (!l.drift.allFinite()) throw base::BadFile(g.file(), "'" + g.path() + "/drift' holds non-finite values (corrupt model file?)");
   }
   return l;
 }
@@ -122,11 +123,15 @@ rom::RemainderLibrary read_library(const h5::Group& car) {
 }  // namespace
 
 void write_model(const rom::Model& model, const std::filesystem::path& path) {
+  const std::string problem = rom::model_problem(model);
+  OVERTAKE_CHECK(problem.empty(), "a model that is not usable is never written: " + problem);
   h5::File file = h5::File::create(path, {kModelSchema, kModelSchemaVersion, model.settings});
   file.set_attribute("time_step", model.time_step);
   file.set_attribute("reference_length", model.reference_length);
   file.set_attribute("n_cars", static_cast<std::int64_t>(model.cars.size()));
   file.set_attribute("quasi_steady_form", std::string("rom/include/overtake/rom/quasi_steady.hpp, 2 Gaussian bumps"));
+  file.set_attribute("fidelity", model.fidelity);
+  if (model.modes_fnv1a64 != 0) file.set_attribute("modes_fnv1a64", to_hex(model.modes_fnv1a64));
 
   {
   h5::Group sources = file.create_group("sources");
@@ -202,14 +207,26 @@ rom::Model read_model(const std::filesystem::path& path) {
   h5::File file = h5::File::open(path, kModelSchema, kModelSchemaVersion);
   const int version = file.schema_version();
   if (version < 1)
-    throw base::FileError(path.string(), "schema_version " + std::to_string(version) + " is not a valid '" +
+    throw base::BadFile(path.string(), "schema_version " + std::to_string(version) + " is not a valid '" +
                                              std::string(kModelSchema) + "' version (this build reads 1.." +
                                              std::to_string(kModelSchemaVersion) + ")");
   rom::Model model;
+  if (version >= 3) model.fidelity = file.attribute_string("fidelity");
+  if (version >= 3 && file.has_attribute("modes_fnv1a64")) {
+    const std::string modes_sum = file.attribute_string("modes_fnv1a64");
+    model.modes_fnv1a64 = std::strtoull(modes_sum.c_str(), nullptr, 16);
+    const std::filesystem::path modes = modes_path_for(path);
+    if (const std::string problem = base::input_file_problem(modes, "modes file"); !problem.empty())
+      throw base::BadFile(path.string(), "its modes file " + modes.string() + ": " + problem + " (a model is the pair of files)");
+    const std::uint64_t found = fnv1a64_file(modes);
+    if (found != model.modes_fnv1a64)
+      throw base::BadFile(modes.string(), "checksum mismatch: FNV-1a 64 " + to_hex(found) + ", the model " + path.filename().string() +
+                                              " records " + modes_sum + " (a corrupt file, or the modes of another model)");
+  }
   model.time_step = file.attribute_double("time_step");
   model.reference_length = file.attribute_double("reference_length");
   model.settings = file.exists("configuration") ? file.read_string("configuration") : "";
-  if (!(model.time_step > 0.0)) throw base::FileError(path.string(), "attribute 'time_step' must be > 0 (corrupt model file?)");
+  if (!(model.time_step > 0.0)) throw base::BadFile(path.string(), "attribute 'time_step' must be > 0 (corrupt model file?)");
   const std::int64_t n_cars = file.attribute_int("n_cars");
   h5::Group sources = file.group("sources");
   if (sources.exists("path")) {
@@ -218,13 +235,13 @@ rom::Model read_model(const std::filesystem::path& path) {
     const auto sums = sources.read_strings("fnv1a64");
     const auto bytes = sources.read_int64("bytes");
     if (scenarios.size() != paths.size() || sums.size() != paths.size() || bytes.size() != paths.size())
-      throw base::FileError(path.string(), "'/sources' arrays differ in length (corrupt model file?)");
+      throw base::BadFile(path.string(), "'/sources' arrays differ in length (corrupt model file?)");
     for (std::size_t i = 0; i < paths.size(); ++i)
       model.sources.push_back({paths[i], scenarios[i], std::stoull(sums[i], nullptr, 16), static_cast<std::uint64_t>(bytes[i])});
   }
   h5::Group cars = file.group("cars");
   if (n_cars < 1 || static_cast<std::size_t>(n_cars) != cars.children().size())
-    throw base::FileError(path.string(), "attribute 'n_cars' = " + std::to_string(n_cars) + " but '/cars' holds " +
+    throw base::BadFile(path.string(), "attribute 'n_cars' = " + std::to_string(n_cars) + " but '/cars' holds " +
                                              std::to_string(cars.children().size()) + " groups (corrupt model file?)");
   const auto P = static_cast<Eigen::Index>(rom::kQuasiSteadyParameters);
   for (std::int64_t c = 0; c < n_cars; ++c) {
@@ -249,13 +266,13 @@ rom::Model read_model(const std::filesystem::path& path) {
     // other eigenvalues are zero).
     const Eigen::MatrixXd eig = read_checked(g, "eigenvalues", -1, 2);
     if (eig.rows() > m.A.rows())
-      throw base::FileError(path.string(), "'" + g.path() + "/eigenvalues' has " + std::to_string(eig.rows()) + " rows, more than A's " +
+      throw base::BadFile(path.string(), "'" + g.path() + "/eigenvalues' has " + std::to_string(eig.rows()) + " rows, more than A's " +
                                                std::to_string(m.A.rows()) + " (corrupt model file?)");
     m.eigenvalues.resize(eig.rows());
     for (Eigen::Index i = 0; i < eig.rows(); ++i) {
       m.eigenvalues(i) = {eig(i, 0), eig(i, 1)};
       if (std::abs(m.eigenvalues(i)) > 1.0 + 1e-9)
-        throw base::FileError(path.string(), "'" + g.path() + "/eigenvalues' holds |lambda| = " +
+        throw base::BadFile(path.string(), "'" + g.path() + "/eigenvalues' holds |lambda| = " +
                                                  std::to_string(std::abs(m.eigenvalues(i))) +
                                                  " > 1: an unstable operator (corrupt model file?)");
     }
@@ -270,6 +287,8 @@ rom::Model read_model(const std::filesystem::path& path) {
     if (version >= 2 && g.exists("library")) m.library = read_library(g);
     model.cars.push_back(std::move(m));
   }
+  if (const std::string problem = rom::model_problem(model); !problem.empty())
+    throw base::BadFile(path.string(), "not a usable model: " + problem + " (corrupt model file?)");
   return model;
 }
 
@@ -313,9 +332,15 @@ std::vector<CarModes> read_modes(const std::filesystem::path& path) {
   return out;
 }
 
+std::filesystem::path modes_path_for(const std::filesystem::path& model_path) {
+  std::filesystem::path stem = model_path;
+  stem.replace_extension();
+  return stem.string() + ".modes.h5";
+}
+
 std::uint64_t fnv1a64_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw base::FileError(path.string(), "cannot open to compute its checksum");
+  if (!in) throw base::BadFile(path.string(), "cannot open to compute its checksum");
   std::uint64_t hash = 14695981039346656037ull;  // FNV-1a 64 offset basis
   std::vector<char> block(1 << 20);
   while (in) {

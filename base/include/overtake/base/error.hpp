@@ -46,6 +46,14 @@ class FileError : public std::runtime_error {
   std::string file_;
 };
 
+/// An input file that cannot be used: unreadable, not a regular file, corrupt (a failed
+/// checksum, non-finite values), of another kind or inconsistent. Exit status 2 (bad input),
+/// where a FileError on an output (a full disk) is 1.
+class BadFile : public FileError {
+ public:
+  using FileError::FileError;
+};
+
 /// A valid request for what the product cannot do yet (a 3D overtaking run, say): exit status 3,
 /// nothing run. The message says what is not available and what can be done instead.
 class NotAvailable : public std::runtime_error {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "overtake/base/error.hpp"
+#include "overtake/base/input_file.hpp"
 
 namespace overtake::cfd {
 
@@ -55,8 +56,7 @@ std::vector<Eigen::Vector2d> Outline::stations(std::size_t n) const {
 }
 
 Outline Outline::load(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw base::InputError(file.string(), "", "cannot open the outline file");
+  std::istringstream in(base::read_input_file(file, "outline file"));
   std::vector<Eigen::Vector2d> v;
   std::string line;
   int number = 0;

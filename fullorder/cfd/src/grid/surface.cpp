@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "overtake/base/error.hpp"
+#include "overtake/base/input_file.hpp"
 
 namespace overtake::cfd {
 
@@ -74,15 +75,19 @@ void Surface::save_stl(const std::filesystem::path& file, const std::string& hea
       const std::uint16_t attribute = 0;
       out.write(reinterpret_cast<const char*>(&attribute), 2);
     }
-    if (!out) throw base::InputError(file.string(), "", "writing the STL file failed");
+    out.close();
+    if (!out) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw base::FileError(file.string(), "writing the STL file failed (a full disk or a size limit?)");
+    }
   }
   std::filesystem::rename(tmp, file);
 }
 
 Surface Surface::load_stl(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw base::InputError(file.string(), "", "cannot open the STL file");
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string content = base::read_input_file(file, "STL file", base::kMaxMeshInputBytes);
+  const std::vector<char> bytes(content.begin(), content.end());
   std::vector<std::array<Eigen::Vector3d, 3>> tris;
   // Binary: 80-byte header, uint32 count, 50 bytes per triangle. ASCII files start with "solid"
   // but so do some binary ones, so the size decides.

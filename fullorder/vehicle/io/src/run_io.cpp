@@ -109,9 +109,8 @@ VehicleRunSummary run_vehicle_only(const base::Scenario& sc) {
   file.set_attribute("overall_steering_ratio", car.overall_steering_ratio());
   std::optional<io::h5::TimeSeries> series;
   series.emplace(file.create_time_series("time_series", time_series_columns(), time_series_units()));
-  const std::string csv_tmp = sum.csv.string() + ".tmp";
-  std::ofstream csv(csv_tmp);
-  if (!csv) throw base::FileError(csv_tmp, "cannot write the CSV time series");
+  io::OutputFile csv_file(sum.csv);
+  std::ostream& csv = csv_file.stream();
   for (std::size_t k = 0; k < time_series_columns().size(); ++k)
     csv << (k ? "," : "") << io::csv_header(time_series_columns()[k], time_series_units()[k]);
   csv << "\n";
@@ -168,9 +167,7 @@ VehicleRunSummary run_vehicle_only(const base::Scenario& sc) {
   st.set_attribute("wall_seconds", sum.wall_seconds);
   }
   file.commit();
-  csv.close();
-  if (!csv) throw base::FileError(csv_tmp, "error while writing the CSV time series");
-  std::filesystem::rename(csv_tmp, sum.csv);
+  csv_file.commit();
 
   if (sc.output.plots) {
     io::Figure fig;

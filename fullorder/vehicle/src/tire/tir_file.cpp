@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "overtake/base/error.hpp"
+#include "overtake/base/input_file.hpp"
 
 namespace overtake::vehicle::tire {
 namespace {
@@ -29,11 +30,7 @@ std::string where(const std::string& section, const std::string& key) { return "
 }  // namespace
 
 TirFile TirFile::load(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw base::InputError(path.string(), "", "cannot open the tire property file (.tir)");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse(buffer.str(), path.string());
+  return parse(base::read_input_file(path, "tire property file (.tir)"), path.string());
 }
 
 TirFile TirFile::parse(const std::string& text, std::string display_name) {

@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "overtake/base/error.hpp"
+
 namespace overtake::io::h5 {
 
 /// Owns one HDF5 identifier and closes it with the matching H5?close.
@@ -55,7 +57,8 @@ class TimeSeries;
 /// A group (or the file's root group): datasets, attributes and subgroups.
 class Group {
  public:
-  Group(Handle handle, std::string file, std::string path);
+  /// `input`: the group of a file opened for reading, whose failures are base::BadFile (exit 2).
+  Group(Handle handle, std::string file, std::string path, bool input = false);
 
   Group create_group(const std::string& name);
   Group group(const std::string& name) const;
@@ -113,6 +116,12 @@ class Group {
 
  protected:
   std::string where(const std::string& name) const;
+  // The failures of this group: base::BadFile for a file opened for reading (a corrupt input),
+  // base::FileError otherwise. They hide the namespace's functions of the same names.
+  base::FileError error(const std::string& what) const;
+  [[noreturn]] void fail(const std::string& file, const std::string& what) const;
+  hid_t check(hid_t id, const std::string& file, const std::string& what) const;
+  void check(herr_t rc, const std::string& file, const std::string& what, int) const;
   Handle open_object(const std::string& object) const;
   template <class T>
   void write_numeric(const std::string& name, const T* data, const std::vector<hsize_t>& shape, hid_t type,
@@ -123,6 +132,7 @@ class Group {
   Handle handle_;
   std::string file_;
   std::string path_;
+  bool input_ = false;
 };
 
 /// An HDF5 file. Create writes to a temporary name; commit() makes it final.
@@ -182,6 +192,12 @@ class TimeSeries {
   hsize_t chunk_rows_ = 1024;
   std::vector<double> buffer_;
 };
+
+/// Throws FileError naming `file` and `what`, with HDF5's error stack (cleared) as the reason: a
+/// full disk, a size limit or a failed checksum said as such.
+[[noreturn]] void fail(const std::string& file, const std::string& what);
+/// As fail(), for a file being read: base::BadFile (a corrupt input, exit status 2).
+[[noreturn]] void fail_reading(const std::string& file, const std::string& what);
 
 /// The build version written into every output ("<project version>+<git describe>").
 const char* build_version();

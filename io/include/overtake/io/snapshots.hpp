@@ -27,7 +27,7 @@
 namespace overtake::io {
 
 inline constexpr const char* kSnapshotSchema = "overtake.snapshots";
-inline constexpr int kSnapshotSchemaVersion = 1;
+inline constexpr int kSnapshotSchemaVersion = 2;  ///< 2: array checksums, fidelity and solver (docs/file-formats.md)
 
 inline constexpr std::array<const char*, 6> kLoadColumns = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
 inline constexpr std::array<const char*, 6> kCoefficientColumns = {"C_D", "C_S", "C_L", "C_Mx", "C_My", "C_Mz"};
@@ -36,10 +36,16 @@ inline constexpr std::array<const char*, 11> kRequiredStateColumns = {"x",    "y
                                                                       "roll", "pitch", "roll_rate", "pitch_rate", "z"};
 
 /// Root attributes of a run.
+/// The fidelity of a run of `dimension` 2 or 3, as datasets and models name it.
+inline std::string fidelity_of_dimension(int dimension) { return dimension == 3 ? "3d" : "plan-view-2d"; }
+
 struct SnapshotRunInfo {
   std::string scenario;
   std::string coupling = "two-way";  ///< two-way, one-way, uncoupled or forced
   int dimension = 2;
+  /// "plan-view-2d" (the 2D plan view, its loads scaled to 3D) or "3d"; empty: from the dimension.
+  std::string fidelity;
+  std::string solver;                ///< the flow solver and its models, in words
   std::string grid;
   std::string grid_description;
   double time_step = 0.0;            ///< exchange time step [s]

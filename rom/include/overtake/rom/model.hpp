@@ -106,6 +106,11 @@ struct Model {
   std::string settings;           ///< effective training settings (YAML text)
   std::vector<CarModel> cars;
   std::vector<SourceDataset> sources;
+  /// The fidelity its outputs stand for, as its training datasets name it ("plan-view-2d", "3d").
+  std::string fidelity = "plan-view-2d";
+  /// FNV-1a 64 of its companion modes file's bytes (0: none recorded: a model written without
+  /// modes, or a file of schema version < 3).
+  std::uint64_t modes_fnv1a64 = 0;
 
   RomState make_state(std::size_t car) const;
   /// Coefficients of car `car` at this step for features `f`, and advances `state` one exchange
@@ -114,6 +119,11 @@ struct Model {
   /// The quasi-steady part alone.
   base::AeroCoefficients quasi_steady_coefficients(std::size_t car, const base::CarFeatures& f) const;
 };
+
+/// What makes `model` unusable (a non-finite or empty array, a non-positive time step, an empty
+/// envelope), as one sentence naming the car and the array; empty when it is usable. The trainer
+/// refuses to write such a model, the reader to open one.
+std::string model_problem(const Model& model);
 
 QuasiSteadyInputs quasi_steady_inputs(const base::CarFeatures& f);
 QuasiSteadyInputs quasi_steady_inputs(std::span<const double> feature_row);

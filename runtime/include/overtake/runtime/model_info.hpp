@@ -19,6 +19,9 @@ namespace overtake::runtime {
 /// The text `overtake model info` prints. Throws base::FileError or base::InputError naming the
 /// file when it is not a readable model.
 std::string describe_model(const std::filesystem::path& model_file);
+/// Rewrites the model `from` (of any version this build reads) and its modes file as `to` and
+/// its modes file in the current schema versions; refuses when `to` or its modes file exists.
+void upgrade_model(const std::filesystem::path& from, const std::filesystem::path& to);
 
 /// `overtake model info MODEL.h5`.
 io::Command add_model_command(CLI::App& parent);

@@ -18,9 +18,11 @@ namespace overtake::rom_io {
 
 /// Schema name and the newest version this build reads.
 inline constexpr const char* kModelSchema = "overtake.rom";
-inline constexpr int kModelSchemaVersion = 2;  ///< 2: the optional remainder library (v1 files read as before)
+/// 2: the optional remainder library; 3: array checksums, the fidelity and the modes file's
+/// checksum (docs/file-formats.md). Older files are read as before, without those checks.
+inline constexpr int kModelSchemaVersion = 3;
 inline constexpr const char* kModesSchema = "overtake.rom.modes";
-inline constexpr int kModesSchemaVersion = 1;
+inline constexpr int kModesSchemaVersion = 2;  ///< 2: array checksums
 /// The largest model file the runtime accepts [bytes] (a model of the campaign sizes is well under it).
 inline constexpr std::uintmax_t kMaxModelBytes = 20'000'000;
 
@@ -35,8 +37,14 @@ struct CarModes {
   Eigen::MatrixXd surface_modes;
 };
 
+/// The companion modes file of the model file `model_path`: "<stem>.modes.h5" beside it.
+std::filesystem::path modes_path_for(const std::filesystem::path& model_path);
+
 /// Writes `model` to `path` atomically. Throws FileError when the result exceeds kMaxModelBytes.
 void write_model(const rom::Model& model, const std::filesystem::path& path);
+/// Reads and checks the model file: every array against its checksum, shape and finiteness, and
+/// (schema version 3) its modes file's bytes against the checksum the model records. A failure is
+/// base::BadFile naming the file and what is wrong.
 rom::Model read_model(const std::filesystem::path& path);
 
 void write_modes(const std::vector<CarModes>& modes, const std::filesystem::path& path, const std::string& settings);

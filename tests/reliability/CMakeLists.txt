@@ -1,0 +1,4 @@
+overtake_test(reliability
+  SOURCES
+    test_reliability.cpp
+  LIBRARIES overtake_training overtake_rom_io overtake_io)

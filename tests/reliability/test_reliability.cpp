@@ -1,0 +1,300 @@
+// The user's data safe under failure and bad input: a full disk (a file-size limit stands in for
+// it), corrupt models and datasets, inputs that are not regular files, datasets that are no
+// training data. Every case ends with a message naming the file, the documented exit status, no
+// crash, no hang, no temporary left behind and no half-written file under its final name.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "overtake/io/hdf5.hpp"
+#include "overtake/io/snapshots.hpp"
+#include "overtake/rom_io/model_file.hpp"
+#include "overtake/training/synthetic.hpp"
+
+namespace overtake {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;  ///< exit status; -1 when killed by a signal (a crash)
+  std::string output;
+};
+
+// Runs `overtake ARGS` from the source folder under bash, after `prefix` (ulimit, say), with a
+// time limit: a hang is a failure, not a stuck test.
+Result overtake(const std::string& args, const std::string& prefix = "") {
+  const std::string cmd = "cd " + std::string(OVERTAKE_SOURCE_DIR) + " && bash -c '" + prefix + " exec timeout -s KILL 120 " +
+                          OVERTAKE_BINARY + " " + args + "' 2>&1";
+  Result r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+// Writes at most `kib` KiB per file; SIGXFSZ ignored, so a write beyond fails as on a full disk.
+std::string file_size_limit(int kib) { return "ulimit -f " + std::to_string(kib) + "; trap \"\" XFSZ;"; }
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("overtake_test_reliability_" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+class Cleanup : public ::testing::Environment {
+ public:
+  void TearDown() override { fs::remove_all(fs::temp_directory_path() / ("overtake_test_reliability_" + std::to_string(::getpid()))); }
+};
+[[maybe_unused]] const auto* const cleanup = ::testing::AddGlobalTestEnvironment(new Cleanup);
+
+std::vector<std::string> temporaries_in(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp") != std::string::npos) out.push_back(e.path().string());
+  return out;
+}
+
+// Every HDF5 file under `dir` opens and reads (no half-written file under a final name).
+void expect_every_hdf5_file_whole(const fs::path& dir) {
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.path().extension() != ".h5") continue;
+    EXPECT_NO_THROW(io::h5::File::open_any(e.path())) << e.path();
+  }
+}
+
+std::string default_model() { return std::string(OVERTAKE_SOURCE_DIR) + "/data/rom/default.h5"; }
+
+TEST(FullDisk, ARomStudyStopsWithTheFileNamedAndLeavesNoTemporary) {
+  for (int kib : {40, 400}) {  // the HDF5 file, then the CSV, cannot be written whole
+    const fs::path out = scratch("run_" + std::to_string(kib));
+    const Result r = overtake("run data/scenarios/paper_overtaking.yaml --out " + out.string(), file_size_limit(kib));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find(out.string()), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("size limit"), std::string::npos) << r.output;
+    EXPECT_TRUE(temporaries_in(out).empty()) << temporaries_in(out).front();
+    expect_every_hdf5_file_whole(out);
+  }
+}
+
+TEST(FullDisk, AFullOrderRunStopsWithoutACrashAndKeepsNoHalfFile) {
+  const fs::path out = scratch("fom");
+  const Result r = overtake("fom data/scenarios/paper_overtaking.yaml --grid coarse --set time.step=0.004 --duration 0.3 "
+                            "--set output.checkpoint_every_steps=25 --progress none --out " + out.string(),
+                            file_size_limit(150));
+  EXPECT_EQ(r.status, 1) << r.output;  // not 139: no crash in HDF5's exit handlers
+  EXPECT_NE(r.output.find("size limit"), std::string::npos) << r.output;
+  EXPECT_TRUE(temporaries_in(out).empty()) << temporaries_in(out).front();
+  expect_every_hdf5_file_whole(out);
+}
+
+training::SyntheticDatasetOptions small_run(double wind, double spacing, std::uint32_t seed) {
+  training::SyntheticDatasetOptions o;
+  o.scenario = "wind" + std::to_string(static_cast<int>(wind)) + "_gap" + std::to_string(static_cast<int>(spacing * 10));
+  o.crosswind_speed = wind;
+  o.lateral_spacing = spacing;
+  o.time_step = 0.02;
+  o.nx = 16;
+  o.ny = 8;
+  o.n_stations = 24;
+  o.seed = seed;
+  o.coupling = "two-way";  // as a campaign's runs: the remainder library takes them
+  return o;
+}
+
+// Two small synthetic datasets in `dir`, returned as a command-line list.
+std::string two_datasets(const fs::path& dir, double x_over_L_end = 2.0) {
+  std::string list;
+  std::uint32_t seed = 1;
+  for (double wind : {8.0, 12.0}) {
+    training::SyntheticDatasetOptions o = small_run(wind, 1.0, seed++);
+    o.x_over_L_end = x_over_L_end;
+    const fs::path p = dir / (o.scenario + ".h5");
+    training::make_synthetic_dataset(o, p);
+    list += " " + p.string();
+  }
+  return list;
+}
+
+TEST(FullDisk, TrainingLeavesAWholeModelOrNone) {
+  const fs::path dir = scratch("train_full");
+  const std::string datasets = two_datasets(dir);
+  const fs::path out = dir / "model";
+  fs::create_directories(out);
+  const Result r = overtake("train" + datasets + " --out " + (out / "m.h5").string() + " --rank 3 --progress none", file_size_limit(60));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(temporaries_in(out).empty()) << temporaries_in(out).front();
+  EXPECT_FALSE(fs::exists(out / "m.h5")) << "a model was left although its outputs could not all be written";
+  EXPECT_FALSE(fs::exists(out / "m.modes.h5"));
+}
+
+// The file offset of the first chunk of `dataset` in `file`.
+haddr_t first_chunk_address(const fs::path& file, const std::string& dataset) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t d = H5Dopen2(f, dataset.c_str(), H5P_DEFAULT);
+  const hid_t space = H5Dget_space(d);
+  hsize_t offset[2];
+  unsigned mask = 0;
+  haddr_t address = HADDR_UNDEF;
+  hsize_t size = 0;
+  H5Dget_chunk_info(d, space, 0, offset, &mask, &address, &size);
+  H5Sclose(space);
+  H5Dclose(d);
+  H5Fclose(f);
+  return address;
+}
+
+void flip_bit(const fs::path& file, std::uintmax_t offset, int bit) {
+  std::fstream io(file, std::ios::in | std::ios::out | std::ios::binary);
+  io.seekg(static_cast<std::streamoff>(offset));
+  char byte = 0;
+  io.read(&byte, 1);
+  byte = static_cast<char>(byte ^ (1 << bit));
+  io.seekp(static_cast<std::streamoff>(offset));
+  io.write(&byte, 1);
+}
+
+TEST(Corruption, AFlippedBitInTheModelIsRefusedNamingTheArray) {
+  const fs::path dir = scratch("flip");
+  fs::copy_file(default_model(), dir / "m.h5");
+  fs::copy_file(rom_io::modes_path_for(default_model()), dir / "m.modes.h5");
+  const haddr_t address = first_chunk_address(dir / "m.h5", "/cars/car0/coefficient_map");
+  ASSERT_NE(address, HADDR_UNDEF) << "the shipped model's arrays carry no checksummed chunks";
+  flip_bit(dir / "m.h5", address + 5, 3);  // in car 1's mean drag coefficient's neighbourhood
+  const Result r = overtake("run data/scenarios/paper_overtaking.yaml --rom " + (dir / "m.h5").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("checksum"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("coefficient_map"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "paper_overtaking_rom.h5"));
+}
+
+TEST(Corruption, AChangedModesFileIsRefusedWhenTheModelIsOpened) {
+  const fs::path dir = scratch("modes");
+  fs::copy_file(default_model(), dir / "m.h5");
+  fs::copy_file(rom_io::modes_path_for(default_model()), dir / "m.modes.h5");
+  flip_bit(dir / "m.modes.h5", fs::file_size(dir / "m.modes.h5") / 2, 0);
+  const Result r = overtake("model info " + (dir / "m.h5").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("m.modes.h5: checksum mismatch"), std::string::npos) << r.output;
+  fs::remove(dir / "m.modes.h5");
+  const Result missing = overtake("model info " + (dir / "m.h5").string());
+  EXPECT_EQ(missing.status, 2) << missing.output;
+  EXPECT_NE(missing.output.find("no such modes file"), std::string::npos) << missing.output;
+}
+
+TEST(BoundedInput, AFifoADeviceAndAFolderAreRefusedAtOnce) {
+  const fs::path dir = scratch("special");
+  ASSERT_EQ(::mkfifo((dir / "fifo.yaml").c_str(), 0600), 0);
+  for (const std::string& file : {(dir / "fifo.yaml").string(), std::string("/dev/zero"), dir.string()}) {
+    for (const std::string command : {"check ", "run ", "fom "}) {
+      const Result r = overtake(command + file);
+      EXPECT_EQ(r.status, 2) << command << file << ": " << r.output;
+      EXPECT_NE(r.output.find(file), std::string::npos) << r.output;
+      if (file == dir.string())
+        EXPECT_TRUE(r.output.find("folder") != std::string::npos || r.output.find("directory") != std::string::npos) << r.output;
+      else
+        EXPECT_NE(r.output.find("not a regular file"), std::string::npos) << r.output;
+    }
+  }
+  const Result model = overtake("model info /dev/zero");
+  EXPECT_EQ(model.status, 2) << model.output;
+}
+
+TEST(TrainingData, NonFiniteSnapshotsAreRefusedNamingTheDataset) {
+  const fs::path dir = scratch("nan");
+  const std::string datasets = two_datasets(dir);
+  {  // one NaN in car 2's last snapshot of the first dataset
+    const fs::path first = dir / "wind8_gap10.h5";
+    const hid_t f = H5Fopen(first.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t d = H5Dopen2(f, "/cars/car2/snapshots/u", H5P_DEFAULT);
+    const hid_t space = H5Dget_space(d);
+    hsize_t dims[3] = {0, 0, 0};
+    H5Sget_simple_extent_dims(space, dims, nullptr);
+    const hsize_t start[3] = {dims[0] - 1, 0, 0}, count[3] = {1, 1, 1};
+    H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr);
+    const hsize_t one = 1;
+    const hid_t memory = H5Screate_simple(1, &one, nullptr);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    H5Dwrite(d, H5T_NATIVE_FLOAT, memory, space, H5P_DEFAULT, &nan);
+    H5Sclose(memory);
+    H5Sclose(space);
+    H5Dclose(d);
+    H5Fclose(f);
+  }
+  const Result r = overtake("train" + datasets + " --out " + (dir / "m.h5").string() + " --rank 3 --progress none");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("wind8_gap10.h5"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("non-finite"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "m.h5"));
+}
+
+void set_status(const fs::path& file, const std::string& status) {
+  io::h5::Handle f(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
+  io::h5::Group root(io::h5::Handle(H5Gopen2(f.get(), "/", H5P_DEFAULT), H5Gclose), file.string(), "/");
+  root.set_attribute("status", status);
+}
+
+TEST(TrainingData, RunsThatDidNotEndAreRefused) {
+  for (const std::string status : {"diverged", "interrupted", "segment"}) {
+    const fs::path dir = scratch("status_" + status);
+    const std::string datasets = two_datasets(dir);
+    set_status(dir / "wind12_gap10.h5", status);
+    const Result r = overtake("train" + datasets + " --out " + (dir / "m.h5").string() + " --rank 3 --progress none");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("wind12_gap10.h5: status"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("'" + status + "'"), std::string::npos) << r.output;
+  }
+}
+
+TEST(TrainingData, RunsThatMissTheScoredWindowAreRefusedNotWrittenAsInfinity) {
+  const fs::path dir = scratch("short");
+  const std::string datasets = two_datasets(dir, -3.0);  // they end before X/L = -2
+  const Result r = overtake("train" + datasets + " --out " + (dir / "m.h5").string() + " --rank 3 --progress none");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("-2 <= X/L <= 2"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "m.h5"));
+}
+
+TEST(TrainingData, ADatasetWithNonFiniteLoadsIsRefusedByEveryReader) {
+  const fs::path dir = scratch("nan_loads");
+  training::make_synthetic_dataset(small_run(10.0, 1.0, 3), dir / "d.h5");
+  {
+    const hid_t f = H5Fopen((dir / "d.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t d = H5Dopen2(f, "/cars/car1/loads", H5P_DEFAULT);
+    const hid_t space = H5Dget_space(d);
+    const hsize_t start[2] = {10, 1}, count[2] = {1, 1};
+    H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr);
+    const hsize_t one = 1;
+    const hid_t memory = H5Screate_simple(1, &one, nullptr);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    H5Dwrite(d, H5T_NATIVE_DOUBLE, memory, space, H5P_DEFAULT, &nan);
+    H5Sclose(memory);
+    H5Sclose(space);
+    H5Dclose(d);
+    H5Fclose(f);
+  }
+  const io::SnapshotReader reader(dir / "d.h5");
+  try {
+    (void)reader.loads(0);
+    ADD_FAILURE() << "non-finite loads were read";
+  } catch (const base::BadFile& e) {
+    EXPECT_NE(std::string(e.what()).find("'/cars/car1/loads' holds non-finite values from row 10"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace overtake
