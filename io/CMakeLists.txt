@@ -7,6 +7,7 @@ overtake_module(io
     src/car_series_io.cpp
     src/checkpoint_folder.cpp
     src/command.cpp
+    src/output_claim.cpp
     src/hdf5.cpp
     src/interrupt.cpp
     src/plot.cpp

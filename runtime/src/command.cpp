@@ -9,6 +9,7 @@
 
 #include "overtake/base/error.hpp"
 #include "overtake/io/interrupt.hpp"
+#include "overtake/io/output_claim.hpp"
 #include "overtake/runtime/output.hpp"
 #include "overtake/runtime/study.hpp"
 #include "overtake/runtime/sweep.hpp"
@@ -44,6 +45,8 @@ io::Command add_run_command(CLI::App& parent) {
   auto common = std::make_shared<io::CommonOverrides>();
   auto after_contact = std::make_shared<bool>(false);
   auto other_vehicle = std::make_shared<bool>(false);
+  auto overwrite = std::make_shared<bool>(false);
+  cmd->add_flag("--overwrite", *overwrite, io::kOverwriteHelp);
   cmd->add_option("scenario", *file, "Scenario file (kind overtaking)")->required()->check(CLI::ExistingFile);
   cmd->add_flag("--continue-after-contact", *after_contact,
                 "Go on past the first contact of two cars (the study ends there by default: neither model has contact, and "
@@ -55,9 +58,11 @@ io::Command add_run_command(CLI::App& parent) {
   cmd->add_option("--pace", *pace, "asap: as fast as possible; realtime: paced to the wall clock, state as JSON lines on stdout")->capture_default_str()
       ->check(CLI::IsMember({"asap", "realtime"}));
   io::add_common_overrides(*cmd, *common, false);
-  return {cmd, [file, rom, pace, common, after_contact, other_vehicle]() -> int {
+  return {cmd, [file, rom, pace, common, after_contact, other_vehicle, overwrite]() -> int {
             const base::Scenario sc = io::load_scenario(*file, io::to_overrides(*common));
             const rom::Model model = load_model(*rom);
+            const io::OutputClaim claim(sc.output.directory, sc.name, {sc.name + "_rom.h5", sc.name + "_rom.csv", "forces_vs_XL.png", "motion.png"},
+                                        *overwrite);
             StudyOptions options;
             options.end_at_contact = !*after_contact;
             options.allow_other_vehicle = *other_vehicle;
@@ -111,19 +116,22 @@ io::Command add_sweep_command(CLI::App& parent) {
   auto rom = std::make_shared<std::string>(kDefaultModelPath);
   auto out = std::make_shared<std::string>();
   auto parallel = std::make_shared<int>(0);
+  auto overwrite = std::make_shared<bool>(false);
   cmd->add_option("sweep", *file, "Sweep file (kind sweep)")->required()->check(CLI::ExistingFile);
+  cmd->add_flag("--overwrite", *overwrite, io::kOverwriteHelp);
   cmd->add_option("--rom", *rom, "Reduced-order model file")->capture_default_str();
   cmd->add_option("--out", *out, "Output folder");
   cmd->add_option("--parallel", *parallel, "Worker threads (0: number of cores)")->check(CLI::NonNegativeNumber);
-  return {cmd, [file, rom, out, parallel]() -> int {
+  return {cmd, [file, rom, out, parallel, overwrite]() -> int {
             const io::Study st = io::load_study(*file);
             if (st.kind != io::StudyKind::sweep) throw base::InputError(*file, "kind", "overtake sweep needs kind 'sweep'");
             const rom::Model model = load_model(*rom);
+            const std::filesystem::path dir = out->empty() ? std::filesystem::path("out") / st.name : std::filesystem::path(*out);
+            const io::OutputClaim claim(dir, st.name, {st.name + "_*"}, *overwrite);
             const int threads = *parallel > 0 ? *parallel : st.parallel;
             const auto t0 = std::chrono::steady_clock::now();
             const std::vector<SweepRow> rows = run_sweep(st, model, threads);
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            const std::filesystem::path dir = out->empty() ? std::filesystem::path("out") / st.name : std::filesystem::path(*out);
             const SweepFiles files = write_sweep_outputs(st, rows, dir);
             long failed = 0, outside = 0, contact = 0, off_road = 0;
             for (const SweepRow& r : rows) {

@@ -236,7 +236,7 @@ SweepFiles write_sweep_outputs(const io::Study& study, const std::vector<SweepRo
     map.x_label = key_label(m.x);
     map.y_label = key_label(m.y);
     map.value_label = metric_label(m.metric);
-    std::string file = m.metric + "_" + m.x + "_" + m.y + ".png";
+    std::string file = study.name + "_" + m.metric + "_" + m.x + "_" + m.y + ".png";
     for (char& c : file)
       if (c == '[' || c == ']' || c == '/') c = '_';
     files.maps.push_back(directory / file);

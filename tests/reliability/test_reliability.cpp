@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "overtake/io/hdf5.hpp"
+#include "overtake/io/output_claim.hpp"
 #include "overtake/io/snapshots.hpp"
 #include "overtake/rom_io/model_file.hpp"
 #include "overtake/training/synthetic.hpp"
@@ -294,6 +295,52 @@ TEST(TrainingData, ADatasetWithNonFiniteLoadsIsRefusedByEveryReader) {
   } catch (const base::BadFile& e) {
     EXPECT_NE(std::string(e.what()).find("'/cars/car1/loads' holds non-finite values from row 10"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace overtake
+
+namespace overtake {
+namespace {
+
+TEST(Outputs, AnEarlierRunIsKeptUnlessOverwriteIsGiven) {
+  const fs::path out = scratch("again");
+  const std::string run = "run data/scenarios/paper_overtaking.yaml --duration 0.5 --out " + out.string();
+  ASSERT_EQ(overtake(run).status, 0);
+  const auto before = fs::last_write_time(out / "paper_overtaking_rom.csv");
+  const Result again = overtake(run);
+  EXPECT_EQ(again.status, 2) << again.output;
+  EXPECT_NE(again.output.find("already holds"), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("--overwrite"), std::string::npos) << again.output;
+  EXPECT_EQ(fs::last_write_time(out / "paper_overtaking_rom.csv"), before);
+  // A stale figure of the earlier run goes with --overwrite; plots off, none is written anew.
+  const Result replaced = overtake(run + " --overwrite --set output.plots=false");
+  EXPECT_EQ(replaced.status, 0) << replaced.output;
+  EXPECT_FALSE(fs::exists(out / "forces_vs_XL.png"));
+  EXPECT_TRUE(fs::exists(out / "paper_overtaking_rom.csv"));
+}
+
+TEST(Outputs, ASecondProcessWritingTheSameFolderIsRefusedAtOnce) {
+  const fs::path out = scratch("busy");
+  const io::OutputClaim held(out, "held", {}, false);  // as a sweep still running there would
+  const Result r = overtake("sweep data/scenarios/sweep_example.yaml --out " + out.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("another overtake process (pid " + std::to_string(::getpid()) + ")"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_empty(out) || (fs::directory_iterator(out)->path().filename() == ".overtake.lock"));
+}
+
+TEST(Outputs, TrainingAgainReplacesTheWholeReport) {
+  const fs::path dir = scratch("retrain");
+  const std::string datasets = two_datasets(dir);
+  const std::string train = "train" + datasets + " --out " + (dir / "m.h5").string() + " --rank 3 --progress none";
+  ASSERT_EQ(overtake(train).status, 0);
+  std::ofstream(dir / "m_report" / "heldout_7.png") << "a figure of an earlier model";
+  EXPECT_EQ(overtake(train).status, 2);
+  const Result r = overtake(train + " --overwrite");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "m_report" / "heldout_7.png"));
+  EXPECT_TRUE(fs::exists(dir / "m_report" / "report.md"));
+  EXPECT_NO_THROW(rom_io::read_model(dir / "m.h5"));
 }
 
 }  // namespace

@@ -420,7 +420,7 @@ TEST(Runtime, CommandLine) {
                                        "  - {x: wind.speed, y: wind.blows_toward_deg, metric: peak_yaw_rate}\n";
   EXPECT_EQ(run_cli("sweep sweep.yaml --rom '" + model_path().string() + "' --out sw --parallel 2", dir, &out), 0) << out;
   EXPECT_TRUE(fs::exists(dir / "sw" / "clisweep_results.csv")) << out;
-  EXPECT_TRUE(fs::exists(dir / "sw" / "peak_yaw_rate_wind.speed_wind.blows_toward_deg.png")) << out;
+  EXPECT_TRUE(fs::exists(dir / "sw" / "clisweep_peak_yaw_rate_wind.speed_wind.blows_toward_deg.png")) << out;
   EXPECT_EQ(run_cli("sweep sweep.yaml", dir, &out), 2) << out;
 }
 

@@ -8,6 +8,8 @@
 #include <thread>
 
 #include "overtake/base/error.hpp"
+#include "overtake/io/output_claim.hpp"
+#include "overtake/rom_io/model_file.hpp"
 #include "overtake/io/snapshots.hpp"
 #include "overtake/training/trainer.hpp"
 
@@ -67,8 +69,15 @@ io::Command add_train_command(CLI::App& parent) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   io::add_progress_option(*cmd, *progress);
+  auto overwrite = std::make_shared<bool>(false);
+  cmd->add_flag("--overwrite", *overwrite, io::kOverwriteHelp);
   return {cmd, [=]() -> int {
             try {
+              const std::filesystem::path model(*out);
+              const std::string stem = model.stem().string();
+              const io::OutputClaim claim(model.parent_path().empty() ? std::filesystem::path(".") : model.parent_path(), stem,
+                                          {model.filename().string(), rom_io::modes_path_for(model).filename().string(), stem + "_report"},
+                                          *overwrite);
               TrainOptions o;
               if (*rank > 0) o.truncation = Rank{*rank};
               else if (*energy > 0.0) o.truncation = EnergyFraction{*energy};

@@ -7,6 +7,7 @@
 #include <thread>
 #include <vector>
 
+#include "overtake/io/output_claim.hpp"
 #include "overtake/io/checkpoint_folder.hpp"
 #include "overtake/io/hdf5.hpp"
 #include "overtake/io/progress.hpp"
@@ -49,6 +50,7 @@ struct FomArguments {
   std::string file;
   io::CommonOverrides common;
   bool resume = false;
+  bool overwrite = false;
   int threads = 1;
   io::ProgressStyle progress = io::ProgressStyle::bar;
   std::string compare;
@@ -86,6 +88,12 @@ int fom_overtaking(const base::Scenario& sc, const FomArguments& a) {
       return 0;
     }
   }
+  // A resumed run continues its own files; a new one claims them, refusing an earlier run's
+  // dataset or checkpoints unless told to replace them.
+  const io::OutputClaim claim(sc.output.directory, sc.name,
+                              a.resume ? std::vector<std::string>{}
+                                       : std::vector<std::string>{sc.name + ".h5", checkpoints.filename().string(), "forces_vs_XL.png", "motion.png"},
+                              a.overwrite);
   CoupledControl control{a.progress, a.threads};
   control.resume = a.resume;
   control.stop_after_steps = a.stop_after;
@@ -123,6 +131,10 @@ int fom_single_body(const base::Scenario& sc, const FomArguments& a) {
                 (sc.output.directory / "forces.h5").c_str());
     return 0;
   }
+  const io::OutputClaim claim(sc.output.directory, sc.name,
+                              a.resume ? std::vector<std::string>{}
+                                       : std::vector<std::string>{"forces.h5", "fields.h5", "fields.xmf", checkpoints.filename().string()},
+                              a.overwrite);
   coupled::SingleBodyControl control{a.progress, a.threads};
   control.resume = a.resume;
   control.stop_after_steps = a.stop_after;
@@ -178,6 +190,7 @@ io::Command add_fom_command(CLI::App& parent) {
   cmd->add_flag("--resume", a->resume,
                 "Continue from the last checkpoint in <output>/<scenario>.checkpoints (docs/snapshot-schema.md); "
                 "without one, start from the beginning");
+  cmd->add_flag("--overwrite", a->overwrite, io::kOverwriteHelp)->excludes("--resume");
   // Testing (hidden): stop as if interrupted after N exchange steps (flow steps of a single-body
   // run), writing a checkpoint.
   cmd->add_option("--stop-after-steps", a->stop_after, "")->check(CLI::NonNegativeNumber)->group("");

@@ -4,6 +4,7 @@
 #include <memory>
 #include <numbers>
 
+#include "overtake/io/output_claim.hpp"
 #include "overtake/vehicle_io/run_io.hpp"
 
 namespace overtake::vehicle_io {
@@ -16,10 +17,13 @@ io::Command add_vehicle_command(CLI::App& parent) {
       ->required()
       ->check(CLI::ExistingFile);
   io::add_common_overrides(*cmd, *common, false);
-  return {cmd, [file, common]() -> int {
+  auto overwrite = std::make_shared<bool>(false);
+  cmd->add_flag("--overwrite", *overwrite, io::kOverwriteHelp);
+  return {cmd, [file, common, overwrite]() -> int {
             const base::Scenario sc = io::load_scenario(*file, io::to_overrides(*common));
             if (sc.kind != base::ScenarioKind::vehicle_only)
               throw base::InputError(*file, "kind", "overtake vehicle needs kind 'vehicle_only', got '" + base::to_string(sc.kind) + "'");
+            const io::OutputClaim claim(sc.output.directory, sc.name, {"vehicle.h5", "vehicle.csv", "vehicle.png"}, *overwrite);
             const VehicleRunSummary s = run_vehicle_only(sc);
             constexpr double deg = 180.0 / std::numbers::pi;
             const auto& e = s.equilibrium;
