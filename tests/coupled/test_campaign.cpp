@@ -216,3 +216,44 @@ TEST(Campaign, ATerminatedCampaignStopsItsRunAtACheckpointAndStartsNoOther) {
   EXPECT_TRUE(checkpoint) << "the stopped run left no checkpoint to resume from";
   fs::remove_all(dir);
 }
+
+TEST(Campaign, ARunWhoseConfigurationChangedIsRefusedOrRunAgainOnRequest) {
+  const fs::path dir = fs::temp_directory_path() / ("overtake_test_campaign_changed_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path file = dir / "campaign.yaml";
+  coupled::CampaignOptions o;
+  o.out = dir / "out";
+  o.executable = OVERTAKE_BINARY;
+  const fs::path base = write_tiny_base(dir);
+  auto write_campaign = [&](const char* toward) {
+    std::ofstream(file) << "kind: campaign\nname: changed\nbase: " << base.string() << "\nruns:\n  - {name: a, set: {wind.blows_toward_deg: "
+                        << toward << "}}\n";
+  };
+  write_campaign("90");
+  ASSERT_EQ(coupled::run_campaign(file, o).runs[0].status, "complete");
+  const fs::path run = o.out / "a";
+  const std::string scenario_before = read_text(run / "scenario.yaml");
+  const auto dataset_time = fs::last_write_time(run / "changed_a.h5");
+
+  write_campaign("-90");
+  const coupled::CampaignResult refused = coupled::run_campaign(file, o);
+  EXPECT_EQ(refused.runs[0].status, "changed");
+  EXPECT_NE(refused.runs[0].message.find("blows_toward_deg"), std::string::npos) << refused.runs[0].message;
+  EXPECT_NE(refused.runs[0].message.find("--rerun-changed"), std::string::npos) << refused.runs[0].message;
+  EXPECT_EQ(refused.failed, 1);
+  EXPECT_EQ(read_text(run / "scenario.yaml"), scenario_before) << "scenario.yaml no longer matches its dataset";
+  EXPECT_EQ(fs::last_write_time(run / "changed_a.h5"), dataset_time);
+
+  coupled::CampaignOptions status = o;
+  status.status_only = true;
+  const coupled::CampaignResult st = coupled::run_campaign(file, status);
+  EXPECT_EQ(st.runs[0].status, "changed");
+  EXPECT_EQ(st.runs[0].steps_done, 0);
+
+  o.rerun_changed = true;
+  const coupled::CampaignResult rerun = coupled::run_campaign(file, o);
+  EXPECT_EQ(rerun.runs[0].status, "complete") << rerun.runs[0].message;
+  EXPECT_NE(io::SnapshotReader(run / "changed_a.h5").run().configuration.find("blows_toward_deg: -90"), std::string::npos);
+  fs::remove_all(dir);
+}

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <map>
 #include <optional>
 #include <thread>
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "overtake/io/checkpoint_folder.hpp"
+#include "overtake/io/output_claim.hpp"
 #include "overtake/base/error.hpp"
 #include "overtake/io/hdf5.hpp"
 #include "overtake/io/interrupt.hpp"
@@ -38,6 +40,7 @@ struct LeftBehind {
   std::string status;
   std::optional<double> wall_seconds;
   std::int64_t steps = 0;
+  std::string configuration;  ///< the effective configuration the file records
 };
 
 LeftBehind left_behind(const std::filesystem::path& dataset, base::ScenarioKind kind) {
@@ -45,12 +48,15 @@ LeftBehind left_behind(const std::filesystem::path& dataset, base::ScenarioKind 
   if (!std::filesystem::exists(dataset)) return l;
   try {
     if (kind == base::ScenarioKind::single_body) {
-      l.status = io::h5::File::open_any(dataset).attribute_string("status");
+      const io::h5::File f = io::h5::File::open_any(dataset);
+      l.status = f.attribute_string("status");
+      l.configuration = f.exists("configuration") ? f.read_string("configuration") : "";
     } else {
       const io::SnapshotReader reader(dataset);
       l.status = reader.run().status;
       l.wall_seconds = reader.run().wall_seconds;
       l.steps = reader.steps();
+      l.configuration = reader.run().configuration;
     }
   } catch (const std::exception&) {
     l.status = "unreadable";
@@ -59,6 +65,48 @@ LeftBehind left_behind(const std::filesystem::path& dataset, base::ScenarioKind 
 }
 
 std::string dataset_status(const std::filesystem::path& dataset, base::ScenarioKind kind) { return left_behind(dataset, kind).status; }
+
+// A recorded configuration as a campaign compares it: without its later defaults, the output
+// folder and the description (the name and the replica index stay: they make another run).
+std::string campaign_comparable(const std::string& yaml_text) {
+  YAML::Node n = io::without_later_defaults(YAML::Load(yaml_text));
+  for (const char* key : {"output", "description"})
+    if (n[key]) n.remove(key);
+  return YAML::Dump(n);
+}
+
+// The first line where the configuration `recorded` in a run's file differs from the one the
+// campaign now gives the run, as "recorded line | now line"; empty when they are the same run.
+std::string configuration_change(const std::string& recorded, const std::string& now) {
+  std::string a, b;
+  try {
+    a = campaign_comparable(recorded);
+    b = campaign_comparable(now);
+  } catch (const YAML::Exception&) {
+    return "its recorded configuration is not valid YAML";
+  }
+  if (a == b) return {};
+  std::istringstream sa(a), sb(b);
+  std::string la, lb;
+  while (true) {
+    const bool ga = static_cast<bool>(std::getline(sa, la)), gb = static_cast<bool>(std::getline(sb, lb));
+    if (!ga) la = "(end)";
+    if (!gb) lb = "(end)";
+    if (la != lb || (!ga && !gb)) break;
+  }
+  return "'" + la + "' in the run's file, '" + lb + "' now";
+}
+
+// The configuration recorded in the run's newest checkpoint; empty when it has none.
+std::string checkpoint_configuration(const std::vector<std::pair<long, std::filesystem::path>>& checkpoints) {
+  if (checkpoints.empty()) return {};
+  try {
+    const io::h5::File f = io::h5::File::open_any(checkpoints.back().second);
+    return f.exists("configuration") ? f.read_string("configuration") : "";
+  } catch (const std::exception&) {
+    return {};
+  }
+}
 
 // The checkpoints a run left (<dir>/<scenario>.checkpoints/checkpoint-<step>.h5), as `overtake fom
 // --resume` reads them: (step, path), ascending; empty when there are none. Reads only.
@@ -84,9 +132,18 @@ long resumed_from_in_log(const std::filesystem::path& log) {
 void fill_status(CampaignRunResult& r, const base::Scenario& sc, const std::filesystem::path& dir) {
   r.steps_total = std::lround(sc.time.duration / sc.time.step);
   const LeftBehind left = left_behind(r.dataset, sc.kind);
+  if (!left.configuration.empty()) {
+    const std::string change = configuration_change(left.configuration, sc.effective_yaml);
+    if (!change.empty()) {
+      r.status = "changed";
+      r.steps_done = 0;
+      r.message = "its dataset was run with another configuration (" + change + "); a rerun needs --rerun-changed";
+      return;
+    }
+  }
   if (left.status == "complete") {
     r.status = "complete";
-    r.steps_done = r.steps_total;
+    r.steps_done = left.steps > 0 ? static_cast<long>(left.steps) : r.steps_total;
     const long attempt = r.steps_total - resumed_from_in_log(dir / "console.txt");
     if (left.wall_seconds && attempt > 0) {
       r.wall_seconds = *left.wall_seconds;
@@ -118,6 +175,7 @@ struct Child {
 struct CampaignPlan {
   std::vector<std::size_t> pending;
   std::vector<bool> resume;
+  std::vector<bool> overwrite;  ///< a changed run, run anew over its old files
   std::vector<base::ScenarioKind> kinds;
 };
 
@@ -127,6 +185,7 @@ CampaignPlan plan_runs(const io::Study& study, const std::filesystem::path& camp
                        CampaignResult& result) {
   CampaignPlan plan;
   plan.resume.assign(study.runs.size(), false);
+  plan.overwrite.assign(study.runs.size(), false);
   plan.kinds.assign(study.runs.size(), base::ScenarioKind::overtaking);
   for (std::size_t i = 0; i < study.runs.size(); ++i) {
     const io::StudyRun& run = study.runs[i];
@@ -153,15 +212,29 @@ CampaignPlan plan_runs(const io::Study& study, const std::filesystem::path& camp
       fill_status(r, *run.scenario, dir);
       continue;
     }
+    // What the run left must be of the configuration the campaign now gives it: a changed run
+    // is refused (its files and scenario.yaml stay as they are) or, when asked, run anew.
+    const LeftBehind left = left_behind(r.dataset, kind);
+    const auto checkpoints = checkpoints_of(dir, run.scenario->name);
+    const std::string recorded = !left.configuration.empty() ? left.configuration : checkpoint_configuration(checkpoints);
+    const std::string change = recorded.empty() ? std::string() : configuration_change(recorded, run.scenario->effective_yaml);
+    if (!change.empty() && !options.rerun_changed) {
+      r.status = "changed";
+      r.exit_code = 2;
+      r.message = "its " + std::string(left.configuration.empty() ? "checkpoint" : "dataset") + " was run with another configuration (" +
+                  change + "): give --rerun-changed to run it again and replace it, or another --out";
+      continue;
+    }
     std::filesystem::create_directories(dir);
     io::write_text_file(dir / "scenario.yaml", "# effective scenario of campaign run '" + run.name + "' (" + campaign_file.string() + ")\n" +
                                                 run.scenario->effective_yaml);
-    if (dataset_status(r.dataset, kind) == "complete") {
+    if (change.empty() && left.status == "complete") {
       r.status = "skipped";
       r.message = "already complete";
       continue;
     }
-    plan.resume[i] = !checkpoints_of(dir, run.scenario->name).empty();
+    plan.overwrite[i] = !change.empty();
+    plan.resume[i] = change.empty() && !checkpoints.empty();
     r.resumed = plan.resume[i];
     plan.pending.push_back(i);
   }
@@ -193,7 +266,7 @@ void write_slurm_array(const io::Study& study, const std::filesystem::path& camp
 // Starts `overtake fom` on the run in `dir` (its scenario.yaml) as a child process writing its
 // console (stdout and stderr) to console.txt there, beside the run's own log.txt; `resume`: it
 // continues from its checkpoint.
-pid_t start_run(const std::filesystem::path& exe, const std::filesystem::path& dir, int threads_per_run, bool resume,
+pid_t start_run(const std::filesystem::path& exe, const std::filesystem::path& dir, int threads_per_run, bool resume, bool overwrite,
                 const std::filesystem::path& out_dir) {
   const pid_t pid = ::fork();
   if (pid < 0) throw base::FileError(out_dir.string(), "cannot start a run (fork failed)");
@@ -206,7 +279,7 @@ pid_t start_run(const std::filesystem::path& exe, const std::filesystem::path& d
     }
     const std::string scenario = (dir / "scenario.yaml").string(), out = dir.string(), threads = std::to_string(threads_per_run);
     // A run with a checkpoint (interrupted, killed or diverged before) continues from it.
-    const char* resume_flag = resume ? "--resume" : static_cast<char*>(nullptr);
+    const char* resume_flag = resume ? "--resume" : overwrite ? "--overwrite" : static_cast<char*>(nullptr);
     ::execl(exe.c_str(), exe.c_str(), "fom", scenario.c_str(), "--out", out.c_str(), "--progress", "json", "--threads", threads.c_str(),
             resume_flag, static_cast<char*>(nullptr));
     ::_exit(127);
@@ -243,7 +316,7 @@ void run_locally(const io::Study& study, const CampaignOptions& options, const s
     while (!stopping && next < pending.size() && static_cast<int>(running.size()) < parallel) {
       const std::size_t i = pending[next++];
       const std::filesystem::path dir = options.out / study.runs[i].name;
-      const pid_t pid = start_run(exe, dir, options.threads_per_run, resume[i], options.out);
+      const pid_t pid = start_run(exe, dir, options.threads_per_run, resume[i], plan.overwrite[i], options.out);
       running.push_back({pid, i, std::chrono::steady_clock::now()});
     }
     // Polled: the signal handlers restart a blocking waitpid, so a SIGINT or SIGTERM sent to
@@ -308,6 +381,9 @@ CampaignResult run_campaign(const std::filesystem::path& campaign_file, const Ca
   if (!options.status_only) std::filesystem::create_directories(options.out);
   const std::filesystem::path exe = options.executable.empty() ? std::filesystem::read_symlink("/proc/self/exe") : options.executable;
 
+  // One campaign process at a time in the folder (each run writes into a folder of its own).
+  std::optional<io::OutputClaim> claim;
+  if (!options.status_only) claim.emplace(options.out, study.name, std::vector<std::string>{}, false);
   CampaignResult result;
   result.runs.resize(study.runs.size());
   const CampaignPlan plan = plan_runs(study, campaign_file, options, result);

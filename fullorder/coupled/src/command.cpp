@@ -258,8 +258,13 @@ io::Command add_campaign_command(CLI::App& parent) {
                 "Report where each run stands (complete, its last checkpoint, not started) and the time left at the "
                 "complete runs' pace; runs nothing and writes nothing (safe beside a running campaign)")
       ->excludes(slurm_flag);
-  return {cmd, [file, out, parallel, slurm, status]() -> int {
+  auto rerun_changed = std::make_shared<bool>(false);
+  cmd->add_flag("--rerun-changed", *rerun_changed,
+                "Run again, replacing their files, the runs whose dataset or checkpoint was written with another configuration "
+                "than the campaign file now gives them (without it such runs are refused, their files kept)");
+  return {cmd, [file, out, parallel, slurm, status, rerun_changed]() -> int {
             CampaignOptions o;
+            o.rerun_changed = *rerun_changed;
             o.out = *out;
             o.parallel = *parallel;
             o.slurm = *slurm;

@@ -28,11 +28,14 @@ struct CampaignOptions {
   /// Report where each run stands (complete, the step of its last checkpoint, not started) and an
   /// estimate of the time left, and change nothing: no run, no folder, no manifest.
   bool status_only = false;
+  /// Run again, replacing their datasets, the runs whose dataset or checkpoint was written with
+  /// another configuration than the campaign now gives them (without it they are refused).
+  bool rerun_changed = false;
 };
 
 struct CampaignRunResult {
   std::string name;
-  std::string status;   ///< complete, skipped, invalid, failed, diverged, interrupted
+  std::string status;   ///< complete, skipped, changed, invalid, failed, diverged, interrupted
   int exit_code = 0;
   std::filesystem::path dataset;
   double wall_seconds = 0.0;
