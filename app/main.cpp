@@ -41,7 +41,11 @@ int main(int argc, char** argv) {
     return s.dataset;
   }));
   commands.push_back(overtake::vehicle_io::add_vehicle_command(app));
-  commands.push_back(overtake::io::add_check_command(app));
+  // `check` makes every check a run makes before it starts.
+  commands.push_back(overtake::io::add_check_command(app, [](const overtake::base::Scenario& sc) {
+    overtake::vehicle_io::check_vehicles(sc);
+    overtake::coupled::check_full_order(sc);
+  }));
 
   try {
     app.parse(argc, argv);

@@ -76,7 +76,7 @@ void print_overtaking_summary(const base::Scenario& sc) {
 
 }  // namespace
 
-Command add_check_command(CLI::App& parent) {
+Command add_check_command(CLI::App& parent, std::function<void(const base::Scenario&)> deep_check) {
   auto* cmd = parent.add_subcommand("check", "Validate a scenario, campaign or sweep file and print the effective configuration");
   auto file = std::make_shared<std::string>();
   auto common = std::make_shared<CommonOverrides>();
@@ -84,7 +84,7 @@ Command add_check_command(CLI::App& parent) {
   add_common_overrides(*cmd, *common);
   Command c;
   c.app = cmd;
-  c.run = [file, common]() -> int {
+  c.run = [file, common, deep_check]() -> int {
     const std::string kind = peek_kind(*file);
     if (kind == "campaign" || kind == "sweep") {
       const Study st = load_study(*file, to_overrides(*common));
@@ -92,10 +92,18 @@ Command add_check_command(CLI::App& parent) {
       int bad = 0;
       std::printf("# %zu runs from base %s\n", st.runs.size(), st.base_file.c_str());
       for (const StudyRun& r : st.runs) {
-        if (r.scenario) {
+        std::string error = r.error;
+        if (r.scenario && deep_check) {
+          try {
+            deep_check(*r.scenario);
+          } catch (const std::exception& e) {
+            error = "run '" + r.name + "': " + e.what();
+          }
+        }
+        if (r.scenario && error.empty()) {
           std::printf("#   ok   %s\n", r.name.c_str());
         } else {
-          std::printf("#   BAD  %s\n", r.error.c_str());
+          std::printf("#   BAD  %s\n", error.c_str());
           ++bad;
         }
       }
@@ -106,6 +114,7 @@ Command add_check_command(CLI::App& parent) {
       return 0;
     }
     const base::Scenario sc = load_scenario(*file, to_overrides(*common));
+    if (deep_check) deep_check(sc);
     std::cout << "# effective configuration of " << *file << " (every value used, defaults included)\n";
     std::cout << sc.effective_yaml;
     if (sc.kind == base::ScenarioKind::overtaking) print_overtaking_summary(sc);

@@ -27,6 +27,22 @@ void read_air(Section& root, base::AirOptions& air) {
   s->finish();
 }
 
+// A name that becomes a file, folder, HDF5 group and CSV column name: letters, digits, '_', '-'
+// and '.', not starting with '.', at most 64 characters.
+void require_name(Section& s, const std::string& key, const std::string& name) {
+  bool ok = !name.empty() && name.size() <= 64 && name.front() != '.';
+  for (char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.');
+  if (!ok)
+    s.fail(key, "expected a name of letters, digits, '_', '-' and '.' (not first), at most 64 characters, got '" + name + "'");
+}
+
+/// The most exchange steps a run may have: a series of 10^7 rows is gigabytes.
+constexpr double kMaxSteps = 1.0e7;
+/// The longest description, copied into every output [characters].
+constexpr std::size_t kMaxDescription = 4096;
+/// The most runs one campaign or sweep may expand to.
+constexpr double kMaxStudyRuns = 100000;
+
 void read_time(Section& root, base::TimeOptions& time) {
   Section s = root.child("time");
   s.optional("step", time.step, Range{0.0, 1.0, false, true});
@@ -35,6 +51,12 @@ void read_time(Section& root, base::TimeOptions& time) {
   s.optional("end_at_contact", time.end_at_contact);
   s.finish();
   if (time.step > time.duration) s.fail("step", "the time step is longer than the duration");
+  if (time.duration / time.step > kMaxSteps) {
+    char text[160];
+    std::snprintf(text, sizeof text, "%.3g s over time.duration %.3g s is %.3g steps, more than the %.0e a run may have", time.step,
+                  time.duration, time.duration / time.step, kMaxSteps);
+    s.fail("step", text);
+  }
 }
 
 void read_cfd(Section& root, base::CfdOptions& cfd) {
@@ -173,6 +195,7 @@ void read_cars(Section& root, base::OvertakingOptions& ot) {
     Section& s = list[i];
     base::CarOptions car;
     s.required("name", car.name);
+    require_name(s, "name", car.name);
     if (!names.insert(car.name).second) s.fail("name", "car name '" + car.name + "' is used twice");
     read_car_common(s, car);
     if (i == 0) {
@@ -258,11 +281,12 @@ void read_vehicle_only(Section& root, base::VehicleOnlyOptions& vo) {
   Section c = root.child("car");
   vo.car.name = "car";
   c.optional("name", vo.car.name);
+  require_name(c, "name", vo.car.name);
   read_car_common(c, vo.car);
   c.optional("y", vo.car.y, Range::closed(-100.0, 100.0));
   c.finish();
   read_road(root, vo.road);
-  for (Section& l : root.list("loads")) {
+  for (Section& l : root.list("loads", false)) {  // none: the car alone, driven by its driver
     base::LoadOptions load;
     l.required_enum<base::LoadComponent>("component", load.component,
                                    {{"Fx", base::LoadComponent::Fx}, {"Fy", base::LoadComponent::Fy}, {"Fz", base::LoadComponent::Fz},
@@ -322,10 +346,11 @@ base::Scenario parse_scenario(YamlDocument document, const std::vector<Override>
                                     {"single_body", base::ScenarioKind::single_body},
                                     {"vehicle_only", base::ScenarioKind::vehicle_only}});
   root.required("name", sc.name);
-  for (char c : sc.name)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
-      root.fail("name", "expected letters, digits, '_', '-' or '.', got '" + sc.name + "'");
+  require_name(root, "name", sc.name);
   root.optional("description", sc.description);
+  if (sc.description.size() > kMaxDescription)
+    root.fail("description", std::to_string(sc.description.size()) + " characters, more than the " + std::to_string(kMaxDescription) +
+                                 " a description may have (it is copied into every output)");
   read_air(root, sc.air);
   read_time(root, sc.time);
   read_output(root, sc.output, sc.name, sc.kind);
@@ -434,6 +459,7 @@ Study load_study(const std::filesystem::path& path, const std::vector<Override>&
   st.source_file = path;
   root.required_enum<StudyKind>("kind", st.kind, {{"campaign", StudyKind::campaign}, {"sweep", StudyKind::sweep}});
   root.required("name", st.name);
+  require_name(root, "name", st.name);
   root.required_path("base", st.base_file);
   root.optional("parallel", st.parallel, Range::closed(0, 256));
   // Replicas of every run (a run's own `replicas` wins): full-order ensembles (docs/verification.md).
@@ -471,6 +497,13 @@ Study load_study(const std::filesystem::path& path, const std::vector<Override>&
     }
   } else {
     root.child_optional("grid");
+  }
+  {  // bounded before anything is expanded
+    double n = axes.empty() ? 0.0 : 1.0;
+    for (const auto& a : axes) n *= static_cast<double>(a.second.size());
+    if (n * replicas > kMaxStudyRuns)
+      root.fail("grid", "expands to " + std::to_string(static_cast<long long>(n * replicas)) + " runs, more than the " +
+                            std::to_string(static_cast<long>(kMaxStudyRuns)) + " a study may have: split it");
   }
   std::vector<StudyRun> runs;
   std::vector<int> replicas_of;  // per run, before they are expanded below

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <utility>
 
+#include <yaml-cpp/yaml.h>
+
 #include "overtake/base/error.hpp"
 #include "overtake/base/input_file.hpp"
 
@@ -393,6 +395,14 @@ SnapshotReader::SnapshotReader(const std::filesystem::path& path) {
   r.status = f.attribute_string("status");
   if (f.has_attribute("wall_seconds")) r.wall_seconds = f.attribute_double("wall_seconds");
   r.configuration = f.exists("configuration") ? f.read_string("configuration") : "";
+  if (!r.configuration.empty()) {  // every reader parses it: checked once, here
+    try {
+      if (!YAML::Load(r.configuration).IsMap()) throw YAML::Exception(YAML::Mark::null_mark(), "not a mapping of keys");
+    } catch (const YAML::Exception& e) {
+      throw base::BadFile(path.string(), "its '/configuration' is not a scenario's YAML (" + e.msg + ", line " + std::to_string(e.mark.line + 1) +
+                                             "): a corrupt file");
+    }
+  }
   if (f.exists("calibration")) {
     auto read = [&](const char* name, std::optional<double>& out) {
       if (f.has_attribute(name, "calibration")) out = f.attribute_double(name, "calibration");

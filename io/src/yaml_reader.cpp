@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace overtake::io {
@@ -43,6 +44,30 @@ std::string Range::describe() const {
 
 // --- YamlDocument ----------------------------------------------------------------------------
 
+namespace {
+
+// yaml-cpp keeps both entries of a key given twice in one mapping and answers with the first: a
+// silent choice between two values. Refused, naming both lines.
+void refuse_duplicate_keys(const YAML::Node& node, const std::string& path, const std::string& file) {
+  if (node.IsMap()) {
+    std::map<std::string, int> lines;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (!it->first.IsScalar()) continue;
+      const std::string key = it->first.Scalar();
+      const int line = it->first.Mark().line + 1;
+      const std::string where = path.empty() ? key : path + "." + key;
+      if (const auto [at, inserted] = lines.emplace(key, line); !inserted)
+        throw base::InputError(file, where, "the key is given twice (lines " + std::to_string(at->second) + " and " + std::to_string(line) +
+                                                "): keep one");
+      refuse_duplicate_keys(it->second, where, file);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) refuse_duplicate_keys(node[i], path + "[" + std::to_string(i) + "]", file);
+  }
+}
+
+}  // namespace
+
 YamlDocument::YamlDocument(YAML::Node node, std::string name, std::filesystem::path directory)
     : node_(std::move(node)), name_(std::move(name)), directory_(std::move(directory)) {}
 
@@ -60,6 +85,7 @@ YamlDocument YamlDocument::from_string(const std::string& text, std::string disp
     throw base::InputError(display_name, "", "not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
   }
   if (!node.IsMap()) throw base::InputError(display_name, "", "expected a mapping of keys at the top level");
+  refuse_duplicate_keys(node, "", display_name);
   YamlDocument doc(node, std::move(display_name), std::filesystem::path("."));
   doc.text_ = text;
   return doc;
@@ -377,11 +403,10 @@ void set_by_path(YAML::Node& root, const std::string& path, const YAML::Node& va
     if (i < path.size() && path[i] == '[') {
       const std::size_t close = path.find(']', i);
       if (close == std::string::npos) throw base::InputError(source, path, "malformed key path: missing ']'");
-      try {
-        t.index = std::stoul(path.substr(i + 1, close - i - 1));
-      } catch (const std::exception&) {
-        throw base::InputError(source, path, "malformed key path: index is not a non-negative integer");
-      }
+      const std::string digits = path.substr(i + 1, close - i - 1);
+      if (digits.empty() || digits.size() > 6 || digits.find_first_not_of("0123456789") != std::string::npos)
+        throw base::InputError(source, path, "malformed key path: the index '" + digits + "' is not a non-negative integer (the first item is [0])");
+      t.index = std::stoul(digits);
       i = close + 1;
     }
     if (i < path.size() && path[i] == '.') ++i;
@@ -397,7 +422,8 @@ void set_by_path(YAML::Node& root, const std::string& path, const YAML::Node& va
     if (t.index) {
       YAML::Node seq = cur[t.key];
       if (!seq.IsSequence() || *t.index >= seq.size())
-        throw base::InputError(source, path, "no item " + std::to_string(*t.index) + " in list '" + t.key + "'");
+        throw base::InputError(source, path, "no item " + std::to_string(*t.index) + " in list '" + t.key + "'" +
+                                                 (seq.IsSequence() ? " (it has " + std::to_string(seq.size()) + ", from [0])" : std::string()));
       if (last) {
         seq[*t.index] = value;
         return;

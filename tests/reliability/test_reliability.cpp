@@ -126,7 +126,8 @@ std::string two_datasets(const fs::path& dir, double x_over_L_end = 2.0) {
     o.x_over_L_end = x_over_L_end;
     const fs::path p = dir / (o.scenario + ".h5");
     training::make_synthetic_dataset(o, p);
-    list += " " + p.string();
+    list.append(" ");
+    list.append(p.string());
   }
   return list;
 }
@@ -341,6 +342,48 @@ TEST(Outputs, TrainingAgainReplacesTheWholeReport) {
   EXPECT_FALSE(fs::exists(dir / "m_report" / "heldout_7.png"));
   EXPECT_TRUE(fs::exists(dir / "m_report" / "report.md"));
   EXPECT_NO_THROW(rom_io::read_model(dir / "m.h5"));
+}
+
+}  // namespace
+}  // namespace overtake
+
+namespace overtake {
+namespace {
+
+TEST(Resume, ATruncatedNewestCheckpointGivesWayToTheOneBefore) {
+  const fs::path out = scratch("truncated");
+  const std::string fom = "fom data/scenarios/paper_overtaking.yaml --grid coarse --set time.step=0.004 --duration 0.2 "
+                          "--set output.checkpoint_every_steps=10 --progress none --out " + out.string();
+  const Result stopped = overtake(fom + " --stop-after-steps 40");
+  ASSERT_EQ(stopped.status, 130) << stopped.output;
+  const fs::path newest = out / "paper_overtaking.checkpoints" / "checkpoint-000000040.h5";
+  ASSERT_TRUE(fs::exists(newest)) << stopped.output;
+  fs::resize_file(newest, fs::file_size(newest) / 2);
+  const Result resumed = overtake(fom + " --resume");
+  EXPECT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("checkpoint-000000040.h5"), std::string::npos) << resumed.output;
+  EXPECT_NE(resumed.output.find("resumed from the checkpoint at step 30"), std::string::npos) << resumed.output;
+  EXPECT_EQ(io::SnapshotReader(out / "paper_overtaking.h5").steps(), 50);
+}
+
+TEST(VehicleOnly, ARunNeedsNoLoad) {
+  const fs::path out = scratch("no_load");
+  std::ifstream in(std::string(OVERTAKE_SOURCE_DIR) + "/data/scenarios/vehicle_step_side_force.yaml");
+  std::string text, line;
+  bool in_loads = false;
+  while (std::getline(in, line)) {  // the scenario without its loads
+    if (line.rfind("loads:", 0) == 0) in_loads = true;
+    else if (in_loads && !line.empty() && line[0] != ' ' && line[0] != '-' && line[0] != '#') in_loads = false;
+    if (in_loads) continue;
+    text.append(line);
+    text.push_back('\n');
+  }
+  const fs::path file = fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios" / (".test_no_load_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(file) << text;
+  const Result r = overtake("vehicle " + file.string() + " --duration 0.2 --out " + out.string());
+  fs::remove(file);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "vehicle.csv"));
 }
 
 }  // namespace

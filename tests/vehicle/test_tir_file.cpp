@@ -107,7 +107,7 @@ TEST(TirFile, DuplicateKeyMalformedLinesAndBadSide) {
   EXPECT_NE(message_of(kMinimal + "PVY2 = 0\n").find("duplicate key"), std::string::npos);
   EXPECT_NE(message_of("[MODEL\nX = 1\n").find("malformed section header"), std::string::npos);
   EXPECT_NE(message_of("[MODEL]\nTYRESIDE = 'LEFT\n").find("unterminated quoted string"), std::string::npos);
-  EXPECT_NE(message_of("PCX1 = 1\n").find("key outside any [SECTION]"), std::string::npos);
+  EXPECT_NE(message_of("PCX1 = 1\n").find("expected a [SECTION] header"), std::string::npos);
   EXPECT_NE(message_of("[MODEL]\njust words\n").find("expected 'KEY = value'"), std::string::npos);
   std::string text = kMinimal;
   text.replace(text.find("'LEFT'"), 6, "'MIDDLE'");

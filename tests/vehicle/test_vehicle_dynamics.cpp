@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <numbers>
 
 #include "overtake/io/hdf5.hpp"
 #include "overtake/vehicle_io/spec_io.hpp"
@@ -358,4 +359,24 @@ TEST(VehicleCommand, WritesTimeSeriesAndPlot) {
   EXPECT_GT(ts(ts.rows() - 1, lateral), 0.0);  // 1000 N to the left at 0.5 s pushes the car left
   EXPECT_NE(ts(ts.rows() - 1, yaw), 0.0);
   EXPECT_EQ(ts(0, lateral), 0.0);
+}
+
+// A fixed steering-wheel angle is a step steer: the car starts from straight running, with zero
+// roll and equal left and right wheel loads, and the steer acts from t = 0 on: it yaws and rolls.
+TEST(VehicleDynamics, AFixedSteeringAngleIsAStepSteerFromStraightRunning) {
+  VehicleOptions o = at_speed(25.0);
+  o.driver.steering_wheel_angle_rad = 10.0 * std::numbers::pi / 180.0;
+  Vehicle car(sedan(), o);
+  const EquilibriumReport& e = car.equilibrium();
+  const double weight = sedan().total_mass() * sedan().gravity;
+  EXPECT_NEAR(e.roll, 0.0, 1e-9);
+  EXPECT_NEAR(e.wheel_loads[0], e.wheel_loads[1], 1e-9 * weight);
+  EXPECT_NEAR(e.wheel_loads[2], e.wheel_loads[3], 1e-9 * weight);
+  EXPECT_EQ(car.outputs().yaw_rate, 0.0);
+  run(car, 1.0, [](double) { return base::AeroLoads{}; });
+  EXPECT_GT(car.pose().yaw_rate, 0.05);       // left steer (positive): a left turn, ISO 8855
+  EXPECT_GT(std::fabs(car.pose().roll), 0.002);  // and the body rolls in it
+  // The same angle as -180 deg of steering wheel: a valid input, not an equilibrium failure.
+  o.driver.steering_wheel_angle_rad = -std::numbers::pi;
+  EXPECT_NO_THROW(Vehicle(sedan(), o));
 }

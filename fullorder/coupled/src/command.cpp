@@ -15,6 +15,7 @@
 #include "overtake/coupled/scenario_flow.hpp"
 #include "overtake/coupled/single_body.hpp"
 #include "overtake/coupled/campaign.hpp"
+#include "plan_view_flow.hpp"
 #include "overtake/coupled/compare.hpp"
 #include "overtake/io/car_series_io.hpp"
 #include "overtake/coupled/coupled_run.hpp"
@@ -181,6 +182,10 @@ int run_fom(const FomArguments& a) {
 }
 
 }  // namespace
+
+void check_full_order(const base::Scenario& sc) {
+  if (sc.kind == base::ScenarioKind::overtaking && sc.cfd.dimension == 2) PlanViewFlow::check_time_step(sc);
+}
 
 io::Command add_fom_command(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("fom", "Full-order run: coupled URANS + vehicle models (or a single body in a stream)");

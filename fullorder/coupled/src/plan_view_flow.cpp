@@ -45,6 +45,21 @@ cfd::FlowOptions PlanViewFlow::flow_options(const base::Scenario& sc, int thread
   return fo;
 }
 
+void PlanViewFlow::check_time_step(const base::Scenario& sc) {
+  const double frame_speed = coupled::overtaking_frame_speed(sc.overtaking);
+  const double h = coupled::overtaking_cell_size(sc.cfd.grid);
+  const cfd::FlowOptions options = flow_options(sc, 1, frame_speed);
+  double vmax = 0.0;
+  for (const auto& c : sc.overtaking.cars) vmax = std::max(vmax, std::hypot(c.speed - frame_speed, 0.0));
+  // Courant number as the solver measures it, (|u|/dx + |v|/dy) dt, with 30 % of speed-up beside the cars.
+  const double speeds = 1.3 * (std::fabs(options.freestream.x()) + std::fabs(options.freestream.y()) + vmax);
+  const double courant = speeds * sc.time.step / h;
+  if (courant > 0.9 * options.max_courant)
+    throw base::InputError(sc.source_file.string(), "time.step",
+                           "a Courant number of about " + std::to_string(courant) + " on the '" + sc.cfd.grid +
+                               "' grid: use time.step <= " + std::to_string(0.9 * options.max_courant * h / speeds));
+}
+
 PlanViewFlow::PlanViewFlow(const base::Scenario& sc, int threads, std::span<const exchange::AeroInput> initial,
                            std::vector<base::TwoDToThreeD> factors)
     : frame_speed_(coupled::overtaking_frame_speed(sc.overtaking)),
@@ -54,19 +69,9 @@ PlanViewFlow::PlanViewFlow(const base::Scenario& sc, int threads, std::span<cons
       flow_(coupled::overtaking_grid(sc.overtaking, sc.cfd.grid, sc.time.duration, frame_speed_), options_),
       substeps_(std::max(4, sc.time.min_flow_substeps)),  // the impulsive start
       dt_(sc.time.step) {
+  check_time_step(sc);
   const base::OvertakingOptions& ot = sc.overtaking;
   OVERTAKE_CHECK(initial.size() == ot.cars.size() && factors.size() == ot.cars.size(), "one pose and one set of factors per car");
-  {
-    double vmax = 0.0;
-    for (const auto& c : ot.cars) vmax = std::max(vmax, std::hypot(c.speed - frame_speed_, 0.0));
-    // Courant number as the solver measures it, (|u|/dx + |v|/dy) dt, with 30 % of speed-up beside the cars.
-    const double speeds = 1.3 * (std::fabs(options_.freestream.x()) + std::fabs(options_.freestream.y()) + vmax);
-    const double courant = speeds * dt_ / h_;
-    if (courant > 0.9 * options_.max_courant)
-      throw base::InputError(sc.source_file.string(), "time.step",
-                             "a Courant number of about " + std::to_string(courant) + " on the '" + sc.cfd.grid +
-                                 "' grid: use time.step <= " + std::to_string(0.9 * options_.max_courant * h_ / speeds));
-  }
   cars_.resize(ot.cars.size());
   out_.resize(ot.cars.size());
   for (std::size_t i = 0; i < cars_.size(); ++i) {

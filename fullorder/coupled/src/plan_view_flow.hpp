@@ -85,6 +85,13 @@ class PlanViewFlow final : public exchange::AeroModel {
   };
   static cfd::FlowOptions flow_options(const base::Scenario& scenario, int threads, double frame_speed);
 
+ public:
+  /// Throws InputError (time.step) when the exchange step is too long for the grid's Courant
+  /// limit: what the constructor checks first, without building the grid.
+  static void check_time_step(const base::Scenario& scenario);
+
+ private:
+
   double frame_speed_;
   double h_;
   int min_substeps_;

@@ -37,7 +37,14 @@ RunLoop::~RunLoop() {
 
 std::optional<std::filesystem::path> RunLoop::checkpoint_to_resume() const {
   if (!resume_) return std::nullopt;
-  return folder_.latest();
+  // A damaged newest checkpoint (a disk error, a copy cut short) gives way to the one before it.
+  std::vector<std::string> skipped;
+  const auto intact = folder_.latest_intact(skipped);
+  for (const std::string& s : skipped)
+    std::fprintf(stderr, "overtake fom: checkpoint %s; resuming from an earlier one\n", s.c_str());
+  if (!intact && !skipped.empty())
+    throw base::BadFile(folder_.directory().string(), "no intact checkpoint to resume from (" + skipped.front() + ")");
+  return intact;
 }
 
 void RunLoop::start(long first_step, long total_steps, io::ProgressStyle progress) {

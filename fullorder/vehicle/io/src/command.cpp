@@ -5,9 +5,28 @@
 #include <numbers>
 
 #include "overtake/io/output_claim.hpp"
+#include "overtake/vehicle/vehicle.hpp"
 #include "overtake/vehicle_io/run_io.hpp"
+#include "overtake/vehicle_io/spec_io.hpp"
 
 namespace overtake::vehicle_io {
+
+void check_vehicles(const base::Scenario& sc) {
+  auto check = [&](const base::CarOptions& car, const base::RoadOptions& road) {
+    if (car.vehicle_file.empty()) return;
+    const vehicle::VehicleSpec spec = load_vehicle_spec(car.vehicle_file);
+    try {
+      const vehicle::Vehicle model(spec, vehicle::vehicle_options(car, road, sc.time.step));
+    } catch (const base::InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw base::InputError(car.vehicle_file.string(), "", "car '" + car.name + "': " + e.what());
+    }
+  };
+  if (sc.kind == base::ScenarioKind::overtaking)
+    for (const base::CarOptions& c : sc.overtaking.cars) check(c, sc.overtaking.road);
+  if (sc.kind == base::ScenarioKind::vehicle_only) check(sc.vehicle_only.car, sc.vehicle_only.road);
+}
 
 io::Command add_vehicle_command(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("vehicle", "Drive the vehicle model alone under given loads (kind: vehicle_only)");

@@ -60,8 +60,11 @@ struct Vehicle::Impl {
     ratio = steering_ratio(model);
     model.inputs.speed_reference = o.speed;
     model.inputs.hold_speed = o.driver.hold_speed;
-    model.inputs.steering_wheel = driver.current();
+    // The car starts from straight running: the equilibrium is found with the wheels straight,
+    // and the driver's steering-wheel angle (a fixed one: a step steer) acts from t = 0 on.
+    model.inputs.steering_wheel = 0.0;
     settle();
+    model.inputs.steering_wheel = driver.current();
   }
 
   /// Static equilibrium at the initial speed (see the file comment).
@@ -135,7 +138,8 @@ struct Vehicle::Impl {
     if (!(r.lpNorm<Eigen::Infinity>() < 1e-6))
       throw std::runtime_error("vehicle: static equilibrium not found (residual " +
                                std::to_string(r.lpNorm<Eigen::Infinity>()) + " after " + std::to_string(it) +
-                               " Newton iterations); check the spring rates against the masses");
+                               " Newton iterations); check the spring rates against the masses and the tire property "
+                               "file's coefficients");
     build(x, y);
     // Relaxed slips start at their steady values.
     detail::Diagnostics diag;

@@ -60,8 +60,24 @@ MagicFormulaCoefficients read_coefficients(const TirFile& f) {
     if (format != "PAC2002" && format != "MF_05" && format != "PAC2002_52")
       f.fail("MODEL", "PROPERTY_FILE_FORMAT", "expected 'PAC2002' (MF-Tyre 5.2), got '" + format + "'");
   }
-  auto req = [&](const char* section, const char* key, double& out) { out = f.number(section, key); };
-  auto opt = [&](const char* section, const char* key, double& out) { out = f.number_or(section, key, out); };
+  // Every coefficient of a real tire is well below 1e9 in magnitude: a larger one is a typo, and
+  // would show up only as an equilibrium or a step that cannot be found.
+  auto plausible = [&](const char* section, const char* key, double value) {
+    if (!(std::fabs(value) < 1e9)) f.fail(section, key, "expected a finite number below 1e9 in magnitude, got " + std::to_string(value));
+  };
+  auto req = [&](const char* section, const char* key, double& out) {
+    out = f.number(section, key);
+    plausible(section, key, out);
+  };
+  auto opt = [&](const char* section, const char* key, double& out) {
+    out = f.number_or(section, key, out);
+    plausible(section, key, out);
+  };
+  // Peak friction coefficients: road tires about 1, racing slicks below 2.
+  auto friction = [&](const char* section, const char* key, double& out) {
+    req(section, key, out);
+    if (!(out > 0.0 && out <= 5.0)) f.fail(section, key, "expected a peak friction coefficient in (0, 5], got " + std::to_string(out));
+  };
   auto positive = [&](const char* section, const char* key, double& out) {
     req(section, key, out);
     if (!(out > 0.0)) f.fail(section, key, "expected a number > 0, got " + std::to_string(out));
@@ -88,7 +104,7 @@ MagicFormulaCoefficients read_coefficients(const TirFile& f) {
 
   const char* X = "LONGITUDINAL_COEFFICIENTS";
   positive(X, "PCX1", c.PCX1);
-  positive(X, "PDX1", c.PDX1);
+  friction(X, "PDX1", c.PDX1);
   for (auto [key, ref] : {std::pair<const char*, double*>{"PDX2", &c.PDX2}, {"PEX1", &c.PEX1}, {"PEX2", &c.PEX2},
                           {"PEX3", &c.PEX3}, {"PEX4", &c.PEX4}, {"PKX2", &c.PKX2}, {"PKX3", &c.PKX3},
                           {"PHX1", &c.PHX1}, {"PHX2", &c.PHX2}, {"PVX1", &c.PVX1}, {"PVX2", &c.PVX2}})
@@ -101,7 +117,7 @@ MagicFormulaCoefficients read_coefficients(const TirFile& f) {
 
   const char* Y = "LATERAL_COEFFICIENTS";
   positive(Y, "PCY1", c.PCY1);
-  positive(Y, "PDY1", c.PDY1);
+  friction(Y, "PDY1", c.PDY1);
   req(Y, "PKY1", c.PKY1);
   if (c.PKY1 == 0.0) f.fail(Y, "PKY1", "expected a non-zero cornering stiffness factor");
   positive(Y, "PKY2", c.PKY2);

@@ -45,6 +45,10 @@ TirFile TirFile::parse(const std::string& text, std::string display_name) {
     const std::string lineno = "line " + std::to_string(number);
     std::string body = trim(line);
     if (body.empty() || body[0] == '$' || body[0] == '!' || body[0] == '{') continue;
+    // Until its first [SECTION] the file may be anything: nothing of it is echoed.
+    if (section.empty() && body[0] != '[')
+      throw base::InputError(file.name_, lineno,
+                             "not a tire property file (.tir): expected a [SECTION] header (e.g. [MDI_HEADER]) before any key");
     if (body[0] == '[') {
       const auto close = body.find(']');
       if (close == std::string::npos || close == 1)

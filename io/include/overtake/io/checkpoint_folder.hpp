@@ -44,6 +44,9 @@ class CheckpointFolder {
   std::vector<std::pair<long, std::filesystem::path>> segments() const { return numbered("segment-"); }
   std::vector<std::pair<long, std::filesystem::path>> frames() const { return numbered("frame-"); }
   std::optional<std::filesystem::path> latest() const;
+  /// The newest checkpoint that opens and whose every array reads back against its checksum;
+  /// each newer one that does not is named in `skipped` with the reason.
+  std::optional<std::filesystem::path> latest_intact(std::vector<std::string>& skipped) const;
   /// Removes all but the last `keep` checkpoints.
   void prune() const;
   /// Resuming from `step`: removes the checkpoints, segments and frames after it, and the

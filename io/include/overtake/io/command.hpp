@@ -37,6 +37,8 @@ void add_progress_option(CLI::App& command, ProgressStyle& style);
 
 /// `overtake check FILE`: validates a scenario, campaign or sweep file and prints the effective
 /// configuration and the derived initial state.
-Command add_check_command(CLI::App& parent);
+/// `deep_check`: what the runs check beyond the scenario file (vehicles, the time step against
+/// the grid), run on the scenario and on every run of a campaign or sweep.
+Command add_check_command(CLI::App& parent, std::function<void(const base::Scenario&)> deep_check = {});
 
 }  // namespace overtake::io
