@@ -83,33 +83,6 @@ std::optional<std::filesystem::path> CheckpointFolder::latest() const {
   return all.back().second;
 }
 
-namespace {
-
-// Reads every numeric dataset of the file once (the checksums are checked as the chunks are read).
-herr_t read_dataset(hid_t location, const char* name, const H5O_info_t* info, void* failure) {
-  if (info->type != H5O_TYPE_DATASET) return 0;
-  const hid_t d = H5Dopen2(location, name, H5P_DEFAULT);
-  if (d < 0) return -1;
-  const hid_t type = H5Dget_type(d);
-  herr_t rc = 0;
-  if (H5Tget_class(type) == H5T_FLOAT || H5Tget_class(type) == H5T_INTEGER) {
-    const hid_t space = H5Dget_space(d);
-    const hssize_t n = H5Sget_simple_extent_npoints(space);
-    std::vector<unsigned char> buffer(static_cast<std::size_t>(std::max<hssize_t>(n, 0)) * H5Tget_size(type));
-    const hid_t native = H5Tget_native_type(type, H5T_DIR_DEFAULT);
-    if (n > 0 && H5Dread(d, native, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()) < 0) {
-      *static_cast<std::string*>(failure) = std::string("dataset '") + name + "' does not read back (checksum or truncation)";
-      rc = 1;
-    }
-    H5Tclose(native);
-    H5Sclose(space);
-  }
-  H5Tclose(type);
-  H5Dclose(d);
-  return rc;
-}
-
-}  // namespace
 
 std::optional<std::filesystem::path> CheckpointFolder::latest_intact(std::vector<std::string>& skipped) const {
   const auto all = checkpoints();
@@ -118,9 +91,7 @@ std::optional<std::filesystem::path> CheckpointFolder::latest_intact(std::vector
     try {
       const h5::File f = h5::File::open_any(it->second);
       if (!f.has_attribute("step")) failure = "it has no 'step' attribute";
-      else if (H5Ovisit(f.id(), H5_INDEX_NAME, H5_ITER_INC, read_dataset, &failure) != 0 && failure.empty())
-        failure = "its objects cannot be listed";
-      H5Eclear2(H5E_DEFAULT);
+      else f.verify_arrays();
     } catch (const std::exception& e) {
       failure = e.what();
     }

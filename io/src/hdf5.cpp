@@ -130,12 +130,12 @@ const char* build_version() { return base::kBuildVersion; }
 Group::Group(Handle handle, std::string file, std::string path, bool input)
     : handle_(std::move(handle)), file_(std::move(file)), path_(std::move(path)), input_(input) {}
 
-base::FileError Group::error(const std::string& what) const {
-  if (input_) return base::BadFile(file_, what);
-  return base::FileError(file_, what);
+void Group::raise(const std::string& what) const {
+  if (input_) throw base::BadFile(file_, what);
+  throw base::FileError(file_, what);
 }
 
-void Group::fail(const std::string&, const std::string& what) const { throw error(what + hdf5_message()); }
+void Group::fail(const std::string&, const std::string& what) const { raise(what + hdf5_message()); }
 
 hid_t Group::check(hid_t id, const std::string& file, const std::string& what) const {
   if (id < 0) fail(file, what);
@@ -158,7 +158,7 @@ Group Group::create_group(const std::string& name) {
 }
 
 Group Group::group(const std::string& name) const {
-  if (!exists(name)) throw error("missing group '" + where(name) + "'");
+  if (!exists(name)) raise("missing group '" + where(name) + "'");
   hid_t g = check(H5Gopen2(id(), name.c_str(), H5P_DEFAULT), file_, "cannot open group '" + where(name) + "'");
   return Group(Handle(g, H5Gclose), file_, where(name), input_);
 }
@@ -264,7 +264,7 @@ void Group::write_strings(const std::string& name, const std::vector<std::string
 }
 
 std::vector<hsize_t> Group::shape(const std::string& name) const {
-  if (!exists(name)) throw error("missing dataset '" + where(name) + "'");
+  if (!exists(name)) raise("missing dataset '" + where(name) + "'");
   Handle ds(check(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), file_, "cannot open dataset '" + where(name) + "'"), H5Dclose);
   Handle space(check(H5Dget_space(ds.get()), file_, "cannot get the dataspace of '" + where(name) + "'"), H5Sclose);
   const int rank = H5Sget_simple_extent_ndims(space.get());
@@ -277,12 +277,12 @@ std::vector<hsize_t> Group::shape(const std::string& name) const {
 template <class T>
 std::vector<T> Group::read_numeric(const std::string& name, hid_t type, H5T_class_t type_class,
                                    std::vector<hsize_t>* shape_out) const {
-  if (!exists(name)) throw error("missing dataset '" + where(name) + "'");
+  if (!exists(name)) raise("missing dataset '" + where(name) + "'");
   Handle ds(check(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), file_, "cannot open dataset '" + where(name) + "'"), H5Dclose);
   Handle ftype(check(H5Dget_type(ds.get()), file_, "cannot get the type of '" + where(name) + "'"), H5Tclose);
   const H5T_class_t cls = H5Tget_class(ftype.get());
   if (cls != type_class)
-    throw error("dataset '" + where(name) + "' holds " + class_name(cls) + " values, expected " + class_name(type_class));
+    raise("dataset '" + where(name) + "' holds " + class_name(cls) + " values, expected " + class_name(type_class));
   const std::vector<hsize_t> dims = shape(name);
   hsize_t count = 1;
   for (hsize_t d : dims) count *= d;
@@ -312,7 +312,7 @@ std::vector<std::uint8_t> Group::read_uint8(const std::string& name) const {
 Eigen::MatrixXd Group::read_matrix(const std::string& name) const {
   std::vector<hsize_t> dims;
   std::vector<double> v = read_numeric<double>(name, H5T_NATIVE_DOUBLE, H5T_FLOAT, &dims);
-  if (dims.size() != 2) throw error("dataset '" + where(name) + "' is not 2-D");
+  if (dims.size() != 2) raise("dataset '" + where(name) + "' is not 2-D");
   using RM = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   return Eigen::Map<RM>(v.data(), static_cast<Eigen::Index>(dims[0]), static_cast<Eigen::Index>(dims[1]));
 }
@@ -320,17 +320,17 @@ Eigen::MatrixXd Group::read_matrix(const std::string& name) const {
 Eigen::MatrixXf Group::read_matrix_float(const std::string& name) const {
   std::vector<hsize_t> dims;
   std::vector<float> v = read_numeric<float>(name, H5T_NATIVE_FLOAT, H5T_FLOAT, &dims);
-  if (dims.size() != 2) throw error("dataset '" + where(name) + "' is not 2-D");
+  if (dims.size() != 2) raise("dataset '" + where(name) + "' is not 2-D");
   using RM = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   return Eigen::Map<RM>(v.data(), static_cast<Eigen::Index>(dims[0]), static_cast<Eigen::Index>(dims[1]));
 }
 
 std::vector<std::string> Group::read_strings(const std::string& name) const {
-  if (!exists(name)) throw error("missing dataset '" + where(name) + "'");
+  if (!exists(name)) raise("missing dataset '" + where(name) + "'");
   Handle ds(check(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), file_, "cannot open dataset '" + where(name) + "'"), H5Dclose);
   Handle ftype(check(H5Dget_type(ds.get()), file_, "cannot get the type of '" + where(name) + "'"), H5Tclose);
   if (H5Tget_class(ftype.get()) != H5T_STRING || H5Tis_variable_str(ftype.get()) <= 0)
-    throw error("dataset '" + where(name) + "' does not hold variable-length strings");
+    raise("dataset '" + where(name) + "' does not hold variable-length strings");
   Handle space(check(H5Dget_space(ds.get()), file_, "cannot get a dataspace"), H5Sclose);
   const hssize_t n = H5Sget_simple_extent_npoints(space.get());
   if (n < 0) fail(file_, "cannot count '" + where(name) + "'");
@@ -346,7 +346,7 @@ std::vector<std::string> Group::read_strings(const std::string& name) const {
 
 std::string Group::read_string(const std::string& name) const {
   std::vector<std::string> v = read_strings(name);
-  if (v.size() != 1) throw error("dataset '" + where(name) + "' is not a single string");
+  if (v.size() != 1) raise("dataset '" + where(name) + "' is not a single string");
   return v.front();
 }
 
@@ -357,7 +357,7 @@ Handle Group::open_object(const std::string& object) const {
     hid_t self = check(H5Oopen(id(), ".", H5P_DEFAULT), file_, "cannot open '" + path_ + "'");
     return Handle(self, H5Oclose);
   }
-  if (!exists(object)) throw error("missing object '" + where(object) + "'");
+  if (!exists(object)) raise("missing object '" + where(object) + "'");
   return Handle(check(H5Oopen(id(), object.c_str(), H5P_DEFAULT), file_, "cannot open '" + where(object) + "'"), H5Oclose);
 }
 
@@ -446,7 +446,7 @@ std::vector<double> Group::attribute_doubles(const std::string& attr, const std:
   OpenedAttribute a = open_attribute(obj.get(), attr, file_, where(object));
   const H5T_class_t cls = H5Tget_class(a.type.get());
   if (cls != H5T_FLOAT && cls != H5T_INTEGER)
-    throw error("attribute '" + attr + "' of '" + where(object) + "' is not numeric");
+    raise("attribute '" + attr + "' of '" + where(object) + "' is not numeric");
   std::vector<double> out(static_cast<std::size_t>(a.count));
   if (a.count > 0) check(H5Aread(a.attr.get(), H5T_NATIVE_DOUBLE, out.data()), file_, "cannot read attribute '" + attr + "'", 0);
   return out;
@@ -454,7 +454,7 @@ std::vector<double> Group::attribute_doubles(const std::string& attr, const std:
 
 double Group::attribute_double(const std::string& attr, const std::string& object) const {
   const std::vector<double> v = attribute_doubles(attr, object);
-  if (v.size() != 1) throw error("attribute '" + attr + "' of '" + where(object) + "' is not a single number");
+  if (v.size() != 1) raise("attribute '" + attr + "' of '" + where(object) + "' is not a single number");
   return v.front();
 }
 
@@ -462,7 +462,7 @@ std::int64_t Group::attribute_int(const std::string& attr, const std::string& ob
   Handle obj = open_object(object);
   OpenedAttribute a = open_attribute(obj.get(), attr, file_, where(object));
   if (H5Tget_class(a.type.get()) != H5T_INTEGER || a.count != 1)
-    throw error("attribute '" + attr + "' of '" + where(object) + "' is not a single integer");
+    raise("attribute '" + attr + "' of '" + where(object) + "' is not a single integer");
   std::int64_t v = 0;
   check(H5Aread(a.attr.get(), H5T_NATIVE_INT64, &v), file_, "cannot read attribute '" + attr + "'", 0);
   return v;
@@ -472,7 +472,7 @@ std::vector<std::string> Group::attribute_strings(const std::string& attr, const
   Handle obj = open_object(object);
   OpenedAttribute a = open_attribute(obj.get(), attr, file_, where(object));
   if (H5Tget_class(a.type.get()) != H5T_STRING || H5Tis_variable_str(a.type.get()) <= 0)
-    throw error("attribute '" + attr + "' of '" + where(object) + "' is not a variable-length string");
+    raise("attribute '" + attr + "' of '" + where(object) + "' is not a variable-length string");
   std::vector<char*> ptrs(static_cast<std::size_t>(a.count), nullptr);
   Handle type = string_type(file_);
   if (a.count > 0) check(H5Aread(a.attr.get(), type.get(), ptrs.data()), file_, "cannot read attribute '" + attr + "'", 0);
@@ -484,7 +484,7 @@ std::vector<std::string> Group::attribute_strings(const std::string& attr, const
 
 std::string Group::attribute_string(const std::string& attr, const std::string& object) const {
   const std::vector<std::string> v = attribute_strings(attr, object);
-  if (v.size() != 1) throw error("attribute '" + attr + "' of '" + where(object) + "' is not a single string");
+  if (v.size() != 1) raise("attribute '" + attr + "' of '" + where(object) + "' is not a single string");
   return v.front();
 }
 
@@ -619,6 +619,60 @@ File File::open(const std::filesystem::path& path, const std::string& schema, in
     throw base::BadFile(path.string(), "schema '" + schema + "' version " + std::to_string(version) +
                                        " is not supported (this build reads versions 1 to " + std::to_string(max_version) + ")");
   return file;
+}
+
+namespace {
+
+struct Verification {
+  std::string failure;
+};
+
+// Reads one numeric dataset along its first axis, at most 16 MiB at a time.
+herr_t verify_dataset(hid_t location, const char* name, const H5O_info_t* info, void* data) {
+  if (info->type != H5O_TYPE_DATASET) return 0;
+  auto* v = static_cast<Verification*>(data);
+  Handle d(H5Dopen2(location, name, H5P_DEFAULT), H5Dclose);
+  if (!d.valid()) {
+    v->failure = std::string("'") + name + "' cannot be opened";
+    return 1;
+  }
+  Handle type(H5Dget_type(d.get()), H5Tclose);
+  const H5T_class_t cls = H5Tget_class(type.get());
+  if (cls != H5T_FLOAT && cls != H5T_INTEGER) return 0;
+  Handle native(H5Tget_native_type(type.get(), H5T_DIR_DEFAULT), H5Tclose);
+  Handle space(H5Dget_space(d.get()), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank <= 0) return 0;
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  hsize_t per_row = H5Tget_size(native.get());
+  for (std::size_t k = 1; k < dims.size(); ++k) per_row *= dims[k];
+  const hsize_t rows_per_slab = std::max<hsize_t>(1, (16u << 20) / std::max<hsize_t>(1, per_row));
+  std::vector<unsigned char> buffer;
+  for (hsize_t row = 0; row < dims[0]; row += rows_per_slab) {
+    std::vector<hsize_t> start(dims.size(), 0), count = dims;
+    start[0] = row;
+    count[0] = std::min(rows_per_slab, dims[0] - row);
+    buffer.resize(static_cast<std::size_t>(count[0] * per_row));
+    if (buffer.empty()) continue;
+    Handle memory(H5Screate_simple(rank, count.data(), nullptr), H5Sclose);
+    if (H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr) < 0 ||
+        H5Dread(d.get(), native.get(), memory.get(), space.get(), H5P_DEFAULT, buffer.data()) < 0) {
+      v->failure = std::string("array '/") + name + "' does not read back" + hdf5_message();
+      return 1;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+void File::verify_arrays() const {
+  Verification v;
+  const herr_t rc = H5Ovisit(id(), H5_INDEX_NAME, H5_ITER_INC, verify_dataset, &v);
+  H5Eclear2(H5E_DEFAULT);
+  if (!v.failure.empty()) throw base::BadFile(file_, v.failure);
+  if (rc < 0) throw base::BadFile(file_, "its objects cannot be listed (corrupt or truncated?)");
 }
 
 File::~File() {

@@ -378,6 +378,7 @@ struct SnapshotReader::Impl {
 SnapshotReader::SnapshotReader(const std::filesystem::path& path) {
   impl_ = std::make_unique<Impl>(h5::File::open(path, kSnapshotSchema, kSnapshotSchemaVersion));
   impl_->path = path;
+  impl_->file.verify_arrays();  // every reader refuses a corrupt dataset at once, whatever it reads of it
   const h5::File& f = impl_->file;
   SnapshotRunInfo& r = impl_->run;
   r.scenario = f.attribute_string("scenario");
@@ -544,9 +545,13 @@ std::vector<std::filesystem::path> expand_dataset_inputs(const std::vector<std::
       out.push_back(p);
       continue;
     }
+    const std::string extension = p.extension().string();
+    if (extension == ".h5" || extension == ".hdf5")
+      throw base::BadFile(s, "not an HDF5 file (corrupt or truncated?): a dataset, by its name, that cannot be read");
     std::istringstream in(base::read_input_file(p, "dataset manifest"));
     std::string line;
     int number = 0;
+    const std::size_t before = out.size();
     while (std::getline(in, line)) {
       ++number;
       const auto hash = line.find('#');
@@ -560,6 +565,7 @@ std::vector<std::filesystem::path> expand_dataset_inputs(const std::vector<std::
         throw base::InputError(s, "line " + std::to_string(number), "dataset '" + d.string() + "' does not exist");
       out.push_back(d);
     }
+    if (out.size() == before) throw base::InputError(s, "", "the manifest lists no dataset (one path a line, '#' starts a comment)");
   }
   return out;
 }

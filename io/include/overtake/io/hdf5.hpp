@@ -118,7 +118,7 @@ class Group {
   std::string where(const std::string& name) const;
   // The failures of this group: base::BadFile for a file opened for reading (a corrupt input),
   // base::FileError otherwise. They hide the namespace's functions of the same names.
-  base::FileError error(const std::string& what) const;
+  [[noreturn]] void raise(const std::string& what) const;
   [[noreturn]] void fail(const std::string& file, const std::string& what) const;
   hid_t check(hid_t id, const std::string& file, const std::string& what) const;
   void check(herr_t rc, const std::string& file, const std::string& what, int) const;
@@ -155,6 +155,9 @@ class File : public Group {
   void flush();
   const std::filesystem::path& final_path() const { return final_path_; }
   const std::filesystem::path& temporary_path() const { return temporary_path_; }
+  /// Reads every numeric array of the file once, in bounded slabs, so that HDF5 checks each
+  /// chunk against its checksum; throws base::BadFile naming the first array that fails.
+  void verify_arrays() const;
   std::string schema() const { return attribute_string("schema"); }
   int schema_version() const { return static_cast<int>(attribute_int("schema_version")); }
 
