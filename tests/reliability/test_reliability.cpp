@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -384,6 +385,146 @@ TEST(VehicleOnly, ARunNeedsNoLoad) {
   fs::remove(file);
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(out / "vehicle.csv"));
+}
+
+}  // namespace
+}  // namespace overtake
+
+namespace overtake {
+namespace {
+
+// Every line of `output` that the command printed is searched for `text`.
+::testing::AssertionResult says(const Result& r, int status, const std::string& text) {
+  if (r.status == status && r.output.find(text) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "expected exit " << status << " and '" << text << "', got exit " << r.status << ":\n" << r.output;
+}
+
+const std::string kScenario = "data/scenarios/paper_overtaking.yaml";
+
+TEST(BoundedInput, HugeStudiesTinyStepsAndLongTextsAreRefusedBeforeAnythingIsAllocated) {
+  const fs::path dir = scratch("bounds");
+  EXPECT_TRUE(says(overtake("check " + kScenario + " --set time.step=1e-12"), 2, "more than the 1e+07 a run may have"));
+  EXPECT_TRUE(says(overtake("check " + kScenario + " --set time.step=1e-300"), 2, "time.step"));
+  EXPECT_TRUE(says(overtake("check " + kScenario + " --set cars[0].vehicle=/dev/zero"), 2, "/dev/zero: is not a regular file"));
+  {  // a sweep of 10^7 points: refused from the sizes of its lists
+    std::ofstream s(dir / "huge.yaml");
+    s << "kind: sweep\nname: huge\nbase: " << OVERTAKE_SOURCE_DIR << "/" << kScenario << "\ngrid:\n";
+    for (const char* key : {"wind.speed", "cars[1].gap", "cars[1].speed", "cars[0].speed", "wind.blows_toward_deg", "cars[1].x_over_L", "cars[0].y"}) {
+      s << "  " << key << ": [";
+      for (int i = 0; i < 10; ++i) s << (i ? ", " : "") << 1 + i;
+      s << "]\n";
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_TRUE(says(overtake("check " + (dir / "huge.yaml").string()), 2, "expands to 10000000 runs"));
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 10.0);
+  {  // a description of 50 MB
+    std::ofstream s(dir / "long.yaml");
+    s << "kind: overtaking\nname: long\ndescription: " << std::string(50u << 20, 'x') << "\n";
+  }
+  EXPECT_TRUE(says(overtake("check " + (dir / "long.yaml").string()), 2, "more than the 4 MiB allowed"));
+}
+
+TEST(Check, MakesEveryCheckTheRunsMake) {
+  const fs::path dir = scratch("check");
+  // The time step against the coarse grid's Courant limit, as `fom` checks it.
+  EXPECT_TRUE(says(overtake("check " + kScenario + " --grid coarse --set time.step=0.05"), 2, "a Courant number of about"));
+  // A tire file without PDY1: the vehicle model is built, as `run` builds it.
+  std::string tir, line;
+  {
+    std::ifstream in(std::string(OVERTAKE_SOURCE_DIR) + "/data/tires/sedan_pac2002.tir");
+    while (std::getline(in, line))
+      if (line.rfind("PDY1", 0) != 0) tir.append(line).push_back('\n');
+  }
+  std::ofstream(dir / "no_pdy1.tir") << tir;
+  std::string spec;
+  {
+    std::ifstream in(std::string(OVERTAKE_SOURCE_DIR) + "/data/vehicles/sedan.yaml");
+    while (std::getline(in, line)) spec.append(line).push_back('\n');
+  }
+  const std::string data = std::string(OVERTAKE_SOURCE_DIR) + "/data/";
+  for (std::size_t p = spec.find("../"); p != std::string::npos; p = spec.find("../")) spec.replace(p, 3, data);
+  spec.replace(spec.find(data + "tires/sedan_pac2002.tir"), (data + "tires/sedan_pac2002.tir").size(), (dir / "no_pdy1.tir").string());
+  std::ofstream(dir / "sedan.yaml") << spec;
+  EXPECT_TRUE(says(overtake("check " + kScenario + " --set cars[0].vehicle=" + (dir / "sedan.yaml").string()), 2, "no_pdy1.tir: [LATERAL_COEFFICIENTS] PDY1"));
+  // Names that would become paths, CSV columns or HDF5 groups.
+  for (const std::string name : {"a/b", ".", "..", "a,b"})
+    EXPECT_TRUE(says(overtake("check " + kScenario + " --set 'cars[0].name=" + name + "'"), 2, "cars[0].name: expected a name"));
+  // A key given twice.
+  std::ofstream(dir / "twice.yaml") << "kind: overtaking\nname: a\nname: b\n";
+  EXPECT_TRUE(says(overtake("check " + (dir / "twice.yaml").string()), 2, "name: the key is given twice (lines 2 and 3)"));
+}
+
+TEST(Messages, NameTheRealCause) {
+  const fs::path dir = scratch("messages");
+  EXPECT_TRUE(says(overtake("check " + kScenario + " --set cars[-1].gap=1"), 2, "the index '-1' is not a non-negative integer"));
+  EXPECT_TRUE(says(overtake("check " + kScenario + " --set cars[7].gap=1"), 2, "no item 7 in list 'cars' (it has 2"));
+  // A tire path at a file that is no tire file: refused without echoing it.
+  std::string spec, line;
+  {
+    std::ifstream in(std::string(OVERTAKE_SOURCE_DIR) + "/data/vehicles/sedan.yaml");
+    while (std::getline(in, line)) spec.append(line).push_back('\n');
+  }
+  const std::string data = std::string(OVERTAKE_SOURCE_DIR) + "/data/";
+  for (std::size_t p = spec.find("../"); p != std::string::npos; p = spec.find("../")) spec.replace(p, 3, data);
+  spec.replace(spec.find(data + "tires/sedan_pac2002.tir"), (data + "tires/sedan_pac2002.tir").size(), "/etc/passwd");
+  std::ofstream(dir / "passwd.yaml") << spec;
+  const Result passwd = overtake("check " + kScenario + " --set cars[0].vehicle=" + (dir / "passwd.yaml").string());
+  EXPECT_TRUE(says(passwd, 2, "/etc/passwd: line 1: not a tire property file"));
+  EXPECT_EQ(passwd.output.find("root:"), std::string::npos) << passwd.output;
+  // A peak friction of 1e308 (and of 50) is named as such, not as an equilibrium that was not found.
+  std::string tir;
+  {
+    std::ifstream in(std::string(OVERTAKE_SOURCE_DIR) + "/data/tires/sedan_pac2002.tir");
+    while (std::getline(in, line)) tir.append(line.rfind("PDY1", 0) == 0 ? "PDY1 = 1e308" : line).push_back('\n');
+  }
+  std::ofstream(dir / "huge.tir") << tir;
+  std::string huge = spec;
+  huge.replace(huge.find("/etc/passwd"), std::string("/etc/passwd").size(), (dir / "huge.tir").string());
+  std::ofstream(dir / "huge.yaml") << huge;
+  EXPECT_TRUE(says(overtake("check " + kScenario + " --set cars[0].vehicle=" + (dir / "huge.yaml").string()), 2,
+                   "PDY1 (line 122): expected a finite number below 1e9 in magnitude, got 1e+308"));
+  for (std::size_t p = tir.find("PDY1 = 1e308"); p != std::string::npos; p = std::string::npos) tir.replace(p, 12, "PDY1 = 50");
+  std::ofstream(dir / "huge.tir") << tir;
+  EXPECT_TRUE(says(overtake("check " + kScenario + " --set cars[0].vehicle=" + (dir / "huge.yaml").string()), 2,
+                   "expected a peak friction coefficient in (0, 5], got 50"));
+  // A model whose envelope is not a number is a corrupt model, not a scenario without a partner.
+  fs::copy_file(default_model(), dir / "m.h5");
+  fs::copy_file(rom_io::modes_path_for(default_model()), dir / "m.modes.h5");
+  {
+    io::h5::Handle f(H5Fopen((dir / "m.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
+    io::h5::Handle d(H5Dopen2(f.get(), "/cars/car0/envelope_min", H5P_DEFAULT), H5Dclose);
+    std::vector<double> nan(11, std::numeric_limits<double>::quiet_NaN());
+    H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, nan.data());
+  }
+  EXPECT_TRUE(says(overtake("run " + kScenario + " --rom " + (dir / "m.h5").string() + " --out " + (dir / "out").string()), 2,
+                   "not a usable model: car 'car1': its envelope of feature 'x_over_L' is not a number"));
+  // A folder where a file belongs.
+  EXPECT_TRUE(says(overtake("model info " + dir.string()), 2, dir.string()));
+}
+
+}  // namespace
+}  // namespace overtake
+
+namespace overtake {
+namespace {
+
+TEST(TrainingData, AnOutOfRangeSnapshotStepIsNamedNotAnInternalError) {
+  const fs::path dir = scratch("step");
+  const std::string datasets = two_datasets(dir);
+  {
+    io::h5::Handle f(H5Fopen((dir / "wind8_gap10.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
+    io::h5::Handle d(H5Dopen2(f.get(), "/cars/car1/snapshots/step", H5P_DEFAULT), H5Dclose);
+    io::h5::Handle space(H5Dget_space(d.get()), H5Sclose);
+    const hsize_t n = static_cast<hsize_t>(H5Sget_simple_extent_npoints(space.get()));
+    std::vector<std::int64_t> steps(n);
+    H5Dread(d.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, steps.data());
+    steps.back() = 1000000;
+    H5Dwrite(d.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, steps.data());
+  }
+  const Result r = overtake("train" + datasets + " --out " + (dir / "m.h5").string() + " --rank 3 --progress none");
+  EXPECT_TRUE(says(r, 2, "wind8_gap10.h5: '/cars/car1/snapshots/step' holds step 1000000"));
+  EXPECT_EQ(r.output.find("internal check failed"), std::string::npos) << r.output;
 }
 
 }  // namespace

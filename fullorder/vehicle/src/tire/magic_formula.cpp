@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "overtake/base/error.hpp"
@@ -62,8 +63,13 @@ MagicFormulaCoefficients read_coefficients(const TirFile& f) {
   }
   // Every coefficient of a real tire is well below 1e9 in magnitude: a larger one is a typo, and
   // would show up only as an equilibrium or a step that cannot be found.
+  auto number_text = [](double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    return std::string(text);
+  };
   auto plausible = [&](const char* section, const char* key, double value) {
-    if (!(std::fabs(value) < 1e9)) f.fail(section, key, "expected a finite number below 1e9 in magnitude, got " + std::to_string(value));
+    if (!(std::fabs(value) < 1e9)) f.fail(section, key, "expected a finite number below 1e9 in magnitude, got " + number_text(value));
   };
   auto req = [&](const char* section, const char* key, double& out) {
     out = f.number(section, key);
@@ -76,7 +82,7 @@ MagicFormulaCoefficients read_coefficients(const TirFile& f) {
   // Peak friction coefficients: road tires about 1, racing slicks below 2.
   auto friction = [&](const char* section, const char* key, double& out) {
     req(section, key, out);
-    if (!(out > 0.0 && out <= 5.0)) f.fail(section, key, "expected a peak friction coefficient in (0, 5], got " + std::to_string(out));
+    if (!(out > 0.0 && out <= 5.0)) f.fail(section, key, "expected a peak friction coefficient in (0, 5], got " + number_text(out));
   };
   auto positive = [&](const char* section, const char* key, double& out) {
     req(section, key, out);
