@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -234,7 +235,21 @@ void write_png(const ColourMap& map, const std::filesystem::path& path) {
       }
     if (!std::isfinite(vmin)) vmin = 0.0, vmax = 1.0;
     if (vmax - vmin < 1e-12) vmax = vmin + 1.0;
-    // Cell edges halfway between the grid values.
+    // Cell edges halfway between the grid values when they are evenly spaced; otherwise one
+    // equal cell per value, at its index, labelled with the value below.
+    auto even = [](const std::vector<double>& c) {
+      if (c.size() < 3) return true;
+      const double step = c[1] - c[0];
+      for (std::size_t i = 2; i < c.size(); ++i)
+        if (std::fabs((c[i] - c[i - 1]) - step) > 1e-6 * std::max(1.0, std::fabs(step))) return false;
+      return true;
+    };
+    const bool even_x = even(map.x), even_y = even(map.y);
+    std::vector<double> at_x = map.x, at_y = map.y;
+    if (!even_x)
+      for (std::size_t i = 0; i < nx; ++i) at_x[i] = static_cast<double>(i);
+    if (!even_y)
+      for (std::size_t i = 0; i < ny; ++i) at_y[i] = static_cast<double>(i);
     auto edges = [](const std::vector<double>& c) {
       std::vector<double> e(c.size() + 1);
       if (c.size() == 1) return std::vector<double>{c[0] - 0.5, c[0] + 0.5};
@@ -243,9 +258,9 @@ void write_png(const ColourMap& map, const std::filesystem::path& path) {
       e.back() = c.back() + (c.back() - e[c.size() - 1]);
       return e;
     };
-    const auto ex = edges(map.x), ey = edges(map.y);
+    const auto ex = edges(at_x), ey = edges(at_y);
     pls->adv(0);
-    pls->vpor(0.1, 0.8, 0.12, 0.9);
+    pls->vpor(0.1, 0.8, 0.22, 0.9);
     pls->wind(ex.front(), ex.back(), ey.front(), ey.back());
     for (std::size_t iy = 0; iy < ny; ++iy)
       for (std::size_t ix = 0; ix < nx; ++ix) {
@@ -256,11 +271,57 @@ void write_png(const ColourMap& map, const std::filesystem::path& path) {
         PLFLT py[4] = {ey[iy], ey[iy], ey[iy + 1], ey[iy + 1]};
         pls->fill(4, px, py);
       }
+    // Marked cells: hatched outside the envelope, lettered for the events.
+    bool any_envelope = false, any_contact = false, any_road = false;
+    if (map.mark.size() == nx * ny) {
+      pls->col0(1);
+      for (std::size_t iy = 0; iy < ny; ++iy)
+        for (std::size_t ix = 0; ix < nx; ++ix) {
+          const std::uint8_t m = map.mark[iy * nx + ix];
+          PLFLT px[4] = {ex[ix], ex[ix + 1], ex[ix + 1], ex[ix]};
+          PLFLT py[4] = {ey[iy], ey[iy], ey[iy + 1], ey[iy + 1]};
+          if (m & kMarkOutsideEnvelope) {
+            any_envelope = true;
+            pls->psty(3);
+            pls->fill(4, px, py);
+            pls->psty(0);
+          }
+          std::string letters;
+          if (m & kMarkContact) letters += "C", any_contact = true;
+          if (m & kMarkLeftRoad) letters += "R", any_road = true;
+          if (letters.empty()) continue;
+          // White on the dark end of the colour map, black elsewhere.
+          const double v = map.value[iy * nx + ix];
+          pls->col0(std::isfinite(v) && (v - vmin) / (vmax - vmin) < 0.4 ? 0 : 1);
+          pls->ptex(0.5 * (ex[ix] + ex[ix + 1]), 0.5 * (ey[iy] + ey[iy + 1]), 1.0, 0.0, 0.5, letters.c_str());
+          pls->col0(1);
+        }
+    }
     pls->col0(1);
-    pls->box("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
+    pls->box(even_x ? "bcnst" : "bc", 0.0, 0, even_y ? "bcnstv" : "bcv", 0.0, 0);
+    char label[32];
+    if (!even_x)
+      for (std::size_t i = 0; i < nx; ++i) {
+        std::snprintf(label, sizeof label, "%g", map.x[i]);
+        pls->mtex("b", 1.5, (static_cast<double>(i) + 0.5) / static_cast<double>(nx), 0.5, label);
+      }
+    if (!even_y)
+      for (std::size_t i = 0; i < ny; ++i) {
+        std::snprintf(label, sizeof label, "%g", map.y[i]);
+        pls->mtex("lv", 1.0, (static_cast<double>(i) + 0.5) / static_cast<double>(ny), 1.0, label);
+      }
     pls->lab(map.x_label.c_str(), map.y_label.c_str(), map.title.c_str());
+    // The legend of the marks, one per line under the x axis.
+    double line = 4.6;
+    for (const auto& [shown, text] : {std::pair{any_envelope, "hatched: outside the model's training envelope (extrapolated)"},
+                                      std::pair{any_contact, "C: two cars touch (the study ends there)"},
+                                      std::pair{any_road, "R: a car leaves the road"}})
+      if (shown) {
+        pls->mtex("b", line, 0.0, 0.0, text);
+        line += 1.3;
+      }
     // Colour bar.
-    pls->vpor(0.85, 0.88, 0.12, 0.9);
+    pls->vpor(0.85, 0.88, 0.22, 0.9);
     pls->wind(0.0, 1.0, vmin, vmax);
     const int steps = 64;
     for (int i = 0; i < steps; ++i) {

@@ -170,6 +170,47 @@ std::vector<std::string> axis(const std::vector<SweepRow>& rows, std::size_t key
 
 }  // namespace
 
+std::vector<std::pair<std::string, io::ColourMap>> risk_maps(const io::Study& study, const std::vector<SweepRow>& rows) {
+  std::vector<std::pair<std::string, io::ColourMap>> out;
+  for (const io::SweepMap& m : study.maps) {
+    const auto kx = std::find(study.grid_keys.begin(), study.grid_keys.end(), m.x);
+    const auto ky = std::find(study.grid_keys.begin(), study.grid_keys.end(), m.y);
+    if (kx == study.grid_keys.end() || ky == study.grid_keys.end())
+      throw base::InputError(study.source_file.string(), "maps", "a map's x and y must be grid keys: '" + m.x + "', '" + m.y + "'");
+    const auto ix_key = static_cast<std::size_t>(kx - study.grid_keys.begin());
+    const auto iy_key = static_cast<std::size_t>(ky - study.grid_keys.begin());
+    io::ColourMap map;
+    const std::vector<std::string> xs = axis(rows, ix_key, map.x), ys = axis(rows, iy_key, map.y);
+    // A cell holds the worst run with its (x, y): the least clearance, the largest peak.
+    const bool lower_is_worse = m.metric == "min_clearance" || m.metric == "min_edge_clearance";
+    map.value.assign(xs.size() * ys.size(), std::numeric_limits<double>::quiet_NaN());
+    map.mark.assign(xs.size() * ys.size(), io::kMarkNone);
+    for (const SweepRow& r : rows) {
+      if (!r.error.empty()) continue;
+      const auto ix = static_cast<std::size_t>(std::find(xs.begin(), xs.end(), r.varied[ix_key]) - xs.begin());
+      const auto iy = static_cast<std::size_t>(std::find(ys.begin(), ys.end(), r.varied[iy_key]) - ys.begin());
+      if (ix >= xs.size() || iy >= ys.size()) continue;
+      const double v = metric(r, m.metric, study.source_file.string());
+      double& cell = map.value[iy * xs.size() + ix];
+      if (std::isnan(cell) || (lower_is_worse ? v < cell : v > cell)) cell = v;
+      // A cell is marked when any of its runs is (the runs of the other grid keys share it).
+      std::uint8_t& mark = map.mark[iy * xs.size() + ix];
+      if (r.envelope_steps_outside > 0) mark |= io::kMarkOutsideEnvelope;
+      if (!std::isnan(r.contact_time)) mark |= io::kMarkContact;
+      if (!std::isnan(r.left_road_time)) mark |= io::kMarkLeftRoad;
+    }
+    map.title = study.name + ": " + metric_label(m.metric);
+    map.x_label = key_label(m.x);
+    map.y_label = key_label(m.y);
+    map.value_label = metric_label(m.metric);
+    std::string file = study.name + "_" + m.metric + "_" + m.x + "_" + m.y + ".png";
+    for (char& c : file)
+      if (c == '[' || c == ']' || c == '/') c = '_';
+    out.emplace_back(file, std::move(map));
+  }
+  return out;
+}
+
 SweepFiles write_sweep_outputs(const io::Study& study, const std::vector<SweepRow>& rows, const fs::path& directory) {
   fs::create_directories(directory);
   SweepFiles files;
@@ -211,34 +252,7 @@ SweepFiles write_sweep_outputs(const io::Study& study, const std::vector<SweepRo
     }
     file.commit();
   }
-  for (const io::SweepMap& m : study.maps) {
-    const auto kx = std::find(study.grid_keys.begin(), study.grid_keys.end(), m.x);
-    const auto ky = std::find(study.grid_keys.begin(), study.grid_keys.end(), m.y);
-    if (kx == study.grid_keys.end() || ky == study.grid_keys.end())
-      throw base::InputError(study.source_file.string(), "maps", "a map's x and y must be grid keys: '" + m.x + "', '" + m.y + "'");
-    const auto ix_key = static_cast<std::size_t>(kx - study.grid_keys.begin());
-    const auto iy_key = static_cast<std::size_t>(ky - study.grid_keys.begin());
-    io::ColourMap map;
-    const std::vector<std::string> xs = axis(rows, ix_key, map.x), ys = axis(rows, iy_key, map.y);
-    // A cell holds the worst run with its (x, y): the least clearance, the largest peak.
-    const bool lower_is_worse = m.metric == "min_clearance" || m.metric == "min_edge_clearance";
-    map.value.assign(xs.size() * ys.size(), std::numeric_limits<double>::quiet_NaN());
-    for (const SweepRow& r : rows) {
-      if (!r.error.empty()) continue;
-      const auto ix = static_cast<std::size_t>(std::find(xs.begin(), xs.end(), r.varied[ix_key]) - xs.begin());
-      const auto iy = static_cast<std::size_t>(std::find(ys.begin(), ys.end(), r.varied[iy_key]) - ys.begin());
-      if (ix >= xs.size() || iy >= ys.size()) continue;
-      const double v = metric(r, m.metric, study.source_file.string());
-      double& cell = map.value[iy * xs.size() + ix];
-      if (std::isnan(cell) || (lower_is_worse ? v < cell : v > cell)) cell = v;
-    }
-    map.title = study.name + ": " + metric_label(m.metric);
-    map.x_label = key_label(m.x);
-    map.y_label = key_label(m.y);
-    map.value_label = metric_label(m.metric);
-    std::string file = study.name + "_" + m.metric + "_" + m.x + "_" + m.y + ".png";
-    for (char& c : file)
-      if (c == '[' || c == ']' || c == '/') c = '_';
+  for (auto& [file, map] : risk_maps(study, rows)) {
     files.maps.push_back(directory / file);
     io::write_png(map, files.maps.back());
   }

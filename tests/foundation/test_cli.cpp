@@ -9,25 +9,13 @@
 #include <filesystem>
 #include <string>
 
+#include "cli_process.hpp"
+
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string output;
-};
+using Result = overtake::testing::CliResult;
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string("cd ") + OVERTAKE_SOURCE_DIR + " && " + OVERTAKE_BINARY + " " + args + " 2>&1";
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+Result run(const std::string& args) { return overtake::testing::run_overtake(args); }
 
 }  // namespace
 

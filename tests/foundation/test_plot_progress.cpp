@@ -74,7 +74,7 @@ TEST(Plot, TheLegendTakesTheCornerTheLinesLeaveFree) {
 }
 
 TEST(Plot, WritesAColourMap) {
-  ColourMap m{"risk", "wind speed [m/s]", "direction [deg]", "clearance [m]", {0, 5, 10}, {-90, 90}, {1, 0.9, 0.7, 1.1, 1.0, 0.8}};
+  ColourMap m{"risk", "wind speed [m/s]", "direction [deg]", "clearance [m]", {0, 5, 10}, {-90, 90}, {1, 0.9, 0.7, 1.1, 1.0, 0.8}, {}};
   const fs::path out = scratch("map.png");
   write_png(m, out);
   EXPECT_TRUE(is_png(out));

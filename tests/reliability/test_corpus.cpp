@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_process.hpp"
 #include "overtake/io/hdf5.hpp"
 #include "overtake/rom_io/model_file.hpp"
 #include "overtake/training/synthetic.hpp"
@@ -26,23 +27,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string output;
-};
+using Result = testing::CliResult;
 
-Result overtake(const std::string& args) {
-  const std::string cmd = "cd " + std::string(OVERTAKE_SOURCE_DIR) + " && timeout -s KILL 60 " + OVERTAKE_BINARY + " " + args + " 2>&1";
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+Result overtake(const std::string& args) { return testing::run_overtake(args, "", 60); }
 
 std::string read_text(const fs::path& file) {
   std::ifstream in(file);

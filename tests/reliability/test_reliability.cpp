@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_process.hpp"
 #include "overtake/io/hdf5.hpp"
 #include "overtake/io/output_claim.hpp"
 #include "overtake/io/snapshots.hpp"
@@ -27,26 +28,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;  ///< exit status; -1 when killed by a signal (a crash)
-  std::string output;
-};
+using Result = testing::CliResult;
 
-// Runs `overtake ARGS` from the source folder under bash, after `prefix` (ulimit, say), with a
-// time limit: a hang is a failure, not a stuck test.
-Result overtake(const std::string& args, const std::string& prefix = "") {
-  const std::string cmd = "cd " + std::string(OVERTAKE_SOURCE_DIR) + " && bash -c '" + prefix + " exec timeout -s KILL 120 " +
-                          OVERTAKE_BINARY + " " + args + "' 2>&1";
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+// `overtake ARGS` from the source folder, after `prefix` (a ulimit, say), with a time limit.
+Result overtake(const std::string& args, const std::string& prefix = "") { return testing::run_overtake(args, prefix); }
 
 // Writes at most `kib` KiB per file; SIGXFSZ ignored, so a write beyond fails as on a full disk.
 std::string file_size_limit(int kib) { return "ulimit -f " + std::to_string(kib) + "; trap \"\" XFSZ;"; }
@@ -217,27 +202,27 @@ TEST(BoundedInput, AFifoADeviceAndAFolderAreRefusedAtOnce) {
   EXPECT_EQ(model.status, 2) << model.output;
 }
 
+// Writes one NaN into `dataset` of `file` at the element `at` (rewriting its chunk's checksum, as
+// a diverged or buggy writer would: the file is whole, its values are not).
+void write_nan(const fs::path& file, const std::string& dataset, const std::vector<hsize_t>& at) {
+  io::h5::Handle f(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
+  io::h5::Handle d(H5Dopen2(f.get(), dataset.c_str(), H5P_DEFAULT), H5Dclose);
+  io::h5::Handle space(H5Dget_space(d.get()), H5Sclose);
+  const std::vector<hsize_t> count(at.size(), 1);
+  H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, at.data(), nullptr, count.data(), nullptr);
+  const hsize_t one = 1;
+  io::h5::Handle memory(H5Screate_simple(1, &one, nullptr), H5Sclose);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, memory.get(), space.get(), H5P_DEFAULT, &nan);
+}
+
 TEST(TrainingData, NonFiniteSnapshotsAreRefusedNamingTheDataset) {
   const fs::path dir = scratch("nan");
   const std::string datasets = two_datasets(dir);
-  {  // one NaN in car 2's last snapshot of the first dataset
-    const fs::path first = dir / "wind8_gap10.h5";
-    const hid_t f = H5Fopen(first.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    const hid_t d = H5Dopen2(f, "/cars/car2/snapshots/u", H5P_DEFAULT);
-    const hid_t space = H5Dget_space(d);
-    hsize_t dims[3] = {0, 0, 0};
-    H5Sget_simple_extent_dims(space, dims, nullptr);
-    const hsize_t start[3] = {dims[0] - 1, 0, 0}, count[3] = {1, 1, 1};
-    H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr);
-    const hsize_t one = 1;
-    const hid_t memory = H5Screate_simple(1, &one, nullptr);
-    const float nan = std::numeric_limits<float>::quiet_NaN();
-    H5Dwrite(d, H5T_NATIVE_FLOAT, memory, space, H5P_DEFAULT, &nan);
-    H5Sclose(memory);
-    H5Sclose(space);
-    H5Dclose(d);
-    H5Fclose(f);
-  }
+  // One NaN in car 2's last snapshot (the first ones are the start-up, which training leaves out).
+  const fs::path first = dir / "wind8_gap10.h5";
+  const hsize_t snapshots = io::h5::File::open_any(first).group("cars").group("car2").group("snapshots").shape("u")[0];
+  write_nan(first, "/cars/car2/snapshots/u", {snapshots - 1, 0, 0});
   const Result r = overtake("train" + datasets + " --out " + (dir / "m.h5").string() + " --rank 3 --progress none");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("wind8_gap10.h5"), std::string::npos) << r.output;
@@ -275,21 +260,7 @@ TEST(TrainingData, RunsThatMissTheScoredWindowAreRefusedNotWrittenAsInfinity) {
 TEST(TrainingData, ADatasetWithNonFiniteLoadsIsRefusedByEveryReader) {
   const fs::path dir = scratch("nan_loads");
   training::make_synthetic_dataset(small_run(10.0, 1.0, 3), dir / "d.h5");
-  {
-    const hid_t f = H5Fopen((dir / "d.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    const hid_t d = H5Dopen2(f, "/cars/car1/loads", H5P_DEFAULT);
-    const hid_t space = H5Dget_space(d);
-    const hsize_t start[2] = {10, 1}, count[2] = {1, 1};
-    H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr);
-    const hsize_t one = 1;
-    const hid_t memory = H5Screate_simple(1, &one, nullptr);
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    H5Dwrite(d, H5T_NATIVE_DOUBLE, memory, space, H5P_DEFAULT, &nan);
-    H5Sclose(memory);
-    H5Sclose(space);
-    H5Dclose(d);
-    H5Fclose(f);
-  }
+  write_nan(dir / "d.h5", "/cars/car1/loads", {10, 1});
   const io::SnapshotReader reader(dir / "d.h5");
   try {
     (void)reader.loads(0);

@@ -424,5 +424,41 @@ TEST(Runtime, CommandLine) {
   EXPECT_EQ(run_cli("sweep sweep.yaml", dir, &out), 2) << out;
 }
 
+// Risk maps mark what is not to be trusted at face value: a cell whose run left the model's
+// envelope is hatched, one that ended at a contact or left the road is lettered; an uneven grid
+// (here -90, -60, 60, 90 deg) is drawn as equal cells of its values.
+TEST(Runtime, RiskMapsMarkOutOfEnvelopeContactAndLeavingTheRoad) {
+  const fs::path dir = work_dir() / "marks";
+  fs::create_directories(dir);
+  std::ofstream(dir / "base.yaml") << scenario_yaml(10.0, "two-way", 2, 1.0);
+  std::ofstream(dir / "sweep.yaml") << "kind: sweep\nname: marks\nbase: base.yaml\ngrid:\n  wind.blows_toward_deg: [-90, -60, 60, 90]\n"
+                                       "  cars[1].gap: [0.8, 1.2]\nmaps:\n  - {x: wind.blows_toward_deg, y: \"cars[1].gap\", metric: min_clearance}\n";
+  const io::Study study = io::load_study(dir / "sweep.yaml");
+  ASSERT_EQ(study.runs.size(), 8u);
+  std::vector<SweepRow> rows(8);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    rows[i].name = study.runs[i].name;
+    for (const io::Override& o : study.runs[i].overrides) rows[i].varied.push_back(YAML::Dump(o.value));
+    rows[i].min_clearance = 0.5;
+  }
+  rows[0].envelope_steps_outside = 12;  // -90 deg, 0.8 m
+  rows[3].contact_time = 1.2;           // -60 deg, 1.2 m
+  rows[3].envelope_steps_outside = 3;
+  rows[6].left_road_time = 2.5;         // 90 deg, 0.8 m
+  const auto maps = risk_maps(study, rows);
+  ASSERT_EQ(maps.size(), 1u);
+  const io::ColourMap& m = maps[0].second;
+  ASSERT_EQ(m.x, (std::vector<double>{-90, -60, 60, 90}));
+  ASSERT_EQ(m.mark.size(), 8u);
+  auto mark = [&](std::size_t ix, std::size_t iy) { return m.mark[iy * m.x.size() + ix]; };
+  EXPECT_EQ(mark(0, 0), io::kMarkOutsideEnvelope);
+  EXPECT_EQ(mark(1, 1), io::kMarkOutsideEnvelope | io::kMarkContact);
+  EXPECT_EQ(mark(3, 0), io::kMarkLeftRoad);
+  EXPECT_EQ(mark(2, 0), io::kMarkNone);
+  const SweepFiles files = write_sweep_outputs(study, rows, dir / "out");
+  ASSERT_EQ(files.maps.size(), 1u);
+  EXPECT_GT(fs::file_size(files.maps[0]), 1000u);
+}
+
 }  // namespace
 }  // namespace overtake::runtime

@@ -372,7 +372,7 @@ TEST(Verify, EndToEndOnShortCoarseRuns) {
     EXPECT_TRUE(fs::exists(dir / "report" / "verify_report.json"));
     EXPECT_TRUE(fs::exists(dir / "report" / "forces_car1.png"));
     // The same run given twice: an ensemble of two identical members, which differ by nothing.
-    const int twice = std::system((base_cmd + " --fom " + f.datasets[0].string() +
+    const int twice = std::system((base_cmd + " --overwrite --fom " + f.datasets[0].string() +
                                   " --max-drag 9 --max-side 9 --max-yaw-moment 9 --max-peak-shift 9 --max-peak-yaw 9 --max-peak-lateral 9 > " + (dir / "twice.log").string() + " 2>&1").c_str());
     ASSERT_TRUE(WIFEXITED(twice));
     EXPECT_EQ(WEXITSTATUS(twice), 0);

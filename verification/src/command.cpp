@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "overtake/base/error.hpp"
+#include "overtake/io/output_claim.hpp"
 #include "overtake/io/plot.hpp"
 #include "overtake/io/scenario_io.hpp"
 #include "overtake/base/signal.hpp"
@@ -441,6 +442,8 @@ io::Command add_verify_command(CLI::App& parent, FullOrderRun run_full_order) {
   cmd->add_option("--campaign", *campaign, "A campaign file of held-out scenarios to verify, with one summary table")->check(CLI::ExistingFile);
   cmd->add_option("--fom-dir", *fom_dir, "With --campaign: the folder `overtake campaign` wrote the full-order runs into (else they are rerun)");
   cmd->add_option("--report", *out, "Report folder (default out/verify/<scenario or campaign name>)");
+  auto overwrite = std::make_shared<bool>(false);
+  cmd->add_flag("--overwrite", *overwrite, io::kOverwriteHelp);
   cmd->add_option("--lowpass", options->lowpass_hz, "Low-pass cut-off of the force scores [Hz]")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--window-min", options->window_min, "Lower end of the X/L window of the scores")->capture_default_str();
   cmd->add_option("--window-max", options->window_max, "Upper end of the X/L window of the scores")->capture_default_str();
@@ -455,13 +458,14 @@ io::Command add_verify_command(CLI::App& parent, FullOrderRun run_full_order) {
   io::add_common_overrides(*cmd, *common);
   io::add_progress_option(*cmd, *progress);
   cmd->footer("Exit status: 0 when every score is within its threshold, 5 when one is not, 2 on bad input (e.g. a full-order result of another scenario).");
-  return {cmd, [file, rom, fom, fom_dir, campaign, uncoupled, replica, out, common, options, progress, run_full_order]() -> int {
+  return {cmd, [file, rom, fom, fom_dir, campaign, uncoupled, replica, out, common, options, progress, run_full_order, overwrite]() -> int {
             if (file->empty() == campaign->empty()) throw base::InputError("command line", "scenario", "give either a scenario file or --campaign FILE");
             if (!campaign->empty() && !replica->empty()) throw base::InputError("command line", "--fom-replica", "verifies one scenario, not a --campaign");
             const rom::Model model = runtime::load_model(*rom);
             if (!campaign->empty()) {
               const io::Study st = io::load_study(*campaign, io::to_overrides(*common));
               const fs::path dir = out->empty() ? fs::path("out/verify") / st.name : fs::path(*out);
+              const io::OutputClaim claim(dir, st.name, {"*"}, *overwrite);  // the folder is the report's
               std::string table =
                   "| scenario | full-order runs | envelope | car | drag | side force | yaw moment | QS side | QS yaw moment | one run: side | one run: yaw moment | peak yaw | peak lateral | verdict |\n"
                   "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -501,6 +505,7 @@ io::Command add_verify_command(CLI::App& parent, FullOrderRun run_full_order) {
             const base::Scenario sc = io::load_scenario(*file, io::to_overrides(*common));
             if (sc.kind != base::ScenarioKind::overtaking) throw base::InputError(*file, "kind", "overtake verify needs an overtaking scenario");
             const fs::path dir = out->empty() ? fs::path("out/verify") / sc.name : fs::path(*out);
+            const io::OutputClaim claim(dir, sc.name, {"*"}, *overwrite);
             std::optional<base::Scenario> unc;
             if (!uncoupled->empty()) {
               std::vector<io::Override> ov = io::to_overrides(*common);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <filesystem>
+#include <cstdint>
 #include <deque>
 #include <optional>
 #include <string>
@@ -49,11 +50,22 @@ struct Panel {
 LegendPlace legend_corner(const Panel& panel, double x0, double x1, double y0, double y1, double width, double height);
 
 /// A filled map of `value[iy * nx + ix]` over a regular grid (risk maps).
+/// What makes a map cell's result one not to trust at face value: flags, or-ed.
+enum CellMark : std::uint8_t {
+  kMarkNone = 0,
+  kMarkOutsideEnvelope = 1,  ///< drawn hatched: the model extrapolated
+  kMarkContact = 2,          ///< "C": two cars touched (the study ended there)
+  kMarkLeftRoad = 4,         ///< "R": a car left the road
+};
+
+/// A map of one value over two grid keys. Grid values that are not evenly spaced are drawn as
+/// equal cells, each labelled with its value (no cell spans values that were not run).
 struct ColourMap {
   std::string title, x_label, y_label, value_label;
   std::vector<double> x;      ///< nx grid values
   std::vector<double> y;      ///< ny grid values
   std::vector<double> value;  ///< ny * nx
+  std::vector<std::uint8_t> mark;  ///< ny * nx CellMark flags (empty: none); a legend says what they mean
 };
 
 struct Figure {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "overtake/io/plot.hpp"
 #include "overtake/io/scenario_io.hpp"
 #include "overtake/rom/model.hpp"
 #include "overtake/runtime/study.hpp"
@@ -45,6 +46,11 @@ struct SweepFiles {
   std::filesystem::path csv;
   std::vector<std::filesystem::path> maps;
 };
+/// One risk map per `maps` entry of the study, with its file name: a cell holds the worst run at
+/// its (x, y) and is marked (io::CellMark) when any of them left the model's envelope, ended at a
+/// contact or left the road.
+std::vector<std::pair<std::string, io::ColourMap>> risk_maps(const io::Study& study, const std::vector<SweepRow>& rows);
+
 /// The results table (CSV, one row per run in run order) and one risk map (PNG) per `maps` entry.
 SweepFiles write_sweep_outputs(const io::Study& study, const std::vector<SweepRow>& rows, const std::filesystem::path& directory);
 
