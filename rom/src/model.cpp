@@ -135,6 +135,8 @@ std::string model_problem(const Model& model) {
     if (!finite(m.library.gap0) || !finite(m.library.yaw0)) return car + "'library/gap0' or 'yaw0' holds non-finite values";
     if (!(std::isfinite(m.frontal_area) && m.frontal_area > 0.0 && std::isfinite(m.wheelbase) && m.wheelbase > 0.0))
       return car + "its frontal area and wheelbase must be finite numbers > 0";
+    for (const double d : {m.length, m.width, m.height})
+      if (!(std::isfinite(d) && d >= 0.0 && d < 100.0)) return car + "its body dimensions must be finite numbers in [0, 100) m";
     for (std::size_t f = 0; f < base::kFeatureCount; ++f)
       if (std::isnan(m.envelope.min[f]) || std::isnan(m.envelope.max[f]))
         return car + "its envelope of feature '" + std::string(base::kFeatureColumns[f]) + "' is not a number";

@@ -13,6 +13,8 @@
 #include "overtake/io/snapshots.hpp"
 #include "overtake/rom/model.hpp"
 #include "overtake/rom_io/model_file.hpp"
+#include "overtake/vehicle/spec.hpp"
+#include "overtake/vehicle_io/spec_io.hpp"
 
 namespace overtake::runtime {
 
@@ -47,7 +49,10 @@ std::string describe_car(const rom::CarModel& c, std::size_t slot) {
   std::ostringstream out;
   out << "car slot " << slot << " '" << c.name << "'\n"
       << "  trained for: frontal area " << format("%.4g", c.frontal_area) << " m^2, wheelbase " << format("%.4g", c.wheelbase)
-      << " m (the coefficients' reference area and length)\n"
+      << " m (the coefficients' reference area and length)"
+      << (c.length > 0.0 ? format(", body %.4g x %.4g x %.4g m (length x width x height)", c.length, c.width, c.height)
+                         : std::string(", body dimensions not recorded"))
+      << "\n"
       << "  training envelope (every input the model reads; outside it the model extrapolates):\n";
   for (std::size_t k = 0; k < base::kFeatureCount; ++k) {
     const std::string unit = base::kFeatureUnits[k];
@@ -112,12 +117,26 @@ std::string describe_model(const fs::path& file) {
   return out.str();
 }
 
-void upgrade_model(const std::filesystem::path& from, const std::filesystem::path& to) {
+void upgrade_model(const std::filesystem::path& from, const std::filesystem::path& to, const std::filesystem::path& vehicle) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::exists(to, ec) || fs::exists(rom_io::modes_path_for(to), ec))
     throw base::InputError("command line", "--out", to.string() + " or its modes file exists: upgrade into a new file");
   rom::Model model = rom_io::read_model(from);
+  if (!vehicle.empty()) {  // the body the model was trained for, for the runtime to compare
+    const vehicle::VehicleSpec spec = vehicle_io::load_vehicle_spec(vehicle);
+    for (rom::CarModel& m : model.cars) {
+      if (std::fabs(spec.body.frontal_area - m.frontal_area) > 0.01 * m.frontal_area ||
+          std::fabs(spec.body.wheelbase - m.wheelbase) > 0.01 * m.wheelbase)
+        throw base::InputError(vehicle.string(), "body",
+                               "frontal area " + format("%.4g m^2", spec.body.frontal_area) + " and wheelbase " +
+                                   format("%.4g m", spec.body.wheelbase) + " are not those car slot '" + m.name + "' was trained for (" +
+                                   format("%.4g m^2, %.4g m", m.frontal_area, m.wheelbase) + "): not the vehicle of this model");
+      m.length = spec.body.length;
+      m.width = spec.body.width;
+      m.height = spec.body.height;
+    }
+  }
   const std::vector<rom_io::CarModes> modes = rom_io::read_modes(rom_io::modes_path_for(from));
   rom_io::write_modes(modes, rom_io::modes_path_for(to), model.settings);
   model.modes_fnv1a64 = rom_io::fnv1a64_file(rom_io::modes_path_for(to));
@@ -142,15 +161,20 @@ io::Command add_model_command(CLI::App& parent) {
                                       "checksums, the modes file's checksum), value for value");
   auto from = std::make_shared<std::string>();
   auto to = std::make_shared<std::string>();
+  auto vehicle = std::make_shared<std::string>();
   upgrade->add_option("model", *from, "Model file of an older version")->required()->check(CLI::ExistingFile);
   upgrade->add_option("--out", *to, "New model file (its modes file goes beside it); never the old one")->required();
-  return {cmd, [info, file, upgrade, from, to]() -> int {
+  upgrade->add_option("--vehicle", *vehicle,
+                      "The vehicle spec the model was trained for (its frontal area and wheelbase must match): its length, width "
+                      "and height are recorded, and the runtime then refuses another body")
+      ->check(CLI::ExistingFile);
+  return {cmd, [info, file, upgrade, from, to, vehicle]() -> int {
             if (info->parsed()) {
               std::fputs(describe_model(*file).c_str(), stdout);
               return 0;
             }
             (void)upgrade;
-            upgrade_model(*from, *to);
+            upgrade_model(*from, *to, *vehicle);
             std::printf("%s (modes %s): schema '%s' version %d\n", to->c_str(), rom_io::modes_path_for(*to).string().c_str(),
                         rom_io::kModelSchema, rom_io::kModelSchemaVersion);
             return 0;

@@ -265,6 +265,11 @@ void RomStudy::check_vehicles() {
     };
     compare("frontal area", c.body.frontal_area, m.frontal_area, "m^2");
     compare("wheelbase", c.body.wheelbase, m.wheelbase, "m");
+    if (m.length > 0.0) {  // recorded by models of schema version 3
+      compare("length", c.body.length, m.length, "m");
+      compare("width", c.body.width, m.width, "m");
+      compare("height", c.body.height, m.height, "m");
+    }
     if (differs.empty()) continue;
     if (!options_.allow_other_vehicle)
       throw base::InputError(c.vehicle_file.string(), "body",

@@ -500,3 +500,31 @@ TEST(TrainingData, AnOutOfRangeSnapshotStepIsNamedNotAnInternalError) {
 
 }  // namespace
 }  // namespace overtake
+
+namespace overtake {
+namespace {
+
+// A van (7 m long, 2.2 m high) on a model trained for the 5 m sedan: refused, naming what
+// differs, even where frontal area and wheelbase happen to match; accepted with the option.
+TEST(Vehicles, ABodyTheModelWasNotTrainedForIsRefusedSayingWhatDiffers) {
+  const fs::path dir = scratch("van");
+  std::string spec, line;
+  {
+    std::ifstream in(std::string(OVERTAKE_SOURCE_DIR) + "/data/vehicles/sedan.yaml");
+    while (std::getline(in, line)) spec.append(line).push_back('\n');
+  }
+  const std::string data = std::string(OVERTAKE_SOURCE_DIR) + "/data/";
+  for (std::size_t p = spec.find("../"); p != std::string::npos; p = spec.find("../")) spec.replace(p, 3, data);
+  spec.replace(spec.find("  length: 5.0"), 13, "  length: 7.0");
+  spec.replace(spec.find("  height: 1.45"), 14, "  height: 2.2");
+  std::ofstream(dir / "van.yaml") << spec;
+  const std::string run = "run " + kScenario + " --duration 0.2 --set cars[1].vehicle=" + (dir / "van.yaml").string() + " --out " + (dir / "out").string();
+  const Result refused = overtake(run);
+  EXPECT_TRUE(says(refused, 2, "car 'car2' is not the vehicle"));
+  EXPECT_NE(refused.output.find("length 7 m (the model's 5 m)"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("height 2.2 m (the model's 1.45 m)"), std::string::npos) << refused.output;
+  EXPECT_TRUE(says(overtake(run + " --allow-other-vehicle"), 0, "car2"));
+}
+
+}  // namespace
+}  // namespace overtake

@@ -526,6 +526,9 @@ CarFit fit_car(const std::vector<Run>& runs, const std::vector<std::size_t>& whi
   m.name = info.name;
   m.frontal_area = info.body.frontal_area;
   m.wheelbase = info.body.wheelbase;
+  m.length = info.body.length;
+  m.width = info.body.width;
+  m.height = info.body.height;
 
   // 2. POD of the flow field and of the surface pressure.
   SnapshotColumns fields(runs, which, car, SnapshotColumns::Kind::field, pressure_scale);

@@ -163,6 +163,11 @@ void write_model(const rom::Model& model, const std::filesystem::path& path) {
     g.set_attribute("index", static_cast<std::int64_t>(c));
     g.set_attribute("frontal_area", m.frontal_area);
     g.set_attribute("wheelbase", m.wheelbase);
+    if (m.length > 0.0) {  // the body it was trained for (version 3)
+      g.set_attribute("length", m.length);
+      g.set_attribute("width", m.width);
+      g.set_attribute("height", m.height);
+    }
     g.set_attribute("field_dofs", m.field_dofs);
     g.set_attribute("surface_dofs", m.surface_dofs);
     g.set_attribute("field_rank", static_cast<std::int64_t>(m.field_amplitude_map.rows()));
@@ -250,6 +255,11 @@ rom::Model read_model(const std::filesystem::path& path) {
     m.name = g.attribute_string("name");
     m.frontal_area = g.attribute_double("frontal_area");
     m.wheelbase = g.attribute_double("wheelbase");
+    if (g.has_attribute("length")) {
+      m.length = g.attribute_double("length");
+      m.width = g.attribute_double("width");
+      m.height = g.attribute_double("height");
+    }
     m.field_dofs = g.attribute_int("field_dofs");
     m.surface_dofs = g.attribute_int("surface_dofs");
     m.field_energy = g.attribute_double("field_energy");

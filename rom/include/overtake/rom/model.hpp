@@ -51,6 +51,8 @@ struct CarModel {
   std::string name;
   double frontal_area = base::kReferenceArea;  ///< A [m^2]
   double wheelbase = 2.85;                     ///< moment length l [m]
+  /// The body it was trained for: length, width, height [m] (0: not recorded, an older file).
+  double length = 0.0, width = 0.0, height = 0.0;
   /// Quasi-steady parameters, one row per coefficient: [6, kQuasiSteadyParameters].
   Eigen::MatrixXd coefficient_map;
   /// Quasi-steady maps of the POD amplitudes: [field_rank, P] and [surface_rank, P].

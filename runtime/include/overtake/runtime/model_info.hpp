@@ -21,7 +21,8 @@ namespace overtake::runtime {
 std::string describe_model(const std::filesystem::path& model_file);
 /// Rewrites the model `from` (of any version this build reads) and its modes file as `to` and
 /// its modes file in the current schema versions; refuses when `to` or its modes file exists.
-void upgrade_model(const std::filesystem::path& from, const std::filesystem::path& to);
+/// `vehicle` (may be empty): the spec the model was trained for, whose body dimensions are recorded.
+void upgrade_model(const std::filesystem::path& from, const std::filesystem::path& to, const std::filesystem::path& vehicle = {});
 
 /// `overtake model info MODEL.h5`.
 io::Command add_model_command(CLI::App& parent);
