@@ -45,12 +45,14 @@ std::vector<double> in_view(const std::vector<double>& xl, std::vector<double> y
   return y;
 }
 
+// `labels`: each car as the legends name it, with its role ("car2 (overtaking)").
 void plots(const History& fom, const History& rom, const std::optional<History>& qs, const fs::path& dir, const std::string& name,
-           double dt, const VerifyOptions& o, const std::optional<History>& replica, const std::vector<History>& members) {
+           double dt, const VerifyOptions& o, const std::optional<History>& replica, const std::vector<History>& members,
+           const std::vector<std::string>& labels) {
   for (std::size_t i = 0; i < fom.cars.size(); ++i) {
     const base::CarSeries &f = fom.cars[i], &m = rom.cars[i];
     io::Figure fig;
-    fig.title = name + ", " + f.car + ": full order vs ROM (" + fmt("%.0f", o.lowpass_hz) + " Hz low-pass)";
+    fig.title = name + ", " + labels[i] + ": full order vs ROM (" + fmt("%.0f", o.lowpass_hz) + " Hz low-pass)";
     struct Channel {
       const char* label;
       const std::vector<double> base::CarSeries::*member;
@@ -83,17 +85,17 @@ void plots(const History& fom, const History& rom, const std::optional<History>&
       for (double& x : v) x *= 180.0 / std::numbers::pi;
       return v;
     };
-    py.add_line(fom.cars[i].car + " full order", fom.cars[i].t, deg(fom.cars[i].yaw));
-    py.add_line(rom.cars[i].car + " ROM", rom.cars[i].t, deg(rom.cars[i].yaw), true);
-    pl.add_line(fom.cars[i].car + " full order", fom.cars[i].t, fom.cars[i].lateral);
-    pl.add_line(rom.cars[i].car + " ROM", rom.cars[i].t, rom.cars[i].lateral, true);
+    py.add_line(labels[i] + " full order", fom.cars[i].t, deg(fom.cars[i].yaw));
+    py.add_line(labels[i] + " ROM", rom.cars[i].t, deg(rom.cars[i].yaw), true);
+    pl.add_line(labels[i] + " full order", fom.cars[i].t, fom.cars[i].lateral);
+    pl.add_line(labels[i] + " ROM", rom.cars[i].t, rom.cars[i].lateral, true);
   }
   io::write_png(motion, dir / "motion.png");
   // Force spectra over the score window (one-sided amplitude, direct DFT up to 25 Hz).
   io::Figure spec;
   spec.title = name + ": side-force spectra over " + fmt("%.0f", o.window_min) + " <= X/L <= " + fmt("%.0f", o.window_max);
   for (std::size_t i = 0; i < fom.cars.size(); ++i) {
-    io::Panel& p = spec.add_panel("frequency [Hz]", fom.cars[i].car + " |Fy| amplitude [N]");
+    io::Panel& p = spec.add_panel("frequency [Hz]", labels[i] + " |Fy| amplitude [N]");
     p.log_y = true;
     for (int which = 0; which < 2; ++which) {
       const base::CarSeries& c = which == 0 ? fom.cars[i] : rom.cars[i];
@@ -375,7 +377,8 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
           df[k] = (fh.cars[i].*m)[k] - (uf.cars[i].*m)[k];
           dr[k] = (rh.cars[i].*m)[k] - (ur.cars[i].*m)[k];
         }
-        io::Panel& p = fig.add_panel("X/L [-]", fh.cars[i].car + " delta " + labels[c]);
+        static constexpr std::array<const char*, 3> kUnits = {"N", "N", "N m"};
+        io::Panel& p = fig.add_panel("X/L [-]", fh.cars[i].car + ": coupling effect on the " + std::string(labels[c]) + " [" + kUnits[c] + "]");
         p.x_range = std::make_pair(o.window_min - 1.0, o.window_max + 0.5);
         p.add_line("full order", fh.cars[i].xl, in_view(fh.cars[i].xl, base::lowpass(df, sc.time.step, o.lowpass_hz), o));
         p.add_line("ROM", rh.cars[i].xl, in_view(rh.cars[i].xl, base::lowpass(dr, sc.time.step, o.lowpass_hz), o), true);
@@ -384,7 +387,9 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
     }
     io::write_png(fig, out / "coupling_effect.png");
   }
-  plots(fh, rh, qs, out, sc.name, sc.time.step, o, qh, fo.members);
+  std::vector<std::string> car_labels;
+  for (std::size_t i = 0; i < sc.overtaking.cars.size(); ++i) car_labels.push_back(base::car_label(sc.overtaking, i));
+  plots(fh, rh, qs, out, sc.name, sc.time.step, o, qh, fo.members, car_labels);
   write_reports(oc.result, out, o);
   oc.report = out / "verify_report.md";
   return oc;

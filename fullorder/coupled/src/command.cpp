@@ -89,6 +89,7 @@ int fom_overtaking(const base::Scenario& sc, const FomArguments& a) {
       return 0;
     }
   }
+  check_overtaking_available(sc);  // before anything is claimed or written
   // A resumed run continues its own files; a new one claims them, refusing an earlier run's
   // dataset or checkpoints unless told to replace them.
   const io::OutputClaim claim(sc.output.directory, sc.name,

@@ -366,8 +366,7 @@ void CoupledRun::finish() {
 
 }  // namespace
 
-CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& control) {
-  OVERTAKE_CHECK(sc.kind == base::ScenarioKind::overtaking, "run_coupled needs an overtaking scenario");
+void check_overtaking_available(const base::Scenario& sc) {
   const base::OvertakingOptions& ot = sc.overtaking;
   if (sc.cfd.dimension != 2)
     throw base::NotAvailable(sc.source_file.string() + ": cfd.dimension: 3D overtaking runs are not available yet (the 3D solver runs one "
@@ -375,6 +374,11 @@ CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& contr
   if (ot.wind.temporal != base::WindTemporal::constant || ot.wind.zone || ot.wind.turbulence)
     throw base::NotAvailable(sc.source_file.string() + ": wind.profile: the full-order model takes a constant, uniform crosswind; gusts, "
                              "wind zones and turbulent wind are not available in it yet (the ROM runtime, overtake run, has them)");
+}
+
+CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& control) {
+  OVERTAKE_CHECK(sc.kind == base::ScenarioKind::overtaking, "run_coupled needs an overtaking scenario");
+  check_overtaking_available(sc);
   CoupledRun run(sc, control);
   return run.run();
 }

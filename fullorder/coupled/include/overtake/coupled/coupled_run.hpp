@@ -65,6 +65,9 @@ struct CoupledSummary {
   std::filesystem::path dataset;
 };
 
+/// Throws base::NotAvailable for an overtaking scenario the full order cannot run yet (3D, a gust).
+void check_overtaking_available(const base::Scenario& scenario);
+
 CoupledSummary run_coupled(const base::Scenario& scenario, const CoupledControl& control);
 
 }  // namespace overtake::coupled
