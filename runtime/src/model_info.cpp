@@ -8,7 +8,9 @@
 #include <string>
 
 #include "overtake/base/error.hpp"
+#include "overtake/base/input_file.hpp"
 #include "overtake/base/relative_state.hpp"
+#include "overtake/io/checkpoint_folder.hpp"
 #include "overtake/io/hdf5.hpp"
 #include "overtake/io/snapshots.hpp"
 #include "overtake/rom/model.hpp"
@@ -52,6 +54,7 @@ std::string describe_car(const rom::CarModel& c, std::size_t slot) {
       << " m (the coefficients' reference area and length)"
       << (c.length > 0.0 ? format(", body %.4g x %.4g x %.4g m (length x width x height)", c.length, c.width, c.height)
                          : std::string(", body dimensions not recorded"))
+      << (c.outline_fnv1a64.empty() ? std::string() : ", plan-view outline fnv1a64 " + c.outline_fnv1a64)
       << "\n"
       << "  training envelope (every input the model reads; outside it the model extrapolates):\n";
   for (std::size_t k = 0; k < base::kFeatureCount; ++k) {
@@ -135,6 +138,8 @@ void upgrade_model(const std::filesystem::path& from, const std::filesystem::pat
       m.length = spec.body.length;
       m.width = spec.body.width;
       m.height = spec.body.height;
+      if (!spec.body.outline_file.empty())
+        m.outline_fnv1a64 = io::configuration_fingerprint(base::read_input_file(spec.body.outline_file, "outline file"));
     }
   }
   const std::vector<rom_io::CarModes> modes = rom_io::read_modes(rom_io::modes_path_for(from));

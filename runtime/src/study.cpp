@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "overtake/base/error.hpp"
+#include "overtake/base/input_file.hpp"
+#include "overtake/io/checkpoint_folder.hpp"
 #include "overtake/vehicle_io/spec_io.hpp"
 
 namespace overtake::runtime {
@@ -269,6 +271,12 @@ void RomStudy::check_vehicles() {
       compare("length", c.body.length, m.length, "m");
       compare("width", c.body.width, m.width, "m");
       compare("height", c.body.height, m.height, "m");
+    }
+    if (!m.outline_fnv1a64.empty() && !c.body.outline_file.empty()) {
+      const std::string found = io::configuration_fingerprint(base::read_input_file(c.body.outline_file, "outline file"));
+      if (found != m.outline_fnv1a64)
+        differs += std::string(differs.empty() ? "" : ", ") + "plan-view outline " + c.body.outline_file.filename().string() +
+                   " (fnv1a64 " + found + ", the model's " + m.outline_fnv1a64 + ")";
     }
     if (differs.empty()) continue;
     if (!options_.allow_other_vehicle)

@@ -524,6 +524,29 @@ TEST(Vehicles, ABodyTheModelWasNotTrainedForIsRefusedSayingWhatDiffers) {
   EXPECT_NE(refused.output.find("length 7 m (the model's 5 m)"), std::string::npos) << refused.output;
   EXPECT_NE(refused.output.find("height 2.2 m (the model's 1.45 m)"), std::string::npos) << refused.output;
   EXPECT_TRUE(says(overtake(run + " --allow-other-vehicle"), 0, "car2"));
+
+  // The sedan's dimensions on another plan-view outline (one point moved 5 cm): refused too.
+  std::string outline;
+  {
+    std::ifstream in(data + "geometry/sedan_outline.csv");
+    bool moved = false;
+    while (std::getline(in, line)) {
+      if (!moved && !line.empty() && line[0] != '#' && line.find(',') != std::string::npos && line[0] != 'x') {
+        line = std::to_string(std::stod(line) + 0.05) + line.substr(line.find(','));
+        moved = true;
+      }
+      outline.append(line).push_back('\n');
+    }
+  }
+  std::ofstream(dir / "other_outline.csv") << outline;
+  std::string other = spec;
+  other.replace(other.find("  length: 7.0"), 13, "  length: 5.0");
+  other.replace(other.find("  height: 2.2"), 13, "  height: 1.45");
+  other.replace(other.find(data + "geometry/sedan_outline.csv"), (data + "geometry/sedan_outline.csv").size(), (dir / "other_outline.csv").string());
+  std::ofstream(dir / "other.yaml") << other;
+  const Result outline_refused = overtake("run " + kScenario + " --duration 0.2 --set cars[1].vehicle=" + (dir / "other.yaml").string() +
+                                          " --out " + (dir / "out2").string());
+  EXPECT_TRUE(says(outline_refused, 2, "plan-view outline other_outline.csv"));
 }
 
 }  // namespace

@@ -529,6 +529,7 @@ CarFit fit_car(const std::vector<Run>& runs, const std::vector<std::size_t>& whi
   m.length = info.body.length;
   m.width = info.body.width;
   m.height = info.body.height;
+  m.outline_fnv1a64 = info.outline_fingerprint;
 
   // 2. POD of the flow field and of the surface pressure.
   SnapshotColumns fields(runs, which, car, SnapshotColumns::Kind::field, pressure_scale);

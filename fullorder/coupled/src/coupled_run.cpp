@@ -9,7 +9,9 @@
 #include <optional>
 
 #include "checkpoint.hpp"
+#include "overtake/base/input_file.hpp"
 #include "overtake/base/calibration.hpp"
+#include "overtake/io/checkpoint_folder.hpp"
 #include "overtake/io/calibration_io.hpp"
 #include "overtake/base/conventions.hpp"
 #include "overtake/base/error.hpp"
@@ -107,6 +109,8 @@ std::vector<io::SnapshotCarInfo> car_info(const base::OvertakingOptions& ot, con
     ci.box.shape = {static_cast<std::int64_t>(std::ceil((front + rear + 1.5 * c.body.length) / box_h)),
                     static_cast<std::int64_t>(std::ceil(3.0 * c.body.width / box_h))};
     ci.stations = flow.stations(i);
+    if (!c.body.outline_file.empty())
+      ci.outline_fingerprint = io::configuration_fingerprint(base::read_input_file(c.body.outline_file, "outline file"));
     out.push_back(ci);
   }
   return out;

@@ -168,6 +168,7 @@ void write_model(const rom::Model& model, const std::filesystem::path& path) {
       g.set_attribute("width", m.width);
       g.set_attribute("height", m.height);
     }
+    if (!m.outline_fnv1a64.empty()) g.set_attribute("outline_fnv1a64", m.outline_fnv1a64);
     g.set_attribute("field_dofs", m.field_dofs);
     g.set_attribute("surface_dofs", m.surface_dofs);
     g.set_attribute("field_rank", static_cast<std::int64_t>(m.field_amplitude_map.rows()));
@@ -260,6 +261,7 @@ rom::Model read_model(const std::filesystem::path& path) {
       m.width = g.attribute_double("width");
       m.height = g.attribute_double("height");
     }
+    if (g.has_attribute("outline_fnv1a64")) m.outline_fnv1a64 = g.attribute_string("outline_fnv1a64");
     m.field_dofs = g.attribute_int("field_dofs");
     m.surface_dofs = g.attribute_int("surface_dofs");
     m.field_energy = g.attribute_double("field_energy");

@@ -80,6 +80,8 @@ struct SnapshotCarInfo {
   Eigen::MatrixXd stations;  ///< [n_stations, 2] body frame [m]
   std::vector<std::string> state_columns{kRequiredStateColumns.begin(), kRequiredStateColumns.end()};
   bool has_nu_t = false;
+  /// FNV-1a 64 (hex) of the plan-view outline file the run used; empty when none is recorded.
+  std::string outline_fingerprint;
 };
 
 /// One exchange step of one car.
