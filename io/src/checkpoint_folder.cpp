@@ -77,13 +77,6 @@ std::vector<std::pair<long, std::filesystem::path>> CheckpointFolder::numbered(c
   return out;
 }
 
-std::optional<std::filesystem::path> CheckpointFolder::latest() const {
-  const auto all = checkpoints();
-  if (all.empty()) return std::nullopt;
-  return all.back().second;
-}
-
-
 std::optional<std::filesystem::path> CheckpointFolder::latest_intact(std::vector<std::string>& skipped) const {
   const auto all = checkpoints();
   for (auto it = all.rbegin(); it != all.rend(); ++it) {

@@ -1,7 +1,5 @@
 #include "overtake/io/hdf5.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -10,6 +8,7 @@
 #include "overtake/base/build_info.hpp"
 #include "overtake/base/error.hpp"
 #include "overtake/base/input_file.hpp"
+#include "overtake/io/text_file.hpp"
 
 namespace overtake::io::h5 {
 
@@ -583,8 +582,7 @@ File File::create(const std::filesystem::path& final_path, const FileIdentity& i
     std::filesystem::create_directories(final_path.parent_path(), ec);
     if (ec) throw base::FileError(final_path.string(), "cannot create its folder: " + ec.message());
   }
-  std::filesystem::path tmp = final_path;
-  tmp += ".tmp-" + std::to_string(::getpid());
+  const std::filesystem::path tmp = temporary_path_for(final_path);
   const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f < 0) h5::fail(final_path.string(), "cannot create (temporary " + tmp.string() + ")");
   File file(Handle(f, H5Fclose), final_path, tmp, true);
@@ -695,10 +693,8 @@ void File::commit() {
   if (open_objects > 0)
     throw base::FileError(file_, "cannot commit: " + std::to_string(open_objects) + " HDF5 objects are still open (close time series and groups first)");
   handle_.close();
-  std::error_code ec;
-  std::filesystem::rename(temporary_path_, final_path_, ec);
-  if (ec) throw base::FileError(final_path_.string(), "cannot rename from " + temporary_path_.string() + ": " + ec.message());
-  committed_ = true;
+  committed_ = true;  // from here the temporary is commit_temporary's: renamed, or removed on failure
+  commit_temporary(temporary_path_, final_path_);
 }
 
 }  // namespace overtake::io::h5

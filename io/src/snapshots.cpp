@@ -370,7 +370,7 @@ struct SnapshotReader::Impl {
     for (Eigen::Index i = 0; i < m.rows(); ++i)
       if (!m.row(i).allFinite())
         throw base::BadFile(path.string(), "'/cars/" + group_names[c] + "/" + name + "' holds non-finite values from row " +
-                                           std::to_string(i) + " (t = step " + std::to_string(i + 1) +
+                                           std::to_string(i) + " (step " + std::to_string(i + 1) +
                                            "): a diverged run or a corrupt file");
     return m;
   }

@@ -43,7 +43,6 @@ class CheckpointFolder {
   std::vector<std::pair<long, std::filesystem::path>> checkpoints() const { return numbered("checkpoint-"); }
   std::vector<std::pair<long, std::filesystem::path>> segments() const { return numbered("segment-"); }
   std::vector<std::pair<long, std::filesystem::path>> frames() const { return numbered("frame-"); }
-  std::optional<std::filesystem::path> latest() const;
   /// The newest checkpoint that opens and whose every array reads back against its checksum;
   /// each newer one that does not is named in `skipped` with the reason.
   std::optional<std::filesystem::path> latest_intact(std::vector<std::string>& skipped) const;
