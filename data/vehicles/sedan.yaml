@@ -114,6 +114,13 @@ rear_suspension:
 steering:
   rack_per_steering_rad: 0.0125
   max_rack_travel: 0.075
+  # Steering compliance: torsional stiffness between the held steering wheel and the rack, at the
+  # steering wheel [N m/rad]. 115 N m/rad = 2.0 N m/deg, of the order of the torsion bar of a
+  # power-steering torque sensor (the assistance is not modelled). Equivalent K&C figure: 0.42 deg
+  # of road-wheel steer per 100 N m of parallel aligning moment on each front wheel. It brings the
+  # understeer gradient from 0.77 (rigid) to 2.17 deg/g, inside the 1-4 deg/g of mid-size sedans
+  # (docs/vehicle.md, "Steering compliance").
+  column_stiffness: 115.0
 
 # --- Tires --------------------------------------------------------------------------------------
 # PAC2002 set of Project Chrono's sedan, 245/40 R18 (see the header of the file).

@@ -1,5 +1,6 @@
 #include "overtake/io/scenario_io.hpp"
 
+#include <cstdio>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -12,6 +13,12 @@ namespace overtake::io {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
 
 void read_degrees(Section& s, const std::string& key, double& out_rad, Range range_deg, bool required) {
   double deg = out_rad / kDeg;
@@ -155,19 +162,96 @@ void read_wind(Section& root, base::WindOptions& wind) {
   s.finish();
 }
 
-void read_driver(Section& car, base::DriverOptions& driver) {
+/// Lane-change timing given as the relative position X/L to cars[0] (overtaking cars only),
+/// turned into times after the car's x_over_L and speed are known (resolve_lane_change_timing).
+struct LaneChangeAt {
+  std::optional<double> out_x_over_L, back_x_over_L;
+};
+
+void read_driver(Section& car, base::DriverOptions& driver, LaneChangeAt* at) {
   auto s = std::optional<Section>(car.child_or_empty("driver"));
   s->optional_enum<base::DriverMode>("mode", driver.mode,
-                               {{"fixed_steering", base::DriverMode::fixed_steering}, {"lane_keeping", base::DriverMode::lane_keeping}});
-  if (driver.mode == base::DriverMode::fixed_steering) {
-    read_degrees(*s, "steering_wheel_angle_deg", driver.steering_wheel_angle_rad, Range::closed(-720.0, 720.0), false);
-  } else {
-    s->optional("lane_centre_y", driver.lane_centre_y, Range::closed(-100.0, 100.0));
-    s->optional("preview_time", driver.preview_time, Range{0.0, 10.0, false, true});
-    s->optional("reaction_delay", driver.reaction_delay, Range::closed(0.0, 2.0));
+                                     {{"fixed_steering", base::DriverMode::fixed_steering},
+                                      {"ramp_steer", base::DriverMode::ramp_steer},
+                                      {"lane_keeping", base::DriverMode::lane_keeping},
+                                      {"lane_change", base::DriverMode::lane_change}});
+  switch (driver.mode) {
+    case base::DriverMode::fixed_steering:
+      read_degrees(*s, "steering_wheel_angle_deg", driver.steering_wheel_angle_rad, Range::closed(-720.0, 720.0), false);
+      break;
+    case base::DriverMode::ramp_steer:
+      s->optional("start", driver.ramp_start, Range::closed(0.0, 1.0e4));
+      read_degrees(*s, "rate_deg_s", driver.ramp_rate_rad_s, Range::closed(-1000.0, 1000.0), true);
+      if (driver.ramp_rate_rad_s == 0.0) s->fail("rate_deg_s", "expected a non-zero steering-wheel rate [deg/s]");
+      break;
+    case base::DriverMode::lane_keeping:
+    case base::DriverMode::lane_change:
+      s->optional("lane_centre_y", driver.lane_centre_y, Range::closed(-100.0, 100.0));
+      s->optional("preview_time", driver.preview_time, Range{0.0, 10.0, false, true});
+      s->optional("reaction_delay", driver.reaction_delay, Range::closed(0.0, 2.0));
+      break;
+  }
+  if (driver.mode == base::DriverMode::lane_change) {
+    base::LaneChangeOptions& lc = driver.lane_change;
+    s->optional("lateral_offset", lc.lateral_offset, Range::closed(-20.0, 20.0));
+    if (lc.lateral_offset == 0.0) s->fail("lateral_offset", "expected a non-zero lateral offset [m] (+ to the left)");
+    s->optional("duration", lc.duration, Range{0.0, 60.0, false, true});
+    const bool by_time = s->has("out_start") || s->has("back_start");
+    const bool by_position = s->has("out_at_x_over_L") || s->has("back_at_x_over_L");
+    if (by_time && by_position)
+      s->fail("out_at_x_over_L", "give the lane change's timing as times (out_start, back_start) or as positions "
+                                 "(out_at_x_over_L, back_at_x_over_L), not both");
+    if (by_position) {
+      if (at == nullptr)
+        s->fail("out_at_x_over_L", "positions relative to cars[0] are for overtaking cars after cars[0]; give out_start "
+                                   "and back_start [s]");
+      double out = 0.0;
+      s->required("out_at_x_over_L", out, Range::closed(-100.0, 100.0));
+      at->out_x_over_L = out;
+      if (s->has("back_at_x_over_L")) {
+        double back = 0.0;
+        s->required("back_at_x_over_L", back, Range::closed(-100.0, 100.0));
+        at->back_x_over_L = back;
+      }
+    } else {
+      s->optional("out_start", lc.out_start, Range::closed(0.0, 1.0e4));
+      if (s->has("back_start")) {
+        double back = 0.0;
+        s->required("back_start", back, Range::closed(0.0, 1.0e4));
+        lc.back_start = back;
+      }
+    }
   }
   s->optional("hold_speed", driver.hold_speed);
   s->finish();
+}
+
+/// Turns a lane change's X/L positions into times from the speeds (the relative position moves
+/// at (V_car - V_0) / L), and checks that the move back starts after the move out has ended.
+void resolve_lane_change_timing(Section& s, base::CarOptions& car, const base::CarOptions& reference,
+                                const LaneChangeAt& at) {
+  base::LaneChangeOptions& lc = car.driver.lane_change;
+  if (at.out_x_over_L) {
+    const double closing = (car.speed - reference.speed) / reference.body.length;  // [1/s] of X/L
+    auto time_at = [&](double x_over_L, const char* key) {
+      if (closing == 0.0)
+        s.fail(std::string("driver.") + key, "the car keeps its X/L (same speed as cars[0]): give out_start and "
+                                             "back_start [s] instead");
+      const double t = (x_over_L - car.x_over_L) / closing;
+      if (t < 0.0)
+        s.fail(std::string("driver.") + key, "the car starts at X/L " + format_number(car.x_over_L) +
+                                                 " and moves " + (closing > 0 ? "forward" : "backward") +
+                                                 " relative to cars[0]: X/L " + format_number(x_over_L) +
+                                                 " is behind it");
+      return t;
+    };
+    lc.out_start = time_at(*at.out_x_over_L, "out_at_x_over_L");
+    if (at.back_x_over_L) lc.back_start = time_at(*at.back_x_over_L, "back_at_x_over_L");
+  }
+  if (car.driver.mode == base::DriverMode::lane_change && lc.back_start && *lc.back_start < lc.out_start + lc.duration)
+    s.fail("driver.back_start", "the move back begins before the move out has ended (out at " +
+                                    format_number(lc.out_start) + " s, duration " + format_number(lc.duration) +
+                                    " s, back at " + format_number(*lc.back_start) + " s)");
 }
 
 void read_forced(Section& car, base::ForcedMotionOptions& forced) {
@@ -180,11 +264,11 @@ void read_forced(Section& car, base::ForcedMotionOptions& forced) {
   s.finish();
 }
 
-void read_car_common(Section& s, base::CarOptions& car) {
+void read_car_common(Section& s, base::CarOptions& car, LaneChangeAt* at) {
   s.required_path("vehicle", car.vehicle_file);
   car.body = load_body_dimensions(car.vehicle_file);
   s.required("speed", car.speed, Range::closed(0.0, 100.0));
-  read_driver(s, car.driver);
+  read_driver(s, car.driver, at);
 }
 
 void read_cars(Section& root, base::OvertakingOptions& ot) {
@@ -197,7 +281,8 @@ void read_cars(Section& root, base::OvertakingOptions& ot) {
     s.required("name", car.name);
     require_name(s, "name", car.name);
     if (!names.insert(car.name).second) s.fail("name", "car name '" + car.name + "' is used twice");
-    read_car_common(s, car);
+    LaneChangeAt lane_change_at;
+    read_car_common(s, car, i == 0 ? nullptr : &lane_change_at);
     if (i == 0) {
       s.optional("x_over_L", car.x_over_L, Range::closed(0.0, 0.0));
       s.optional("y", car.y, Range::closed(-100.0, 100.0));
@@ -230,6 +315,7 @@ void read_cars(Section& root, base::OvertakingOptions& ot) {
     s.finish();
     const double L = i == 0 ? car.body.length : ot.cars.front().body.length;
     car.x = (i == 0 ? 0.0 : ot.cars.front().x) + car.x_over_L * L;
+    resolve_lane_change_timing(s, car, i == 0 ? car : ot.cars.front(), lane_change_at);
     ot.cars.push_back(car);
   }
   // The footprints must not overlap at the start.
@@ -282,9 +368,10 @@ void read_vehicle_only(Section& root, base::VehicleOnlyOptions& vo) {
   vo.car.name = "car";
   c.optional("name", vo.car.name);
   require_name(c, "name", vo.car.name);
-  read_car_common(c, vo.car);
+  read_car_common(c, vo.car, nullptr);
   c.optional("y", vo.car.y, Range::closed(-100.0, 100.0));
   c.finish();
+  resolve_lane_change_timing(c, vo.car, vo.car, {});
   read_road(root, vo.road);
   for (Section& l : root.list("loads", false)) {  // none: the car alone, driven by its driver
     base::LoadOptions load;

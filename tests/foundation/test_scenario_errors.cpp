@@ -97,7 +97,7 @@ TEST(ScenarioErrors, EveryBadInputNamesFileKeyAndWhatIsAllowed) {
       {"zone ramps too long", [](YAML::Node& n) { set(n, "wind.zone", YAML::Load("{x_start: 0, x_end: 10, ramp_length: 6}")); }, {"wind.zone.ramp_length", "longer than the zone"}},
       {"turbulence intensity too large", [](YAML::Node& n) { set(n, "wind.turbulence", YAML::Load("{intensity: 3, length_scale: 10}")); }, {"wind.turbulence.intensity", "[0, 1]"}},
       {"negative seed", [](YAML::Node& n) { set(n, "wind.turbulence", YAML::Load("{intensity: 0.1, length_scale: 10, seed: -1}")); }, {"wind.turbulence.seed", "non-negative integer"}},
-      {"bad driver mode", [](YAML::Node& n) { set(n, "cars[0].driver", YAML::Load("{mode: autopilot}")); }, {"cars[0].driver.mode", "'fixed_steering' or 'lane_keeping'"}},
+      {"bad driver mode", [](YAML::Node& n) { set(n, "cars[0].driver", YAML::Load("{mode: autopilot}")); }, {"cars[0].driver.mode", "'ramp_steer', 'lane_keeping' or 'lane_change'"}},
       {"lane-keeping key on fixed steering", [](YAML::Node& n) { set(n, "cars[0].driver", YAML::Load("{mode: fixed_steering, preview_time: 1}")); }, {"cars[0].driver.preview_time", "unknown key"}},
       {"bad boolean", [](YAML::Node& n) { set(n, "cars[0].driver", YAML::Load("{hold_speed: maybe}")); }, {"cars[0].driver.hold_speed", "true or false", "'maybe'"}},
       {"road friction zero", [](YAML::Node& n) { set(n, "road.friction", YAML::Node(0)); }, {"road.friction", "(0, 1.5]"}},

@@ -16,6 +16,7 @@
 #include "overtake/vehicle/suspension/kinematics.hpp"
 #include "overtake/vehicle/tire/magic_formula.hpp"
 #include "overtake/vehicle/vehicle.hpp"
+#include "steering_closed_form.hpp"
 
 using namespace overtake;
 using namespace overtake::vehicle;
@@ -137,11 +138,13 @@ TEST(VehicleDynamics, SideForceStepsGiveYawAndRollThatFollowTheForce) {
   }
   // Which way the car yaws depends on where the force acts relative to the neutral steer point
   // (linear two-axle model: x_nsp = (a C_f - b C_r) / (C_f + C_r) ahead of the CG, with the
-  // tires' cornering stiffness at the static loads): a force behind it turns the nose away.
+  // tires' cornering stiffness at the static loads, the front one lowered by the steering
+  // compliance): a force behind it turns the nose away, one ahead of it turns the nose into it.
   Vehicle reference(sedan(), at_speed(20.0));
   const auto& loads = reference.equilibrium().wheel_loads;
   const tire::MagicFormula mf(sedan().tire, tire::TireSide::left, 0.7);
-  const double Cf = 2.0 * std::abs(mf.cornering_stiffness(0.0, loads[0]));
+  const double Cf = closed_form::steering_compliance(sedan(), loads[0], reference.overall_steering_ratio())
+                        .effective_axle_stiffness;
   const double Cr = 2.0 * std::abs(mf.cornering_stiffness(0.0, loads[2]));
   const double a = sedan().front.x - sedan().chassis.cg.x(), b = sedan().chassis.cg.x() - sedan().rear.x;
   const double x_nsp = sedan().chassis.cg.x() + (a * Cf - b * Cr) / (Cf + Cr);  // from the reference point

@@ -122,13 +122,32 @@ struct BodyDimensions {
   std::filesystem::path calibration_file;  ///< 2D-to-3D factors of the outline (base/calibration.hpp); empty: uncalibrated
 };
 
-enum class DriverMode { fixed_steering, lane_keeping };
+/// Who steers: a held steering wheel (the reference study), a steering-wheel ramp (the
+/// constant-speed ramp steer of ISO 4138), a lane-keeping driver, or a driver following a
+/// lane-change path out of the lane and back (docs/scenarios.md).
+enum class DriverMode { fixed_steering, ramp_steer, lane_keeping, lane_change };
+
+/// The lane-change path: the lane centre moved by `lateral_offset` over `duration` seconds from
+/// `out_start`, and back over the same duration from `back_start` (if given). Each transition
+/// follows y = offset (xi - sin(2 pi xi) / (2 pi)), xi in [0, 1] along the road: its curvature is
+/// zero at both ends and largest at the quarter points. Times are turned into road positions with
+/// the car's initial position and speed.
+struct LaneChangeOptions {
+  double lateral_offset = 3.5;           ///< [m], + to the left (ISO 8855 y)
+  double out_start = 0.0;                ///< [s] the move out begins
+  std::optional<double> back_start;      ///< [s] the move back begins; none: the car stays out
+  double duration = 3.0;                 ///< [s] of each transition
+};
+
 struct DriverOptions {
   DriverMode mode = DriverMode::fixed_steering;
-  double steering_wheel_angle_rad = 0.0;   ///< fixed_steering: held steering-wheel angle [rad]
-  std::optional<double> lane_centre_y;     ///< lane_keeping: y of the lane centre line [m]; default: initial y
-  double preview_time = 1.0;               ///< lane_keeping: look-ahead time [s]
-  double reaction_delay = 0.15;            ///< lane_keeping: driver reaction delay [s]
+  double steering_wheel_angle_rad = 0.0;   ///< fixed_steering: held steering-wheel angle [rad]; ramp_steer: the angle before the ramp
+  double ramp_start = 0.0;                 ///< ramp_steer: when the ramp begins [s]
+  double ramp_rate_rad_s = 0.0;            ///< ramp_steer: steering-wheel rate [rad/s] (to the spec's maximum angle)
+  std::optional<double> lane_centre_y;     ///< lane_keeping, lane_change: y of the lane centre line [m]; default: initial y
+  double preview_time = 1.0;               ///< lane_keeping, lane_change: look-ahead time [s]
+  double reaction_delay = 0.15;            ///< lane_keeping, lane_change: driver reaction delay [s]
+  LaneChangeOptions lane_change;           ///< lane_change: the path
   bool hold_speed = true;                  ///< a drive torque holds the initial speed
 };
 

@@ -126,6 +126,8 @@ vehicle::VehicleSpec read_vehicle_spec(io::YamlDocument& doc) {
     Section st = root.child("steering");
     st.required("rack_per_steering_rad", spec.steering.rack_per_steering_rad, Range{0.001, 0.05, true, true});
     st.required("max_rack_travel", spec.steering.max_rack_travel, Range{0.01, 0.2, true, true});
+    // Optional: omitted means a rigid steering system (docs/vehicle.md).
+    st.optional("column_stiffness", spec.steering.column_stiffness, Range{0.0, 1.0e6, true, true});
     st.finish();
     spec.tables.rack_max = spec.steering.max_rack_travel;
   }

@@ -76,6 +76,11 @@ Model::Model(const VehicleSpec& spec, double road_friction) : spec_(spec) {
     chassis_inertia_ = m * (c.squaredNorm() * Mat3::Identity() - c * c.transpose());  // -m [c]x [c]x
     chassis_inertia_ += spec_.chassis.inertia.asDiagonal();
   }
+  // Steering compliance: the column's torsional stiffness at the steering wheel, referred to the
+  // rack through the rack gain (rack travel per steering-wheel radian): k_rack = k_column / c^2.
+  if (spec_.steering.column_stiffness > 0.0)
+    rack_stiffness_ = spec_.steering.column_stiffness /
+                      (spec_.steering.rack_per_steering_rad * spec_.steering.rack_per_steering_rad);
   // Steering sign: a positive steering-wheel angle steers the front wheels to the left.
   if (steered_[0]) rack_sign_ = tables_[0].steer(1e-3) > tables_[0].steer(-1e-3) ? 1.0 : -1.0;
 
@@ -95,6 +100,41 @@ Model::Model(const VehicleSpec& spec, double road_friction) : spec_(spec) {
 double Model::rack(double steering_wheel) const {
   const double r = rack_sign_ * spec_.steering.rack_per_steering_rad * steering_wheel;
   return std::clamp(r, -spec_.steering.max_rack_travel, spec_.steering.max_rack_travel);
+}
+
+void Model::tire_contact(std::size_t k, const suspension::CornerState& ks, double steer, const Eigen::Vector3d& pos,
+                         const Eigen::Vector3d& v, const Eigen::Vector3d& w_x_c, const Eigen::Vector3d& w_x_ez,
+                         const Eigen::Vector3d& ez, const double* y, bool steady_slip, Contact& out) const {
+  // Wheel orientation: spin axis from toe (+ steer) and camber, body axes; heading = axis x e_z
+  // (normalised) and lateral = e_z x heading lie in the road plane.
+  double sdl, cd, sg, cg;
+  numerics::sin_cos(steer, sdl, cd);
+  numerics::sin_cos(ks.camber, sg, cg);
+  out.axis_body = Vec3(-sdl * cg, cd * cg, sg);
+  out.heading = out.axis_body.cross(ez).normalized();
+  out.lateral = ez.cross(out.heading);
+  out.inclination = std::asin(std::clamp(out.axis_body.dot(ez), -1.0, 1.0));
+
+  // Contact: point contact below the wheel centre on the flat road z = 0, i.e. the wheel centre
+  // moved by its height h along -e_z: p = c - h e_z.
+  const int i = static_cast<int>(k);
+  const double sd = y[iSd + i];
+  out.centre_height = pos.z() + ez.dot(ks.wheel_centre);
+  const Vec3 v_centre = v + w_x_c + ks.d_wheel_centre * sd;
+  const Vec3 v_contact = v + w_x_c - out.centre_height * w_x_ez + ks.d_contact * sd;
+  const tire::MagicFormula& tire = tires_[k];
+  const auto& tc = tire.coefficients();
+  const double deflection = tc.UNLOADED_RADIUS - out.centre_height;
+  out.Fz = deflection > 0.0 ? std::max(0.0, tc.VERTICAL_STIFFNESS * deflection - tc.VERTICAL_DAMPING * ez.dot(v_centre)) : 0.0;
+  out.Re = tire.effective_rolling_radius(out.Fz);
+  const double Vx = v_contact.dot(out.heading);
+  const double Vy = v_contact.dot(out.lateral);
+  out.Vref = std::max(std::abs(Vx), tc.VXLOW);
+  out.kappa = (y[iOm + i] * out.Re - Vx) / out.Vref;
+  out.alpha = numerics::atan(Vy / out.Vref);
+  out.alpha_r = steady_slip ? out.alpha : y[iAlpha + i];
+  out.kappa_r = steady_slip ? out.kappa : y[iKappa + i];
+  out.forces = tire.forces(out.kappa_r, out.alpha_r, out.inclination, out.Fz);
 }
 
 void Model::derivatives(const double* y, double* yd, Diagnostics* diag, bool steady_slip) const {
@@ -131,7 +171,31 @@ void Model::derivatives(const double* y, double* yd, Diagnostics* diag, bool ste
                        spec_.drive.max_torque);
   }
   yd[iInt] = inputs.speed_reference - v.x();
-  const double rack_travel = rack(inputs.steering_wheel);
+  double rack_travel = rack(inputs.steering_wheel);
+  // Steering compliance: the rack gives way to the load of the steered tires, quasi-statically,
+  // rack = rack(steering wheel) + Q / k_rack with Q = sum over steered wheels of
+  // F . d(contact)/d(rack) + Mz d(steer)/d(rack) (the virtual work of the tire forces, which
+  // carries the mechanical and pneumatic trail and the scrub radius). Q is taken at the rigid
+  // rack position: the forces come from the relaxed slips (state), so there is no algebraic
+  // loop; the neglected change of the forces' directions is second order in the deflection.
+  if (rack_stiffness_ > 0.0) {
+    double load = 0.0;
+    suspension::CornerState cs;
+    for (std::size_t k = 0; k < 4; ++k) {
+      if (!steered_[k]) continue;
+      tables_[k].at(y[iS + static_cast<int>(k)], cs);
+      const Vec3 w_x_c = w.cross(cs.wheel_centre);
+      Contact ct;
+      tire_contact(k, cs, cs.toe + tables_[k].steer(rack_travel), pos, v, w_x_c, w_x_ez, ez, y, steady_slip, ct);
+      Vec3 d_contact;
+      double d_steer = 0.0;
+      tables_[k].rack_lever(rack_travel, d_contact, d_steer);
+      const Vec3 F = ct.forces.Fx * ct.heading + ct.forces.Fy * ct.lateral + ct.Fz * ez;
+      load += F.dot(d_contact) + ct.forces.Mz * d_steer;
+    }
+    rack_travel = std::clamp(rack_travel + load / rack_stiffness_, -spec_.steering.max_rack_travel,
+                             spec_.steering.max_rack_travel);
+  }
   const double arb_f = arb_front_ * (y[iS] - y[iS + 1]);
   const double arb_r = arb_rear_ * (y[iS + 2] - y[iS + 3]);
 
@@ -173,39 +237,18 @@ void Model::derivatives(const double* y, double* yd, Diagnostics* diag, bool ste
     const double arb = i < 2 ? arb_f : arb_r;
     Qs -= (i % 2 == 0) ? arb : -arb;
 
-    // Wheel orientation: spin axis from toe (+ steer) and camber, body axes; heading = axis x e_z
-    // (normalised) and lateral = e_z x heading lie in the road plane.
     double steer = ks.toe;
     if (steered_[k]) steer += tables_[k].steer(rack_travel);
-    double sdl, cd, sg, cg;
-    numerics::sin_cos(steer, sdl, cd);
-    numerics::sin_cos(ks.camber, sg, cg);
-    const Vec3 axis_body(-sdl * cg, cd * cg, sg);
-    const Vec3 heading = axis_body.cross(ez).normalized();
-    const Vec3 lateral = ez.cross(heading);
-    const double inclination = std::asin(std::clamp(axis_body.dot(ez), -1.0, 1.0));
-
-    // Contact: point contact below the wheel centre on the flat road z = 0, i.e. the wheel centre
-    // moved by its height h along -e_z: p = c - h e_z.
-    const double centre_height = pos.z() + ez.dot(c);
-    const Vec3 v_centre = v + w_x_c + dc * sd;
-    const Vec3 v_contact = v + w_x_c - centre_height * w_x_ez + ks.d_contact * sd;
-    const tire::MagicFormula& tire = tires_[k];
-    const auto& tc = tire.coefficients();
-    const double deflection = tc.UNLOADED_RADIUS - centre_height;
-    const double Fz = deflection > 0.0 ? std::max(0.0, tc.VERTICAL_STIFFNESS * deflection - tc.VERTICAL_DAMPING * ez.dot(v_centre)) : 0.0;
-    const double Re = tire.effective_rolling_radius(Fz);
-    const double Vx = v_contact.dot(heading);
-    const double Vy = v_contact.dot(lateral);
-    const double Vref = std::max(std::abs(Vx), tc.VXLOW);
-    const double spin = y[iOm + i];
-    const double kappa = (spin * Re - Vx) / Vref;
-    const double alpha = numerics::atan(Vy / Vref);
-    const double alpha_r = steady_slip ? alpha : y[iAlpha + i];
-    const double kappa_r = steady_slip ? kappa : y[iKappa + i];
-    yd[iAlpha + i] = Vref / tire.lateral_relaxation_length(Fz) * (alpha - y[iAlpha + i]);
-    yd[iKappa + i] = Vref / tire.longitudinal_relaxation_length(Fz) * (kappa - y[iKappa + i]);
-    const tire::TireForces tf = tire.forces(kappa_r, alpha_r, inclination, Fz);
+    Contact ct;
+    tire_contact(k, ks, steer, pos, v, w_x_c, w_x_ez, ez, y, steady_slip, ct);
+    const double Fz = ct.Fz, Re = ct.Re, spin = y[iOm + i];
+    const double alpha_r = ct.alpha_r, kappa_r = ct.kappa_r, inclination = ct.inclination, centre_height = ct.centre_height;
+    const Vec3& heading = ct.heading;
+    const Vec3& lateral = ct.lateral;
+    const Vec3& axis_body = ct.axis_body;
+    yd[iAlpha + i] = ct.Vref / tires_[k].lateral_relaxation_length(Fz) * (ct.alpha - y[iAlpha + i]);
+    yd[iKappa + i] = ct.Vref / tires_[k].longitudinal_relaxation_length(Fz) * (ct.kappa - y[iKappa + i]);
+    const tire::TireForces& tf = ct.forces;
 
     // Fx through the hub; Fy and Fz at the contact point; Mz about the road normal. With the
     // carrier's force at c: moment c x (f + Fx + Fyz) - h e_z x Fyz, and e_z x Fyz =

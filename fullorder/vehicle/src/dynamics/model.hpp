@@ -69,6 +69,18 @@ class Model {
   double design_hub_height() const { return spec_.body.reference_height; }
 
  private:
+  /// One tire's contact kinematics and forces at a given road-wheel angle (body axes).
+  struct Contact {
+    Eigen::Vector3d axis_body, heading, lateral;
+    double inclination = 0.0, centre_height = 0.0, Fz = 0.0, Re = 0.0, Vref = 0.0;
+    double alpha = 0.0, kappa = 0.0;      ///< instantaneous slips
+    double alpha_r = 0.0, kappa_r = 0.0;  ///< the slips the forces use (relaxed, or steady)
+    tire::TireForces forces;
+  };
+  void tire_contact(std::size_t k, const suspension::CornerState& ks, double steer, const Eigen::Vector3d& pos,
+                    const Eigen::Vector3d& v, const Eigen::Vector3d& w_x_c, const Eigen::Vector3d& w_x_ez,
+                    const Eigen::Vector3d& ez, const double* y, bool steady_slip, Contact& out) const;
+
   VehicleSpec spec_;
   std::vector<suspension::KinematicsTable> tables_;
   std::vector<tire::MagicFormula> tires_;
@@ -77,6 +89,7 @@ class Model {
   std::array<bool, 4> driven_{}, steered_{};
   double arb_front_ = 0.0, arb_rear_ = 0.0;
   double rack_sign_ = 1.0;
+  double rack_stiffness_ = 0.0;            ///< steering compliance at the rack [N/m]; 0: rigid
   double total_mass_ = 0.0;                ///< chassis + carriers [kg]
   Eigen::Vector3d chassis_first_moment_;  ///< m_c c_cg [kg m], body axes
   Eigen::Matrix3d chassis_inertia_;       ///< chassis rotational block of M about the reference point [kg m^2]

@@ -54,8 +54,9 @@ struct Vehicle::Impl {
   Impl(const VehicleSpec& spec, const VehicleOptions& o)
       : model(spec, o.road_friction),
         integrator(N, y.data(), &Impl::rhs, this, spec.integrator.max_step, spec.integrator.method),
-        driver(o.driver, o.driver.lane_centre_y.value_or(o.initial_y), o.exchange_step, spec.body.wheelbase,
-               steering_ratio(model), spec.driver.max_steering_wheel_angle, spec.driver.steering_rate_limit),
+        driver(o.driver, o.driver.lane_centre_y.value_or(o.initial_y), o.initial_x, o.speed, o.exchange_step,
+               spec.body.wheelbase, steering_ratio(model), spec.driver.max_steering_wheel_angle,
+               spec.driver.steering_rate_limit),
         options(o) {
     ratio = steering_ratio(model);
     model.inputs.speed_reference = o.speed;
@@ -164,7 +165,7 @@ struct Vehicle::Impl {
     // 1. driver (course angle = yaw + side-slip of the reference point)
     const double u = y[detail::iU], v = y[detail::iU + 1];
     const double course = y[detail::iPhi + 2] + std::atan2(v, std::max(std::abs(u), 0.1));
-    model.inputs.steering_wheel = driver.update(y[detail::iX + 1], course, u, dt);
+    model.inputs.steering_wheel = driver.update(t, y[detail::iX], y[detail::iX + 1], course, u, dt);
     // 3. integrate
     const double hmax = model.spec().integrator.max_step;
     const int n = std::max(1, static_cast<int>(std::ceil(dt / hmax - 1e-9)));
@@ -196,6 +197,7 @@ void Vehicle::advance(double dt) { impl_->advance(dt); }
 double Vehicle::time() const { return impl_->t; }
 const EquilibriumReport& Vehicle::equilibrium() const { return impl_->equilibrium; }
 double Vehicle::overall_steering_ratio() const { return impl_->ratio; }
+double Vehicle::path_y(double x) const { return impl_->driver.path().y(x); }
 
 std::array<double, Vehicle::kStateSize> Vehicle::state() const { return impl_->y; }
 

@@ -202,6 +202,7 @@ KinematicsTable KinematicsTable::solve(const CornerGeometry& g, const TableOptio
     t.dr_ = 2.0 * o.rack_max / (o.rack_nodes - 1);
     t.r0_ = -o.rack_max;
     t.steer_.assign(static_cast<std::size_t>(o.rack_nodes), 0.0);
+    std::vector<Vec3> rack_contact(static_cast<std::size_t>(o.rack_nodes), Vec3::Zero());
     const int rmid = (o.rack_nodes - 1) / 2;
     for (int dir : {+1, -1}) {
       Vec6 q = poses[static_cast<std::size_t>(mid)];
@@ -212,9 +213,21 @@ KinematicsTable KinematicsTable::solve(const CornerGeometry& g, const TableOptio
           if (!problem.solve(q, 0.0, rr, why)) throw GeometryError(why + " " + at_travel(0.0, rr));
         }
         if (!problem.solve(q, 0.0, rack, why)) throw GeometryError(why + " " + at_travel(0.0, rack));
-        const Vec3 axis = rotation(q.tail<3>()) * Vec3::UnitY();
+        const Eigen::Matrix3d R = rotation(q.tail<3>());
+        const Vec3 axis = R * Vec3::UnitY();
         t.steer_[static_cast<std::size_t>(i)] = std::atan2(-axis.x(), axis.y()) - toe[static_cast<std::size_t>(mid)];
+        rack_contact[static_cast<std::size_t>(i)] = problem.point(q, R, contact0);
       }
+    }
+    // Levers by central differences over the rack nodes (one-sided at the ends).
+    const auto n = static_cast<std::size_t>(o.rack_nodes);
+    t.lever_.assign(4 * n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 == n ? n - 1 : i + 1;
+      const double h = t.dr_ * static_cast<double>(b - a);
+      const Vec3 dp = (rack_contact[b] - rack_contact[a]) / h;
+      for (int k = 0; k < 3; ++k) t.lever_[4 * i + static_cast<std::size_t>(k)] = dp(k);
+      t.lever_[4 * i + 3] = (t.steer_[b] - t.steer_[a]) / h;
     }
   }
   return t;
@@ -255,6 +268,23 @@ double KinematicsTable::steer(double rack) const {
   const double w = x - i;
   const auto k = static_cast<std::size_t>(i);
   return steer_[k] + w * (steer_[k + 1] - steer_[k]);
+}
+
+void KinematicsTable::rack_lever(double rack, Eigen::Vector3d& d_contact, double& d_steer) const {
+  if (steer_.empty()) {
+    d_contact.setZero();
+    d_steer = 0.0;
+    return;
+  }
+  const int n = static_cast<int>(steer_.size());
+  double x = std::clamp((rack - r0_) / dr_, 0.0, static_cast<double>(n - 1));
+  int i = static_cast<int>(x);
+  if (i >= n - 1) i = n - 2;
+  const double w = x - i;
+  const double* a = &lever_[4 * static_cast<std::size_t>(i)];
+  const double* b = a + 4;
+  d_contact = Eigen::Vector3d(a[0] + w * (b[0] - a[0]), a[1] + w * (b[1] - a[1]), a[2] + w * (b[2] - a[2]));
+  d_steer = a[3] + w * (b[3] - a[3]);
 }
 
 }  // namespace overtake::vehicle::suspension

@@ -48,6 +48,10 @@ struct SteeringSpec {
   /// Rack travel per steering-wheel angle [m/rad] (rack-and-pinion c-factor / 2 pi).
   double rack_per_steering_rad = 0.0085;
   double max_rack_travel = 0.075;   ///< [m] either way
+  /// Torsional stiffness of the steering system between the steering wheel (held by the
+  /// driver) and the rack, referred to the steering wheel [N m/rad]; 0: rigid. The rack gives
+  /// way to the tires' load on it (trail, scrub radius, aligning moments) by that compliance.
+  double column_stiffness = 0.0;
 };
 
 /// Drive torque holding the speed: T = Kp (V_ref - u) + Ki integral(V_ref - u), split equally

@@ -119,8 +119,12 @@ class Vehicle {
   VehicleOutputs outputs() const;
   const EquilibriumReport& equilibrium() const;
   IntegratorStats stats() const;
-  /// Steering-wheel angle per road-wheel angle at the centre position (from the kinematics).
+  /// Steering-wheel angle per road-wheel angle at the centre position (from the kinematics; the
+  /// rigid steering system's, without the compliance's give).
   double overall_steering_ratio() const;
+  /// Ground y [m] of the path the driver follows at ground x [m]: the lane centre, moved out and
+  /// back by a lane change (the initial y for a held or ramped steering wheel).
+  double path_y(double x) const;
 
   /// Complete state (time, ODE state, driver delay line, loads) for checkpoints.
   std::vector<double> checkpoint() const;

@@ -14,8 +14,10 @@
 // five constraints and z_wheel_centre - s = 0) by Newton's method with continuation in s.
 // Tabulated on a uniform grid in s (rack centred): wheel-centre and contact-point paths and
 // their derivatives, toe and camber, spring and damper lengths and their derivatives (motion
-// ratios); and in rack travel (s = 0): the road-wheel steer angle. Toe from travel and from
-// steering add (a standard superposition, exact to first order).
+// ratios); and in rack travel (s = 0): the road-wheel steer angle and the rack's lever on the
+// tire (how the contact point and the wheel's heading move per metre of rack: the virtual work
+// of the tire's forces on the rack, for steering compliance). Toe from travel and from steering
+// add (a standard superposition, exact to first order).
 //
 // Frame: body axes (ISO 8855: x forward, y left, z up), origin at the vehicle reference point.
 #pragma once
@@ -88,6 +90,11 @@ class KinematicsTable {
   void at(double s, CornerState& out) const;
   /// Steer angle [rad] of the road wheel for rack travel [m] (0 for an unsteered corner).
   double steer(double rack) const;
+  /// The rack's lever on this wheel's tire at rack travel `rack` (s = 0): the velocity of the
+  /// carrier point at the contact patch per rack speed [m/m] and the steer rate per rack speed
+  /// [rad/m]. A force F at the contact point and an aligning moment Mz load the rack with
+  /// F . d_contact + Mz d_steer [N] (virtual work). Zero for an unsteered corner.
+  void rack_lever(double rack, Eigen::Vector3d& d_contact, double& d_steer) const;
   double travel_min() const { return s0_; }
   double travel_max() const { return s0_ + ds_ * (ns_ - 1); }
   bool steered() const { return !steer_.empty(); }
@@ -99,6 +106,7 @@ class KinematicsTable {
   std::vector<double> rows_;   ///< ns_ x kRow
   double r0_ = 0.0, dr_ = 1.0;
   std::vector<double> steer_;  ///< road-wheel angle at rack nodes
+  std::vector<double> lever_;  ///< per rack node: d contact / d rack (3), d steer / d rack
 };
 
 }  // namespace overtake::vehicle::suspension
