@@ -5,6 +5,7 @@ overtake_test(vehicle
     test_spec_io.cpp
     test_suspension.cpp
     test_handling.cpp
+    test_mf6.cpp
     test_tir_file.cpp
     test_vehicle_dynamics.cpp
   LIBRARIES overtake_vehicle overtake_vehicle_io)

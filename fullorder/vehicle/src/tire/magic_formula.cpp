@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 
 #include "overtake/base/error.hpp"
 #include "overtake/base/elementary.hpp"
@@ -56,11 +57,41 @@ MagicFormulaCoefficients read_coefficients(const TirFile& f) {
     c.written_for = TireSide::right;
   else
     f.fail("MODEL", "TYRESIDE", "expected 'LEFT' or 'RIGHT', got '" + side + "'");
+  // The Magic Formula version: FITTYP (6 PAC2002, 61 MF 6.1, 62 MF 6.2) and the file format
+  // name, which must agree when both are given; neither: PAC2002.
+  std::optional<MagicFormulaVersion> by_format, by_fittyp;
   if (f.has("MODEL", "PROPERTY_FILE_FORMAT")) {
     const std::string format = f.text("MODEL", "PROPERTY_FILE_FORMAT");
-    if (format != "PAC2002" && format != "MF_05" && format != "PAC2002_52")
-      f.fail("MODEL", "PROPERTY_FILE_FORMAT", "expected 'PAC2002' (MF-Tyre 5.2), got '" + format + "'");
+    if (format == "PAC2002" || format == "MF_05" || format == "PAC2002_52")
+      by_format = MagicFormulaVersion::pac2002;
+    else if (format == "MF_61" || format == "MF61" || format == "MF_6.1")
+      by_format = MagicFormulaVersion::mf61;
+    else if (format == "MF_62" || format == "MF62" || format == "MF_6.2")
+      by_format = MagicFormulaVersion::mf62;
+    else if (format != "ASCII")  // MF 6.x files often name the file's encoding here
+      f.fail("MODEL", "PROPERTY_FILE_FORMAT",
+             "expected 'PAC2002' (MF-Tyre 5.2), 'MF_61' or 'MF_62' (MF-Tyre 6.1, 6.2), got '" + format + "'");
   }
+  if (f.has("MODEL", "FITTYP")) {
+    const double fittyp = f.number("MODEL", "FITTYP");
+    if (fittyp == 6.0)
+      by_fittyp = MagicFormulaVersion::pac2002;
+    else if (fittyp == 61.0)
+      by_fittyp = MagicFormulaVersion::mf61;
+    else if (fittyp == 62.0)
+      by_fittyp = MagicFormulaVersion::mf62;
+    else {
+      char text[32];
+      std::snprintf(text, sizeof text, "%g", fittyp);
+      f.fail("MODEL", "FITTYP",
+             std::string("expected 6 (PAC2002), 61 (MF-Tyre 6.1) or 62 (MF-Tyre 6.2), got ") + text +
+                 ": this Magic Formula version is not read");
+    }
+  }
+  if (by_format && by_fittyp && *by_format != *by_fittyp)
+    f.fail("MODEL", "FITTYP", "contradicts PROPERTY_FILE_FORMAT '" + f.text("MODEL", "PROPERTY_FILE_FORMAT") + "'");
+  c.version = by_fittyp ? *by_fittyp : by_format.value_or(MagicFormulaVersion::pac2002);
+  const bool mf6 = c.version != MagicFormulaVersion::pac2002;
   // Every coefficient of a real tire is well below 1e9 in magnitude: a larger one is a typo, and
   // would show up only as an equilibrium or a step that cannot be found.
   auto number_text = [](double value) {
@@ -97,6 +128,21 @@ MagicFormulaCoefficients read_coefficients(const TirFile& f) {
   opt("VERTICAL", "DREFF", c.DREFF);
   opt("VERTICAL", "FREFF", c.FREFF);
   positive("VERTICAL", "FNOMIN", c.FNOMIN);
+  if (mf6) {
+    // Pressure: both given, or neither (the fit's own pressure, dpi = 0).
+    const char* O = "OPERATING_CONDITIONS";
+    if (f.has(O, "INFLPRES") || f.has(O, "NOMPRES")) {
+      positive(O, "INFLPRES", c.INFLPRES);
+      positive(O, "NOMPRES", c.NOMPRES);
+    }
+    opt("VERTICAL", "PFZ1", c.PFZ1);
+    const char* T = "STRUCTURAL";
+    positive(T, "LATERAL_STIFFNESS", c.LATERAL_STIFFNESS);
+    positive(T, "LONGITUDINAL_STIFFNESS", c.LONGITUDINAL_STIFFNESS);
+    for (auto [key, ref] : {std::pair<const char*, double*>{"PCFY1", &c.PCFY1}, {"PCFY2", &c.PCFY2},
+                            {"PCFY3", &c.PCFY3}, {"PCFX1", &c.PCFX1}, {"PCFX2", &c.PCFX2}, {"PCFX3", &c.PCFX3}})
+      opt(T, key, *ref);
+  }
 
   const char* S = "SCALING_COEFFICIENTS";
   for (auto [key, ref] : {std::pair<const char*, double*>{"LFZO", &c.LFZO}, {"LCX", &c.LCX}, {"LMUX", &c.LMUX},
@@ -104,7 +150,7 @@ MagicFormulaCoefficients read_coefficients(const TirFile& f) {
                           {"LCY", &c.LCY}, {"LMUY", &c.LMUY}, {"LEY", &c.LEY}, {"LKY", &c.LKY}, {"LHY", &c.LHY},
                           {"LVY", &c.LVY}, {"LGAY", &c.LGAY}, {"LTR", &c.LTR}, {"LRES", &c.LRES}, {"LGAZ", &c.LGAZ},
                           {"LXAL", &c.LXAL}, {"LYKA", &c.LYKA}, {"LVYKA", &c.LVYKA}, {"LSGKP", &c.LSGKP},
-                          {"LSGAL", &c.LSGAL}})
+                          {"LSGAL", &c.LSGAL}, {"LKYC", &c.LKYC}, {"LKZC", &c.LKZC}})
     opt(S, key, *ref);
   if (!(c.LFZO > 0.0)) f.fail(S, "LFZO", "expected a scale factor > 0");
 
@@ -120,6 +166,10 @@ MagicFormulaCoefficients read_coefficients(const TirFile& f) {
                           {"PTX3", &c.PTX3}, {"RBX1", &c.RBX1}, {"RBX2", &c.RBX2}, {"RCX1", &c.RCX1},
                           {"REX1", &c.REX1}, {"REX2", &c.REX2}, {"RHX1", &c.RHX1}})
     opt(X, key, *ref);
+  if (mf6)
+    for (auto [key, ref] : {std::pair<const char*, double*>{"PPX1", &c.PPX1}, {"PPX2", &c.PPX2}, {"PPX3", &c.PPX3},
+                            {"PPX4", &c.PPX4}})
+      opt(X, key, *ref);
 
   const char* Y = "LATERAL_COEFFICIENTS";
   positive(Y, "PCY1", c.PCY1);
@@ -138,6 +188,14 @@ MagicFormulaCoefficients read_coefficients(const TirFile& f) {
                           {"RVY3", &c.RVY3}, {"RVY4", &c.RVY4}, {"RVY5", &c.RVY5}, {"RVY6", &c.RVY6}})
     opt(Y, key, *ref);
   if (f.has(Y, "PTY2") && !(c.PTY2 > 0.0)) f.fail(Y, "PTY2", "expected a number > 0");
+  if (mf6) {
+    for (auto [key, ref] : {std::pair<const char*, double*>{"PPY1", &c.PPY1}, {"PPY2", &c.PPY2}, {"PPY3", &c.PPY3},
+                            {"PPY4", &c.PPY4}, {"PPY5", &c.PPY5}, {"PKY4", &c.PKY4}, {"PKY5", &c.PKY5},
+                            {"PKY6", &c.PKY6}, {"PKY7", &c.PKY7}, {"PEY5", &c.PEY5}})
+      opt(Y, key, *ref);
+    if (!(c.PKY4 > 0.0)) f.fail(Y, "PKY4", "expected a curvature factor > 0 (2 is the PAC2002 value)");
+    c.PHY3 = 0.0;  // MF 6.x shifts the curve for camber through PKY6 / PKY7 instead
+  }
 
   const char* Z = "ALIGNING_COEFFICIENTS";
   for (auto [key, ref] : {std::pair<const char*, double*>{"QBZ1", &c.QBZ1}, {"QBZ2", &c.QBZ2}, {"QBZ3", &c.QBZ3},
@@ -148,6 +206,12 @@ MagicFormulaCoefficients read_coefficients(const TirFile& f) {
                           {"QEZ4", &c.QEZ4}, {"QEZ5", &c.QEZ5}, {"QHZ1", &c.QHZ1}, {"QHZ2", &c.QHZ2},
                           {"QHZ3", &c.QHZ3}, {"QHZ4", &c.QHZ4}})
     opt(Z, key, *ref);
+  if (mf6) {
+    for (auto [key, ref] : {std::pair<const char*, double*>{"QBZ6", &c.QBZ6}, {"QDZ10", &c.QDZ10},
+                            {"QDZ11", &c.QDZ11}, {"PPZ1", &c.PPZ1}, {"PPZ2", &c.PPZ2}})
+      opt(Z, key, *ref);
+    c.QBZ4 = 0.0;  // not an MF 6.x term (QBZ6 g^2 takes its place)
+  }
   c.has_combined_slip = c.RBX1 != 0.0 && c.RBY1 != 0.0;
   return c;
 }
@@ -161,33 +225,50 @@ MagicFormula::MagicFormula(MagicFormulaCoefficients c, TireSide mounted_on, doub
   OVERTAKE_CHECK(road_friction > 0.0 && measured_friction > 0.0, "tire friction coefficients must be positive");
   mu_scale_ = road_friction / measured_friction;
   Fz0_ = c_.FNOMIN * c_.LFZO;
+  mf6_ = c_.version != MagicFormulaVersion::pac2002;
+  // MF 6.x pressure: every pressure term is a factor on a constant (exactly 1 for PAC2002 sets,
+  // whose pressure terms are zero).
+  const double dpi = c_.NOMPRES > 0.0 ? (c_.INFLPRES - c_.NOMPRES) / c_.NOMPRES : 0.0;
+  const double p_Kx = 1.0 + c_.PPX1 * dpi + c_.PPX2 * dpi * dpi, p_mux = 1.0 + c_.PPX3 * dpi + c_.PPX4 * dpi * dpi;
+  const double p_Ky = 1.0 + c_.PPY1 * dpi, p_Ky_load = 1.0 + c_.PPY2 * dpi;
+  const double p_muy = 1.0 + c_.PPY3 * dpi + c_.PPY4 * dpi * dpi;
+  if (mf6_) c_.VERTICAL_STIFFNESS *= 1.0 + c_.PFZ1 * dpi;
   // Products of constants, folded once (the forces are evaluated 12 000 times per simulated
   // second per car); each is named after the term it multiplies.
   Folded& k = k_;
   k.inv_Fz0 = 1.0 / Fz0_;
   k.SHy0 = c_.PHY1 * c_.LHY, k.SHy1 = c_.PHY2 * c_.LHY;
   k.Cy = c_.PCY1 * c_.LCY;
-  k.muy0 = c_.PDY1 * c_.LMUY * mu_scale_, k.muy1 = c_.PDY2 * c_.LMUY * mu_scale_;
+  k.muy0 = c_.PDY1 * c_.LMUY * mu_scale_ * p_muy, k.muy1 = c_.PDY2 * c_.LMUY * mu_scale_ * p_muy;
   k.Ey0 = c_.PEY1 * c_.LEY, k.Ey1 = c_.PEY2 * c_.LEY;
-  k.Ky0 = c_.PKY1 * Fz0_ * c_.LKY, k.inv_PKY2_Fz0 = 1.0 / (c_.PKY2 * Fz0_);
+  k.Ky0 = c_.PKY1 * Fz0_ * c_.LKY * p_Ky, k.inv_PKY2_Fz0 = 1.0 / (c_.PKY2 * Fz0_ * p_Ky_load);
   k.SVy0 = c_.PVY1 * c_.LVY * c_.LMUY * mu_scale_, k.SVy1 = c_.PVY2 * c_.LVY * c_.LMUY * mu_scale_;
-  k.SVy3 = c_.PVY3 * c_.LMUY * mu_scale_, k.SVy4 = c_.PVY4 * c_.LMUY * mu_scale_;
+  k.SVy3 = c_.PVY3 * c_.LMUY * mu_scale_ * c_.LKYC, k.SVy4 = c_.PVY4 * c_.LMUY * mu_scale_ * c_.LKYC;
+  const double p_Kyg = (1.0 + c_.PPY5 * dpi) * c_.LKYC;
+  k.Kyg0 = c_.PKY6 * p_Kyg, k.Kyg1 = c_.PKY7 * p_Kyg;
   k.SHx0 = c_.PHX1 * c_.LHX, k.SHx1 = c_.PHX2 * c_.LHX;
   k.Cx = c_.PCX1 * c_.LCX;
-  k.mux0 = c_.PDX1 * c_.LMUX * mu_scale_, k.mux1 = c_.PDX2 * c_.LMUX * mu_scale_;
+  k.mux0 = c_.PDX1 * c_.LMUX * mu_scale_ * p_mux, k.mux1 = c_.PDX2 * c_.LMUX * mu_scale_ * p_mux;
   k.Ex0 = c_.PEX1 * c_.LEX, k.Ex1 = c_.PEX2 * c_.LEX, k.Ex2 = c_.PEX3 * c_.LEX;
-  k.Kx0 = c_.PKX1 * c_.LKX, k.Kx1 = c_.PKX2 * c_.LKX;
+  k.Kx0 = c_.PKX1 * c_.LKX * p_Kx, k.Kx1 = c_.PKX2 * c_.LKX * p_Kx;
   k.SVx0 = c_.PVX1 * c_.LVX * c_.LMUX * mu_scale_, k.SVx1 = c_.PVX2 * c_.LVX * c_.LMUX * mu_scale_;
   k.Bt_scale = c_.LKY / c_.LMUY;
-  k.Dt0 = c_.QDZ1 * (c_.UNLOADED_RADIUS / Fz0_) * c_.LTR, k.Dt1 = c_.QDZ2 * (c_.UNLOADED_RADIUS / Fz0_) * c_.LTR;
+  const double p_trail = 1.0 - c_.PPZ1 * dpi, p_residual = 1.0 + c_.PPZ2 * dpi;
+  k.Dt0 = c_.QDZ1 * (c_.UNLOADED_RADIUS / Fz0_) * c_.LTR * p_trail;
+  k.Dt1 = c_.QDZ2 * (c_.UNLOADED_RADIUS / Fz0_) * c_.LTR * p_trail;
   k.Br0 = c_.QBZ9 * c_.LKY / c_.LMUY;
   const double Dr_scale = c_.UNLOADED_RADIUS * c_.LMUY * mu_scale_;
+  k.Dr_scale = Dr_scale;
   k.Dr0 = c_.QDZ6 * c_.LRES * Dr_scale, k.Dr1 = c_.QDZ7 * c_.LRES * Dr_scale;
-  k.Dr2 = c_.QDZ8 * Dr_scale, k.Dr3 = c_.QDZ9 * Dr_scale;
+  k.Dr2 = c_.QDZ8 * Dr_scale * p_residual, k.Dr3 = c_.QDZ9 * Dr_scale * p_residual;
   k.sigma_alpha = c_.PTY1 * c_.UNLOADED_RADIUS * c_.LFZO * c_.LSGAL, k.inv_PTY2_Fz0 = 1.0 / (c_.PTY2 * Fz0_);
   k.sigma_kappa0 = c_.PTX1 * (c_.UNLOADED_RADIUS / Fz0_) * c_.LSGKP;
   k.sigma_kappa1 = c_.PTX2 * (c_.UNLOADED_RADIUS / Fz0_) * c_.LSGKP;
   k.Re_load = c_.FNOMIN / c_.VERTICAL_STIFFNESS, k.inv_FNOMIN = 1.0 / c_.FNOMIN;
+  if (mf6_) {
+    k.inv_Cfy = 1.0 / (c_.LATERAL_STIFFNESS * (1.0 + c_.PCFY3 * dpi));
+    k.inv_Cfx = 1.0 / (c_.LONGITUDINAL_STIFFNESS * (1.0 + c_.PCFX3 * dpi));
+  }
 }
 
 // The pure-slip curves take the load as dfz = (Fz - Fz0') / Fz0' and the scaled camber; the
@@ -199,8 +280,15 @@ double MagicFormula::slip_stiffness(double Fz) const {
 }
 
 double MagicFormula::cornering_stiffness(double gamma, double Fz) const {
-  const double gy = gamma * c_.LGAY;
-  return k_.Ky0 * sin_2atan(Fz * k_.inv_PKY2_Fz0) * (1.0 - c_.PKY3 * std::abs(gy));
+  return lateral_stiffness(mf6_ ? numerics::sin(gamma) : gamma * c_.LGAY, Fz);
+}
+
+[[gnu::always_inline]] inline double MagicFormula::lateral_stiffness(double gy, double Fz) const {
+  // Ky = PKY1 Fz0' sin(PKY4 atan(Fz / ((PKY2 + PKY5 g^2) Fz0'))) (1 - PKY3 |g|); PAC2002's PKY4 is 2.
+  if (c_.PKY4 == 2.0 && c_.PKY5 == 0.0)
+    return k_.Ky0 * sin_2atan(Fz * k_.inv_PKY2_Fz0) * (1.0 - c_.PKY3 * std::abs(gy));
+  const double x = Fz * k_.inv_PKY2_Fz0 * c_.PKY2 / (c_.PKY2 + c_.PKY5 * gy * gy);
+  return k_.Ky0 * numerics::sin(c_.PKY4 * numerics::atan(x)) * (1.0 - c_.PKY3 * std::abs(gy));
 }
 
 double MagicFormula::lateral_peak(double gamma, double Fz) const {
@@ -211,15 +299,23 @@ double MagicFormula::lateral_peak(double gamma, double Fz) const {
 
 [[gnu::always_inline]] inline MagicFormula::PureSlip MagicFormula::pure_lateral(double alpha, double gy, double Fz, double dfz) const {
   PureSlip p;
-  p.SH = k_.SHy0 + k_.SHy1 * dfz + c_.PHY3 * gy;
+  p.K = lateral_stiffness(gy, Fz);
+  const double SVg = Fz * (k_.SVy3 + k_.SVy4 * dfz) * gy;
+  p.SH = k_.SHy0 + k_.SHy1 * dfz;
+  if (mf6_) {
+    // MF 6.x: camber shifts the curve by (Kyg0 g - SVyg) / Ky (Pacejka 2012, 4.E27-E30).
+    if (p.K != 0.0) p.SH += (Fz * (k_.Kyg0 + k_.Kyg1 * dfz) * gy - SVg) / p.K;
+  } else {
+    p.SH += c_.PHY3 * gy;
+  }
   const double ay = alpha + p.SH;
   p.C = k_.Cy;
   p.mu = (k_.muy0 + k_.muy1 * dfz) * (1.0 - c_.PDY3 * gy * gy);
   p.D = p.mu * Fz;
-  const double Ey = std::min(1.0, (k_.Ey0 + k_.Ey1 * dfz) * (1.0 - (c_.PEY3 + c_.PEY4 * gy) * sgn(ay)));
-  p.K = k_.Ky0 * sin_2atan(Fz * k_.inv_PKY2_Fz0) * (1.0 - c_.PKY3 * std::abs(gy));
+  const double Ey =
+      std::min(1.0, (k_.Ey0 + k_.Ey1 * dfz) * (1.0 + c_.PEY5 * gy * gy - (c_.PEY3 + c_.PEY4 * gy) * sgn(ay)));
   p.B = p.D != 0.0 ? p.K / (p.C * p.D) : 0.0;
-  p.SV = Fz * ((k_.SVy0 + k_.SVy1 * dfz) + (k_.SVy3 + k_.SVy4 * dfz) * gy);
+  p.SV = Fz * (k_.SVy0 + k_.SVy1 * dfz) + SVg;
   p.F = mf(p.B, p.C, p.D, Ey, ay) + p.SV;
   return p;
 }
@@ -252,9 +348,10 @@ TireForces MagicFormula::written_side_forces(double kappa, double alpha, double 
   if (Fz <= 0.0) return out;
   const double dfz = (Fz - Fz0_) * k_.inv_Fz0;
 
-  // --- pure slip (4.E9-E30)
-  const PureSlip y = pure_lateral(alpha, gamma * c_.LGAY, Fz, dfz);
-  const PureSlip x = pure_longitudinal(kappa, gamma * c_.LGAX, Fz, dfz);
+  // --- pure slip (4.E9-E30); MF 6.x uses the spin camber g* = sin(gamma) (4.E4) unscaled
+  const double g_star = mf6_ ? numerics::sin(gamma) : 0.0;
+  const PureSlip y = pure_lateral(alpha, mf6_ ? g_star : gamma * c_.LGAY, Fz, dfz);
+  const PureSlip x = pure_longitudinal(kappa, mf6_ ? g_star : gamma * c_.LGAX, Fz, dfz);
   const double Fy0 = y.F, Fx0 = x.F;
 
   // --- combined slip (4.E50-E67), or a friction ellipse when the set has no R coefficients
@@ -283,21 +380,25 @@ TireForces MagicFormula::written_side_forces(double kappa, double alpha, double 
   }
 
   // --- aligning moment (4.E31-E49): pneumatic trail and residual torque
-  const double gz = gamma * c_.LGAZ;
+  const double gz = mf6_ ? g_star : gamma * c_.LGAZ;
   const double cos_a = numerics::cos(alpha);
   const double SHt = c_.QHZ1 + c_.QHZ2 * dfz + (c_.QHZ3 + c_.QHZ4 * dfz) * gz;
   const double at = alpha + SHt;
-  const double Bt = (c_.QBZ1 + c_.QBZ2 * dfz + c_.QBZ3 * dfz * dfz) * (1.0 + c_.QBZ4 * gz + c_.QBZ5 * std::abs(gz)) *
-                    k_.Bt_scale;
+  // PAC2002: (1 + QBZ4 g + QBZ5 |g|) and (1 + QDZ3 g + QDZ4 g^2); MF 6.x: (1 + QBZ5 |g| + QBZ6 g^2)
+  // (QBZ4 is zero for it) and (1 + QDZ3 |g| + QDZ4 g^2).
+  const double Bt = (c_.QBZ1 + c_.QBZ2 * dfz + c_.QBZ3 * dfz * dfz) *
+                    (1.0 + c_.QBZ4 * gz + c_.QBZ5 * std::abs(gz) + c_.QBZ6 * gz * gz) * k_.Bt_scale;
   const double Ct = c_.QCZ1;
-  const double Dt = Fz * (k_.Dt0 + k_.Dt1 * dfz) * (1.0 + c_.QDZ3 * gz + c_.QDZ4 * gz * gz);
+  const double Dt = Fz * (k_.Dt0 + k_.Dt1 * dfz) * (1.0 + c_.QDZ3 * (mf6_ ? std::abs(gz) : gz) + c_.QDZ4 * gz * gz);
   const double Et = std::min(1.0, (c_.QEZ1 + c_.QEZ2 * dfz + c_.QEZ3 * dfz * dfz) *
                                       (1.0 + (c_.QEZ4 + c_.QEZ5 * gz) * (2.0 / std::numbers::pi) * numerics::atan(Bt * Ct * at)));
   const double trail = Dt * weight(Bt, Ct, Et, at) * cos_a;
   const double SHf = y.SH + y.SV / y.K;
   const double ar = alpha + SHf;
   const double Br = k_.Br0 + c_.QBZ10 * y.B * y.C;
-  const double Dr = Fz * ((k_.Dr0 + k_.Dr1 * dfz) + (k_.Dr2 + k_.Dr3 * dfz) * gz);
+  double camber_residual = k_.Dr2 + k_.Dr3 * dfz;
+  if (mf6_) camber_residual = (camber_residual + (c_.QDZ10 + c_.QDZ11 * dfz) * std::abs(gz) * k_.Dr_scale) * c_.LKZC;
+  const double Dr = Fz * ((k_.Dr0 + k_.Dr1 * dfz) + camber_residual * gz);
   const double Mzr = Dr / std::sqrt(1.0 + Br * Br * ar * ar) * cos_a;  // cos(atan(x)) = 1/sqrt(1+x^2)
   out.Mz = -trail * out.Fy + Mzr;
   return out;
@@ -313,12 +414,19 @@ TireForces MagicFormula::forces(double kappa, double alpha, double gamma, double
 }
 
 double MagicFormula::lateral_relaxation_length(double Fz) const {
+  if (mf6_) {
+    // sigma_alpha = Ky / C_Fy, C_Fy = LATERAL_STIFFNESS (1 + PCFY1 dfz + PCFY2 dfz^2) (1 + PCFY3 dpi).
+    const double dfz = (Fz - Fz0_) * k_.inv_Fz0;
+    return std::max(0.01, std::abs(lateral_stiffness(0.0, Fz)) * k_.inv_Cfy / (1.0 + c_.PCFY1 * dfz + c_.PCFY2 * dfz * dfz));
+  }
   const double s = k_.sigma_alpha * sin_2atan(Fz * k_.inv_PTY2_Fz0);
   return std::max(0.01, s);
 }
 
 double MagicFormula::longitudinal_relaxation_length(double Fz) const {
   const double dfz = (Fz - Fz0_) * k_.inv_Fz0;
+  if (mf6_)  // sigma_kappa = Kx / C_Fx, likewise
+    return std::max(0.01, slip_stiffness(Fz) * k_.inv_Cfx / (1.0 + c_.PCFX1 * dfz + c_.PCFX2 * dfz * dfz));
   const double s = Fz * (k_.sigma_kappa0 + k_.sigma_kappa1 * dfz) * std::exp(-c_.PTX3 * dfz);
   return std::max(0.01, s);
 }

@@ -15,6 +15,16 @@
 // -gamma), which is the same as changing the sign of every side-asymmetric term (PHY1/2, PVY1/2,
 // QHZ1/2, QDZ6/7, RHY, RVY..., ply steer and conicity).
 //
+// MF 6.1 and 6.2 (Pacejka 2012, ch. 4.3.2, which is MF 6.1; Besselink, Schmeitz & Pacejka 2010,
+// Vehicle System Dynamics 48 suppl., for the pressure terms): the pressure terms (PPX, PPY, PPZ,
+// PFZ1) are folded into the constants at construction (the pressure is fixed for a run); Ky takes
+// PKY4 and PKY5; camber shifts the lateral curve through the camber stiffness (PKY6, PKY7) instead
+// of PHY3; the aligning moment's camber terms are QBZ5 |g| + QBZ6 g^2 (no QBZ4), QDZ3 |g| and
+// QDZ10, QDZ11; the relaxation lengths come from the carcass stiffnesses ([STRUCTURAL]). Turn slip
+// is not modelled (its factors zeta are 1: paths of radius R give turn slip of order R0 / R, below
+// 0.3 % on the roads here); MF 6.2's loaded-radius and contact-patch models are not used (the
+// effective rolling radius keeps the BREFF / DREFF / FREFF form the files share).
+//
 // Road friction: the set describes the tire on the surface it was measured on; a road with
 // friction coefficient mu scales the peak factors (LMUX, LMUY) by mu / mu_measured, keeping the
 // slip stiffnesses (B C D constant), as in Pacejka 2012 section 4.3.2 (lambda_mu).
@@ -29,10 +39,29 @@ class TirFile;
 
 enum class TireSide { left, right };
 
+/// Which Magic Formula the file's coefficients are for ([MODEL] FITTYP and
+/// PROPERTY_FILE_FORMAT): PAC2002 (MF-Tyre 5.2, FITTYP 6), MF 6.1 (FITTYP 61) or MF 6.2 (62).
+enum class MagicFormulaVersion { pac2002, mf61, mf62 };
+
 /// The coefficients of a PAC2002 set that this model uses (names as in the .tir file).
 struct MagicFormulaCoefficients {
   std::string source;            ///< file it came from
   TireSide written_for = TireSide::left;  ///< TYRESIDE
+  MagicFormulaVersion version = MagicFormulaVersion::pac2002;
+  // [OPERATING_CONDITIONS] (MF 6.x): the pressure the car runs at and the one the fit is about;
+  // dpi = (INFLPRES - NOMPRES) / NOMPRES scales the pressure terms below (0 when either is absent).
+  double INFLPRES = 0.0, NOMPRES = 0.0;  ///< [Pa]
+  // MF 6.x terms PAC2002 does not have, at their neutral values (PKY4 = 2 is PAC2002's fixed 2).
+  double PPX1 = 0, PPX2 = 0, PPX3 = 0, PPX4 = 0;            ///< pressure: Kx, mu_x
+  double PPY1 = 0, PPY2 = 0, PPY3 = 0, PPY4 = 0, PPY5 = 0;  ///< pressure: Ky, its load, mu_y, camber stiffness
+  double PPZ1 = 0, PPZ2 = 0;                                ///< pressure: pneumatic trail, residual torque
+  double PFZ1 = 0;                                          ///< pressure: vertical stiffness (MF 6.2)
+  double PKY4 = 2, PKY5 = 0, PKY6 = 0, PKY7 = 0, PEY5 = 0;  ///< Ky shape and camber, camber stiffness, Ey camber
+  double QBZ6 = 0, QDZ10 = 0, QDZ11 = 0;                    ///< aligning camber terms
+  double LKYC = 1, LKZC = 1;                                ///< camber-stiffness scale factors
+  // [STRUCTURAL] (MF 6.x): relaxation lengths from the carcass stiffnesses, sigma = K_slip / C.
+  double LATERAL_STIFFNESS = 0, LONGITUDINAL_STIFFNESS = 0;  ///< [N/m]
+  double PCFY1 = 0, PCFY2 = 0, PCFY3 = 0, PCFX1 = 0, PCFX2 = 0, PCFX3 = 0;
   // [MODEL]
   double VXLOW = 1.0;            ///< [m/s] speed below which slips are regularised
   // [DIMENSION]
@@ -124,13 +153,19 @@ class MagicFormula {
     double Bt_scale = 0.0, Dt0 = 0.0, Dt1 = 0.0, Br0 = 0.0, Dr0 = 0.0, Dr1 = 0.0, Dr2 = 0.0, Dr3 = 0.0;
     double sigma_alpha = 0.0, inv_PTY2_Fz0 = 0.0, sigma_kappa0 = 0.0, sigma_kappa1 = 0.0;
     double Re_load = 0.0, inv_FNOMIN = 0.0;
+    double Dr_scale = 0.0;                         ///< R0 LMUY mu (the residual torque's scale)
+    double Kyg0 = 0.0, Kyg1 = 0.0;                 ///< MF 6.x camber stiffness Fz (PKY6 + PKY7 dfz), pressure and LKYC folded
+    double inv_Cfy = 0.0, inv_Cfx = 0.0;           ///< MF 6.x: 1 / carcass stiffness at the nominal load, pressure folded
   };
+  /// Ky at camber g (g* for MF 6.x, LGAY g for PAC2002) and load Fz [N/rad].
+  double lateral_stiffness(double gy, double Fz) const;
   PureSlip pure_lateral(double alpha, double gy, double Fz, double dfz) const;
   PureSlip pure_longitudinal(double kappa, double gx, double Fz, double dfz) const;
   TireForces written_side_forces(double kappa, double alpha, double gamma, double Fz) const;
   MagicFormulaCoefficients c_;
   TireSide side_;
   double road_friction_;
+  bool mf6_ = false;  ///< MF 6.1 / 6.2 equations where they differ from PAC2002
   double mu_scale_;   ///< road / measured friction
   double Fz0_;        ///< scaled nominal load FNOMIN * LFZO [N]
   Folded k_;
