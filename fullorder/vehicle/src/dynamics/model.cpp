@@ -104,7 +104,8 @@ double Model::rack(double steering_wheel) const {
 
 void Model::tire_contact(std::size_t k, const suspension::CornerState& ks, double steer, const Eigen::Vector3d& pos,
                          const Eigen::Vector3d& v, const Eigen::Vector3d& w_x_c, const Eigen::Vector3d& w_x_ez,
-                         const Eigen::Vector3d& ez, const double* y, bool steady_slip, Contact& out) const {
+                         const Eigen::Vector3d& ez, const double* y, bool steady_slip, Contact& out,
+                         const tire::TireForces* forces) const {
   // Wheel orientation: spin axis from toe (+ steer) and camber, body axes; heading = axis x e_z
   // (normalised) and lateral = e_z x heading lie in the road plane.
   double sdl, cd, sg, cg;
@@ -134,7 +135,7 @@ void Model::tire_contact(std::size_t k, const suspension::CornerState& ks, doubl
   out.alpha = numerics::atan(Vy / out.Vref);
   out.alpha_r = steady_slip ? out.alpha : y[iAlpha + i];
   out.kappa_r = steady_slip ? out.kappa : y[iKappa + i];
-  out.forces = tire.forces(out.kappa_r, out.alpha_r, out.inclination, out.Fz);
+  out.forces = forces ? *forces : tire.forces(out.kappa_r, out.alpha_r, out.inclination, out.Fz);
 }
 
 void Model::derivatives(const double* y, double* yd, Diagnostics* diag, bool steady_slip) const {
@@ -178,7 +179,13 @@ void Model::derivatives(const double* y, double* yd, Diagnostics* diag, bool ste
   // carries the mechanical and pneumatic trail and the scrub radius). Q is taken at the rigid
   // rack position: the forces come from the relaxed slips (state), so there is no algebraic
   // loop; the neglected change of the forces' directions is second order in the deflection.
-  if (rack_stiffness_ > 0.0) {
+  // The steered tires' forces are evaluated once, here, and reused below with the deflected
+  // heading: the Magic Formula sees the relaxed slips and the load, which the deflection does not
+  // change, and the inclination at the rigid rack position (a change of the order of the
+  // deflection times the camber, left out).
+  std::array<tire::TireForces, 4> rigid_rack_forces{};
+  const bool compliant = rack_stiffness_ > 0.0;
+  if (compliant) {
     double load = 0.0;
     suspension::CornerState cs;
     for (std::size_t k = 0; k < 4; ++k) {
@@ -187,6 +194,7 @@ void Model::derivatives(const double* y, double* yd, Diagnostics* diag, bool ste
       const Vec3 w_x_c = w.cross(cs.wheel_centre);
       Contact ct;
       tire_contact(k, cs, cs.toe + tables_[k].steer(rack_travel), pos, v, w_x_c, w_x_ez, ez, y, steady_slip, ct);
+      rigid_rack_forces[k] = ct.forces;
       Vec3 d_contact;
       double d_steer = 0.0;
       tables_[k].rack_lever(rack_travel, d_contact, d_steer);
@@ -240,7 +248,8 @@ void Model::derivatives(const double* y, double* yd, Diagnostics* diag, bool ste
     double steer = ks.toe;
     if (steered_[k]) steer += tables_[k].steer(rack_travel);
     Contact ct;
-    tire_contact(k, ks, steer, pos, v, w_x_c, w_x_ez, ez, y, steady_slip, ct);
+    tire_contact(k, ks, steer, pos, v, w_x_c, w_x_ez, ez, y, steady_slip, ct,
+                 compliant && steered_[k] ? &rigid_rack_forces[k] : nullptr);
     const double Fz = ct.Fz, Re = ct.Re, spin = y[iOm + i];
     const double alpha_r = ct.alpha_r, kappa_r = ct.kappa_r, inclination = ct.inclination, centre_height = ct.centre_height;
     const Vec3& heading = ct.heading;

@@ -69,7 +69,8 @@ class Model {
   double design_hub_height() const { return spec_.body.reference_height; }
 
  private:
-  /// One tire's contact kinematics and forces at a given road-wheel angle (body axes).
+  /// One tire's contact kinematics and forces at a given road-wheel angle (body axes); `forces`:
+  /// forces already evaluated for this tire (the Magic Formula call is skipped).
   struct Contact {
     Eigen::Vector3d axis_body, heading, lateral;
     double inclination = 0.0, centre_height = 0.0, Fz = 0.0, Re = 0.0, Vref = 0.0;
@@ -79,7 +80,8 @@ class Model {
   };
   void tire_contact(std::size_t k, const suspension::CornerState& ks, double steer, const Eigen::Vector3d& pos,
                     const Eigen::Vector3d& v, const Eigen::Vector3d& w_x_c, const Eigen::Vector3d& w_x_ez,
-                    const Eigen::Vector3d& ez, const double* y, bool steady_slip, Contact& out) const;
+                    const Eigen::Vector3d& ez, const double* y, bool steady_slip, Contact& out,
+                    const tire::TireForces* forces = nullptr) const;
 
   VehicleSpec spec_;
   std::vector<suspension::KinematicsTable> tables_;
