@@ -1,5 +1,6 @@
 overtake_test(cfd
   SOURCES
+    test_ambient_wind.cpp
     test_body_motion_3d.cpp
     test_checkpoint.cpp
     test_grid_outline.cpp

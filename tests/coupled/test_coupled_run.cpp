@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <numbers>
 
 #include "overtake/io/scenario_io.hpp"
 #include "sedan_spec_text.hpp"
@@ -200,5 +201,29 @@ TEST(Coupled, AnOutlineOfAnotherSizeThanTheSpecIsRefused) {
     EXPECT_NE(m.find("long_car.yaml"), std::string::npos) << m;
     EXPECT_NE(m.find("body.outline"), std::string::npos) << m;
     EXPECT_NE(m.find("the spec's body 7.0"), std::string::npos) << m;
+  }
+}
+
+TEST(Coupled, TurbulentWindAndAZoneWithWindAlongTheRoadAreRefusedWithTheReason) {
+  base::Scenario sc = coarse("wind_refused", "two-way", 0.02);
+  sc.overtaking.wind.zone = base::WindZoneOptions{0.0, 100.0, 10.0};
+  EXPECT_NO_THROW(coupled::check_overtaking_available(sc));  // perpendicular: taken
+  sc.overtaking.wind.blows_toward_rad = 60.0 * std::numbers::pi / 180.0;
+  try {
+    coupled::check_overtaking_available(sc);
+    FAIL() << "a zone with wind along the road was accepted";
+  } catch (const base::NotAvailable& e) {
+    EXPECT_NE(std::string(e.what()).find("wind.zone"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("perpendicular"), std::string::npos) << e.what();
+  }
+  sc.overtaking.wind.zone.reset();
+  EXPECT_NO_THROW(coupled::check_overtaking_available(sc));  // a uniform wind at 60 deg: taken
+  sc.overtaking.wind.turbulence = base::TurbulentWindOptions{};
+  try {
+    coupled::check_overtaking_available(sc);
+    FAIL() << "turbulent wind was accepted";
+  } catch (const base::NotAvailable& e) {
+    EXPECT_NE(std::string(e.what()).find("wind.turbulence"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("too coarse"), std::string::npos) << e.what();
   }
 }

@@ -391,4 +391,49 @@ TEST(Verify, EndToEndOnShortCoarseRuns) {
     ASSERT_TRUE(WIFEXITED(refused));
     EXPECT_EQ(WEXITSTATUS(refused), 2);
   }
+  {
+    // A one-minus-cosine gust: the full order runs it (its inflow carries the scenario's wind
+    // field, tests/cfd/test_ambient_wind.cpp), so verify reruns the runtime's what-if. The gust:
+    // 8 m/s mean, +4 m/s over 0.3 s from t = 1.3 s (X/L -1.4 to -0.8).
+    SCOPED_TRACE("AGustScenarioIsVerifiedAgainstItsFullOrderRerun");
+    const Fixture& f = fixture();
+    const rom::Model model = rom_io::read_model(f.model);
+    base::Scenario gust = io::load_scenario(fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/paper_overtaking.yaml",
+                                            {{"cfd.grid", YAML::Node("coarse"), "test"},
+                                             {"time.duration", YAML::Node(2.2), "test"},
+                                             {"time.step", YAML::Node(0.004), "test"},
+                                             {"wind.speed", YAML::Node(8.0), "test"},
+                                             {"wind.profile", YAML::Load("{type: one_minus_cosine, start: 1.3, rise_time: 0.3, amplitude: 4.0}"), "test"},
+                                             {"cars[1].x_over_L", YAML::Node(-4.0), "test"},
+                                             {"output.snapshot_every_steps", YAML::Node(5), "test"},
+                                             {"output.plots", YAML::Node(false), "test"},
+                                             {"output.directory", YAML::Node((work_dir() / "gust").string()), "test"}});
+    const coupled::CoupledSummary s = coupled::run_coupled(gust, {io::ProgressStyle::none, 1});
+    ASSERT_FALSE(s.diverged) << s.message;
+    const io::SnapshotReader fom(s.dataset), steady(f.datasets[0]);
+    const verify::History hg = verify::fom_history(fom, gust), hs = verify::fom_history(steady, scenario(8.0, "w8"));
+    // Over the gust (t = 1.3 to 1.9 s) the crosswind pushes car 1, the windward car ahead, harder
+    // toward +y than the constant wind does at the same instants (measured +79 N; car 2, in car 1's
+    // lee, -17 N: the stronger crossflow deepens the shelter it sits in).
+    for (std::size_t c = 0; c < 2; ++c) {
+      double sum = 0.0;
+      int n = 0;
+      for (std::size_t k = 0; k < hg.cars[c].t.size(); ++k)
+        if (hg.cars[c].t[k] >= 1.3 && hg.cars[c].t[k] <= 1.9) sum += hg.cars[c].side[k] - hs.cars[c].side[k], ++n;
+      std::printf("car %zu: mean side force over the gust %+.1f N above the constant wind's\n", c + 1, sum / n);
+      if (c == 0) {
+        EXPECT_GT(sum / n, 20.0);
+      }
+    }
+    verify::VerifyOptions o = window();
+    o.window_min = -1.6;  // the gust's part of the pass
+    const verify::VerifyResult r = verify_against(gust, s.dataset, model, o);
+    ASSERT_TRUE(r.baseline_available);
+    for (const verify::CarScore& c : r.cars) {
+      std::printf("%s gust: side RMS %.3f (quasi-steady %.3f), yaw moment %.3f (%.3f), drag %.3f (%.3f)\n", c.name.c_str(), c.side.rms,
+                  c.qs_side.rms, c.yaw_moment.rms, c.qs_yaw_moment.rms, c.drag.rms, c.qs_drag.rms);
+      EXPECT_TRUE(std::isfinite(c.side.rms) && std::isfinite(c.yaw_moment.rms)) << c.name;
+    }
+  }
 }
+

@@ -97,8 +97,8 @@ void FlowSolver::State::fill_ghosts(PaddedField& uu, PaddedField& vv) const {
           continue;
         }
         const double lo = uu(i, k - 1, kz), hi = uu(i, ny - k, kz);
-        uu(i, -k, kz) = bc[y_min] == BoundaryKind::inflow ? 2.0 * inflow_u() - lo : lo;
-        uu(i, ny - 1 + k, kz) = bc[y_max] == BoundaryKind::inflow ? 2.0 * inflow_u() - hi : hi;
+        uu(i, -k, kz) = bc[y_min] == BoundaryKind::inflow ? 2.0 * inflow_u(i) - lo : lo;
+        uu(i, ny - 1 + k, kz) = bc[y_max] == BoundaryKind::inflow ? 2.0 * inflow_u(i) - hi : hi;
       }
     }
     // v: normal to y. Along y first.
@@ -125,8 +125,8 @@ void FlowSolver::State::fill_ghosts(PaddedField& uu, PaddedField& vv) const {
           continue;
         }
         const double lo = vv(k - 1, j, kz), hi = vv(nx - k, j, kz);
-        vv(-k, j, kz) = bc[x_min] == BoundaryKind::inflow ? 2.0 * inflow_v() - lo : lo;
-        vv(nx - 1 + k, j, kz) = bc[x_max] == BoundaryKind::inflow ? 2.0 * inflow_v() - hi : hi;
+        vv(-k, j, kz) = bc[x_min] == BoundaryKind::inflow ? 2.0 * inflow_v_face(0) - lo : lo;
+        vv(nx - 1 + k, j, kz) = bc[x_max] == BoundaryKind::inflow ? 2.0 * inflow_v_face(nx) - hi : hi;
       }
     }
   }
@@ -218,6 +218,122 @@ void FlowSolver::State::fill_viscosity_ghosts() {
         nu_eff(i, j, -k) = periodic_z ? nu_eff(i, j, nz - k) : nu_eff(i, j, k - 1);
         nu_eff(i, j, nz - 1 + k) = periodic_z ? nu_eff(i, j, k - 1) : nu_eff(i, j, nz - k);
       }
+}
+
+// The ambient flow at the boundaries and its source (FlowOptions::ambient_wind).
+void FlowSolver::State::build_ambient() {
+  const std::size_t nf = static_cast<std::size_t>(nx + 1 + 2 * PaddedField::kGhost);
+  const std::size_t nc = static_cast<std::size_t>(nx + 2 * PaddedField::kGhost);
+  ambient_u_face.assign(nf, options.freestream.x());
+  ambient_v_face.assign(nf, options.freestream.y());
+  ambient_v_centre.assign(nc, options.freestream.y());
+  source_u_face.assign(nf, 0.0);
+  source_v_centre.assign(nc, 0.0);
+  source_v_centre_corrector.assign(nc, 0.0);
+  ambient_u_face_old = ambient_u_face;
+  ambient_v_face_old = ambient_v_face;
+  ambient_v_centre_old = ambient_v_centre;
+  ambient_source = false;
+  if (!options.ambient_wind) return;
+  if (three_d) throw std::invalid_argument("an ambient wind (gusts, wind zones) is for 2D grids");
+  // The values at the current time (initialize_ambient, and the ghosts before the first step).
+  constexpr int G = PaddedField::kGhost;
+  const double Uf = options.ambient_frame_speed;
+  for (int f = -G; f <= nx + G; ++f) {
+    const Eigen::Vector2d wind = options.ambient_wind(ax.face(f) + Uf * time, time);
+    ambient_u_face[static_cast<std::size_t>(f + G)] = wind.x() - Uf;
+    ambient_v_face[static_cast<std::size_t>(f + G)] = wind.y();
+  }
+  for (int c = -G; c < nx + G; ++c)
+    ambient_v_centre[static_cast<std::size_t>(c + G)] = options.ambient_wind(ax.centre(c) + Uf * time, time).y();
+  ambient_u_face_old = ambient_u_face;
+  ambient_v_face_old = ambient_v_face;
+  ambient_v_centre_old = ambient_v_centre;
+}
+
+// The source makes the ambient flow an exact solution of the discrete equations where nothing
+// disturbs it: S = U_a^{n+1} - base(U_a) - beta dt E(U_a), with base the time difference's old
+// levels ((4 U^n - U^{n-1}) / 3 for BDF2, U^n for backward Euler) and E the solver's explicit
+// convection of U_a, extrapolated (2 E^n - E^{n-1}) in the predictor and at the new level in the
+// corrector, as the predictor uses them. U_a varies along x only and its u is constant in x, so
+// E(U_a) is the x-convection of its v: a 1D evaluation per column. Without it, a wind zone
+// carried in from the inflow side by the scheme itself smears over the coarse outer cells.
+void FlowSolver::State::update_ambient(bool bdf2) {
+  if (!options.ambient_wind) return;
+  constexpr int G = PaddedField::kGhost;
+  const double Uf = options.ambient_frame_speed, dt = options.dt;
+  const double beta = bdf2 ? 2.0 / 3.0 : 1.0;
+  const double t1 = time + dt, t0 = time, tm = time - dt;
+  const auto nf = static_cast<std::size_t>(nx + 1 + 2 * G), nc = static_cast<std::size_t>(nx + 2 * G);
+  auto at_faces = [&](double t, std::vector<double>& u_out, std::vector<double>& v_out) {
+    u_out.resize(nf);
+    v_out.resize(nf);
+    for (int f = -G; f <= nx + G; ++f) {
+      const Eigen::Vector2d wind = options.ambient_wind(ax.face(f) + Uf * t, t);
+      u_out[static_cast<std::size_t>(f + G)] = wind.x() - Uf;
+      v_out[static_cast<std::size_t>(f + G)] = wind.y();
+    }
+  };
+  auto at_centres = [&](double t, std::vector<double>& v_out) {
+    v_out.resize(nc);
+    for (int c = -G; c < nx + G; ++c) v_out[static_cast<std::size_t>(c + G)] = options.ambient_wind(ax.centre(c) + Uf * t, t).y();
+  };
+  // E of the ambient v at the centres, with the solver's ghost rule on the x sides (mirrored
+  // about the side's value where it is an inflow, copied where an outflow).
+  auto convection = [&](const std::vector<double>& v_c, const std::vector<double>& u_f, const std::vector<double>& v_f,
+                        std::vector<double>& e) {
+    std::vector<double> vv(v_c);
+    auto cell = [&](int c) -> double& { return vv[static_cast<std::size_t>(c + G)]; };
+    if (!periodic_x)
+      for (int k = 1; k <= G; ++k) {
+        cell(-k) = bc[x_min] == BoundaryKind::inflow ? 2.0 * v_f[static_cast<std::size_t>(G)] - cell(k - 1) : cell(k - 1);
+        cell(nx - 1 + k) = bc[x_max] == BoundaryKind::inflow ? 2.0 * v_f[static_cast<std::size_t>(nx + G)] - cell(nx - k)
+                                                             : cell(nx - k);
+      }
+    e.assign(nc, 0.0);
+    const ConvectionScheme scheme = options.convection;
+    for (int i = 0; i < nx; ++i) {
+      const double xe = ax.face(i + 1), xw = ax.face(i);
+      const double ua_e = u_f[static_cast<std::size_t>(i + 1 + G)], ua_w = u_f[static_cast<std::size_t>(i + G)];
+      const double phi_e = ua_e >= 0.0 ? interpolate_face(scheme, cell(i - 1), cell(i), cell(i + 1), ax.centre(i - 1), ax.centre(i),
+                                                          ax.centre(i + 1), xe)
+                                       : interpolate_face(scheme, cell(i + 2), cell(i + 1), cell(i), ax.centre(i + 2), ax.centre(i + 1),
+                                                          ax.centre(i), xe);
+      const double phi_w = ua_w >= 0.0 ? interpolate_face(scheme, cell(i - 2), cell(i - 1), cell(i), ax.centre(i - 2), ax.centre(i - 1),
+                                                          ax.centre(i), xw)
+                                       : interpolate_face(scheme, cell(i + 1), cell(i), cell(i - 1), ax.centre(i + 1), ax.centre(i),
+                                                          ax.centre(i - 1), xw);
+      e[static_cast<std::size_t>(i + G)] = -(ua_e * phi_e - ua_w * phi_w) / ax.size(i);
+    }
+  };
+  std::vector<double> u1f, v1f, v1c, u0f, v0f, v0c, umf, vmf, vmc, e1, e0, em;
+  at_faces(t1, u1f, v1f);
+  at_centres(t1, v1c);
+  at_faces(t0, u0f, v0f);
+  at_centres(t0, v0c);
+  at_faces(tm, umf, vmf);
+  at_centres(tm, vmc);
+  convection(v1c, u1f, v1f, e1);
+  convection(v0c, u0f, v0f, e0);
+  convection(vmc, umf, vmf, em);
+  ambient_u_face = u1f, ambient_v_face = v1f, ambient_v_centre = v1c;
+  ambient_u_face_old = u0f, ambient_v_face_old = v0f, ambient_v_centre_old = v0c;
+  source_u_face.assign(nf, 0.0);
+  source_v_centre.assign(nc, 0.0);
+  source_v_centre_corrector.assign(nc, 0.0);
+  ambient_source = false;
+  for (std::size_t f = 0; f < nf; ++f) {
+    const double base = bdf2 ? (4.0 * u0f[f] - umf[f]) / 3.0 : u0f[f];
+    source_u_face[f] = u1f[f] - base;  // E(U_a) has no u part
+    ambient_source = ambient_source || source_u_face[f] != 0.0;
+  }
+  for (std::size_t c = 0; c < nc; ++c) {
+    const double base = bdf2 ? (4.0 * v0c[c] - vmc[c]) / 3.0 : v0c[c];
+    const double e_pred = bdf2 ? 2.0 * e0[c] - em[c] : e0[c];
+    source_v_centre[c] = v1c[c] - base - beta * dt * e_pred;
+    source_v_centre_corrector[c] = v1c[c] - base - beta * dt * e1[c];
+    ambient_source = ambient_source || source_v_centre[c] != 0.0 || source_v_centre_corrector[c] != 0.0;
+  }
 }
 
 }  // namespace overtake::cfd

@@ -43,6 +43,7 @@ FlowSolver::FlowSolver(Grid grid, FlowOptions options) : s_(std::make_unique<Sta
   s.ax.build(s.grid.x, s.periodic_x);
   s.ay.build(s.grid.y, s.periodic_y);
   s.az.build(s.grid.z, s.periodic_z);
+  s.build_ambient();
   for (PaddedField* f : {&s.u, &s.u_old, &s.us, &s.eu, &s.eu_old, &s.eu_pass, &s.du}) f->resize(s.nx + 1, s.ny, s.nz);
   for (PaddedField* f : {&s.v, &s.v_old, &s.vs, &s.ev, &s.ev_old, &s.ev_pass, &s.dv}) f->resize(s.nx, s.ny + 1, s.nz);
   if (s.three_d)
@@ -136,6 +137,18 @@ void FlowSolver::initialize_uniform(const Eigen::Vector2d& velocity) {
   else initialize_3d([&](const Eigen::Vector3d&) { return Eigen::Vector3d(velocity.x(), velocity.y(), 0.0); });
 }
 
+void FlowSolver::initialize_ambient() {
+  const State& s = *s_;
+  OVERTAKE_CHECK(grid().is_2d(), "initialize_ambient: 2D grids");
+  if (!s.options.ambient_wind) {
+    initialize_uniform(s.options.freestream);
+    return;
+  }
+  const double t = s.time, Uf = s.options.ambient_frame_speed;
+  const auto& wind = s.options.ambient_wind;
+  initialize([&](const Eigen::Vector2d& x) { return Eigen::Vector2d(wind(x.x() + Uf * t, t) - Eigen::Vector2d(Uf, 0.0)); });
+}
+
 void FlowSolver::set_velocity_from(const std::vector<double>& uf, const std::vector<double>& vf, const std::vector<double>& wf) {
   State& s = *s_;
   OVERTAKE_CHECK(uf.size() == static_cast<std::size_t>((s.nx + 1) * s.ny * s.nz) && vf.size() == static_cast<std::size_t>(s.nx * (s.ny + 1) * s.nz) &&
@@ -204,6 +217,7 @@ StepReport FlowSolver::step() {
   const bool bdf2 = s.options.second_order_time && s.steps > 0 && !s.restart_history;
   s.restart_history = false;
   const double beta = bdf2 ? 2.0 / 3.0 : 1.0;
+  s.update_ambient(bdf2);
   s.move_bodies();
   s.momentum_predictor(beta, bdf2, /*corrector=*/false);
   s.direct_forcing(beta, /*record_loads=*/false);

@@ -351,8 +351,29 @@ struct FlowSolver::State {
   bool w_unknown(int k) const;
   /// Flat index of cell (i, j, k) in the pressure unknowns.
   int cell(int i, int j, int k) const { return (k * ny + j) * nx + i; }
-  double inflow_u() const { return options.freestream.x(); }
-  double inflow_v() const { return options.freestream.y(); }
+  // The ambient flow the inflow sides take (FlowOptions::ambient_wind), along x at the x-faces
+  // and at the cell centres, ghosts included (index f + kGhost, c + kGhost), at the time of the
+  // step's new level; and its source in the form the predictor adds (beta dt S). Constant (the
+  // freestream, no source) without an ambient wind: the boundary values are then those numbers.
+  std::vector<double> ambient_u_face, ambient_v_face, ambient_v_centre, source_u_face, source_v_centre;
+  std::vector<double> source_v_centre_corrector;  ///< the v source of the corrector pass
+  /// The same at the step's old level: the ghosts of the explicit terms of u^n (a wind that
+  /// jumps must not show at the boundary before it does inside).
+  std::vector<double> ambient_u_face_old, ambient_v_face_old, ambient_v_centre_old;
+  bool ambient_source = false;  ///< the source is not zero everywhere
+  bool at_old_level = false;    ///< explicit_terms on u^n: the accessors below give the old level
+  void build_ambient();
+  /// At the start of a step to time + dt (BDF2 or backward Euler).
+  void update_ambient(bool bdf2);
+  double inflow_u(int face_i) const {
+    return (at_old_level ? ambient_u_face_old : ambient_u_face)[static_cast<std::size_t>(face_i + PaddedField::kGhost)];
+  }
+  double inflow_v_face(int face_i) const {
+    return (at_old_level ? ambient_v_face_old : ambient_v_face)[static_cast<std::size_t>(face_i + PaddedField::kGhost)];
+  }
+  double inflow_v(int centre_i) const {
+    return (at_old_level ? ambient_v_centre_old : ambient_v_centre)[static_cast<std::size_t>(centre_i + PaddedField::kGhost)];
+  }
 };
 
 /// Face interpolation of the advected quantity for the convection schemes (nonuniform grids):

@@ -375,9 +375,15 @@ void check_overtaking_available(const base::Scenario& sc) {
   if (sc.cfd.dimension != 2)
     throw base::NotAvailable(sc.source_file.string() + ": cfd.dimension: 3D overtaking runs are not available yet (the 3D solver runs one "
                              "body in a stream: kind single_body); run the overtaking scenario with cfd.dimension: 2");
-  if (ot.wind.temporal != base::WindTemporal::constant || ot.wind.zone || ot.wind.turbulence)
-    throw base::NotAvailable(sc.source_file.string() + ": wind.profile: the full-order model takes a constant, uniform crosswind; gusts, "
-                             "wind zones and turbulent wind are not available in it yet (the ROM runtime, overtake run, has them)");
+  if (ot.wind.turbulence)
+    throw base::NotAvailable(sc.source_file.string() + ": wind.turbulence: the full-order model does not take turbulent wind: the "
+                             "plan view's grid away from the cars is too coarse to carry the frozen turbulence's scales, and a "
+                             "2D section of a 3D turbulent field is not a flow the plan view can hold (docs/cfd.md, \"Wind\"); "
+                             "the ROM runtime, overtake run, has it");
+  if (ot.wind.zone && std::fabs(std::cos(ot.wind.blows_toward_rad)) > 1e-9)
+    throw base::NotAvailable(sc.source_file.string() + ": wind.zone: in the full-order model a wind zone needs a wind perpendicular "
+                             "to the road (wind.blows_toward_deg 90 or -90): a wind with a component along the road that starts and "
+                             "stops along it would have to be squeezed through the zone's ends (docs/cfd.md, \"Wind\")");
 }
 
 CoupledSummary run_coupled(const base::Scenario& sc, const CoupledControl& control) {

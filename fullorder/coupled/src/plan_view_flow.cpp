@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "overtake/base/error.hpp"
@@ -40,8 +41,17 @@ void check_outline(const cfd::Outline& o, const base::CarOptions& c) {
 // Flow solver in the grid frame: air at rest in the ground frame plus the crosswind.
 cfd::FlowOptions PlanViewFlow::flow_options(const base::Scenario& sc, int threads, double frame_speed) {
   cfd::FlowOptions fo = coupled::scenario_flow_options(sc, threads);
-  const base::CrosswindField wind(sc.overtaking.wind);
-  fo.freestream = wind.velocity(0.0, 0.0, 0.0) - Eigen::Vector2d(frame_speed, 0.0);
+  const base::WindOptions& w = sc.overtaking.wind;
+  // The mean crosswind sets the inflow and outflow sides (and the inflow turbulence); a wind that
+  // changes in time or along the road enters as the ambient wind, evaluated from the scenario's
+  // own field (base::CrosswindField, the runtime's) at the road position and time.
+  const Eigen::Vector2d mean = w.speed * Eigen::Vector2d(std::cos(w.blows_toward_rad), std::sin(w.blows_toward_rad));
+  fo.freestream = mean - Eigen::Vector2d(frame_speed, 0.0);
+  if (w.temporal != base::WindTemporal::constant || w.zone) {
+    const auto field = std::make_shared<const base::CrosswindField>(w);
+    fo.ambient_wind = [field](double x, double t) { return field->velocity(x, 0.0, t); };
+    fo.ambient_frame_speed = frame_speed;
+  }
   return fo;
 }
 
@@ -95,7 +105,7 @@ PlanViewFlow::PlanViewFlow(const base::Scenario& sc, int threads, std::span<cons
     s.yaw_rate = p.yaw_rate;
     flow_.add_body(b.outline, s);
   }
-  flow_.initialize_uniform(options_.freestream);
+  flow_.initialize_ambient();
 }
 
 void PlanViewFlow::place(double t1, std::span<const exchange::AeroInput> cars) {

@@ -28,6 +28,12 @@ namespace overtake::cfd {
 
 void FlowSolver::State::explicit_terms(PaddedField& uu, PaddedField& vv, PaddedField& ww, PaddedField& e_u, PaddedField& e_v,
                                        PaddedField& e_w) {
+  // u^n's ghosts and relaxation target are the ambient flow at the old level.
+  struct Level {
+    bool& flag;
+    ~Level() { flag = false; }
+  } level{at_old_level};
+  at_old_level = &uu == &u;
   fill_ghosts(uu, vv);
   if (three_d) fill_ghosts_z(uu, vv, ww);
   const ConvectionScheme scheme = options.convection;
@@ -195,20 +201,24 @@ void FlowSolver::State::explicit_terms(PaddedField& uu, PaddedField& vv, PaddedF
 // fraction 1 - alpha of the forced faces: inside a body the direct forcing sets the velocity, and
 // a relaxation there would enter the body's load through the forcing.
 void FlowSolver::State::plan_view_relaxation(const PaddedField& uu, const PaddedField& vv, PaddedField& e_u, PaddedField& e_v) {
+  // Toward the ambient flow (the freestream, or FlowOptions::ambient at the step's new level).
   const double lambda = options.plan_view_relaxation;
-  const double ux = options.freestream.x(), uy = options.freestream.y();
 #pragma omp parallel for schedule(static)
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i <= nx; ++i)
-      if (u_unknown(i)) e_u(i, j, 0) -= lambda * (uu(i, j, 0) - ux);
+      if (u_unknown(i)) e_u(i, j, 0) -= lambda * (uu(i, j, 0) - inflow_u(i));
 #pragma omp parallel for schedule(static)
   for (int j = 0; j <= ny; ++j) {
     if (!v_unknown(j)) continue;
-    for (int i = 0; i < nx; ++i) e_v(i, j, 0) -= lambda * (vv(i, j, 0) - uy);
+    for (int i = 0; i < nx; ++i) e_v(i, j, 0) -= lambda * (vv(i, j, 0) - inflow_v(i));
   }
+  // A forced face's flat index gives its i (the row stride is a multiple of everything above it).
+  const auto column = [](const PaddedField& f, std::size_t index) {
+    return static_cast<int>(index % f.row) - PaddedField::kGhost;
+  };
   for (const Body& b : bodies) {
-    for (const ForcedFace& f : b.u_faces) e_u.a[f.index] += f.alpha * lambda * (uu.a[f.index] - ux);
-    for (const ForcedFace& f : b.v_faces) e_v.a[f.index] += f.alpha * lambda * (vv.a[f.index] - uy);
+    for (const ForcedFace& f : b.u_faces) e_u.a[f.index] += f.alpha * lambda * (uu.a[f.index] - inflow_u(column(uu, f.index)));
+    for (const ForcedFace& f : b.v_faces) e_v.a[f.index] += f.alpha * lambda * (vv.a[f.index] - inflow_v(column(vv, f.index)));
   }
 }
 
@@ -254,6 +264,9 @@ void FlowSolver::State::momentum_predictor(double beta, bool bdf2, bool correcto
         const double gradp = (p(i, j, k) - p(i - 1, j, k)) / (ax.centre(i) - ax.centre(i - 1));
         const double base = bdf2 ? (4.0 * u.a[at] - u_old.a[at]) / 3.0 : u.a[at];
         us.a[at] = base - u.a[at] + beta * dt * (explicit_term(eu_pass, eu, eu_old, at) + du.a[at] - gradp);  // delta right-hand side
+        // The ambient wind's source acts on every solved face, a body's too: a uniform
+        // acceleration of the air is a pressure gradient, which acts on the body's volume.
+        if (ambient_source) us.a[at] += source_u_face[static_cast<std::size_t>(i + PaddedField::kGhost)];
       }
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k < nz; ++k)
@@ -264,6 +277,8 @@ void FlowSolver::State::momentum_predictor(double beta, bool bdf2, bool correcto
         const double gradp = (p(i, j, k) - p(i, j - 1, k)) / (ay.centre(j) - ay.centre(j - 1));
         const double base = bdf2 ? (4.0 * v.a[at] - v_old.a[at]) / 3.0 : v.a[at];
         vs.a[at] = base - v.a[at] + beta * dt * (explicit_term(ev_pass, ev, ev_old, at) + dv.a[at] - gradp);
+        if (ambient_source)
+          vs.a[at] += (corrector ? source_v_centre_corrector : source_v_centre)[static_cast<std::size_t>(i + PaddedField::kGhost)];
       }
     }
   if (three_d) {
@@ -310,10 +325,13 @@ void FlowSolver::State::momentum_predictor(double beta, bool bdf2, bool correcto
           const int i = side == 0 ? 0 : nx;
           const int inner = side == 0 ? 1 : nx - 1;
           switch (bc[side == 0 ? x_min : x_max]) {
-            case BoundaryKind::inflow: us(i, j, k) = inflow_u(); break;
+            case BoundaryKind::inflow: us(i, j, k) = inflow_u(i); break;
             case BoundaryKind::slip: us(i, j, k) = 0.0; break;
             case BoundaryKind::outflow:
               us(i, j, k) = u(i, j, k) - dt * un * (u(i, j, k) - u(inner, j, k)) / std::fabs(X.face(i) - X.face(inner));
+              // The ambient wind's change over the step at this face (the convective update above
+              // is a backward-Euler one from u^n, and carries nothing along the side).
+              if (options.ambient_wind) us(i, j, k) += inflow_u(i) - ambient_u_face_old[static_cast<std::size_t>(i + PaddedField::kGhost)];
               break;
             case BoundaryKind::periodic:
             case BoundaryKind::wall: break;  // build_boundaries allows walls on the z sides only
@@ -329,10 +347,11 @@ void FlowSolver::State::momentum_predictor(double beta, bool bdf2, bool correcto
           const int j = side == 0 ? 0 : ny;
           const int inner = side == 0 ? 1 : ny - 1;
           switch (bc[side == 0 ? y_min : y_max]) {
-            case BoundaryKind::inflow: vs(i, j, k) = inflow_v(); break;
+            case BoundaryKind::inflow: vs(i, j, k) = inflow_v(i); break;
             case BoundaryKind::slip: vs(i, j, k) = 0.0; break;
             case BoundaryKind::outflow:
               vs(i, j, k) = v(i, j, k) - dt * vn * (v(i, j, k) - v(i, inner, k)) / std::fabs(Y.face(j) - Y.face(inner));
+              if (options.ambient_wind) vs(i, j, k) += inflow_v(i) - ambient_v_centre_old[static_cast<std::size_t>(i + PaddedField::kGhost)];
               break;
             case BoundaryKind::periodic:
             case BoundaryKind::wall: break;

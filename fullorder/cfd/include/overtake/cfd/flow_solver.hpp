@@ -23,6 +23,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <array>
 #include <memory>
 #include <optional>
@@ -122,6 +123,18 @@ struct FlowOptions {
   /// the exchange of a mid-height section with the flow over the roof and under the floor that a
   /// plan view lacks. 0 (the default): none. Solid-fraction kernels only.
   double plan_view_relaxation = 0.0;
+  /// A wind that changes in time or along the road (a gust, a wind zone), where the inflow is
+  /// not the constant freestream: the wind w(x_a, t) [m/s] in the ambient frame, at its x_a [m]
+  /// and time t [s], the ambient frame moving at -ambient_frame_speed along the grid's x (the
+  /// road under a grid that moves with the cars), x_a = x + ambient_frame_speed t. The grid then
+  /// sees U_a(x, t) = w(x + U_f t, t) - (U_f, 0): the inflow sides take it, the plan-view
+  /// relaxation pulls toward it, and a source dw/dt at fixed x_a (in the solver's own time
+  /// difference, so that U_a is an exact discrete solution where it is uniform) keeps it a
+  /// solution of the inviscid equations away from the bodies. w's x component must not vary
+  /// with x_a (U_a has no divergence then). Unset: the constant freestream. 2D grids;
+  /// `freestream` still sets which sides are inflow and outflow and the inflow turbulence.
+  std::function<Eigen::Vector2d(double x_a, double t)> ambient_wind;
+  double ambient_frame_speed = 0.0;  ///< U_f [m/s]
 };
 
 /// Rigid-body state of an immersed body in the grid frame (z up; yaw counter-clockwise).
@@ -215,6 +228,9 @@ class FlowSolver {
 
   /// Sets u = velocity everywhere (bodies forced at the first step) and p = 0.
   void initialize_uniform(const Eigen::Vector2d& velocity);
+  /// Sets u = the ambient flow at the solver's time (FlowOptions::ambient; the freestream when it
+  /// is unset) and p = 0.
+  void initialize_ambient();
   /// Sets the velocity from a function of position (tests: Taylor-Green vortex). 2D grids.
   template <class F>
   void initialize(F velocity_at);
