@@ -66,6 +66,7 @@ include(OvertakeVersion)
 #   training    -> base, io, rom, rom_io
 #   runtime     -> base, io, rom, rom_io, vehicle, vehicle_io, exchange   (never the CFD)
 #   verify      -> base, io, rom_io, runtime   (reads datasets; the executable hands it the full-order driver)
+#   design      -> base, io      (space-filling campaign designs: `overtake campaign design`)
 #   overtake (executable) -> all
 overtake_allow(base)
 overtake_allow(io         base)
@@ -79,6 +80,7 @@ overtake_allow(rom_io     base io rom)
 overtake_allow(training   base io rom rom_io)
 overtake_allow(runtime    base io rom rom_io vehicle vehicle_io exchange)
 overtake_allow(verify     base io rom_io runtime)
+overtake_allow(design     base io)
 
 add_subdirectory(base)
 add_subdirectory(io)
@@ -90,6 +92,7 @@ add_subdirectory(rom)
 add_subdirectory(training)
 add_subdirectory(runtime)
 add_subdirectory(verification)
+add_subdirectory(design)
 add_subdirectory(app)
 
 if(BUILD_TESTING)

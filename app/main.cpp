@@ -11,6 +11,7 @@
 #include "overtake/coupled/calibrate.hpp"
 #include "overtake/coupled/command.hpp"
 #include "overtake/coupled/coupled_run.hpp"
+#include "overtake/design/command.hpp"
 #include "overtake/runtime/command.hpp"
 #include "overtake/runtime/model_info.hpp"
 #include "overtake/training/command.hpp"
@@ -27,7 +28,10 @@ int main(int argc, char** argv) {
 
   std::vector<overtake::io::Command> commands;
   commands.push_back(overtake::coupled::add_fom_command(app));
-  commands.push_back(overtake::coupled::add_campaign_command(app));
+  // `campaign design` first: a parsed subcommand of `campaign` runs instead of it.
+  overtake::io::Command campaign = overtake::coupled::add_campaign_command(app);
+  commands.push_back(overtake::design::add_design_command(*campaign.app));
+  commands.push_back(campaign);
   commands.push_back(overtake::coupled::add_calibrate_command(app));
   commands.push_back(overtake::training::add_train_command(app));
   commands.push_back(overtake::runtime::add_run_command(app));

@@ -255,8 +255,9 @@ io::Command add_campaign_command(CLI::App& parent) {
   auto out = std::make_shared<std::string>();
   auto parallel = std::make_shared<int>(0);
   auto slurm = std::make_shared<bool>(false);
-  cmd->add_option("campaign", *file, "Campaign file (kind campaign)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--out", *out, "Dataset folder (outside the repository)")->required();
+  // Not required at parse time: `overtake campaign design ...` has neither (checked below).
+  cmd->add_option("campaign", *file, "Campaign file (kind campaign)")->check(CLI::ExistingFile);
+  cmd->add_option("--out", *out, "Dataset folder (outside the repository)");
   cmd->add_option("--parallel", *parallel, "Runs at once (0: number of cores)")->check(CLI::NonNegativeNumber);
   auto* slurm_flag = cmd->add_flag("--slurm", *slurm, "Write a Slurm job array script for the runs instead of running them here");
   auto status = std::make_shared<bool>(false);
@@ -269,6 +270,9 @@ io::Command add_campaign_command(CLI::App& parent) {
                 "Run again, replacing their files, the runs whose dataset or checkpoint was written with another configuration "
                 "than the campaign file now gives them (without it such runs are refused, their files kept)");
   return {cmd, [file, out, parallel, slurm, status, rerun_changed]() -> int {
+            if (file->empty() || out->empty())
+              throw base::InputError("overtake campaign", file->empty() ? "campaign" : "--out",
+                                     "give a campaign file and --out DIR (or `overtake campaign design DESIGN.yaml --out CAMPAIGN.yaml`)");
             CampaignOptions o;
             o.rerun_changed = *rerun_changed;
             o.out = *out;
