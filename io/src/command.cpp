@@ -86,6 +86,9 @@ Command add_check_command(CLI::App& parent, std::function<void(const base::Scena
   c.app = cmd;
   c.run = [file, common, deep_check]() -> int {
     const std::string kind = peek_kind(*file);
+    if (kind == "design")
+      throw base::InputError(*file, "kind", "a design file: `overtake campaign design " + *file +
+                                                " --out CAMPAIGN.yaml` checks it and writes its campaign, which `overtake check` checks");
     if (kind == "campaign" || kind == "sweep") {
       const Study st = load_study(*file, to_overrides(*common));
       std::cout << st.effective_yaml;

@@ -22,6 +22,7 @@ TEST(Scenario, EveryShippedFileParses) {
     if (entry.path().extension() != ".yaml") continue;
     SCOPED_TRACE(entry.path().string());
     const std::string kind = peek_kind(entry.path());
+    if (kind == "design") continue;  // tests/design: each writes the campaign shipped beside it
     if (kind == "campaign" || kind == "sweep") {
       const Study st = load_study(entry.path());
       for (const StudyRun& r : st.runs) EXPECT_TRUE(r.scenario.has_value()) << r.error;
