@@ -66,7 +66,7 @@ include(OvertakeVersion)
 #   training    -> base, io, rom, rom_io
 #   runtime     -> base, io, rom, rom_io, vehicle, vehicle_io, exchange   (never the CFD)
 #   verify      -> base, io, rom_io, runtime   (reads datasets; the executable hands it the full-order driver)
-#   design      -> base, io      (space-filling campaign designs: `overtake campaign design`)
+#   design      -> base, io, rom, rom_io   (campaign designs and suggestions: `overtake campaign design | suggest`)
 #   overtake (executable) -> all
 overtake_allow(base)
 overtake_allow(io         base)
@@ -80,7 +80,7 @@ overtake_allow(rom_io     base io rom)
 overtake_allow(training   base io rom rom_io)
 overtake_allow(runtime    base io rom rom_io vehicle vehicle_io exchange)
 overtake_allow(verify     base io rom_io runtime)
-overtake_allow(design     base io)
+overtake_allow(design     base io rom rom_io)
 
 add_subdirectory(base)
 add_subdirectory(io)

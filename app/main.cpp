@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   // `campaign design` first: a parsed subcommand of `campaign` runs instead of it.
   overtake::io::Command campaign = overtake::coupled::add_campaign_command(app);
   commands.push_back(overtake::design::add_design_command(*campaign.app));
+  commands.push_back(overtake::design::add_suggest_command(*campaign.app));
   commands.push_back(campaign);
   commands.push_back(overtake::coupled::add_calibrate_command(app));
   commands.push_back(overtake::training::add_train_command(app));

@@ -13,6 +13,7 @@ overtake_module(base
     src/input_file.cpp
     src/relative_state.cpp
     src/scenario.cpp
+    src/scenario_inputs.cpp
     src/signal.cpp
     src/wind.cpp
   LIBRARIES

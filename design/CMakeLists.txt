@@ -4,4 +4,5 @@ overtake_module(design
     src/command.cpp
     src/design_file.cpp
     src/sampling.cpp
-  DEPENDS base io)
+    src/suggest.cpp
+  DEPENDS base io rom rom_io)

@@ -13,6 +13,7 @@ overtake_module(io
     src/plot.cpp
     src/progress.cpp
     src/scenario_io.cpp
+    src/scenario_inputs_io.cpp
     src/snapshots.cpp
     src/text_file.cpp
     src/yaml_reader.cpp

@@ -1,5 +1,8 @@
 #include "overtake/runtime/model_info.hpp"
 
+#include "overtake/base/scenario_inputs.hpp"
+#include "overtake/rom/coverage.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -106,6 +109,26 @@ std::string describe_model(const fs::path& file) {
   for (std::size_t i = 0; i < m.cars.size(); ++i) out << describe_car(m.cars[i], i);
   out << "training runs (" << m.sources.size() << "):\n";
   for (const rom::SourceDataset& s : m.sources) out << describe_source(s);
+  // The region the campaign covers (rom/coverage.hpp): each run's scenario inputs and its
+  // cross-validated errors, and the campaign's spacing in them.
+  const rom::CampaignSpace space = rom::campaign_space(m);
+  if (!space.runs.empty()) {
+    out << "campaign coverage: scenario inputs of each run, scaled distances in the runs' ranges; spacing (median distance to the "
+           "nearest run) "
+        << format("%.3f", space.spacing()) << "; a scenario farther than " << format("%.1f", rom::kCoverageFactor)
+        << " spacings from every run, or beyond a range by a tenth of it, is outside the covered region\n    ";
+    for (std::size_t k = 0; k < base::kScenarioInputs; ++k)
+      out << base::kScenarioInputNames[k] << " [" << base::kScenarioInputUnits[k] << "]" << (k + 1 < base::kScenarioInputs ? ", " : "");
+    out << "; cross-validated error (largest over the cars) drag / side / yaw moment\n";
+    for (std::size_t i = 0; i < m.sources.size(); ++i) {
+      out << "    " << m.sources[i].scenario << ":";
+      for (double v : space.runs[i]) out << " " << (std::isnan(v) ? std::string("-") : format("%.4g", v));
+      const rom::Coverage own = rom::coverage(m, space.runs[i]);
+      if (!std::isnan(own.nearest_error[0]))
+        out << format("   %.1f / %.1f / %.1f %%", 100 * own.nearest_error[0], 100 * own.nearest_error[1], 100 * own.nearest_error[2]);
+      out << "\n";
+    }
+  }
   out << "training settings:\n";
   std::istringstream settings(m.settings);
   for (std::string line; std::getline(settings, line);) out << "  " << line << "\n";

@@ -68,6 +68,26 @@ std::string summary_text(const StudySummary& s) {
   }
   for (const std::string& v : s.other_vehicles)
     out += "warning: not the vehicle the model was trained for (--allow-other-vehicle): " + v + "\n";
+  if (s.coverage.available) {
+    char buf[512];
+    const auto& c = s.coverage;
+    std::string error = "not recorded";
+    if (!std::isnan(c.nearest_error[0])) {
+      char e[128];
+      std::snprintf(e, sizeof e, "drag %.1f %%, side force %.1f %%, yaw moment %.1f %%", 100.0 * c.nearest_error[0], 100.0 * c.nearest_error[1],
+                    100.0 * c.nearest_error[2]);
+      error = e;
+    }
+    std::snprintf(buf, sizeof buf, "  %s training run %s at %.3f (the campaign's spacing %.3f); its cross-validated error: %s\n",
+                  c.covered ? "nearest" : "warning: outside the region the training campaign covers: nearest", s.coverage_nearest.c_str(),
+                  c.distance, c.spacing, error.c_str());
+    out += c.covered ? buf : buf + 2;
+    if (!c.beyond_range.empty()) {
+      out += "  beyond the training runs' range:";
+      for (const std::string& b : c.beyond_range) out += " " + b;
+      out += "\n";
+    }
+  }
   if (s.envelope.left()) {
     out += "warning: the run left the model's training envelope on " + std::to_string(s.envelope.steps_any_outside) + " of " +
            std::to_string(s.envelope.steps) + " steps (results there are extrapolated):\n";

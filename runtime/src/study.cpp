@@ -1,5 +1,7 @@
 #include "overtake/runtime/study.hpp"
 
+#include "overtake/base/scenario_inputs.hpp"
+
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -332,6 +334,10 @@ StudySummary RomStudy::summary() const {
   s.envelope.steps_any_outside = steps_any_outside_;
   s.envelope.steps_outside = outside_;
   for (std::size_t i = 0; i < ex.car_count(); ++i) s.envelope.cars.push_back(name(i));
+  if (ex.car_count() >= 2) {
+    s.coverage = rom::coverage(model_, base::scenario_inputs(scenario_));
+    if (s.coverage.available) s.coverage_nearest = model_.sources[s.coverage.nearest].scenario;
+  }
   return s;
 }
 

@@ -1,4 +1,5 @@
 overtake_test(design
   SOURCES
     test_design.cpp
-  LIBRARIES overtake_design overtake_io)
+    test_suggest.cpp
+  LIBRARIES overtake_design overtake_io overtake_rom)

@@ -2,6 +2,8 @@
 // evaluation step that allocates nothing.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "counting_allocator.hpp"
 
 #include <atomic>
@@ -61,7 +63,10 @@ Model example_model() {
     car.envelope.include(row);
     m.cars.push_back(car);
   }
-  m.sources.push_back({"/data/run1.h5", "run1", 0x0123456789abcdefull, 1234});
+  // Its scenario inputs (a NaN: the gust position of a run without a gust) and its
+  // cross-validated errors, 3 per car.
+  m.sources.push_back({"/data/run1.h5", "run1", 0x0123456789abcdefull, 1234, {10.0, 0.0, 20.0, 30.0, 1.0, 0.0, std::nan("")},
+                       {0.01, 0.02, 0.03, 0.04, 0.05, 0.06}});
   return m;
 }
 
@@ -83,6 +88,10 @@ TEST(ModelFile, RoundTripKeepsEverything) {
   EXPECT_EQ(r.cars[0].envelope.max[3], 1.0);
   ASSERT_EQ(r.sources.size(), 1u);
   EXPECT_EQ(r.sources[0].fnv1a64, 0x0123456789abcdefull);
+  ASSERT_EQ(r.sources[0].inputs.size(), 7u);
+  for (std::size_t k = 0; k < 6; ++k) EXPECT_EQ(r.sources[0].inputs[k], m.sources[0].inputs[k]);
+  EXPECT_TRUE(std::isnan(r.sources[0].inputs[6]));
+  EXPECT_EQ(r.sources[0].cross_validation_error, m.sources[0].cross_validation_error);
   EXPECT_EQ(to_hex(0x0123456789abcdefull), "0123456789abcdef");
 
   base::CarFeatures f;

@@ -21,6 +21,7 @@
 #include "overtake/io/text_file.hpp"
 #include "overtake/io/scenario_io.hpp"
 #include "overtake/base/signal.hpp"
+#include "overtake/io/scenario_inputs_io.hpp"
 #include "overtake/io/snapshots.hpp"
 #include "overtake/rom_io/model_file.hpp"
 
@@ -989,6 +990,7 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
     for (std::size_t c = 0; c < n_cars; ++c) SnapshotColumns(runs, all, c, SnapshotColumns::Kind::field, pressure_scale).fill_cache();
   struct FoldResult {
     std::vector<RunError> errors;
+    std::vector<std::size_t> error_runs;  ///< the run each error is of
     std::vector<std::pair<std::size_t, std::vector<Prediction>>> predictions;
   };
   std::vector<FoldResult> fold_results(folds);
@@ -1004,23 +1006,41 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
     FoldResult& out = fold_results[index];
     for (std::size_t held : held_out) {
       std::vector<Prediction> per_car(n_cars);
-      for (std::size_t c = 0; c < n_cars; ++c)
+      for (std::size_t c = 0; c < n_cars; ++c) {
         out.errors.push_back(evaluate(fold.model, c, runs, held, fold.modes[c], pressure_scale, &per_car[c]));
+        out.error_runs.push_back(held);
+      }
       out.predictions.emplace_back(held, std::move(per_car));
     }
   };
   run_jobs(folds + 1, threads, job);
   std::vector<std::pair<std::size_t, std::vector<Prediction>>> predictions;
+  // Each run's cross-validated errors, per car (drag, side force, yaw moment), for the model file.
+  std::vector<std::vector<double>> run_errors(runs.size());
   for (FoldResult& f : fold_results) {
     result.cross_validation.insert(result.cross_validation.end(), f.errors.begin(), f.errors.end());
     for (auto& p : f.predictions) predictions.push_back(std::move(p));
+    for (std::size_t k = 0; k < f.errors.size(); ++k)
+      run_errors[f.error_runs[k]].insert(run_errors[f.error_runs[k]].end(), f.errors[k].normalised.begin(), f.errors[k].normalised.end());
   }
   bar.finish();
   final_model.model.settings = settings_yaml(o, runs);
   final_model.model.fidelity = runs.front().reader->run().fidelity;
-  for (const Run& r : runs) {
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const Run& r = runs[i];
     const auto bytes = std::filesystem::file_size(r.path);
-    final_model.model.sources.push_back({std::filesystem::absolute(r.path).string(), r.scenario, rom_io::fnv1a64_file(r.path), bytes});
+    rom::SourceDataset source{std::filesystem::absolute(r.path).string(), r.scenario, rom_io::fnv1a64_file(r.path), bytes, {}, {}};
+    // Its scenario inputs, for the model's coverage; a dataset whose configuration is not an
+    // overtaking scenario of two cars (synthetic runs) has none, and the model then records none.
+    if (r.reader->cars().size() >= 2) {
+      try {
+        const base::ScenarioInputs x = io::dataset_scenario_inputs(*r.reader);
+        source.inputs.assign(x.begin(), x.end());
+      } catch (const base::BadFile&) {
+      }
+    }
+    if (run_errors[i].size() == 3 * n_cars) source.cross_validation_error = run_errors[i];
+    final_model.model.sources.push_back(std::move(source));
   }
   result.warnings = read_warnings;
   result.warnings.insert(result.warnings.end(), final_model.warnings.begin(), final_model.warnings.end());

@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include "overtake/base/error.hpp"
+#include "overtake/base/scenario_inputs.hpp"
 #include "overtake/base/input_file.hpp"
 #include "overtake/io/hdf5.hpp"
 #include "overtake/io/snapshots.hpp"
@@ -149,6 +150,31 @@ void write_model(const rom::Model& model, const std::filesystem::path& path) {
     sources.write_strings("scenario", scenarios);
     sources.write_strings("fnv1a64", checksums);
     sources.write("bytes", std::span<const std::int64_t>(bytes));
+    // Per run: its scenario inputs and its cross-validated errors, when every run has them.
+    const auto n = static_cast<Eigen::Index>(model.sources.size());
+    auto all_sized = [&](auto member, std::size_t size) {
+      for (const rom::SourceDataset& s : model.sources)
+        if ((s.*member).size() != size || size == 0) return false;
+      return true;
+    };
+    if (all_sized(&rom::SourceDataset::inputs, base::kScenarioInputs)) {
+      Eigen::MatrixXd x(n, static_cast<Eigen::Index>(base::kScenarioInputs));
+      for (Eigen::Index i = 0; i < n; ++i)
+        for (Eigen::Index k = 0; k < x.cols(); ++k) x(i, k) = model.sources[static_cast<std::size_t>(i)].inputs[static_cast<std::size_t>(k)];
+      sources.write("inputs", x);
+      sources.set_attribute("inputs_columns", std::vector<std::string>(base::kScenarioInputNames.begin(), base::kScenarioInputNames.end()));
+      sources.set_attribute("inputs_units", std::vector<std::string>(base::kScenarioInputUnits.begin(), base::kScenarioInputUnits.end()));
+    }
+    const std::size_t cv = 3 * model.cars.size();
+    if (all_sized(&rom::SourceDataset::cross_validation_error, cv)) {
+      Eigen::MatrixXd e(n, static_cast<Eigen::Index>(cv));
+      for (Eigen::Index i = 0; i < n; ++i)
+        for (Eigen::Index k = 0; k < e.cols(); ++k)
+          e(i, k) = model.sources[static_cast<std::size_t>(i)].cross_validation_error[static_cast<std::size_t>(k)];
+      sources.write("cross_validation_error", e);
+      sources.set_attribute("cross_validation_error_columns", std::string("per car in order: drag, side force, yaw moment"));
+      sources.set_attribute("cross_validation_error_units", std::string("RMS error / full-order peak-to-peak"));
+    }
   }
   }
 
@@ -243,7 +269,20 @@ rom::Model read_model(const std::filesystem::path& path) {
     if (scenarios.size() != paths.size() || sums.size() != paths.size() || bytes.size() != paths.size())
       throw base::BadFile(path.string(), "'/sources' arrays differ in length (corrupt model file?)");
     for (std::size_t i = 0; i < paths.size(); ++i)
-      model.sources.push_back({paths[i], scenarios[i], std::stoull(sums[i], nullptr, 16), static_cast<std::uint64_t>(bytes[i])});
+      model.sources.push_back({paths[i], scenarios[i], std::stoull(sums[i], nullptr, 16), static_cast<std::uint64_t>(bytes[i]), {}, {}});
+    auto rows = [&](const char* name, std::size_t columns, auto member) {
+      if (!sources.exists(name)) return;
+      const Eigen::MatrixXd m = sources.read_matrix(name);
+      if (m.rows() != static_cast<Eigen::Index>(paths.size()) || m.cols() != static_cast<Eigen::Index>(columns))
+        throw base::BadFile(path.string(), std::string("'/sources/") + name + "' is " + std::to_string(m.rows()) + " x " +
+                                               std::to_string(m.cols()) + ", expected " + std::to_string(paths.size()) + " x " +
+                                               std::to_string(columns) + " (corrupt model file?)");
+      for (std::size_t i = 0; i < paths.size(); ++i)
+        for (std::size_t k = 0; k < columns; ++k)
+          (model.sources[i].*member).push_back(m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)));
+    };
+    rows("inputs", base::kScenarioInputs, &rom::SourceDataset::inputs);
+    rows("cross_validation_error", 3 * static_cast<std::size_t>(std::max<std::int64_t>(n_cars, 0)), &rom::SourceDataset::cross_validation_error);
   }
   h5::Group cars = file.group("cars");
   if (n_cars < 1 || static_cast<std::size_t>(n_cars) != cars.children().size())

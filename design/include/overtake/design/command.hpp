@@ -9,5 +9,7 @@ namespace overtake::design {
 
 /// Adds `design` under the `campaign` subcommand.
 io::Command add_design_command(CLI::App& campaign);
+/// Adds `suggest` under the `campaign` subcommand.
+io::Command add_suggest_command(CLI::App& campaign);
 
 }  // namespace overtake::design

@@ -83,6 +83,11 @@ struct SourceDataset {
   std::string scenario;
   std::uint64_t fnv1a64 = 0;  ///< FNV-1a 64 of the file's bytes
   std::uint64_t bytes = 0;
+  /// Its scenario inputs (base/scenario_inputs.hpp; NaN: not applicable); empty: not recorded.
+  std::vector<double> inputs;
+  /// Its leave-one-run-out error, per car: drag, side force, yaw moment as RMS error over the
+  /// full order's peak-to-peak (3 per car, in car order); empty: trained without cross-validation.
+  std::vector<double> cross_validation_error;
 };
 
 /// The per-car state of a running ROM; its buffers are sized once by Model::make_state.

@@ -23,6 +23,7 @@
 #include "overtake/base/relative_state.hpp"
 #include "overtake/base/scenario.hpp"
 #include "overtake/exchange/exchange.hpp"
+#include "overtake/rom/coverage.hpp"
 #include "overtake/rom/model.hpp"
 #include "overtake/vehicle/spec.hpp"
 #include "overtake/vehicle/vehicle.hpp"
@@ -125,6 +126,10 @@ struct StudySummary {
   /// car slot's ("car2: frontal area 4.5 m^2, the model's 2.334 m^2"); empty when none does.
   std::vector<std::string> other_vehicles;
   EnvelopeReport envelope;
+  /// Where the scenario lies against the model's training runs (rom/coverage.hpp); not available
+  /// for a model that does not record its runs' inputs, or a study of one car.
+  rom::Coverage coverage;
+  std::string coverage_nearest;  ///< the nearest training run's scenario name
 };
 
 class RomStudy {
