@@ -65,6 +65,21 @@ std::vector<std::pair<std::string, YAML::Node>> run_values(const std::vector<Des
 
 }  // namespace
 
+void write_campaign_file(const fs::path& campaign_file, const std::string& text, bool overwrite) {
+  if (fs::exists(campaign_file) && !overwrite)
+    throw base::InputError(campaign_file.string(), "", "the campaign file exists: give --overwrite to replace it");
+  const fs::path temporary = io::temporary_path_for(campaign_file);
+  io::write_text_file(temporary, text);
+  try {
+    (void)io::load_study(temporary);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(temporary, ec);
+    throw;
+  }
+  io::commit_temporary(temporary, campaign_file);
+}
+
 DesignResult write_campaign_design(const fs::path& design_file, const fs::path& campaign_file, bool overwrite) {
   io::YamlDocument doc = io::YamlDocument::load(design_file);
   const YAML::Node node = doc.fresh_copy();
@@ -242,20 +257,7 @@ DesignResult write_campaign_design(const fs::path& design_file, const fs::path& 
        << "# Edit the design file and write this again rather than editing the runs by hand.\n"
        << out.c_str() << "\n";
 
-  if (fs::exists(campaign_file) && !overwrite)
-    throw base::InputError(campaign_file.string(), "", "the campaign file exists: give --overwrite to replace it");
-  // Written under a temporary name beside it and read back as `overtake campaign` reads it (names,
-  // extra runs) before it takes its name.
-  const fs::path temporary = io::temporary_path_for(campaign_file);
-  io::write_text_file(temporary, text.str());
-  try {
-    (void)io::load_study(temporary);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(temporary, ec);
-    throw;
-  }
-  io::commit_temporary(temporary, campaign_file);
+  write_campaign_file(campaign_file, text.str(), overwrite);
   r.campaign = campaign_file;
   return r;
 }

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "overtake/base/error.hpp"
+#include "overtake/design/design_file.hpp"
 #include "overtake/design/sampling.hpp"
 #include "overtake/io/scenario_io.hpp"
 #include "overtake/io/text_file.hpp"
@@ -170,18 +171,7 @@ std::vector<Suggestion> write_suggested_campaign(const fs::path& model_file, con
     header << line;
   }
   out << YAML::EndSeq << YAML::EndMap;
-  if (fs::exists(campaign_file) && !overwrite)
-    throw base::InputError(campaign_file.string(), "", "the campaign file exists: give --overwrite to replace it");
-  const fs::path temporary = io::temporary_path_for(campaign_file);
-  io::write_text_file(temporary, header.str() + out.c_str() + "\n");
-  try {
-    (void)io::load_study(temporary);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(temporary, ec);
-    throw;
-  }
-  io::commit_temporary(temporary, campaign_file);
+  write_campaign_file(campaign_file, header.str() + out.c_str() + "\n", overwrite);
   return picks;
 }
 

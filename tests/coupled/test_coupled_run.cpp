@@ -205,25 +205,24 @@ TEST(Coupled, AnOutlineOfAnotherSizeThanTheSpecIsRefused) {
 }
 
 TEST(Coupled, TurbulentWindAndAZoneWithWindAlongTheRoadAreRefusedWithTheReason) {
+  // The NotAvailable message of `sc`, or "accepted".
+  auto refusal = [](const base::Scenario& sc) -> std::string {
+    try {
+      coupled::check_overtaking_available(sc);
+    } catch (const base::NotAvailable& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
   base::Scenario sc = coarse("wind_refused", "two-way", 0.02);
   sc.overtaking.wind.zone = base::WindZoneOptions{0.0, 100.0, 10.0};
-  EXPECT_NO_THROW(coupled::check_overtaking_available(sc));  // perpendicular: taken
+  EXPECT_EQ(refusal(sc), "accepted");  // perpendicular: taken
   sc.overtaking.wind.blows_toward_rad = 60.0 * std::numbers::pi / 180.0;
-  try {
-    coupled::check_overtaking_available(sc);
-    FAIL() << "a zone with wind along the road was accepted";
-  } catch (const base::NotAvailable& e) {
-    EXPECT_NE(std::string(e.what()).find("wind.zone"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("perpendicular"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(refusal(sc).find("wind.zone"), std::string::npos) << refusal(sc);
+  EXPECT_NE(refusal(sc).find("perpendicular"), std::string::npos) << refusal(sc);
   sc.overtaking.wind.zone.reset();
-  EXPECT_NO_THROW(coupled::check_overtaking_available(sc));  // a uniform wind at 60 deg: taken
+  EXPECT_EQ(refusal(sc), "accepted");  // a uniform wind at 60 deg: taken
   sc.overtaking.wind.turbulence = base::TurbulentWindOptions{};
-  try {
-    coupled::check_overtaking_available(sc);
-    FAIL() << "turbulent wind was accepted";
-  } catch (const base::NotAvailable& e) {
-    EXPECT_NE(std::string(e.what()).find("wind.turbulence"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("too coarse"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(refusal(sc).find("wind.turbulence"), std::string::npos) << refusal(sc);
+  EXPECT_NE(refusal(sc).find("too coarse"), std::string::npos) << refusal(sc);
 }

@@ -50,4 +50,9 @@ struct DesignResult {
 DesignResult write_campaign_design(const std::filesystem::path& design_file, const std::filesystem::path& campaign_file,
                                    bool overwrite);
 
+/// Writes a campaign file's `text` under a temporary name beside `campaign_file`, reads it back as
+/// `overtake campaign` reads it (names, runs), and only then gives it its name; refused when the
+/// file exists, unless `overwrite`.
+void write_campaign_file(const std::filesystem::path& campaign_file, const std::string& text, bool overwrite);
+
 }  // namespace overtake::design
