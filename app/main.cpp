@@ -11,6 +11,7 @@
 #include "overtake/coupled/calibrate.hpp"
 #include "overtake/coupled/command.hpp"
 #include "overtake/coupled/coupled_run.hpp"
+#include "overtake/coupled/geometry.hpp"
 #include "overtake/design/command.hpp"
 #include "overtake/runtime/command.hpp"
 #include "overtake/runtime/model_info.hpp"
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
     return s.dataset;
   }));
   commands.push_back(overtake::vehicle_io::add_vehicle_command(app));
+  commands.push_back(overtake::coupled::add_geometry_command(app));
   // `check` makes every check a run makes before it starts.
   commands.push_back(overtake::io::add_check_command(app, [](const overtake::base::Scenario& sc) {
     overtake::vehicle_io::check_vehicles(sc);

@@ -4,5 +4,6 @@ overtake_test(coupled
     test_campaign.cpp
     test_checkpoint.cpp
     test_coupled_run.cpp
+    test_geometry.cpp
     test_single_body.cpp
   LIBRARIES overtake_coupled)

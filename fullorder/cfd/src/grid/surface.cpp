@@ -229,4 +229,24 @@ Outline Surface::section_y(double y, const std::string& source) const {
   return plane_section(triangles_, 1, y, source, "section", "y = " + std::to_string(y) + " m");
 }
 
+std::size_t Surface::open_edges(double weld) const {
+  // Vertices welded on a grid of `weld`; an edge is the ordered pair of its welded vertex keys.
+  using Key = std::array<long long, 3>;
+  auto key = [&](const Eigen::Vector3d& v) {
+    return Key{std::llround(v.x() / weld), std::llround(v.y() / weld), std::llround(v.z() / weld)};
+  };
+  std::map<std::pair<Key, Key>, int> edges;
+  for (const auto& t : triangles_)
+    for (int e = 0; e < 3; ++e) {
+      Key a = key(t[static_cast<std::size_t>(e)]), b = key(t[static_cast<std::size_t>((e + 1) % 3)]);
+      if (a == b) continue;  // a degenerate edge
+      if (b < a) std::swap(a, b);
+      ++edges[{a, b}];
+    }
+  std::size_t open = 0;
+  for (const auto& [edge, count] : edges)
+    if (count != 2) ++open;
+  return open;
+}
+
 }  // namespace overtake::cfd

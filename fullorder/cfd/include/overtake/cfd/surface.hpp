@@ -35,6 +35,9 @@ class Surface {
   /// Area of the surface's projection on the y-z plane (frontal area), by rasterizing the
   /// triangles on a grid of `cells` x `cells` [m^2].
   double frontal_area(int cells = 400) const;
+  /// Edges not shared by exactly two triangles, vertices welded within `weld` [m]: 0 for a closed
+  /// (watertight) surface, which the immersed-boundary forcing and the slices need.
+  std::size_t open_edges(double weld = 1e-6) const;
   /// The plan-view outline at z = height (largest closed loop). Throws base::InputError when the
   /// plane misses the surface or the loops do not close.
   Outline slice(double height, const std::string& source = "") const;
