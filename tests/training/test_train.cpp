@@ -91,6 +91,16 @@ TEST(Train, LeaveOneOutOnFourRuns) {
   ASSERT_EQ(m.cars.size(), 2u);
   ASSERT_EQ(m.sources.size(), 4u);
   EXPECT_EQ(m.sources[0].fnv1a64, rom_io::fnv1a64_file(c.datasets[0]));
+  // Each run's cross-validated errors are recorded with it, per car in order (the coverage and
+  // `overtake campaign suggest` read them); the synthetic runs record no scenario inputs.
+  for (const RunError& e : r.cross_validation) {
+    const auto source = std::find_if(m.sources.begin(), m.sources.end(), [&](const rom::SourceDataset& s) { return s.scenario == e.scenario; });
+    ASSERT_NE(source, m.sources.end()) << e.scenario;
+    ASSERT_EQ(source->cross_validation_error.size(), 6u);
+    const std::size_t car = e.car == m.cars[0].name ? 0 : 1;
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(source->cross_validation_error[3 * car + k], e.normalised[k]) << e.scenario << " " << e.car;
+  }
+  EXPECT_TRUE(m.sources[0].inputs.empty());
   EXPECT_LE(m.cars[0].field_amplitude_map.rows(), 6);
   EXPECT_GE(m.cars[0].field_energy, 0.999);
   EXPECT_NEAR(m.cars[0].envelope.min[base::kXOverL], -6.0, 0.05);

@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "overtake/base/error.hpp"
+#include "overtake/base/scenario_inputs.hpp"
 #include "overtake/io/scenario_io.hpp"
 #include "overtake/base/signal.hpp"
 #include "overtake/coupled/coupled_run.hpp"
@@ -425,6 +426,21 @@ TEST(Verify, EndToEndOnShortCoarseRuns) {
         EXPECT_GT(sum / n, 20.0);
       }
     }
+    // The model records its runs' scenario inputs from their datasets (crosswind across the road
+    // 8 and 12 m/s, no gust), and the gust scenario lies beyond what its campaign covers.
+    ASSERT_EQ(model.sources.size(), 2u);
+    ASSERT_EQ(model.sources[0].inputs.size(), base::kScenarioInputs);
+    EXPECT_NEAR(model.sources[0].inputs[0], 8.0, 1e-9);
+    EXPECT_NEAR(model.sources[1].inputs[0], 12.0, 1e-9);
+    EXPECT_EQ(model.sources[0].inputs[5], 0.0);
+    runtime::RomStudy gust_study(gust, model);
+    gust_study.run();
+    const runtime::StudySummary summary = gust_study.summary();
+    ASSERT_TRUE(summary.coverage.available);
+    EXPECT_EQ(summary.coverage.nearest, 0u);
+    EXPECT_FALSE(summary.coverage.covered);
+    ASSERT_EQ(summary.coverage.beyond_range.size(), 1u);
+    EXPECT_EQ(summary.coverage.beyond_range.front(), "gust_amplitude");
     verify::VerifyOptions o = window();
     o.window_min = -1.6;  // the gust's part of the pass
     const verify::VerifyResult r = verify_against(gust, s.dataset, model, o);
