@@ -155,3 +155,22 @@ TEST(Design, TheShippedCampaignsAreWhatTheirDesignsWrite) {
     EXPECT_EQ(a, b);
   }
 }
+
+// The lane change's offset and timing are design keys like any other scenario key.
+TEST(Design, TheLaneChangeIsADesignKey) {
+  const std::string text = "kind: design\nname: lc\nbase: " + kBase +
+                           "\nruns: 6\nseed: 2\ncandidates: 20\nset:\n  cfd.grid: coarse\n  cars[1].driver: {mode: lane_change, duration: 2.0, out_at_x_over_L: -4.0, "
+                           "back_at_x_over_L: 1.0}\nkeys:\n  cars[1].driver.lateral_offset: [2.5, 4.0]\n  cars[1].driver.duration: [1.5, 2.5]\n";
+  const fs::path campaign = work_dir() / "lane_change_campaign.yaml";
+  write_campaign_design(write("lane_change.yaml", text), campaign, true);
+  const io::Study study = io::load_study(campaign);
+  ASSERT_EQ(study.runs.size(), 6u);
+  for (const io::StudyRun& run : study.runs) {
+    ASSERT_TRUE(run.scenario.has_value()) << run.error;
+    const base::DriverOptions& d = run.scenario->overtaking.cars[1].driver;
+    EXPECT_EQ(d.mode, base::DriverMode::lane_change);
+    EXPECT_GE(d.lane_change.lateral_offset, 2.5);
+    EXPECT_LE(d.lane_change.lateral_offset, 4.0);
+    EXPECT_NEAR(d.lane_change.out_start, 1.0, 1e-9);  // X/L -6 to -4 at 10 m/s closing over 5 m
+  }
+}
