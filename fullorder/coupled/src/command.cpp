@@ -271,7 +271,7 @@ io::Command add_campaign_command(CLI::App& parent) {
                 "than the campaign file now gives them (without it such runs are refused, their files kept)");
   return {cmd, [file, out, parallel, slurm, status, rerun_changed]() -> int {
             if (file->empty() || out->empty())
-              throw base::InputError("overtake campaign", file->empty() ? "campaign" : "--out",
+              throw base::InputError("command line", file->empty() ? "campaign" : "--out",
                                      "give a campaign file and --out DIR (or `overtake campaign design DESIGN.yaml --out CAMPAIGN.yaml`)");
             CampaignOptions o;
             o.rerun_changed = *rerun_changed;
