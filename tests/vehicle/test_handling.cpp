@@ -116,3 +116,40 @@ TEST(Handling, LaneChangePathIsFollowedWithinItsStatedError) {
   EXPECT_GT(peak_y, 3.3);        // it does get out into the next lane
   EXPECT_NEAR(end.position.y(), 0.0, 0.05);  // and back into its own
 }
+
+// The steady-state yaw-rate gain of a small step steer against the linear two-axle model
+// (Gillespie 1992, ch. 6): r / delta = V / (L + K V^2). With the understeer gradient K of the ramp
+// steer above, the two manoeuvres must agree; the K of the car's own spec alone, K = m (b / C_f -
+// a / C_r) / L (the axles' cornering stiffnesses at the static loads, the front one lowered by the
+// steering compliance; a, b the distances of the whole car's centre of mass from the axles), is
+// reported beside it: it leaves out the roll steer and the tires' load sensitivity under the
+// lateral load transfer.
+TEST(Handling, SteadyYawGainOfASmallStepSteerIsTheTwoAxleModels) {
+  const VehicleSpec spec = sedan();
+  const Vehicle at_rest(spec, VehicleOptions{});
+  const auto& loads = at_rest.equilibrium().wheel_loads;
+  const closed_form::SteeringCompliance c = closed_form::steering_compliance(spec, loads[0], at_rest.overall_steering_ratio());
+  const tire::MagicFormula mf(spec.tire, tire::TireSide::left, 1.0, spec.measured_friction);
+  const double Cf = c.effective_axle_stiffness, Cr = 2.0 * std::abs(mf.cornering_stiffness(0.0, loads[2]));
+  const double m = spec.total_mass(), L = spec.body.wheelbase, g = spec.gravity;
+  const double x_cm = (spec.chassis.mass * spec.chassis.cg.x() + 2.0 * spec.front.unsprung_mass * spec.front.x +
+                       2.0 * spec.rear.unsprung_mass * spec.rear.x) / m;
+  const double a = spec.front.x - x_cm, b = x_cm - spec.rear.x;
+  const double K_spec = m * (b / Cf - a / Cr) / L;  // rad per m/s^2
+  for (double speed : {15.0, 25.0}) {
+    VehicleOptions o;
+    o.speed = speed;
+    o.road_friction = 1.0;
+    o.exchange_step = 1e-3;
+    o.driver.steering_wheel_angle_rad = 5.0 / kDeg;
+    Vehicle car(spec, o);
+    for (int k = 0; k < 5000; ++k) car.advance(1e-3);
+    const double delta = o.driver.steering_wheel_angle_rad / car.overall_steering_ratio();
+    const double measured = car.pose().yaw_rate / delta;
+    const double K_ramp = understeer_gradient(spec, speed).understeer_deg_per_g / kDeg / g;
+    const double expected = speed / (L + K_ramp * speed * speed);
+    std::printf("yaw gain at %.0f m/s: %.3f 1/s; two-axle model with the ramp's K (%.2f deg/g) %.3f 1/s, with the spec's K (%.2f deg/g) %.3f 1/s\n",
+                speed, measured, K_ramp * g * kDeg, expected, K_spec * g * kDeg, speed / (L + K_spec * speed * speed));
+    EXPECT_NEAR(measured, expected, 0.03 * expected);
+  }
+}
