@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <numeric>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -21,6 +22,7 @@
 #include "overtake/io/text_file.hpp"
 #include "overtake/io/scenario_io.hpp"
 #include "overtake/base/signal.hpp"
+#include "overtake/base/scenario_inputs.hpp"
 #include "overtake/io/scenario_inputs_io.hpp"
 #include "overtake/io/snapshots.hpp"
 #include "overtake/rom_io/model_file.hpp"
@@ -809,6 +811,66 @@ void report_remainder(std::ostream& md, const TrainResult& result, const FoldMod
   for (const auto& w : result.warnings) md << "- warning: " << w << "\n";
 }
 
+// Where the cross-validated error is largest: per load, the worst runs with their scenario
+// inputs, and per scenario input the mean error of the runs in the lower and the upper half of
+// its range (what `overtake campaign suggest` refines, docs/scenarios.md).
+void report_error_regions(std::ostream& md, const rom::Model& model) {
+  const std::size_t n = model.sources.size();
+  for (const rom::SourceDataset& s : model.sources)
+    if (s.cross_validation_error.size() < 3 || s.inputs.size() != base::kScenarioInputs) return;
+  const std::array<const char*, 3> loads = {"drag", "side force", "yaw moment"};
+  auto error = [&](std::size_t run, std::size_t load) {
+    double worst = 0.0;
+    const std::vector<double>& e = model.sources[run].cross_validation_error;
+    for (std::size_t c = 0; 3 * c + load < e.size(); ++c) worst = std::max(worst, e[3 * c + load]);
+    return worst;
+  };
+  md << "### Where the error is largest\n\nThe runs of the largest cross-validated error per load (largest over the cars, RMS / "
+        "peak-to-peak), with their scenario inputs (";
+  for (std::size_t k = 0; k < base::kScenarioInputs; ++k)
+    md << base::kScenarioInputNames[k] << " [" << base::kScenarioInputUnits[k] << "]" << (k + 1 < base::kScenarioInputs ? ", " : "");
+  md << "):\n\n";
+  for (std::size_t load = 0; load < 3; ++load) {
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return error(a, load) > error(b, load); });
+    md << "- " << loads[load] << ":";
+    for (std::size_t i = 0; i < std::min<std::size_t>(3, n); ++i) {
+      const rom::SourceDataset& s = model.sources[order[i]];
+      md << (i ? ";" : "") << " " << s.scenario << " " << fixed(100.0 * error(order[i], load), 1) << " % at (";
+      for (std::size_t k = 0; k < base::kScenarioInputs; ++k)
+        md << (std::isnan(s.inputs[k]) ? std::string("-") : fixed(s.inputs[k], 3)) << (k + 1 < base::kScenarioInputs ? ", " : ")");
+    }
+    md << "\n";
+  }
+  md << "\nMean error of the runs in the lower and the upper half of each input's range (drag / side force / yaw moment, %):\n\n"
+     << "| input | lower half | upper half |\n|---|---|---|\n";
+  for (std::size_t k = 0; k < base::kScenarioInputs; ++k) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const rom::SourceDataset& s : model.sources)
+      if (std::isfinite(s.inputs[k])) lo = std::min(lo, s.inputs[k]), hi = std::max(hi, s.inputs[k]);
+    if (!(hi > lo)) continue;
+    const double mid = 0.5 * (lo + hi);
+    std::array<double, 3> sum_lo{}, sum_hi{};
+    int n_lo = 0, n_hi = 0;
+    for (std::size_t r = 0; r < n; ++r) {
+      const double x = model.sources[r].inputs[k];
+      if (!std::isfinite(x)) continue;
+      auto& sum = x < mid ? sum_lo : sum_hi;
+      (x < mid ? n_lo : n_hi)++;
+      for (std::size_t load = 0; load < 3; ++load) sum[load] += error(r, load);
+    }
+    auto cell = [&](const std::array<double, 3>& sum, int count) {
+      if (count == 0) return std::string("no runs");
+      return fixed(100.0 * sum[0] / count, 1) + " / " + fixed(100.0 * sum[1] / count, 1) + " / " + fixed(100.0 * sum[2] / count, 1) +
+             " (" + std::to_string(count) + " runs)";
+    };
+    md << "| " << base::kScenarioInputNames[k] << " " << fixed(lo, 3) << " .. " << fixed(hi, 3) << " | " << cell(sum_lo, n_lo) << " | "
+       << cell(sum_hi, n_hi) << " |\n";
+  }
+  md << "\n";
+}
+
 // The report's cross-validation section: the table and one figure per held-out run.
 void report_cross_validation(std::ostream& md, const std::filesystem::path& dir, const TrainResult& result, const FoldModel& final_model,
                              const std::vector<Run>& runs, const std::vector<std::pair<std::size_t, std::vector<Prediction>>>& predictions) {
@@ -826,6 +888,7 @@ void report_cross_validation(std::ostream& md, const std::filesystem::path& dir,
        << fixed(e.rms[1], 5) << " | " << fixed(e.normalised[1], 4) << " | " << fixed(e.rms[2], 5) << " | "
        << fixed(e.normalised[2], 4) << " | " << fixed(e.field_error, 4) << " |\n";
   md << "\n";
+  report_error_regions(md, final_model.model);
   const std::array<const char*, 3> names = {"C_D", "C_S", "C_Mz"};
   for (const auto& [r, per_car] : predictions) {
     io::Figure fig;
