@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -92,13 +93,23 @@ TEST(Train, LeaveOneOutOnFourRuns) {
   ASSERT_EQ(m.sources.size(), 4u);
   EXPECT_EQ(m.sources[0].fnv1a64, rom_io::fnv1a64_file(c.datasets[0]));
   // Each run's cross-validated errors are recorded with it, per car in order (the coverage and
-  // `overtake campaign suggest` read them); the synthetic runs record no scenario inputs.
+  // `overtake campaign suggest` read them), over the campaign's range of each load: one range for
+  // all runs (the RMS errors over the recorded ones share one ratio per car and load), at least
+  // the run's own (so at most the report's run-normalised error). The synthetic runs record no
+  // scenario inputs.
+  std::array<std::array<double, 3>, 2> ratio{};
   for (const RunError& e : r.cross_validation) {
     const auto source = std::find_if(m.sources.begin(), m.sources.end(), [&](const rom::SourceDataset& s) { return s.scenario == e.scenario; });
     ASSERT_NE(source, m.sources.end()) << e.scenario;
     ASSERT_EQ(source->cross_validation_error.size(), 6u);
     const std::size_t car = e.car == m.cars[0].name ? 0 : 1;
-    for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(source->cross_validation_error[3 * car + k], e.normalised[k]) << e.scenario << " " << e.car;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double recorded = source->cross_validation_error[3 * car + k];
+      EXPECT_LE(recorded, e.normalised[k] * (1.0 + 1e-12)) << e.scenario << " " << e.car;
+      const double range = e.rms[k] / recorded;
+      if (ratio[car][k] == 0.0) ratio[car][k] = range;
+      EXPECT_NEAR(range, ratio[car][k], 1e-9 * range) << e.scenario << " " << e.car << " " << k;
+    }
   }
   EXPECT_TRUE(m.sources[0].inputs.empty());
   EXPECT_LE(m.cars[0].field_amplitude_map.rows(), 6);

@@ -826,7 +826,7 @@ void report_error_regions(std::ostream& md, const rom::Model& model) {
     return worst;
   };
   md << "### Where the error is largest\n\nThe runs of the largest cross-validated error per load (largest over the cars, RMS / "
-        "peak-to-peak), with their scenario inputs (";
+        "the campaign's peak-to-peak of the load), with their scenario inputs (";
   for (std::size_t k = 0; k < base::kScenarioInputs; ++k)
     md << base::kScenarioInputNames[k] << " [" << base::kScenarioInputUnits[k] << "]" << (k + 1 < base::kScenarioInputs ? ", " : "");
   md << "):\n\n";
@@ -1078,13 +1078,29 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
   };
   run_jobs(folds + 1, threads, job);
   std::vector<std::pair<std::size_t, std::vector<Prediction>>> predictions;
-  // Each run's cross-validated errors, per car (drag, side force, yaw moment), for the model file.
+  // Each run's cross-validated errors, per car (drag, side force, yaw moment), for the model file:
+  // the RMS error over the campaign's peak-to-peak of that load (all runs), so that a run whose
+  // load barely varies does not show a large error for a small one (its own range is in the
+  // report's table).
+  std::vector<std::array<double, 3>> campaign_range(n_cars);
+  for (std::size_t c = 0; c < n_cars; ++c) {
+    const std::array<Eigen::Index, 3> column = {0, 1, 5};
+    for (std::size_t i = 0; i < 3; ++i) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (const Run& r : runs)
+        if (r.cars[c].coefficients.rows() > 0)
+          lo = std::min(lo, r.cars[c].coefficients.col(column[i]).minCoeff()), hi = std::max(hi, r.cars[c].coefficients.col(column[i]).maxCoeff());
+      campaign_range[c][i] = std::max(hi - lo, 1e-12);
+    }
+  }
   std::vector<std::vector<double>> run_errors(runs.size());
   for (FoldResult& f : fold_results) {
     result.cross_validation.insert(result.cross_validation.end(), f.errors.begin(), f.errors.end());
     for (auto& p : f.predictions) predictions.push_back(std::move(p));
-    for (std::size_t k = 0; k < f.errors.size(); ++k)
-      run_errors[f.error_runs[k]].insert(run_errors[f.error_runs[k]].end(), f.errors[k].normalised.begin(), f.errors[k].normalised.end());
+    for (std::size_t k = 0; k < f.errors.size(); ++k) {
+      const std::size_t car = k % n_cars;  // each held-out run's errors come car by car
+      for (std::size_t i = 0; i < 3; ++i) run_errors[f.error_runs[k]].push_back(f.errors[k].rms[i] / campaign_range[car][i]);
+    }
   }
   bar.finish();
   final_model.model.settings = settings_yaml(o, runs);

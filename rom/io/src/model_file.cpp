@@ -173,7 +173,7 @@ void write_model(const rom::Model& model, const std::filesystem::path& path) {
           e(i, k) = model.sources[static_cast<std::size_t>(i)].cross_validation_error[static_cast<std::size_t>(k)];
       sources.write("cross_validation_error", e);
       sources.set_attribute("cross_validation_error_columns", std::string("per car in order: drag, side force, yaw moment"));
-      sources.set_attribute("cross_validation_error_units", std::string("RMS error / full-order peak-to-peak"));
+      sources.set_attribute("cross_validation_error_units", std::string("RMS error / the campaign's full-order peak-to-peak of the load"));
     }
   }
   }

@@ -32,7 +32,7 @@ struct Coverage {
   std::vector<std::string> beyond_range;  ///< inputs beyond the training range (names)
   bool covered = false;
   /// The nearest run's cross-validated error, the largest over the cars: drag, side force, yaw
-  /// moment (RMS error / peak-to-peak); NaN when the model has none.
+  /// moment (RMS error / the campaign's peak-to-peak of the load); NaN when the model has none.
   std::array<double, 3> nearest_error{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
                                       std::numeric_limits<double>::quiet_NaN()};
 };

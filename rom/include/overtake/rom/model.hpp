@@ -86,7 +86,8 @@ struct SourceDataset {
   /// Its scenario inputs (base/scenario_inputs.hpp; NaN: not applicable); empty: not recorded.
   std::vector<double> inputs;
   /// Its leave-one-run-out error, per car: drag, side force, yaw moment as RMS error over the
-  /// full order's peak-to-peak (3 per car, in car order); empty: trained without cross-validation.
+  /// campaign's full-order peak-to-peak of that load (all its runs; 3 per car, in car order);
+  /// empty: trained without cross-validation.
   std::vector<double> cross_validation_error;
 };
 
