@@ -29,12 +29,6 @@ std::string number_text(double v) {
 /// A design value rounded for the campaign file: 4 decimals (mm, mm/s, 1e-4 deg).
 double rounded(double v) { return std::round(v * 1e4) / 1e4; }
 
-/// The YAML scalar of a rounded value, written as short as it reads back.
-YAML::Node scalar(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return YAML::Load(buf);
-}
 
 /// The run's overrides: its design values (closing_speed turned into cars[1].speed).
 std::vector<std::pair<std::string, YAML::Node>> run_values(const std::vector<DesignKey>& keys, const std::vector<double>& u,
@@ -57,9 +51,9 @@ std::vector<std::pair<std::string, YAML::Node>> run_values(const std::vector<Des
     }
     if (key.path == kGustAt) continue;  // turned into wind.profile.start once the run's speeds are known
     if (key.path == "cars[0].speed") car0_speed = v;
-    out.emplace_back(key.path, scalar(v));
+    out.emplace_back(key.path, io::number_node(v));
   }
-  if (closing) out.emplace_back("cars[1].speed", scalar(rounded(car0_speed + *closing)));
+  if (closing) out.emplace_back("cars[1].speed", io::number_node(rounded(car0_speed + *closing)));
   return out;
 }
 
@@ -213,7 +207,7 @@ DesignResult write_campaign_design(const fs::path& design_file, const fs::path& 
       if (!(start >= 0.0))
         throw base::InputError(file, "keys.gust_at_x_over_L", "design run " + run + ": X/L " + number_text(at) + " is behind car 2's start " +
                                                                   number_text(cars[1].x_over_L));
-      values.emplace_back("wind.profile.start", scalar(std::round(start * 1000.0) / 1000.0));
+      values.emplace_back("wind.profile.start", io::number_node(std::round(start * 1000.0) / 1000.0));
       overrides.push_back({"wind.profile.start", values.back().second, file + ": run " + run + ", gust_at_x_over_L"});
       load();
     }
@@ -226,7 +220,7 @@ DesignResult write_campaign_design(const fs::path& design_file, const fs::path& 
                                                      number_text(cars[0].speed) + " m/s); use closing_speed");
       const double span = (*to_x_over_L - cars[1].x_over_L) * cars[0].body.length;
       if (!(span > 0.0)) throw base::InputError(file, "duration.to_x_over_L", "expected an X/L beyond car 2's start " + number_text(cars[1].x_over_L));
-      values.emplace_back("time.duration", scalar(std::ceil(span / closing * 100.0) / 100.0));
+      values.emplace_back("time.duration", io::number_node(std::ceil(span / closing * 100.0) / 100.0));
     }
     out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << run << YAML::Key << "set" << YAML::Value << YAML::BeginMap;
     for (const auto& [k, v] : values) out << YAML::Key << k << YAML::Value << v;

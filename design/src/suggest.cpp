@@ -27,11 +27,8 @@ double largest(const std::vector<double>& e) {
   return m;
 }
 
-YAML::Node scalar(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", std::round(v * 1e4) / 1e4);
-  return YAML::Load(buf);
-}
+/// A suggested value for the campaign file, to 1e-4 (mm, mm/s, 1e-4 deg).
+YAML::Node scalar(double v) { return io::number_node(std::round(v * 1e4) / 1e4); }
 
 }  // namespace
 

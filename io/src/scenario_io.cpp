@@ -14,12 +14,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-std::string format_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 void read_degrees(Section& s, const std::string& key, double& out_rad, Range range_deg, bool required) {
   double deg = out_rad / kDeg;
   if (required) s.required(key, deg, range_deg);
@@ -239,9 +233,9 @@ void resolve_lane_change_timing(Section& s, base::CarOptions& car, const base::C
                                              "back_start [s] instead");
       const double t = (x_over_L - car.x_over_L) / closing;
       if (t < 0.0)
-        s.fail(std::string("driver.") + key, "the car starts at X/L " + format_number(car.x_over_L) +
+        s.fail(std::string("driver.") + key, "the car starts at X/L " + number_text(car.x_over_L) +
                                                  " and moves " + (closing > 0 ? "forward" : "backward") +
-                                                 " relative to cars[0]: X/L " + format_number(x_over_L) +
+                                                 " relative to cars[0]: X/L " + number_text(x_over_L) +
                                                  " is behind it");
       return t;
     };
@@ -250,8 +244,8 @@ void resolve_lane_change_timing(Section& s, base::CarOptions& car, const base::C
   }
   if (car.driver.mode == base::DriverMode::lane_change && lc.back_start && *lc.back_start < lc.out_start + lc.duration)
     s.fail("driver.back_start", "the move back begins before the move out has ended (out at " +
-                                    format_number(lc.out_start) + " s, duration " + format_number(lc.duration) +
-                                    " s, back at " + format_number(*lc.back_start) + " s)");
+                                    number_text(lc.out_start) + " s, duration " + number_text(lc.duration) +
+                                    " s, back at " + number_text(*lc.back_start) + " s)");
 }
 
 void read_forced(Section& car, base::ForcedMotionOptions& forced) {

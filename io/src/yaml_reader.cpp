@@ -17,7 +17,6 @@ bool Range::contains(double v) const {
   return true;
 }
 
-namespace {
 std::string number_text(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   std::ostringstream s;
@@ -30,7 +29,6 @@ YAML::Node number_node(double v) {
   std::snprintf(buf, sizeof buf, "%.12g", v);
   return YAML::Node(std::string(buf));
 }
-}  // namespace
 
 std::string Range::describe() const {
   const bool lo = std::isfinite(min);

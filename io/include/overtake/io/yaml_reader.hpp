@@ -32,6 +32,12 @@
 namespace overtake::io {
 
 /// Allowed interval of a number; every number must also be finite.
+/// A number as messages write it (six significant digits; "inf" for an infinity).
+std::string number_text(double v);
+/// A number as a YAML scalar of 12 significant digits (1.225, not 1.2250000000000001): what the
+/// effective configurations and the written campaign files hold.
+YAML::Node number_node(double v);
+
 struct Range {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
