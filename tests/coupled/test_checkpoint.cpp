@@ -242,10 +242,11 @@ TEST(Checkpoint, AKilledRunLeavesNoHalfWrittenFileAndResumes) {
   // Resumed through the command line, as a campaign does.
   const std::string cmd = std::string(OVERTAKE_BINARY) + " fom " + scenario.string() + " --resume --progress none --threads 1 > " +
                           (kRoot / "sigkill.log").string() + " 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const int resumed = std::system(cmd.c_str());
   std::ifstream log(kRoot / "sigkill.log");
   std::stringstream text;
   text << log.rdbuf();
+  ASSERT_EQ(resumed, 0) << "the resumed run failed:\n" << text.str();
   EXPECT_NE(text.str().find("resumed from the checkpoint at step"), std::string::npos) << text.str();
   expect_identical(straight_dataset(), sc.output.directory / (sc.name + ".h5"));
   for (const auto& e : fs::directory_iterator(sc.output.directory))
