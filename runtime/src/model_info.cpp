@@ -3,6 +3,7 @@
 #include "overtake/base/scenario_inputs.hpp"
 #include "overtake/rom/coverage.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -85,6 +86,69 @@ std::string describe_car(const rom::CarModel& c, std::size_t slot) {
   return out.str();
 }
 
+// A table row of text cells, as printf formats them.
+template <typename... Cells>
+std::string text_row(const char* f, Cells... cells) {
+  char b[512];
+  std::snprintf(b, sizeof b, f, cells...);
+  return b;
+}
+
+// The held-out verification recorded in the model: per run and car the RMS errors of the ROM and
+// the quasi-steady baseline, the peak motion errors, and per load the worst and the median run.
+std::string describe_held_out(const rom::Model& m, const fs::path& file) {
+  const rom::HeldOutVerification& v = m.held_out;
+  std::ostringstream out;
+  if (v.empty()) {
+    out << "held-out verification: none recorded (`overtake verify --campaign HELDOUT.yaml --rom " << file.string()
+        << " --fom-dir DIR --record` records it)\n";
+    return out.str();
+  }
+  std::size_t passed = 0, inside = 0;
+  for (const auto& r : v.runs) {
+    passed += r.passed ? 1 : 0;
+    inside += r.inside_envelope ? 1 : 0;
+  }
+  out << "held-out verification: campaign " << v.campaign << ", " << v.runs.size() << (v.runs.size() == 1 ? " run" : " runs")
+      << " the model was not trained on, scored by overtake "
+      << v.build_version << " at " << v.recorded_utc << "\n"
+      << "  RMS error over the full-order peak-to-peak, " << format("%g <= X/L <= %g", v.window_min, v.window_max) << ", "
+      << format("%g Hz", v.lowpass_hz) << " low-pass; thresholds drag " << format("%.0f %%", 100 * v.thresholds[0]) << ", side force "
+      << format("%.0f %%", 100 * v.thresholds[1]) << ", yaw moment " << format("%.0f %%", 100 * v.thresholds[2]) << "; QS: the quasi-steady baseline\n"
+      << "  " << passed << " of " << v.runs.size() << " pass every verify score, " << inside << " inside the training envelope\n";
+  out << text_row("    %-24s %-6s %7s %7s %7s | %7s %7s %7s | %8s %8s  %s\n", "run", "car", "drag", "side", "yaw mom", "QS drag", "QS side", "QS yaw",
+                "peak yaw", "peak lat", "verdict");
+  const auto pct = [](double x) { return std::isnan(x) ? std::string("-") : format("%.1f %%", 100 * x); };
+  const auto signed_pct = [](double x) { return std::isnan(x) ? std::string("-") : format("%+.1f %%", 100 * x); };
+  for (const auto& r : v.runs)
+    for (std::size_t c = 0; c < r.cars.size(); ++c) {
+      const auto& x = r.cars[c];
+      out << text_row("    %-24s %-6s %7s %7s %7s | %7s %7s %7s | %8s %8s  %s\n", c == 0 ? r.name.c_str() : "",
+                    c < m.cars.size() ? m.cars[c].name.c_str() : "?", pct(x[0]).c_str(), pct(x[1]).c_str(), pct(x[2]).c_str(), pct(x[3]).c_str(),
+                    pct(x[4]).c_str(), pct(x[5]).c_str(), signed_pct(x[6]).c_str(), signed_pct(x[7]).c_str(),
+                    c == 0 ? (std::string(r.passed ? "pass" : "FAIL") + (r.inside_envelope ? "" : ", outside the envelope")).c_str() : "");
+    }
+  // Per load over every run and car: the median and the worst, the ROM beside the baseline.
+  static constexpr std::array<const char*, 3> kLoads = {"drag", "side force", "yaw moment"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    std::vector<double> rom, qs;
+    for (const auto& r : v.runs)
+      for (const auto& x : r.cars) {
+        if (!std::isnan(x[k])) rom.push_back(x[k]);
+        if (!std::isnan(x[k + 3])) qs.push_back(x[k + 3]);
+      }
+    const auto median = [](std::vector<double> a) {
+      if (a.empty()) return std::nan("");
+      std::sort(a.begin(), a.end());
+      return a.size() % 2 ? a[a.size() / 2] : 0.5 * (a[a.size() / 2 - 1] + a[a.size() / 2]);
+    };
+    const auto worst = [](const std::vector<double>& a) { return a.empty() ? std::nan("") : *std::max_element(a.begin(), a.end()); };
+    out << "  " << kLoads[k] << ": median " << pct(median(rom)) << ", worst " << pct(worst(rom)) << " (quasi-steady: median " << pct(median(qs))
+        << ", worst " << pct(worst(qs)) << ")\n";
+  }
+  return out.str();
+}
+
 }  // namespace
 
 std::string describe_model(const fs::path& file) {
@@ -94,7 +158,8 @@ std::string describe_model(const fs::path& file) {
   out << "model " << file.string() << "\n"
       << "  " << fs::file_size(file) << " bytes, fnv1a64 " << rom_io::to_hex(rom_io::fnv1a64_file(file)) << ", schema " << f.schema() << " v"
       << f.schema_version() << "\n"
-      << "  written by overtake " << f.attribute_string("build_version") << " at " << f.attribute_string("created_utc") << "\n"
+      << "  trained by overtake " << m.trained_build_version << " at " << m.trained_utc
+      << (f.attribute_string("created_utc") != m.trained_utc ? ", file written at " + f.attribute_string("created_utc") : std::string()) << "\n"
       << "  fidelity: " << m.fidelity << (m.fidelity == "plan-view-2d" ? " (trained on the 2D plan view, its loads scaled to 3D)" : "") << "\n"
       << "  integrity: "
       << (f.schema_version() >= 3 ? std::string("every array checked against its Fletcher-32 checksum") +
@@ -138,8 +203,7 @@ std::string describe_model(const fs::path& file) {
   std::error_code ec;
   out << "cross-validation and the training report: "
       << (fs::is_regular_file(report, ec) ? report.string() : "no report beside the model (`overtake train` writes it)") << "\n"
-      << "verification against held-out full-order runs: `overtake verify --campaign HELDOUT.yaml --rom " << file.string()
-      << " --fom-dir DIR` (scores of the shipped model: docs/verification.md)\n";
+      << describe_held_out(m, file);
   return out.str();
 }
 

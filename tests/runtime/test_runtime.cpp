@@ -223,7 +223,7 @@ TEST(Runtime, SweepRowsEqualRunsOneByOne) {
 // `overtake model info`: provenance, the body and the envelope of every car slot, from the file.
 TEST(Runtime, ModelInfoSaysWhatTheModelWasTrainedOnAndForWhat) {
   const std::string info = describe_model(model_path());
-  for (const char* part : {"fnv1a64 ", "schema overtake.rom", "written by overtake ", "exchange step 0.01 s", "2 car slots",
+  for (const char* part : {"fnv1a64 ", "schema overtake.rom", "trained by overtake ", "exchange step 0.01 s", "2 car slots",
                            "car slot 0 'car1'", "car slot 1 'car2'", "frontal area 2.334 m^2", "training envelope",
                            "apparent_yaw [rad]: ", "lateral_gap [m]: ", "training runs (2):", "synthetic0", "synthetic1",
                            "training settings:", "no report beside the model"})

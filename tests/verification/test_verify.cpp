@@ -450,6 +450,80 @@ TEST(Verify, EndToEndOnShortCoarseRuns) {
                   c.qs_side.rms, c.yaw_moment.rms, c.qs_yaw_moment.rms, c.drag.rms, c.qs_drag.rms);
       EXPECT_TRUE(std::isfinite(c.side.rms) && std::isfinite(c.yaw_moment.rms)) << c.name;
     }
+    {
+      // `overtake verify --campaign --record`: the held-out scores go into the model file, and
+      // `overtake model info` shows them; a run the model was trained on is refused as held out.
+      // The gust run is held out from the fixture's model; its 12 m/s run is one of its training runs.
+      SCOPED_TRACE("HeldOutScoresAreRecordedInTheModelAndARunItWasTrainedOnIsRefused");
+      const fs::path dir = work_dir() / "held_out";
+      fs::create_directories(dir / "runs" / "gust");
+      fs::create_directories(dir / "runs" / "w12");
+      fs::copy_file(s.dataset, dir / "runs" / "gust" / "held_gust.h5");
+      fs::copy_file(f.datasets[1], dir / "runs" / "w12" / "held_w12.h5");
+      const fs::path model_file = dir / "model.h5";
+      fs::copy_file(f.model, model_file);
+      fs::copy_file(rom_io::modes_path_for(f.model), rom_io::modes_path_for(model_file));
+      const auto campaign = [&](const std::string& name, const std::string& runs) {
+        const fs::path file = dir / (name + ".yaml");
+        std::ofstream out(file);
+        out << "kind: campaign\nname: held\nbase: " << (fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/paper_overtaking.yaml").string()
+            << "\nset:\n  cfd.grid: coarse\n  time.duration: 2.2\n  time.step: 0.004\n  cars[1].x_over_L: -4.0\n"
+               "  output.snapshot_every_steps: 5\n  output.plots: false\nruns:\n" << runs;
+        return file;
+      };
+      const fs::path held = campaign("held", "  - name: gust\n    set:\n      wind.speed: 8.0\n"
+                                             "      wind.profile: {type: one_minus_cosine, start: 1.3, rise_time: 0.3, amplitude: 4.0}\n");
+      const fs::path trained = campaign("trained", "  - name: w12\n    set:\n      wind.speed: 12.0\n");
+      const auto run = [&](const std::string& args, const std::string& log) {
+        const int st = std::system((std::string(OVERTAKE_BINARY) + " " + args + " > " + (dir / log).string() + " 2>&1").c_str());
+        std::ifstream in(dir / log);
+        return std::make_pair(WIFEXITED(st) ? WEXITSTATUS(st) : -1, std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
+      };
+      const std::string verify_args = " --rom " + model_file.string() + " --fom-dir " + (dir / "runs").string() +
+                                      " --window-min -1.6 --window-max 0 --progress none --record";
+      const auto rec = run("verify --campaign " + held.string() + verify_args + " --report " + (dir / "report").string(), "record.log");
+      ASSERT_TRUE(rec.first == 0 || rec.first == 5) << rec.second;
+      EXPECT_NE(rec.second.find("recorded 1 held-out run in"), std::string::npos) << rec.second;
+      const rom::Model recorded = rom_io::read_model(model_file);
+      ASSERT_EQ(recorded.held_out.runs.size(), 1u);
+      const rom::HeldOutVerification::Run& hr = recorded.held_out.runs.front();
+      EXPECT_EQ(recorded.held_out.campaign, "held");
+      EXPECT_EQ(hr.name, "gust");
+      ASSERT_EQ(hr.cars.size(), 2u);
+      // The recorded scores are verify's: those of the function above, and the report's table.
+      for (std::size_t c = 0; c < 2; ++c) {
+        EXPECT_NEAR(hr.cars[c][1], r.cars[c].side.rms, 1e-12) << c;
+        EXPECT_NEAR(hr.cars[c][2], r.cars[c].yaw_moment.rms, 1e-12) << c;
+        EXPECT_NEAR(hr.cars[c][4], r.cars[c].qs_side.rms, 1e-12) << c;
+      }
+      {
+        std::ifstream in(dir / "report" / "summary.md");
+        const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        char cell[32];
+        std::snprintf(cell, sizeof cell, "| %.1f %% |", 100 * hr.cars[0][1]);
+        EXPECT_NE(md.find(cell), std::string::npos) << cell << " in\n" << md;
+      }
+      EXPECT_EQ(recorded.held_out.window_min, -1.6);
+      // The model's training provenance survives the rewrite, and what it computes is unchanged.
+      const rom::Model original = rom_io::read_model(f.model);
+      EXPECT_EQ(recorded.trained_utc, original.trained_utc);
+      EXPECT_EQ(recorded.trained_build_version, original.trained_build_version);
+      EXPECT_EQ(recorded.modes_fnv1a64, original.modes_fnv1a64);
+      EXPECT_EQ(recorded.cars[0].coefficient_map, original.cars[0].coefficient_map);
+      const auto info = run("model info " + model_file.string(), "info.log");
+      EXPECT_EQ(info.first, 0) << info.second;
+      EXPECT_NE(info.second.find("held-out verification: campaign held, 1 run the model was not trained on"), std::string::npos) << info.second;
+      EXPECT_NE(info.second.find("    gust "), std::string::npos) << info.second;
+      const auto plain = run("model info " + f.model.string(), "plain.log");
+      EXPECT_NE(plain.second.find("held-out verification: none recorded"), std::string::npos) << plain.second;
+      // A run the model was trained on is not held out: refused, and the model is left as it was.
+      const auto refused = run("verify --campaign " + trained.string() + verify_args + " --report " + (dir / "report2").string(), "refused.log");
+      EXPECT_EQ(refused.first, 2) << refused.second;
+      EXPECT_NE(refused.second.find("training run"), std::string::npos) << refused.second;
+      EXPECT_EQ(rom_io::read_model(model_file).held_out.runs.front().name, "gust");
+      // --record without --campaign: bad input.
+      EXPECT_EQ(run("verify " + held.string() + " --rom " + model_file.string() + " --record", "one.log").first, 2);
+    }
   }
 }
 

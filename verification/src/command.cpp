@@ -16,7 +16,9 @@
 #include "overtake/io/plot.hpp"
 #include "overtake/io/scenario_io.hpp"
 #include "overtake/base/signal.hpp"
+#include "overtake/io/hdf5.hpp"
 #include "overtake/io/text_file.hpp"
+#include "overtake/rom_io/model_file.hpp"
 #include "overtake/runtime/output.hpp"
 #include "overtake/verify/verify.hpp"
 
@@ -29,6 +31,7 @@ namespace fs = std::filesystem;
 struct Outcome {
   VerifyResult result;
   fs::path report;
+  std::vector<fs::path> datasets;  ///< the full-order runs scored against
 };
 
 std::string fmt(const char* f, double v) {
@@ -323,6 +326,7 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
   if (!cut_note.empty() && summary.contact_time > rh.cars.front().t.back() + 0.5 * sc.time.step)
     cut_note += "; the ROM's cars touch at t = " + fmt("%.3f s", summary.contact_time);
   Outcome oc;
+  oc.datasets = fom_paths;
   oc.result = score(fh, rh, qs, sc.time.step, sc.overtaking.cars.front().body.length, o);
   oc.result.scenario = sc.name;
   if (fo.members.size() > 1) score_ensemble(fo.members, rh, sc.time.step, sc.overtaking.cars.front().body.length, o, oc.result);
@@ -395,6 +399,45 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
   return oc;
 }
 
+// One held-out run's scores for the model's record; refused when a dataset it was scored against is
+// one the model was trained on (by its bytes' checksum): such a run is not held out.
+rom::HeldOutVerification::Run held_out_run(const std::string& name, const Outcome& oc, const rom::Model& model) {
+  rom::HeldOutVerification::Run r;
+  r.name = name;
+  for (const fs::path& f : oc.datasets) {
+    const std::uint64_t sum = rom_io::fnv1a64_file(f);
+    for (const rom::SourceDataset& s : model.sources)
+      if (s.fnv1a64 == sum)
+        throw base::InputError(f.string(), "--record",
+                               "this full-order run is the model's training run '" + s.scenario + "': a held-out score needs runs the model was not trained on");
+    r.datasets += (r.datasets.empty() ? "" : ",") + rom_io::to_hex(sum);
+  }
+  if (oc.result.cars.size() != model.cars.size())
+    throw base::InputError(name, "--record", "the scenario has " + std::to_string(oc.result.cars.size()) + " cars, the model " +
+                                                 std::to_string(model.cars.size()) + " car slots: its scores cannot be recorded per slot");
+  r.ensemble_size = oc.result.ensemble_size;
+  r.inside_envelope = oc.result.inside_envelope;
+  r.passed = oc.result.passed();
+  for (const CarScore& c : oc.result.cars)
+    r.cars.push_back({c.drag.rms, c.side.rms, c.yaw_moment.rms, c.qs_drag.rms, c.qs_side.rms, c.qs_yaw_moment.rms, c.peak_yaw_error,
+                      c.peak_lateral_error});
+  return r;
+}
+
+// Rewrites the model file with `record` as its held-out verification (through a temporary file:
+// the old model stays whole until the new one is complete).
+void record_held_out(const fs::path& model_file, rom::HeldOutVerification record) {
+  rom::Model model = rom_io::read_model(model_file);
+  record.recorded_utc = io::h5::utc_now();
+  record.build_version = io::h5::build_version();
+  const bool replaced = !model.held_out.empty();
+  model.held_out = std::move(record);
+  rom_io::write_model(model, model_file);
+  std::printf("recorded %zu held-out run%s in %s%s (`overtake model info` shows them)\n", model.held_out.runs.size(),
+              model.held_out.runs.size() == 1 ? "" : "s", model_file.c_str(),
+              replaced ? ", replacing the verification recorded before" : "");
+}
+
 void print(const Outcome& oc) {
   const VerifyResult& r = oc.result;
   std::printf("%s: %s%s\n", r.scenario.c_str(), r.passed() ? "PASS" : "FAIL", r.inside_envelope ? "" : " (outside the training envelope)");
@@ -449,6 +492,11 @@ io::Command add_verify_command(CLI::App& parent, FullOrderRun run_full_order) {
   cmd->add_option("--report", *out, "Report folder (default out/verify/<scenario or campaign name>)");
   auto overwrite = std::make_shared<bool>(false);
   cmd->add_flag("--overwrite", *overwrite, io::kOverwriteHelp);
+  auto record_scores = std::make_shared<bool>(false);
+  cmd->add_flag("--record", *record_scores,
+                "With --campaign: record the held-out scores in the model file (rewritten whole, its modes file unchanged; a "
+                "verification recorded before is replaced), for `overtake model info` to show. Refused when a run is one the model "
+                "was trained on.");
   cmd->add_option("--lowpass", options->lowpass_hz, "Low-pass cut-off of the force scores [Hz]")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--window-min", options->window_min, "Lower end of the X/L window of the scores")->capture_default_str();
   cmd->add_option("--window-max", options->window_max, "Upper end of the X/L window of the scores")->capture_default_str();
@@ -463,8 +511,9 @@ io::Command add_verify_command(CLI::App& parent, FullOrderRun run_full_order) {
   io::add_common_overrides(*cmd, *common);
   io::add_progress_option(*cmd, *progress);
   cmd->footer("Exit status: 0 when every score is within its threshold, 5 when one is not, 2 on bad input (e.g. a full-order result of another scenario).");
-  return {cmd, [file, rom, fom, fom_dir, campaign, uncoupled, replica, out, common, options, progress, run_full_order, overwrite]() -> int {
+  return {cmd, [file, rom, fom, fom_dir, campaign, uncoupled, replica, out, common, options, progress, run_full_order, overwrite, record_scores]() -> int {
             if (file->empty() == campaign->empty()) throw base::InputError("command line", "scenario", "give either a scenario file or --campaign FILE");
+            if (*record_scores && campaign->empty()) throw base::InputError("command line", "--record", "records a held-out --campaign, not one scenario");
             if (!campaign->empty() && !replica->empty()) throw base::InputError("command line", "--fom-replica", "verifies one scenario, not a --campaign");
             const rom::Model model = runtime::load_model(*rom);
             if (!campaign->empty()) {
@@ -475,6 +524,7 @@ io::Command add_verify_command(CLI::App& parent, FullOrderRun run_full_order) {
                   "| scenario | full-order runs | envelope | car | drag | side force | yaw moment | QS side | QS yaw moment | one run: side | one run: yaw moment | peak yaw | peak lateral | verdict |\n"
                   "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
               int failed = 0;
+              rom::HeldOutVerification record;
               for (const io::StudyRun& run : st.runs) {
                 if (!run.scenario) throw base::InputError(campaign->c_str(), "runs." + run.name, run.error);
                 if (run.replica != 0) continue;  // verified with its group, below
@@ -491,6 +541,7 @@ io::Command add_verify_command(CLI::App& parent, FullOrderRun run_full_order) {
                 const Outcome oc = verify_one(*run.scenario, model, files, dir / run.name, *options, *progress, run_full_order);
                 print(oc);
                 if (!oc.result.passed()) ++failed;
+                if (*record_scores) record.runs.push_back(held_out_run(run.name, oc, model));
                 for (const CarScore& c : oc.result.cars)
                   table += "| " + run.name + " | " + std::to_string(oc.result.ensemble_size) + " | " + (oc.result.inside_envelope ? "inside" : "**outside**") + " | " + c.name + " | " + fmt("%.1f %%", 100 * c.drag.rms) +
                            " | " + fmt("%.1f %%", 100 * c.side.rms) + " | " + fmt("%.1f %%", 100 * c.yaw_moment.rms) + " | " + fmt("%.1f %%", 100 * c.qs_side.rms) +
@@ -505,6 +556,14 @@ io::Command add_verify_command(CLI::App& parent, FullOrderRun run_full_order) {
                                                             "replicas); QS: the quasi-steady baseline; one run: a single full-order run against the "
                                                             "mean of the others, the scatter of single runs.\n");
               std::printf("summary: %s\n", (dir / "summary.md").c_str());
+              if (*record_scores) {
+                record.campaign = st.name;
+                record.lowpass_hz = options->lowpass_hz;
+                record.window_min = options->window_min;
+                record.window_max = options->window_max;
+                record.thresholds = {options->thresholds.drag, options->thresholds.side_force, options->thresholds.yaw_moment};
+                record_held_out(*rom, std::move(record));
+              }
               return failed == 0 ? 0 : base::to_int(base::ExitCode::check_failed);
             }
             const base::Scenario sc = io::load_scenario(*file, io::to_overrides(*common));

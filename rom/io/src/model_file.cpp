@@ -121,6 +121,80 @@ rom::RemainderLibrary read_library(const h5::Group& car) {
   return l;
 }
 
+// The held-out verification (rom::HeldOutVerification) as /verification: one row per run.
+void write_held_out(h5::Group g, const rom::HeldOutVerification& v, std::size_t n_cars) {
+  const auto n = static_cast<Eigen::Index>(v.runs.size());
+  const auto per_car = static_cast<Eigen::Index>(rom::HeldOutVerification::kScores);
+  std::vector<std::string> names, datasets;
+  std::vector<std::int64_t> ensemble, inside, passed;
+  Eigen::MatrixXd scores(n, per_car * static_cast<Eigen::Index>(n_cars));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const rom::HeldOutVerification::Run& r = v.runs[static_cast<std::size_t>(i)];
+    OVERTAKE_CHECK(r.cars.size() == n_cars, "a held-out run scores every car slot of the model");
+    names.push_back(r.name);
+    datasets.push_back(r.datasets);
+    ensemble.push_back(r.ensemble_size);
+    inside.push_back(r.inside_envelope ? 1 : 0);
+    passed.push_back(r.passed ? 1 : 0);
+    for (std::size_t c = 0; c < n_cars; ++c)
+      for (Eigen::Index k = 0; k < per_car; ++k) scores(i, static_cast<Eigen::Index>(c) * per_car + k) = r.cars[c][static_cast<std::size_t>(k)];
+  }
+  g.set_attribute("campaign", v.campaign);
+  g.set_attribute("recorded_utc", v.recorded_utc);
+  g.set_attribute("build_version", v.build_version);
+  g.set_attribute("lowpass_hz", v.lowpass_hz);
+  g.set_attribute("window_min", v.window_min);
+  g.set_attribute("window_max", v.window_max);
+  g.set_attribute("thresholds", std::span<const double>(v.thresholds));
+  g.set_attribute("thresholds_columns", std::vector<std::string>{"drag", "side_force", "yaw_moment"});
+  g.write_strings("run", names);
+  g.write_strings("datasets_fnv1a64", datasets);
+  g.write("ensemble_size", std::span<const std::int64_t>(ensemble));
+  g.write("inside_envelope", std::span<const std::int64_t>(inside));
+  g.write("passed", std::span<const std::int64_t>(passed));
+  g.write("scores", scores);
+  g.set_attribute("columns", std::vector<std::string>(rom::kHeldOutScoreNames.begin(), rom::kHeldOutScoreNames.end()), "scores");
+  g.set_attribute("units", std::string("per car slot in order, these columns; RMS errors over the full-order peak-to-peak, peak errors relative"),
+                  "scores");
+}
+
+rom::HeldOutVerification read_held_out(const h5::Group& g, std::size_t n_cars) {
+  rom::HeldOutVerification v;
+  v.campaign = g.attribute_string("campaign");
+  v.recorded_utc = g.attribute_string("recorded_utc");
+  v.build_version = g.attribute_string("build_version");
+  v.lowpass_hz = g.attribute_double("lowpass_hz");
+  v.window_min = g.attribute_double("window_min");
+  v.window_max = g.attribute_double("window_max");
+  const std::vector<double> t = g.attribute_doubles("thresholds");
+  if (t.size() != 3) throw base::BadFile(g.file(), "'" + g.path() + "' attribute 'thresholds' must hold 3 values (corrupt model file?)");
+  std::copy(t.begin(), t.end(), v.thresholds.begin());
+  const auto names = g.read_strings("run");
+  const auto datasets = g.read_strings("datasets_fnv1a64");
+  const auto ensemble = g.read_int64("ensemble_size");
+  const auto inside = g.read_int64("inside_envelope");
+  const auto passed = g.read_int64("passed");
+  const auto per_car = static_cast<Eigen::Index>(rom::HeldOutVerification::kScores);
+  // Not read_checked: a score may be NaN (a full-order peak of zero has no relative error).
+  const Eigen::MatrixXd scores = g.read_matrix("scores");
+  if (scores.rows() != static_cast<Eigen::Index>(names.size()) || scores.cols() != per_car * static_cast<Eigen::Index>(n_cars))
+    throw base::BadFile(g.file(), "'" + g.path() + "/scores' is " + std::to_string(scores.rows()) + " x " + std::to_string(scores.cols()) +
+                                        ", expected " + std::to_string(names.size()) + " x " + std::to_string(per_car * static_cast<Eigen::Index>(n_cars)) +
+                                        " (corrupt model file?)");
+  if (datasets.size() != names.size() || ensemble.size() != names.size() || inside.size() != names.size() || passed.size() != names.size())
+    throw base::BadFile(g.file(), "'" + g.path() + "' arrays differ in length (corrupt model file?)");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    rom::HeldOutVerification::Run r{names[i], datasets[i], static_cast<int>(ensemble[i]), inside[i] != 0, passed[i] != 0, {}};
+    for (std::size_t c = 0; c < n_cars; ++c) {
+      std::array<double, rom::HeldOutVerification::kScores> row{};
+      for (Eigen::Index k = 0; k < per_car; ++k) row[static_cast<std::size_t>(k)] = scores(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c) * per_car + k);
+      r.cars.push_back(row);
+    }
+    v.runs.push_back(std::move(r));
+  }
+  return v;
+}
+
 }  // namespace
 
 void write_model(const rom::Model& model, const std::filesystem::path& path) {
@@ -132,6 +206,8 @@ void write_model(const rom::Model& model, const std::filesystem::path& path) {
   file.set_attribute("n_cars", static_cast<std::int64_t>(model.cars.size()));
   file.set_attribute("quasi_steady_form", std::string("rom/include/overtake/rom/quasi_steady.hpp, 2 Gaussian bumps"));
   file.set_attribute("fidelity", model.fidelity);
+  file.set_attribute("trained_utc", model.trained_utc.empty() ? h5::utc_now() : model.trained_utc);
+  file.set_attribute("trained_build_version", model.trained_build_version.empty() ? std::string(h5::build_version()) : model.trained_build_version);
   if (model.modes_fnv1a64 != 0) file.set_attribute("modes_fnv1a64", to_hex(model.modes_fnv1a64));
 
   {
@@ -177,6 +253,8 @@ void write_model(const rom::Model& model, const std::filesystem::path& path) {
     }
   }
   }
+
+  if (!model.held_out.empty()) write_held_out(file.create_group("verification"), model.held_out, model.cars.size());
 
   {
   h5::Group cars = file.create_group("cars");
@@ -244,6 +322,9 @@ rom::Model read_model(const std::filesystem::path& path) {
                                              std::to_string(kModelSchemaVersion) + ")");
   rom::Model model;
   if (version >= 3) model.fidelity = file.attribute_string("fidelity");
+  // A model written before these attributes was trained when its file was written.
+  model.trained_utc = file.attribute_string(file.has_attribute("trained_utc") ? "trained_utc" : "created_utc");
+  model.trained_build_version = file.attribute_string(file.has_attribute("trained_build_version") ? "trained_build_version" : "build_version");
   if (version >= 3 && file.has_attribute("modes_fnv1a64")) {
     const std::string modes_sum = file.attribute_string("modes_fnv1a64");
     model.modes_fnv1a64 = std::strtoull(modes_sum.c_str(), nullptr, 16);
@@ -284,6 +365,7 @@ rom::Model read_model(const std::filesystem::path& path) {
     rows("inputs", base::kScenarioInputs, &rom::SourceDataset::inputs);
     rows("cross_validation_error", 3 * static_cast<std::size_t>(std::max<std::int64_t>(n_cars, 0)), &rom::SourceDataset::cross_validation_error);
   }
+  if (file.exists("verification") && n_cars > 0) model.held_out = read_held_out(file.group("verification"), static_cast<std::size_t>(n_cars));
   h5::Group cars = file.group("cars");
   if (n_cars < 1 || static_cast<std::size_t>(n_cars) != cars.children().size())
     throw base::BadFile(path.string(), "attribute 'n_cars' = " + std::to_string(n_cars) + " but '/cars' holds " +

@@ -204,5 +204,7 @@ class TimeSeries {
 
 /// The build version written into every output ("<project version>+<git describe>").
 const char* build_version();
+/// The time now, UTC, as ISO 8601 ("2026-12-20T21:04:05Z"): the `created_utc` of every file.
+std::string utc_now();
 
 }  // namespace overtake::io::h5

@@ -91,6 +91,35 @@ struct SourceDataset {
   std::vector<double> cross_validation_error;
 };
 
+/// The model's scores on held-out full-order runs (runs it was not trained on), recorded into the
+/// model file by `overtake verify --campaign HELDOUT.yaml --record`: what `overtake model info`
+/// shows as the model's verification. Each score is verify's (verification/verify.hpp): RMS errors
+/// over the full-order peak-to-peak of the load in the X/L window after the low-pass, the
+/// quasi-steady baseline's likewise, and the relative errors of the peak yaw angle and lateral
+/// displacement.
+struct HeldOutVerification {
+  /// The scores of one car, in the order of kHeldOutScoreNames.
+  static constexpr std::size_t kScores = 8;
+  struct Run {
+    std::string name;             ///< the campaign's run name
+    std::string datasets;         ///< FNV-1a 64 of each full-order dataset scored against (hex, comma-separated)
+    int ensemble_size = 1;        ///< full-order runs scored against (their mean)
+    bool inside_envelope = true;  ///< the scenario within the model's training envelope
+    bool passed = false;          ///< every verify score within its threshold
+    std::vector<std::array<double, kScores>> cars;  ///< per car slot
+  };
+  std::string campaign;       ///< the held-out campaign's name
+  std::string recorded_utc;   ///< when it was recorded (ISO 8601)
+  std::string build_version;  ///< the overtake build that scored it
+  double lowpass_hz = 0.0, window_min = 0.0, window_max = 0.0;
+  /// Pass thresholds of the RMS errors: drag, side force, yaw moment (fractions).
+  std::array<double, 3> thresholds{};
+  std::vector<Run> runs;
+  bool empty() const { return runs.empty(); }
+};
+inline constexpr std::array<const char*, HeldOutVerification::kScores> kHeldOutScoreNames = {
+    "drag", "side_force", "yaw_moment", "quasi_steady_drag", "quasi_steady_side_force", "quasi_steady_yaw_moment", "peak_yaw", "peak_lateral"};
+
 /// The per-car state of a running ROM; its buffers are sized once by Model::make_state.
 struct RomState {
   Eigen::VectorXd remainder;  ///< r_k [6]
@@ -121,6 +150,11 @@ struct Model {
   /// FNV-1a 64 of its companion modes file's bytes (0: none recorded: a model written without
   /// modes, or a file of schema version < 3).
   std::uint64_t modes_fnv1a64 = 0;
+  /// When and by which build it was trained (empty in a model being trained: the writer stamps
+  /// them); kept when the file is rewritten (a recorded verification, an upgrade).
+  std::string trained_utc, trained_build_version;
+  /// Its held-out verification (empty: none recorded).
+  HeldOutVerification held_out;
 
   RomState make_state(std::size_t car) const;
   /// Coefficients of car `car` at this step for features `f`, and advances `state` one exchange
