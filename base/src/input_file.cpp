@@ -6,6 +6,11 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <tuple>
+#include <vector>
 
 #include "overtake/base/error.hpp"
 
@@ -80,6 +85,63 @@ std::string input_file_problem(const std::filesystem::path& path, const std::str
     return m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : m;
   }
   return {};
+}
+
+namespace {
+constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;
+constexpr std::uint64_t kFnvPrime = 1099511628211ull;
+}  // namespace
+
+std::uint64_t fnv1a64(std::string_view bytes) {
+  std::uint64_t h = kFnvOffsetBasis;
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= kFnvPrime;
+  }
+  return h;
+}
+
+std::uint64_t fnv1a64_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw BadFile(path.string(), "cannot open to compute its checksum");
+  std::uint64_t h = kFnvOffsetBasis;
+  std::vector<char> block(1 << 20);
+  while (in) {
+    in.read(block.data(), static_cast<std::streamsize>(block.size()));
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      h ^= static_cast<unsigned char>(block[static_cast<std::size_t>(i)]);
+      h *= kFnvPrime;
+    }
+  }
+  return h;
+}
+
+std::string file_fingerprint(const std::filesystem::path& path) {
+  struct Key {
+    std::string path;
+    std::uintmax_t size;
+    std::filesystem::file_time_type time;
+    bool operator<(const Key& o) const { return std::tie(path, size, time) < std::tie(o.path, o.size, o.time); }
+  };
+  static std::mutex mutex;
+  static std::map<Key, std::string> known;
+  std::error_code ec;
+  const Key key{std::filesystem::absolute(path, ec).string(), std::filesystem::file_size(path, ec), std::filesystem::last_write_time(path, ec)};
+  if (ec) throw BadFile(path.string(), "cannot read to compute its checksum: " + ec.message());
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = known.find(key); it != known.end()) return it->second;
+  }
+  std::string hex = to_hex(fnv1a64_file(path));
+  const std::lock_guard<std::mutex> lock(mutex);
+  return known.emplace(key, std::move(hex)).first->second;
+}
+
+std::string to_hex(std::uint64_t value) {
+  static constexpr const char* kDigits = "0123456789abcdef";
+  std::string s(16, '0');
+  for (int i = 15; i >= 0; --i, value >>= 4) s[static_cast<std::size_t>(i)] = kDigits[value & 0xf];
+  return s;
 }
 
 }  // namespace overtake::base

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "overtake/base/error.hpp"
+#include "overtake/base/input_file.hpp"
 #include "overtake/io/hdf5.hpp"
 
 namespace overtake::io {
@@ -39,16 +40,7 @@ const char* const kPrefixes[] = {"checkpoint-", "segment-", "frame-"};
 
 }  // namespace
 
-std::string configuration_fingerprint(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char out[17];
-  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
-  return out;
-}
+std::string configuration_fingerprint(const std::string& text) { return base::to_hex(base::fnv1a64(text)); }
 
 void check_same_configuration(const std::filesystem::path& file, const std::string& there, const std::string& here) {
   if (there == here) return;

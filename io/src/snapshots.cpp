@@ -220,6 +220,7 @@ SnapshotWriter::SnapshotWriter(const std::filesystem::path& path, SnapshotRunInf
     g.set_attribute("front_to_reference", car.body.front_to_reference);
     g.set_attribute("reference_height", car.body.reference_height);
     if (!car.outline_fingerprint.empty()) g.set_attribute("outline_fnv1a64", car.outline_fingerprint);
+    if (!car.surface_fingerprint.empty()) g.set_attribute("surface_fnv1a64", car.surface_fingerprint);
     s.loads.emplace(g.create_time_series("loads", {kLoadColumns.begin(), kLoadColumns.end()}, load_units));
     s.coefficients.emplace(
         g.create_time_series("coefficients", {kCoefficientColumns.begin(), kCoefficientColumns.end()}, coefficient_units));
@@ -452,6 +453,7 @@ SnapshotReader::SnapshotReader(const std::filesystem::path& path) {
     car.body.front_to_reference = g.attribute_double("front_to_reference");
     car.body.reference_height = g.attribute_double("reference_height");
     if (g.has_attribute("outline_fnv1a64")) car.outline_fingerprint = g.attribute_string("outline_fnv1a64");
+    if (g.has_attribute("surface_fnv1a64")) car.surface_fingerprint = g.attribute_string("surface_fnv1a64");
     car.stations = g.read_matrix("stations");
     car.state_columns = g.attribute_strings("columns", "state");
     h5::Group box = g.group("snapshots").group("box");

@@ -36,7 +36,7 @@ std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0, do
 
 // One training run: what the model recorded, and what its dataset says where it still is.
 std::string describe_source(const rom::SourceDataset& s) {
-  std::string line = "  " + s.scenario + "  " + std::to_string(s.bytes) + " bytes, fnv1a64 " + rom_io::to_hex(s.fnv1a64) + "\n    " + s.path;
+  std::string line = "  " + s.scenario + "  " + std::to_string(s.bytes) + " bytes, fnv1a64 " + base::to_hex(s.fnv1a64) + "\n    " + s.path;
   std::error_code ec;
   if (!fs::is_regular_file(s.path, ec)) return line + " (not at this path now)\n";
   if (fs::file_size(s.path, ec) != s.bytes) return line + " (there, but of another size: changed since training)\n";
@@ -59,6 +59,7 @@ std::string describe_car(const rom::CarModel& c, std::size_t slot) {
       << (c.length > 0.0 ? format(", body %.4g x %.4g x %.4g m (length x width x height)", c.length, c.width, c.height)
                          : std::string(", body dimensions not recorded"))
       << (c.outline_fnv1a64.empty() ? std::string() : ", plan-view outline fnv1a64 " + c.outline_fnv1a64)
+      << (c.surface_fnv1a64.empty() ? std::string() : ", surface fnv1a64 " + c.surface_fnv1a64)
       << "\n"
       << "  training envelope (every input the model reads; outside it the model extrapolates):\n";
   for (std::size_t k = 0; k < base::kFeatureCount; ++k) {
@@ -156,7 +157,7 @@ std::string describe_model(const fs::path& file) {
   const io::h5::File f = io::h5::File::open_any(file);
   std::ostringstream out;
   out << "model " << file.string() << "\n"
-      << "  " << fs::file_size(file) << " bytes, fnv1a64 " << rom_io::to_hex(rom_io::fnv1a64_file(file)) << ", schema " << f.schema() << " v"
+      << "  " << fs::file_size(file) << " bytes, fnv1a64 " << base::to_hex(base::fnv1a64_file(file)) << ", schema " << f.schema() << " v"
       << f.schema_version() << "\n"
       << "  trained by overtake " << m.trained_build_version << " at " << m.trained_utc
       << (f.attribute_string("created_utc") != m.trained_utc ? ", file written at " + f.attribute_string("created_utc") : std::string()) << "\n"
@@ -164,7 +165,7 @@ std::string describe_model(const fs::path& file) {
       << "  integrity: "
       << (f.schema_version() >= 3 ? std::string("every array checked against its Fletcher-32 checksum") +
                                         (m.modes_fnv1a64 ? ", modes file " + rom_io::modes_path_for(file).filename().string() +
-                                                               " checked against fnv1a64 " + rom_io::to_hex(m.modes_fnv1a64)
+                                                               " checked against fnv1a64 " + base::to_hex(m.modes_fnv1a64)
                                                          : std::string(", no modes file recorded"))
                                   : std::string("no checksums (an older schema version: `overtake model upgrade` adds them)"))
       << "\n"
@@ -227,11 +228,12 @@ void upgrade_model(const std::filesystem::path& from, const std::filesystem::pat
       m.height = spec.body.height;
       if (!spec.body.outline_file.empty())
         m.outline_fnv1a64 = io::configuration_fingerprint(base::read_input_file(spec.body.outline_file, "outline file"));
+      if (!spec.body.surface_file.empty()) m.surface_fnv1a64 = base::to_hex(base::fnv1a64_file(spec.body.surface_file));
     }
   }
   const std::vector<rom_io::CarModes> modes = rom_io::read_modes(rom_io::modes_path_for(from));
   rom_io::write_modes(modes, rom_io::modes_path_for(to), model.settings);
-  model.modes_fnv1a64 = rom_io::fnv1a64_file(rom_io::modes_path_for(to));
+  model.modes_fnv1a64 = base::fnv1a64_file(rom_io::modes_path_for(to));
   try {
     rom_io::write_model(model, to);
   } catch (...) {

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "overtake/base/input_file.hpp"
 #include "overtake/base/error.hpp"
 #include "overtake/io/hdf5.hpp"
 #include "overtake/io/plot.hpp"
@@ -112,7 +113,7 @@ RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, co
     f.set_attribute("scenario", sc.name);
     f.set_attribute("coupling", base::to_string(sc.overtaking.coupling));
     f.set_attribute("model", model_path.string());
-    f.set_attribute("model_fnv1a64", fs::exists(model_path) ? rom_io::to_hex(rom_io::fnv1a64_file(model_path)) : std::string());
+    f.set_attribute("model_fnv1a64", fs::exists(model_path) ? base::to_hex(base::fnv1a64_file(model_path)) : std::string());
     f.set_attribute("time_step", study.time_step());
     f.set_attribute("steps", static_cast<std::int64_t>(s.steps));
     {

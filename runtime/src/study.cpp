@@ -275,10 +275,16 @@ void RomStudy::check_vehicles() {
       compare("height", c.body.height, m.height, "m");
     }
     if (!m.outline_fnv1a64.empty() && !c.body.outline_file.empty()) {
-      const std::string found = io::configuration_fingerprint(base::read_input_file(c.body.outline_file, "outline file"));
+      const std::string found = base::file_fingerprint(c.body.outline_file);
       if (found != m.outline_fnv1a64)
         differs += std::string(differs.empty() ? "" : ", ") + "plan-view outline " + c.body.outline_file.filename().string() +
                    " (fnv1a64 " + found + ", the model's " + m.outline_fnv1a64 + ")";
+    }
+    if (!m.surface_fnv1a64.empty() && !c.body.surface_file.empty()) {
+      const std::string found = base::file_fingerprint(c.body.surface_file);
+      if (found != m.surface_fnv1a64)
+        differs += std::string(differs.empty() ? "" : ", ") + "surface " + c.body.surface_file.filename().string() + " (fnv1a64 " + found +
+                   ", the model's " + m.surface_fnv1a64 + ")";
     }
     if (differs.empty()) continue;
     if (!options_.allow_other_vehicle)

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -547,6 +548,24 @@ TEST(Vehicles, ABodyTheModelWasNotTrainedForIsRefusedSayingWhatDiffers) {
   const Result outline_refused = overtake("run " + kScenario + " --duration 0.2 --set cars[1].vehicle=" + (dir / "other.yaml").string() +
                                           " --out " + (dir / "out2").string());
   EXPECT_TRUE(says(outline_refused, 2, "plan-view outline other_outline.csv"));
+
+  // The sedan's dimensions and outline on another surface (one byte of the STL changed): refused.
+  {
+    std::ifstream in(data + "geometry/sedan.stl", std::ios::binary);
+    std::string stl((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_GT(stl.size(), 200u);
+    stl[stl.size() - 20] = static_cast<char>(stl[stl.size() - 20] ^ 0x01);
+    std::ofstream(dir / "other.stl", std::ios::binary) << stl;
+  }
+  std::string surface = spec;
+  surface.replace(surface.find("  length: 7.0"), 13, "  length: 5.0");
+  surface.replace(surface.find("  height: 2.2"), 13, "  height: 1.45");
+  surface.replace(surface.find(data + "geometry/sedan.stl"), (data + "geometry/sedan.stl").size(), (dir / "other.stl").string());
+  std::ofstream(dir / "surface.yaml") << surface;
+  const Result surface_refused = overtake("run " + kScenario + " --duration 0.2 --set cars[1].vehicle=" + (dir / "surface.yaml").string() +
+                                          " --out " + (dir / "out3").string());
+  EXPECT_TRUE(says(surface_refused, 2, "surface other.stl"));
+  EXPECT_EQ(surface_refused.output.find("plan-view outline"), std::string::npos) << surface_refused.output;
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <new>
 
+#include "overtake/base/input_file.hpp"
 #include "overtake/base/error.hpp"
 #include "overtake/io/hdf5.hpp"
 #include "overtake/rom_io/model_file.hpp"
@@ -92,7 +93,7 @@ TEST(ModelFile, RoundTripKeepsEverything) {
   for (std::size_t k = 0; k < 6; ++k) EXPECT_EQ(r.sources[0].inputs[k], m.sources[0].inputs[k]);
   EXPECT_TRUE(std::isnan(r.sources[0].inputs[6]));
   EXPECT_EQ(r.sources[0].cross_validation_error, m.sources[0].cross_validation_error);
-  EXPECT_EQ(to_hex(0x0123456789abcdefull), "0123456789abcdef");
+  EXPECT_EQ(base::to_hex(0x0123456789abcdefull), "0123456789abcdef");
 
   base::CarFeatures f;
   f.has_partner = true;
@@ -153,7 +154,7 @@ TEST(ModelFile, StepAllocatesNothing) {
 TEST(ModelFile, FnvOfKnownBytes) {
   const fs::path path = temp_dir() / "bytes.bin";
   { std::ofstream(path, std::ios::binary) << "a"; }
-  EXPECT_EQ(fnv1a64_file(path), 0xaf63dc4c8601ec8cull);  // FNV-1a 64 of "a" (reference value)
+  EXPECT_EQ(base::fnv1a64_file(path), 0xaf63dc4c8601ec8cull);  // FNV-1a 64 of "a" (reference value)
 }
 
 void expect_error(const fs::path& path, const std::string& needle) {

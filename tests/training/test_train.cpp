@@ -10,6 +10,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "overtake/base/input_file.hpp"
 #include "overtake/base/error.hpp"
 #include "overtake/rom_io/model_file.hpp"
 #include "overtake/training/command.hpp"
@@ -91,7 +92,7 @@ TEST(Train, LeaveOneOutOnFourRuns) {
   const rom::Model m = rom_io::read_model(model_path);
   ASSERT_EQ(m.cars.size(), 2u);
   ASSERT_EQ(m.sources.size(), 4u);
-  EXPECT_EQ(m.sources[0].fnv1a64, rom_io::fnv1a64_file(c.datasets[0]));
+  EXPECT_EQ(m.sources[0].fnv1a64, base::fnv1a64_file(c.datasets[0]));
   // Each run's cross-validated errors are recorded with it, per car in order (the coverage and
   // `overtake campaign suggest` read them), over the campaign's range of each load: one range for
   // all runs (the RMS errors over the recorded ones share one ratio per car and load), at least

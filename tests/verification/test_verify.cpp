@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "overtake/base/error.hpp"
+#include "overtake/base/input_file.hpp"
 #include "overtake/base/scenario_inputs.hpp"
 #include "overtake/io/scenario_io.hpp"
 #include "overtake/base/signal.hpp"
@@ -509,6 +510,8 @@ TEST(Verify, EndToEndOnShortCoarseRuns) {
       EXPECT_EQ(recorded.trained_utc, original.trained_utc);
       EXPECT_EQ(recorded.trained_build_version, original.trained_build_version);
       EXPECT_EQ(recorded.modes_fnv1a64, original.modes_fnv1a64);
+      // The body's surface the datasets were run with is the model's, for the runtime to compare.
+      EXPECT_EQ(original.cars[1].surface_fnv1a64, base::file_fingerprint(fs::path(OVERTAKE_SOURCE_DIR) / "data/geometry/sedan.stl"));
       EXPECT_EQ(recorded.cars[0].coefficient_map, original.cars[0].coefficient_map);
       const auto info = run("model info " + model_file.string(), "info.log");
       EXPECT_EQ(info.first, 0) << info.second;

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "overtake/base/input_file.hpp"
 #include "overtake/base/error.hpp"
 #include "overtake/io/plot.hpp"
 #include "overtake/io/text_file.hpp"
@@ -533,6 +534,7 @@ CarFit fit_car(const std::vector<Run>& runs, const std::vector<std::size_t>& whi
   m.width = info.body.width;
   m.height = info.body.height;
   m.outline_fnv1a64 = info.outline_fingerprint;
+  m.surface_fnv1a64 = info.surface_fingerprint;
 
   // 2. POD of the flow field and of the surface pressure.
   SnapshotColumns fields(runs, which, car, SnapshotColumns::Kind::field, pressure_scale);
@@ -992,7 +994,7 @@ void write_outputs(const TrainResult& result, const FoldModel& final_model, cons
     rom_io::write_modes(final_model.modes, result.modes_path, final_model.model.settings);
     modes_written = true;
     rom::Model model = final_model.model;
-    model.modes_fnv1a64 = rom_io::fnv1a64_file(result.modes_path);
+    model.modes_fnv1a64 = base::fnv1a64_file(result.modes_path);
     rom_io::write_model(model, result.model_path);
   } catch (...) {
     fs::remove_all(fresh, ec);
@@ -1108,7 +1110,7 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const Run& r = runs[i];
     const auto bytes = std::filesystem::file_size(r.path);
-    rom::SourceDataset source{std::filesystem::absolute(r.path).string(), r.scenario, rom_io::fnv1a64_file(r.path), bytes, {}, {}};
+    rom::SourceDataset source{std::filesystem::absolute(r.path).string(), r.scenario, base::fnv1a64_file(r.path), bytes, {}, {}};
     // Its scenario inputs, for the model's coverage; a dataset whose configuration is not an
     // overtaking scenario of two cars (synthetic runs) has none, and the model then records none.
     if (r.reader->cars().size() >= 2) {

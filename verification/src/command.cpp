@@ -11,6 +11,7 @@
 #include <numbers>
 #include <tuple>
 
+#include "overtake/base/input_file.hpp"
 #include "overtake/base/error.hpp"
 #include "overtake/io/output_claim.hpp"
 #include "overtake/io/plot.hpp"
@@ -405,12 +406,12 @@ rom::HeldOutVerification::Run held_out_run(const std::string& name, const Outcom
   rom::HeldOutVerification::Run r;
   r.name = name;
   for (const fs::path& f : oc.datasets) {
-    const std::uint64_t sum = rom_io::fnv1a64_file(f);
+    const std::uint64_t sum = base::fnv1a64_file(f);
     for (const rom::SourceDataset& s : model.sources)
       if (s.fnv1a64 == sum)
         throw base::InputError(f.string(), "--record",
                                "this full-order run is the model's training run '" + s.scenario + "': a held-out score needs runs the model was not trained on");
-    r.datasets += (r.datasets.empty() ? "" : ",") + rom_io::to_hex(sum);
+    r.datasets += (r.datasets.empty() ? "" : ",") + base::to_hex(sum);
   }
   if (oc.result.cars.size() != model.cars.size())
     throw base::InputError(name, "--record", "the scenario has " + std::to_string(oc.result.cars.size()) + " cars, the model " +

@@ -111,6 +111,7 @@ std::vector<io::SnapshotCarInfo> car_info(const base::OvertakingOptions& ot, con
     ci.stations = flow.stations(i);
     if (!c.body.outline_file.empty())
       ci.outline_fingerprint = io::configuration_fingerprint(base::read_input_file(c.body.outline_file, "outline file"));
+    if (!c.body.surface_file.empty()) ci.surface_fingerprint = base::to_hex(base::fnv1a64_file(c.body.surface_file));
     out.push_back(ci);
   }
   return out;

@@ -208,7 +208,7 @@ void write_model(const rom::Model& model, const std::filesystem::path& path) {
   file.set_attribute("fidelity", model.fidelity);
   file.set_attribute("trained_utc", model.trained_utc.empty() ? h5::utc_now() : model.trained_utc);
   file.set_attribute("trained_build_version", model.trained_build_version.empty() ? std::string(h5::build_version()) : model.trained_build_version);
-  if (model.modes_fnv1a64 != 0) file.set_attribute("modes_fnv1a64", to_hex(model.modes_fnv1a64));
+  if (model.modes_fnv1a64 != 0) file.set_attribute("modes_fnv1a64", base::to_hex(model.modes_fnv1a64));
 
   {
   h5::Group sources = file.create_group("sources");
@@ -217,7 +217,7 @@ void write_model(const rom::Model& model, const std::filesystem::path& path) {
   for (const rom::SourceDataset& s : model.sources) {
     paths.push_back(s.path);
     scenarios.push_back(s.scenario);
-    checksums.push_back(to_hex(s.fnv1a64));
+    checksums.push_back(base::to_hex(s.fnv1a64));
     bytes.push_back(static_cast<std::int64_t>(s.bytes));
   }
   sources.set_attribute("checksum", std::string("FNV-1a 64 of the file bytes, hexadecimal"));
@@ -273,6 +273,7 @@ void write_model(const rom::Model& model, const std::filesystem::path& path) {
       g.set_attribute("height", m.height);
     }
     if (!m.outline_fnv1a64.empty()) g.set_attribute("outline_fnv1a64", m.outline_fnv1a64);
+    if (!m.surface_fnv1a64.empty()) g.set_attribute("surface_fnv1a64", m.surface_fnv1a64);
     g.set_attribute("field_dofs", m.field_dofs);
     g.set_attribute("surface_dofs", m.surface_dofs);
     g.set_attribute("field_rank", static_cast<std::int64_t>(m.field_amplitude_map.rows()));
@@ -331,9 +332,9 @@ rom::Model read_model(const std::filesystem::path& path) {
     const std::filesystem::path modes = modes_path_for(path);
     if (const std::string problem = base::input_file_problem(modes, "modes file"); !problem.empty())
       throw base::BadFile(path.string(), "its modes file " + modes.string() + ": " + problem + " (a model is the pair of files)");
-    const std::uint64_t found = fnv1a64_file(modes);
+    const std::uint64_t found = base::fnv1a64_file(modes);
     if (found != model.modes_fnv1a64)
-      throw base::BadFile(modes.string(), "checksum mismatch: FNV-1a 64 " + to_hex(found) + ", the model " + path.filename().string() +
+      throw base::BadFile(modes.string(), "checksum mismatch: FNV-1a 64 " + base::to_hex(found) + ", the model " + path.filename().string() +
                                               " records " + modes_sum + " (a corrupt file, or the modes of another model)");
   }
   model.time_step = file.attribute_double("time_step");
@@ -383,6 +384,7 @@ rom::Model read_model(const std::filesystem::path& path) {
       m.height = g.attribute_double("height");
     }
     if (g.has_attribute("outline_fnv1a64")) m.outline_fnv1a64 = g.attribute_string("outline_fnv1a64");
+    if (g.has_attribute("surface_fnv1a64")) m.surface_fnv1a64 = g.attribute_string("surface_fnv1a64");
     m.field_dofs = g.attribute_int("field_dofs");
     m.surface_dofs = g.attribute_int("surface_dofs");
     m.field_energy = g.attribute_double("field_energy");
@@ -471,27 +473,5 @@ std::filesystem::path modes_path_for(const std::filesystem::path& model_path) {
   return stem.string() + ".modes.h5";
 }
 
-std::uint64_t fnv1a64_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw base::BadFile(path.string(), "cannot open to compute its checksum");
-  std::uint64_t hash = 14695981039346656037ull;  // FNV-1a 64 offset basis
-  std::vector<char> block(1 << 20);
-  while (in) {
-    in.read(block.data(), static_cast<std::streamsize>(block.size()));
-    const std::streamsize got = in.gcount();
-    for (std::streamsize i = 0; i < got; ++i) {
-      hash ^= static_cast<std::uint8_t>(block[static_cast<std::size_t>(i)]);
-      hash *= 1099511628211ull;  // FNV 64 prime
-    }
-  }
-  return hash;
-}
-
-std::string to_hex(std::uint64_t value) {
-  static const char* digits = "0123456789abcdef";
-  std::string s(16, '0');
-  for (int i = 15; i >= 0; --i, value >>= 4) s[static_cast<std::size_t>(i)] = digits[value & 0xf];
-  return s;
-}
 
 }  // namespace overtake::rom_io

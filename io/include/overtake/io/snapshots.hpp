@@ -82,6 +82,8 @@ struct SnapshotCarInfo {
   bool has_nu_t = false;
   /// FNV-1a 64 (hex) of the plan-view outline file the run used; empty when none is recorded.
   std::string outline_fingerprint;
+  /// FNV-1a 64 (hex) of the body's surface (STL) file; empty when its spec names none.
+  std::string surface_fingerprint;
 };
 
 /// One exchange step of one car.

@@ -55,6 +55,8 @@ struct CarModel {
   double length = 0.0, width = 0.0, height = 0.0;
   /// FNV-1a 64 (hex) of the plan-view outline file its datasets were run with (empty: not recorded).
   std::string outline_fnv1a64;
+  /// FNV-1a 64 (hex) of the surface (STL) file of its datasets' vehicle (empty: not recorded).
+  std::string surface_fnv1a64;
   /// Quasi-steady parameters, one row per coefficient: [6, kQuasiSteadyParameters].
   Eigen::MatrixXd coefficient_map;
   /// Quasi-steady maps of the POD amplitudes: [field_rank, P] and [surface_rank, P].

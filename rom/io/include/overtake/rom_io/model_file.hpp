@@ -50,8 +50,5 @@ rom::Model read_model(const std::filesystem::path& path);
 void write_modes(const std::vector<CarModes>& modes, const std::filesystem::path& path, const std::string& settings);
 std::vector<CarModes> read_modes(const std::filesystem::path& path);
 
-/// FNV-1a 64 of a file's bytes (Fowler, Noll & Vo), streamed in 1 MiB blocks.
-std::uint64_t fnv1a64_file(const std::filesystem::path& path);
-std::string to_hex(std::uint64_t value);
 
 }  // namespace overtake::rom_io
