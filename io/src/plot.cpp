@@ -123,6 +123,11 @@ LegendPlace legend_corner(const Panel& panel, double x0, double x1, double y0, d
 
 void write_png(const Figure& figure, const std::filesystem::path& path) {
   OVERTAKE_CHECK(!figure.panels.empty(), "a figure needs at least one panel");
+  // Every axis says its unit, in brackets ("[N]", "[-]" for a ratio): a reader must never guess.
+  for (const Panel& p : figure.panels)
+    for (const std::string* label : {&p.x_label, &p.y_label})
+      OVERTAKE_CHECK(label->find('[') != std::string::npos && label->find(']') != std::string::npos,
+                     "the axis '" + *label + "' of " + path.filename().string() + " names no unit");
   const auto tmp = temporary_path_for(path);
   {
     const int rows = static_cast<int>(figure.panels.size());

@@ -42,7 +42,7 @@ TEST(Plot, WritesAPngWithSeveralPanels) {
   Panel& p = fig.add_panel("X/L [-]", "F [N]");
   p.add_line("two-way", x, y1);
   p.add_line("uncoupled", x, y2, true);
-  Panel& q = fig.add_panel("mode", "sigma");
+  Panel& q = fig.add_panel("mode number [-]", "sigma [-]");
   q.log_y = true;
   q.add_line("energy", x, y2);
   const fs::path out = scratch("fig.png");
@@ -50,6 +50,11 @@ TEST(Plot, WritesAPngWithSeveralPanels) {
   EXPECT_TRUE(is_png(out));
   EXPECT_GT(fs::file_size(out), 5000u);
   for (const auto& e : fs::directory_iterator(out.parent_path())) EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos);
+  // An axis without its unit is a programming error, caught before anything is written.
+  Figure bare;
+  bare.add_panel("t [s]", "side force").add_line("car1", x, y1);
+  EXPECT_THROW(write_png(bare, scratch("bare.png")), std::logic_error);
+  EXPECT_FALSE(fs::exists(scratch("bare.png")));
 }
 
 // The legend goes where the lines are not: a curve that rises to the right leaves the top left and

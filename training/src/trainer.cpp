@@ -736,8 +736,8 @@ void report_pod(std::ostream& md, const std::filesystem::path& dir, const FoldMo
   // Singular-value energy decay of the final model.
   io::Figure energy;
   energy.title = "POD energy decay (all datasets)";
-  io::Panel& pf = energy.add_panel("mode", "1 - captured energy", "flow field [u; v; p / (rho U_ref)]");
-  io::Panel& ps = energy.add_panel("mode", "1 - captured energy", "surface pressure");
+  io::Panel& pf = energy.add_panel("mode number [-]", "1 - captured energy [-]", "flow field [u; v; p / (rho U_ref)]");
+  io::Panel& ps = energy.add_panel("mode number [-]", "1 - captured energy [-]", "surface pressure");
   pf.log_y = ps.log_y = true;
   md << "## POD\n\n| car | field dofs | field modes kept | field energy | surface stations | surface modes | surface energy |\n"
      << "|---|---|---|---|---|---|---|\n";
@@ -891,7 +891,7 @@ void report_cross_validation(std::ostream& md, const std::filesystem::path& dir,
        << fixed(e.normalised[2], 4) << " | " << fixed(e.field_error, 4) << " |\n";
   md << "\n";
   report_error_regions(md, final_model.model);
-  const std::array<const char*, 3> names = {"C_D", "C_S", "C_Mz"};
+  const std::array<const char*, 3> names = {"drag C_D [-]", "side force C_S [-]", "yaw moment C_Mz [-]"};
   for (const auto& [r, per_car] : predictions) {
     io::Figure fig;
     fig.title = "Held out: " + runs[r].scenario;

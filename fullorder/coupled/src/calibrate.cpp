@@ -231,9 +231,9 @@ void write_calibration_plots(const base::Calibration2D& c, const base::Aero3DRef
               reference.status + ")";
   // Body axes at the centre of the four hubs (docs/conventions.md): C_D, C_S, C_Mz on q, A and the wheelbase.
   std::string csv = "curve,grid,yaw_deg,drag,side,yaw_moment\n";
-  io::Panel& pd = fig.add_panel("apparent-wind yaw angle [deg]", "drag C_D");
-  io::Panel& ps = fig.add_panel("apparent-wind yaw angle [deg]", "side force C_S");
-  io::Panel& pn = fig.add_panel("apparent-wind yaw angle [deg]", "yaw moment C_Mz (hub centre)");
+  io::Panel& pd = fig.add_panel("apparent-wind yaw angle [deg]", "drag C_D [-]");
+  io::Panel& ps = fig.add_panel("apparent-wind yaw angle [deg]", "side force C_S [-]");
+  io::Panel& pn = fig.add_panel("apparent-wind yaw angle [deg]", "yaw moment C_Mz [-] (hub centre)");
   // One line per panel for a curve.
   auto add_curve = [&](const std::string& kind, const std::string& grid, const std::vector<base::YawCurvePoint>& curve, bool table) {
     const std::string label = grid.empty() ? kind : kind + " " + grid;

@@ -698,7 +698,7 @@ void SingleBodyRun::write_surface_pressure_plot() const {
   }
   io::Figure fig;
   fig.title = sc_.name + ": mean surface pressure, " + stations_->section;
-  io::Panel& p = fig.add_panel("x [m] (body axes)", "C_p = p / q (p = 0 at the outflow)");
+  io::Panel& p = fig.add_panel("x [m] (body axes)", "C_p = p / q [-] (p = 0 at the outflow)");
   p.add_line(three_d_ ? "upper surface" : "left side (+y)", xa, ca);
   p.add_line(three_d_ ? "lower surface" : "right side (-y)", xb, cb, true);
   io::write_png(fig, out_ / "surface_pressure.png");

@@ -73,6 +73,7 @@ struct Figure {
   std::deque<Panel> panels{};  ///< stacked top to bottom (a deque: add_panel keeps earlier references valid)
   int width_px = 1100;
   int height_px_per_panel = 330;
+  /// Both labels name their unit in brackets ("side force Fy [N]", "C_D [-]"): write_png checks.
   Panel& add_panel(std::string x_label, std::string y_label, std::string title = "");
 };
 
