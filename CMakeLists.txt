@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(BUILD_TESTING "Build the GoogleTest suites" ON)
 option(BUILD_BENCHMARKS "Build the Google Benchmark executables in bench/" OFF)
 option(OVERTAKE_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(OVERTAKE_PYTHON "Build the Python module (import overtake; pybind11)" ON)
 # The release build of scripts/run-study and the benchmarks turn this on: AVX2 and the rest of
 # the building CPU's instruction set make the two-car runtime step 13-25 % faster here
 # (docs/benchmarks.md). Off by default: such binaries run only on CPUs like the one that built
@@ -34,6 +35,21 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)          # OpenMP::OpenMP_CXX
 find_package(PkgConfig REQUIRED)
 # Debian's plplot CMake export references Tcl libraries it does not install: use pkg-config.
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)   # PkgConfig::PLPLOT
+if(OVERTAKE_PYTHON)
+  # Debian's interpreter, whose numpy and pytest scripts/setup installs, before any other on PATH.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG)                       # pybind11::headers, pybind11_add_module
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "The Python module needs pybind11 (Debian's pybind11-dev: scripts/setup installs it), "
+                        "or configure with -DOVERTAKE_PYTHON=OFF")
+  endif()
+  # The module is a shared library built from the static module libraries.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 if(OVERTAKE_NATIVE)
   include(CheckCXXCompilerFlag)
@@ -67,6 +83,7 @@ include(OvertakeVersion)
 #   runtime     -> base, io, rom, rom_io, vehicle, vehicle_io, exchange   (never the CFD)
 #   verify      -> base, io, rom_io, runtime   (reads datasets; the executable hands it the full-order driver)
 #   design      -> base, io, rom, rom_io   (campaign designs and suggestions: `overtake campaign design | suggest`)
+#   python      -> base, io, rom, rom_io, runtime, vehicle_io, verify   (the `overtake` Python module; never the CFD)
 #   overtake (executable) -> all
 overtake_allow(base)
 overtake_allow(io         base)
@@ -81,6 +98,7 @@ overtake_allow(training   base io rom rom_io)
 overtake_allow(runtime    base io rom rom_io vehicle vehicle_io exchange)
 overtake_allow(verify     base io rom_io runtime)
 overtake_allow(design     base io rom rom_io)
+overtake_allow(python     base io rom rom_io runtime vehicle_io verify)
 
 add_subdirectory(base)
 add_subdirectory(io)
@@ -94,6 +112,9 @@ add_subdirectory(runtime)
 add_subdirectory(verification)
 add_subdirectory(design)
 add_subdirectory(app)
+if(OVERTAKE_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(BUILD_TESTING)
   enable_testing()

@@ -25,3 +25,11 @@ add_subdirectory(runtime)
 add_subdirectory(verification)
 add_subdirectory(reliability)
 add_subdirectory(design)
+
+# The Python module's tests (pytest), label python.
+if(OVERTAKE_PYTHON)
+  add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python PROPERTIES LABELS python
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OVERTAKE_SOURCE_DIR=${PROJECT_SOURCE_DIR};OVERTAKE_BINARY=$<TARGET_FILE:overtake>;OMP_NUM_THREADS=1")
+endif()

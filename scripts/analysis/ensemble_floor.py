@@ -6,7 +6,7 @@
 #   - each disjoint group of three (runs 1-3, 4-6, ...) against the mean of the other N - 3,
 # and prints the median and range of each: the floor under which no model can be judged against a
 # single run or a three-run mean.
-#   python3 ensemble_floor.py PREFIX... (PREFIX_car{1,2}_{features,loads}.txt from extract_series.sh;
+#   python3 ensemble_floor.py DATASET.h5... (full-order datasets, .h5, read with the overtake Python module;
 #   the runs share speeds and time step, so they are aligned step by step)
 import math, os, sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -15,8 +15,8 @@ from series import load, butter
 dt = 0.001
 prefixes = sys.argv[1:]
 if len(prefixes) < 4:
-    sys.exit("usage: ensemble_floor.py PREFIX... (at least four runs)")
-xl = [r[0] for r in load(f"{prefixes[0]}_car1_features.txt", 11)]
+    sys.exit("usage: ensemble_floor.py DATASET.h5... (at least four runs)")
+xl = [r[0] for r in load(prefixes[0], "car1", "features")]
 channels = (("drag", 0, -1.0), ("side force", 1, 1.0), ("yaw moment", 5, 1.0))
 
 
@@ -32,7 +32,7 @@ def mean_of(series, members, n):
 print(f"{len(prefixes)} runs; RMS difference in % of the reference's peak-to-peak, -2 <= X/L <= 2, 3 Hz low-pass")
 print("car   load         one run vs the other N-1: median [min, max]   three runs vs the other N-3: median [min, max]")
 for car in ("car1", "car2"):
-    runs = [load(f"{p}_{car}_loads.txt", 6) for p in prefixes]
+    runs = [load(p, car, "loads") for p in prefixes]
     n = min(len(r) for r in runs)
     win = [k for k in range(n) if -2.0 <= xl[k] <= 2.0]
     everyone = range(len(runs))

@@ -1,6 +1,6 @@
-# Findings of the reference study checked on a full-order run: python3 findings.py PREFIX [PREFIX...]
-# (PREFIX_car{1,2}_{features,loads,state}.txt from extract_series.sh). Pure Python: 3 Hz zero-phase
-# 2nd-order Butterworth, as overtake verify.
+# Findings of the reference study checked on a full-order run: python3 findings.py DATASET.h5 [DATASET.h5...]
+# (full-order datasets, .h5, read with the overtake Python module; 3 Hz zero-phase 2nd-order
+# Butterworth, verify's filter).
 import math, os, sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from series import load, butter
@@ -8,8 +8,8 @@ dt = 0.001
 for pre in sys.argv[1:]:
     print("==", pre)
     for car in ("car1", "car2"):
-        l = load(f"{pre}_{car}_loads.txt", 6); st = load(f"{pre}_{car}_state.txt", 11)
-        xl = [r[0] for r in load(f"{pre}_car1_features.txt", 11)]  # car 2 relative to car 1
+        l = load(pre, car, "loads"); st = load(pre, car, "state")
+        xl = [r[0] for r in load(pre, "car1", "features")]  # car 2 relative to car 1
         drag = butter([-r[0] for r in l], dt, 3.0); side = butter([r[1] for r in l], dt, 3.0); mz = butter([r[5] for r in l], dt, 3.0)
         win = [k for k in range(len(xl)) if -2.0 <= xl[k] <= 2.0]
         def ext(s, fn): k = fn(win, key=lambda i: s[i]); return s[k], xl[k]

@@ -2,8 +2,8 @@
 # scenarios' full-order ensemble means against a held-out scenario's, as overtake verify scores a
 # ROM: per car, RMS error of drag, side force and yaw moment over -2 <= X/L <= 2 after the 3 Hz
 # zero-phase low-pass, over the held-out mean's peak-to-peak there.
-#   python3 neighbour_floor.py HELDOUT_PREFIX... -- NEIGHBOUR_A_PREFIX... [-- NEIGHBOUR_B_PREFIX...]
-# (PREFIX_car{1,2}_{features,loads}.txt from extract_series.sh; the runs share speeds and time step,
+#   python3 neighbour_floor.py HELDOUT.h5... -- NEIGHBOUR_A.h5... [-- NEIGHBOUR_B.h5...]
+# (full-order datasets, .h5, read with the overtake Python module; the runs share speeds and time step,
 # so they are aligned step by step.) Prints each neighbour's mean and the mean of the neighbours.
 import math, os, sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -17,16 +17,16 @@ for a in sys.argv[1:]:
     else:
         groups[-1].append(a)
 if len(groups) < 2 or any(not g for g in groups):
-    sys.exit("usage: neighbour_floor.py HELDOUT_PREFIX... -- NEIGHBOUR_PREFIX... [-- NEIGHBOUR_PREFIX...]")
+    sys.exit("usage: neighbour_floor.py HELDOUT.h5... -- NEIGHBOUR.h5... [-- NEIGHBOUR.h5...]")
 
 
 def mean_loads(prefixes, car):
-    runs = [load(f"{p}_{car}_loads.txt", 6) for p in prefixes]
+    runs = [load(p, car, "loads") for p in prefixes]
     n = min(len(r) for r in runs)
     return [[sum(r[k][c] for r in runs) / len(runs) for k in range(n)] for c in (0, 1, 5)], n
 
 
-xl = [r[0] for r in load(f"{groups[0][0]}_car1_features.txt", 11)]
+xl = [r[0] for r in load(groups[0][0], "car1", "features")]
 for car in ("car1", "car2"):
     target, n = mean_loads(groups[0], car)
     others = [mean_loads(g, car) for g in groups[1:]]

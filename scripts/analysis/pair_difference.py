@@ -2,22 +2,22 @@
 # one against the other as overtake verify scores a ROM: per car, RMS difference of drag, side
 # force and yaw moment over a window of X/L (default -2 ... 2) after the 3 Hz zero-phase low-pass,
 # in % of the first run's peak-to-peak there.
-#   python3 pair_difference.py PREFIX_A PREFIX_B [XL_MIN XL_MAX]
-# (PREFIX_car{1,2}_{features,loads}.txt from extract_series.sh; the runs share speeds and time step,
+#   python3 pair_difference.py DATASET_A.h5 DATASET_B.h5 [XL_MIN XL_MAX]
+# (full-order datasets, .h5, read with the overtake Python module; the runs share speeds and time step,
 # so they are aligned step by step.)
 import math, os, sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from series import load, butter
 
 if len(sys.argv) not in (3, 5):
-    sys.exit("usage: pair_difference.py PREFIX_A PREFIX_B [XL_MIN XL_MAX]")
+    sys.exit("usage: pair_difference.py DATASET_A.h5 DATASET_B.h5 [XL_MIN XL_MAX]")
 a, b = sys.argv[1], sys.argv[2]
 lo, hi = (float(sys.argv[3]), float(sys.argv[4])) if len(sys.argv) == 5 else (-2.0, 2.0)
-xl = [r[0] for r in load(f"{a}_car1_features.txt", 11)]
+xl = [r[0] for r in load(a, "car1", "features")]
 out = []
 for car in ("car1", "car2"):
-    A = load(f"{a}_{car}_loads.txt", 6)
-    B = load(f"{b}_{car}_loads.txt", 6)
+    A = load(a, car, "loads")
+    B = load(b, car, "loads")
     n = min(len(A), len(B))
     for col in (0, 1, 5):  # Fx (drag = -Fx: the sign cancels in a difference), Fy, Mz
         fa = butter([x[col] for x in A[:n]], 0.001, 3.0)
