@@ -25,6 +25,7 @@
 #include "overtake/io/snapshots.hpp"
 #include "overtake/python/convert.hpp"
 #include "overtake/rom/model.hpp"
+#include "overtake/rom_io/model_file.hpp"
 #include "overtake/runtime/output.hpp"
 #include "overtake/runtime/study.hpp"
 #include "overtake/runtime/sweep.hpp"
@@ -336,6 +337,23 @@ PYBIND11_MODULE(overtake, m) {
       .def("__repr__", [](const rom::Model& x) {
         return "<overtake.Model " + x.fidelity + ", " + std::to_string(x.cars.size()) + " car slots, " + std::to_string(x.sources.size()) + " training runs>";
       });
+  m.def("read_modes", [](const fs::path& model_path) {
+        py::list l;
+        for (const rom_io::CarModes& c : rom_io::read_modes(rom_io::modes_path_for(model_path))) {
+          py::dict d;
+          d["name"] = c.name;
+          d["box_shape"] = c.box_shape;
+          auto vec = [](const Eigen::VectorXd& v) { return python::adopt(std::vector<double>(v.data(), v.data() + v.size())); };
+          d["field_mean"] = vec(c.field_mean);
+          d["field_modes"] = matrix(c.field_modes);
+          d["surface_mean"] = vec(c.surface_mean);
+          d["surface_modes"] = matrix(c.surface_modes);
+          l.append(d);
+        }
+        return l;
+      }, py::arg("model"),
+      "The POD modes of a model (from its modes file beside it), per car slot: the flow field's mean and modes [dofs, rank] "
+      "(u, v and p / (rho U_ref) of the car-fixed box, docs/rom.md) and the surface pressure's");
   m.def("load_model", [](const fs::path& path) { return std::const_pointer_cast<rom::Model>(as_model(py::str(path.string()))); }, py::arg("path"),
         "A model file (and its modes file beside it), every array checked");
 

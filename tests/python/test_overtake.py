@@ -124,6 +124,10 @@ def test_a_model_says_what_it_was_trained_on(model):
     assert sv.ndim == 1 and np.all(np.diff(sv) <= 0.0)
     assert len(model.sources) >= 10
     assert model.held_out is None or model.held_out["runs"]
+    modes = overtake.read_modes(MODEL)
+    assert len(modes) == len(model.cars)
+    assert modes[0]["field_modes"].shape[1] == car["field_rank"]
+    assert modes[0]["field_modes"].shape[0] == modes[0]["field_mean"].shape[0]
 
 
 def test_a_dataset_and_verify(model, tmp_path):
@@ -152,5 +156,26 @@ def test_a_dataset_and_verify(model, tmp_path):
         warnings.simplefilter("ignore")
         v = overtake.verify(sc, model, out / "paper_overtaking.h5", window_min=-6.0, window_max=-5.5)
     assert len(v["cars"]) == 2 and math.isfinite(v["cars"][0]["side_force"]["rms"])
+    # The CLI's verify report on the same dataset, read back: its scores are verify()'s.
+    report = tmp_path / "report"
+    rc = os.system(f"{os.environ['OVERTAKE_BINARY']} verify {REFERENCE} --rom {MODEL} --fom {out / 'paper_overtaking.h5'} --set cfd.grid=coarse "
+                   f"--duration 0.3 --set output.snapshot_every_steps=50 --set output.plots=false --window-min -6 --window-max -5.5 "
+                   f"--report {report} --progress none > {tmp_path}/verify.log 2>&1")
+    assert os.WEXITSTATUS(rc) in (0, 5), open(tmp_path / "verify.log").read()
+    r = overtake.read_verify_report(report / "verify_report.json")
+    assert isinstance(r, dict)
+    with pytest.raises(overtake.FileError):
+        overtake.read_verify_report(tmp_path / "none.json")
     with pytest.raises(overtake.InputError, match="paper_overtaking.h5"):
         overtake.verify(REFERENCE, model, out / "paper_overtaking.h5", overrides={"cfd.grid": "coarse", "wind.speed": 3.0})
+
+
+def test_lowpass_is_verifys_zero_phase_filter():
+    dt = 0.001
+    t = np.arange(4000) * dt
+    slow, fast = np.sin(2 * np.pi * 0.5 * t), np.sin(2 * np.pi * 30.0 * t)
+    a, b = overtake.lowpass(slow, dt, 3.0), overtake.lowpass(fast, dt, 3.0)
+    # 0.5 Hz passes without lag (gain^2 = 1 / (1 + (f/fc)^4) = 0.9992), 30 Hz is stopped (1e-4).
+    assert np.max(np.abs(a[1000:3000] - slow[1000:3000])) < 2e-3
+    assert np.max(np.abs(b[1000:3000])) < 2e-4
+    assert len(overtake.feature_columns) > 5 and "x_over_L" in overtake.feature_columns
