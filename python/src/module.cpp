@@ -127,7 +127,8 @@ struct StudyResult {
   std::shared_ptr<runtime::RomStudy> study;
   ModelPtr model;
   ScenarioPtr scenario;
-  double wall_seconds = 0.0;
+  double wall_seconds = 0.0;       ///< the study loop [s]
+  double construct_seconds = 0.0;  ///< the study's construction: vehicles, static equilibrium [s]
 };
 
 std::string csv_name(const std::string& column, const std::string& unit) {
@@ -392,7 +393,9 @@ PYBIND11_MODULE(overtake, m) {
       })
       .def_property_readonly("summary", [](const StudyResult& r) { return summary_dict(r.study->summary(), *r.model); })
       .def_property_readonly("summary_text", [](const StudyResult& r) { return runtime::summary_text(r.study->summary()); })
-      .def_property_readonly("wall_seconds", [](const StudyResult& r) { return r.wall_seconds; })
+      .def_property_readonly("wall_seconds", [](const StudyResult& r) { return r.wall_seconds; }, "the study loop's wall time [s]")
+      .def_property_readonly("construct_seconds", [](const StudyResult& r) { return r.construct_seconds; },
+                             "the study's construction (vehicle models, static equilibrium) [s]")
       .def("__repr__", [](const StudyResult& r) {
         return "<overtake.Study '" + r.scenario->name + "': " + std::to_string(r.study->steps_done()) + " steps>";
       });
@@ -406,7 +409,9 @@ PYBIND11_MODULE(overtake, m) {
         runtime::StudyOptions o;
         o.allow_other_vehicle = allow_other_vehicle;
         o.end_at_contact = end_at_contact;
+        const auto c0 = std::chrono::steady_clock::now();
         r.study = std::make_shared<runtime::RomStudy>(*r.scenario, *r.model, o);
+        r.construct_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
         {
           py::gil_scoped_release release;
           const auto t0 = std::chrono::steady_clock::now();
