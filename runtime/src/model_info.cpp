@@ -227,8 +227,8 @@ void upgrade_model(const std::filesystem::path& from, const std::filesystem::pat
       m.width = spec.body.width;
       m.height = spec.body.height;
       if (!spec.body.outline_file.empty())
-        m.outline_fnv1a64 = io::configuration_fingerprint(base::read_input_file(spec.body.outline_file, "outline file"));
-      if (!spec.body.surface_file.empty()) m.surface_fnv1a64 = base::to_hex(base::fnv1a64_file(spec.body.surface_file));
+        m.outline_fnv1a64 = base::file_fingerprint(spec.body.outline_file);
+      if (!spec.body.surface_file.empty()) m.surface_fnv1a64 = base::file_fingerprint(spec.body.surface_file);
     }
   }
   const std::vector<rom_io::CarModes> modes = rom_io::read_modes(rom_io::modes_path_for(from));

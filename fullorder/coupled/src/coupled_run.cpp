@@ -110,8 +110,8 @@ std::vector<io::SnapshotCarInfo> car_info(const base::OvertakingOptions& ot, con
                     static_cast<std::int64_t>(std::ceil(3.0 * c.body.width / box_h))};
     ci.stations = flow.stations(i);
     if (!c.body.outline_file.empty())
-      ci.outline_fingerprint = io::configuration_fingerprint(base::read_input_file(c.body.outline_file, "outline file"));
-    if (!c.body.surface_file.empty()) ci.surface_fingerprint = base::to_hex(base::fnv1a64_file(c.body.surface_file));
+      ci.outline_fingerprint = base::file_fingerprint(c.body.outline_file);
+    if (!c.body.surface_file.empty()) ci.surface_fingerprint = base::file_fingerprint(c.body.surface_file);
     out.push_back(ci);
   }
   return out;
