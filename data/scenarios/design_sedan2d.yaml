@@ -1,5 +1,5 @@
 # The design of the default model's training campaign: 60 two-way runs spread over the envelope
-# users ask for by a maximin Latin hypercube (docs/campaigns.md), plus the forced-motion and
+# users ask for by a maximin Latin hypercube (docs/scenarios.md, "Designing a campaign"), plus the forced-motion and
 # uncoupled runs the map needs to tell the cars' own motion and the gap apart (docs/rom.md).
 #   overtake campaign design data/scenarios/design_sedan2d.yaml --out data/scenarios/campaign_sedan2d.yaml
 # Every run: the reference scenario on the medium grid, 1 ms exchange, the plan view relaxed
