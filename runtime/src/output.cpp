@@ -1,5 +1,6 @@
 #include "overtake/runtime/output.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -167,15 +168,20 @@ RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, co
     std::ostream& out = file.stream();
     for (std::size_t c = 0; c < cols; ++c) out << (c ? "," : "") << io::csv_header(study.columns()[c], study.units()[c]);
     out << '\n';
+    // Each row formatted into one buffer by std::to_chars, which writes what printf's "%.10g" writes
+    // (the same bytes) several times faster: formatting was most of a long study's command time.
+    std::string line;
     char buf[32];
     for (long n = 0; n < rows; ++n) {
       const double* r = study.series_row(n);
+      line.clear();
       for (std::size_t c = 0; c < cols; ++c) {
-        std::snprintf(buf, sizeof buf, "%.10g", r[c]);
-        if (c) out << ',';
-        out << buf;
+        if (c) line.push_back(',');
+        const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, r[c], std::chars_format::general, 10);
+        line.append(buf, ec == std::errc() ? end : buf);
       }
-      out << '\n';
+      line.push_back('\n');
+      out.write(line.data(), static_cast<std::streamsize>(line.size()));
     }
     file.commit();
   }
