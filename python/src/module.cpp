@@ -308,6 +308,7 @@ PYBIND11_MODULE(overtake, m) {
       .def_property_readonly("fidelity", [](const rom::Model& x) { return x.fidelity; })
       .def_property_readonly("time_step", [](const rom::Model& x) { return x.time_step; }, "the exchange step studies must use [s]")
       .def_property_readonly("reference_length", [](const rom::Model& x) { return x.reference_length; }, "L of X/L [m]")
+      .def_property_readonly("file", [](const rom::Model& x) { return x.file; }, "the model file it was read from")
       .def_property_readonly("trained_utc", [](const rom::Model& x) { return x.trained_utc; })
       .def_property_readonly("trained_build_version", [](const rom::Model& x) { return x.trained_build_version; })
       .def_property_readonly("settings", [](const rom::Model& x) { return to_python(YAML::Load(x.settings)); })
@@ -418,7 +419,7 @@ PYBIND11_MODULE(overtake, m) {
           r.study->run();
           r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
-        if (!out.is_none()) runtime::write_run_outputs(*r.study, py::str(rom).cast<std::string>(), py::str(out).cast<std::string>(), r.scenario->output.plots);
+        if (!out.is_none()) runtime::write_run_outputs(*r.study, r.model->file, py::str(out).cast<std::string>(), r.scenario->output.plots);
         warn(r.study->summary());
         return r;
       },

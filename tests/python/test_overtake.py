@@ -86,6 +86,14 @@ def test_run_is_the_cli_run(model, tmp_path):
     assert np.allclose(csv[:, column], st.series["car2.Fy"], rtol=1e-8, atol=1e-6)
 
 
+def test_run_writes_the_clis_files_naming_the_model(model, tmp_path):
+    overtake.run(REFERENCE, model, {"time.duration": 0.2, "output.plots": False}, out=tmp_path / "run")
+    assert model.file.endswith("default.h5")
+    assert (tmp_path / "run" / "paper_overtaking_rom.csv").exists()
+    h5 = (tmp_path / "run" / "paper_overtaking_rom.h5").read_bytes()
+    assert model.file.encode() in h5  # the study records the model it ran on
+
+
 def test_outside_the_envelope_warns(model):
     with pytest.warns(UserWarning, match="envelope"):
         overtake.run(REFERENCE, model, {"time.duration": 0.5, "wind.speed": 30.0})

@@ -424,6 +424,7 @@ rom::Model read_model(const std::filesystem::path& path) {
   }
   if (const std::string problem = rom::model_problem(model); !problem.empty())
     throw base::BadFile(path.string(), "not a usable model: " + problem + " (corrupt model file?)");
+  model.file = path.string();
   return model;
 }
 

@@ -155,6 +155,8 @@ struct Model {
   /// When and by which build it was trained (empty in a model being trained: the writer stamps
   /// them); kept when the file is rewritten (a recorded verification, an upgrade).
   std::string trained_utc, trained_build_version;
+  /// The file it was read from (empty: a model in memory, being trained or built by a test).
+  std::string file;
   /// Its held-out verification (empty: none recorded).
   HeldOutVerification held_out;
 
