@@ -165,6 +165,18 @@ py::dict scores(const verify::ForceScore& f) {
   return d;
 }
 
+// A vector or a matrix column as a new 1-D array.
+py::array_t<double> column(const Eigen::Ref<const Eigen::VectorXd>& v) { return python::adopt(std::vector<double>(v.data(), v.data() + v.size())); }
+
+// A matrix as a new 2-D array (row-major).
+py::array_t<double> matrix(const Eigen::MatrixXd& m) {
+  py::array_t<double> a({m.rows(), m.cols()});
+  auto r = a.mutable_unchecked<2>();
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) r(i, j) = m(i, j);
+  return a;
+}
+
 py::dict model_car(const rom::CarModel& c) {
   py::dict d;
   d["name"] = c.name;
@@ -179,15 +191,13 @@ py::dict model_car(const rom::CarModel& c) {
   for (std::size_t k = 0; k < base::kFeatureCount; ++k)
     env[py::str(std::string(base::kFeatureColumns[k]))] = py::make_tuple(c.envelope.min[k], c.envelope.max[k], base::kFeatureUnits[k]);
   d["envelope"] = env;
-  auto vec = [](const Eigen::VectorXd& v) { return python::adopt(std::vector<double>(v.data(), v.data() + v.size())); };
-  d["field_singular_values"] = vec(c.field_singular_values);
-  d["surface_singular_values"] = vec(c.surface_singular_values);
+  d["field_singular_values"] = column(c.field_singular_values);
+  d["surface_singular_values"] = column(c.surface_singular_values);
   d["field_energy"] = c.field_energy;
   d["surface_energy"] = c.surface_energy;
   d["field_rank"] = c.field_amplitude_map.rows();
   d["surface_rank"] = c.surface_amplitude_map.rows();
-  d["coefficient_map"] = py::array_t<double>({c.coefficient_map.rows(), c.coefficient_map.cols()},
-                                             {sizeof(double), static_cast<std::size_t>(c.coefficient_map.rows()) * sizeof(double)}, c.coefficient_map.data());
+  d["coefficient_map"] = matrix(c.coefficient_map);
   std::vector<std::complex<double>> eig(c.eigenvalues.data(), c.eigenvalues.data() + c.eigenvalues.size());
   d["eigenvalues"] = py::array(py::cast(eig));
   d["remainder_library_runs"] = c.library.runs.size();
@@ -252,14 +262,6 @@ py::array_t<float> field(std::vector<float>&& v, const io::SnapshotBox& box) {
   std::vector<py::ssize_t> shape;
   for (auto it = box.shape.rbegin(); it != box.shape.rend(); ++it) shape.push_back(static_cast<py::ssize_t>(*it));
   return py::array_t<float>(shape, owned->data(), base);
-}
-
-py::array_t<double> matrix(const Eigen::MatrixXd& m) {
-  py::array_t<double> a({m.rows(), m.cols()});
-  auto r = a.mutable_unchecked<2>();
-  for (Eigen::Index i = 0; i < m.rows(); ++i)
-    for (Eigen::Index j = 0; j < m.cols(); ++j) r(i, j) = m(i, j);
-  return a;
 }
 
 }  // namespace
@@ -345,10 +347,9 @@ PYBIND11_MODULE(overtake, m) {
           py::dict d;
           d["name"] = c.name;
           d["box_shape"] = c.box_shape;
-          auto vec = [](const Eigen::VectorXd& v) { return python::adopt(std::vector<double>(v.data(), v.data() + v.size())); };
-          d["field_mean"] = vec(c.field_mean);
+          d["field_mean"] = column(c.field_mean);
           d["field_modes"] = matrix(c.field_modes);
-          d["surface_mean"] = vec(c.surface_mean);
+          d["surface_mean"] = column(c.surface_mean);
           d["surface_modes"] = matrix(c.surface_modes);
           l.append(d);
         }
@@ -535,12 +536,12 @@ PYBIND11_MODULE(overtake, m) {
         const Eigen::MatrixXd loads = r.loads(c), co = r.coefficients(c), st = r.state(c);
         static constexpr std::array<const char*, 6> kLoadUnits = {"N", "N", "N", "N m", "N m", "N m"};
         for (std::size_t k = 0; k < io::kLoadColumns.size(); ++k)
-          d[py::str(csv_name(io::kLoadColumns[k], kLoadUnits[k]))] = python::adopt(std::vector<double>(loads.col(static_cast<Eigen::Index>(k)).begin(), loads.col(static_cast<Eigen::Index>(k)).end()));
+          d[py::str(csv_name(io::kLoadColumns[k], kLoadUnits[k]))] = column(loads.col(static_cast<Eigen::Index>(k)));
         for (std::size_t k = 0; k < io::kCoefficientColumns.size(); ++k)
-          d[py::str(io::kCoefficientColumns[k])] = python::adopt(std::vector<double>(co.col(static_cast<Eigen::Index>(k)).begin(), co.col(static_cast<Eigen::Index>(k)).end()));
+          d[py::str(io::kCoefficientColumns[k])] = column(co.col(static_cast<Eigen::Index>(k)));
         const auto& names = r.cars()[c].state_columns;
         for (std::size_t k = 0; k < names.size() && static_cast<Eigen::Index>(k) < st.cols(); ++k)
-          d[py::str(names[k])] = python::adopt(std::vector<double>(st.col(static_cast<Eigen::Index>(k)).begin(), st.col(static_cast<Eigen::Index>(k)).end()));
+          d[py::str(names[k])] = column(st.col(static_cast<Eigen::Index>(k)));
         return d;
       }, py::arg("car"), "one car's per-step series: loads (body axes at the reference point), coefficients, vehicle state (SI, angles in rad)")
       .def("loads", [](const io::SnapshotReader& r, const std::string& car) { return matrix(r.loads(r.car_index(car))); }, py::arg("car"),
