@@ -5,6 +5,7 @@ overtake_module(training
     src/dmd.cpp
     src/pod.cpp
     src/quasi_steady_fit.cpp
+    src/fidelity_correction.cpp
     src/synthetic.cpp
     src/trainer.cpp
   DEPENDS base io rom rom_io

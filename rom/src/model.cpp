@@ -99,6 +99,11 @@ base::AeroCoefficients Model::step(std::size_t car, const base::CarFeatures& f, 
     }
     m.library.add_to(in.x_over_L, state.start_gap, state.start_yaw, in.lateral_gap, c);
   }
+  if (state.correction && !m.correction.empty())
+    for (std::size_t i = 0; i < kCoefficients; ++i) {
+      const auto ii = static_cast<Eigen::Index>(i);
+      c[i] = m.correction.scale(ii) * c[i] + row_eval(m.correction.map, ii);
+    }
   if (state.amplitudes) {
     for (Eigen::Index i = 0; i < state.field_amplitudes.size(); ++i) state.field_amplitudes(i) = row_eval(m.field_amplitude_map, i);
     for (Eigen::Index i = 0; i < state.surface_amplitudes.size(); ++i)
@@ -130,6 +135,18 @@ std::string model_problem(const Model& model) {
     for (const auto& [name, a] : arrays)
       if (!finite(*a)) return car + "'" + name + "' holds non-finite values";
     if (m.coefficient_map.size() == 0) return car + "'coefficient_map' is empty";
+    if (model.corrected() != !m.correction.empty())
+      return car + (model.corrected() ? "the model is corrected from its base fidelity '" + model.base_fidelity + "' but this car has no correction"
+                                      : std::string("it has a fidelity correction but the model names no base fidelity"));
+    if (!m.correction.empty()) {
+      const auto n = static_cast<Eigen::Index>(kCoefficients), p = static_cast<Eigen::Index>(kQuasiSteadyParameters);
+      if (m.correction.scale.size() != n || m.correction.map.rows() != n || m.correction.map.cols() != p)
+        return car + "its fidelity correction must hold 6 scales and a 6 x 18 map";
+      if (!m.correction.scale.allFinite() || !m.correction.map.allFinite()) return car + "its fidelity correction holds non-finite values";
+      for (std::size_t f = 0; f < base::kFeatureCount; ++f)
+        if (std::isnan(m.correction.envelope.min[f]) || std::isnan(m.correction.envelope.max[f]))
+          return car + "its correction's envelope of feature '" + std::string(base::kFeatureColumns[f]) + "' is not a number";
+    }
     if (!finite(m.eigenvalues.real()) || !finite(m.eigenvalues.imag())) return car + "'eigenvalues' hold non-finite values";
     if (!finite(m.field_singular_values) || !finite(m.surface_singular_values)) return car + "the singular values are not finite";
     if (!finite(m.library.gap0) || !finite(m.library.yaw0)) return car + "'library/gap0' or 'yaw0' holds non-finite values";

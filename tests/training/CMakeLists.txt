@@ -4,5 +4,6 @@ overtake_test(training
     test_pod.cpp
     test_quasi_steady_fit.cpp
     test_snapshots.cpp
+    test_multifidelity.cpp
     test_train.cpp
   LIBRARIES overtake_training)

@@ -100,6 +100,17 @@ io::Command add_train_command(CLI::App& parent) {
                   std::printf("  %-38s %-22s %-6s %.5f (%.3f)   %.5f (%.3f)   %.5f (%.3f)\n", "", er.scenario.c_str(), er.car.c_str(),
                               er.rms[0], er.normalised[0], er.rms[1], er.normalised[1], er.rms[2], er.normalised[2]);
               }
+              if (res.model.corrected())
+                std::printf("  fidelity: %s, corrected from %zu %s runs by %zu %s runs (the report's \"Fidelity correction\")\n", res.model.fidelity.c_str(),
+                            res.model.sources.size(), res.model.base_fidelity.c_str(), res.model.correction_sources.size(), res.model.fidelity.c_str());
+              if (!res.correction_cross_validation.empty()) {
+                std::printf("  correction, leave-one-out RMS error / the run's range, base -> corrected:  C_D  C_S  C_L  C_Mx  C_My  C_Mz\n");
+                for (const CorrectionError& ce : res.correction_cross_validation) {
+                  std::printf("    %-36s %-8s", ce.scenario.c_str(), ce.car.c_str());
+                  for (std::size_t i = 0; i < 6; ++i) std::printf("  %.3f->%.3f", ce.base[i], ce.corrected[i]);
+                  std::printf("\n");
+                }
+              }
               return base::to_int(base::ExitCode::ok);
             } catch (const base::InputError& err) {
               std::cerr << "overtake train: error: " << err.what() << "\n";

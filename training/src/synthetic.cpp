@@ -5,6 +5,7 @@
 #include <random>
 
 #include "overtake/base/conventions.hpp"
+#include "overtake/base/error.hpp"
 #include "overtake/base/relative_state.hpp"
 #include "overtake/io/snapshots.hpp"
 #include "overtake/rom/model.hpp"
@@ -78,6 +79,11 @@ SyntheticTruth make_synthetic_dataset(const SyntheticDatasetOptions& o, const st
   run.scenario = o.scenario;
   run.coupling = o.coupling;
   run.grid = "synthetic";
+  run.fidelity = o.fidelity;
+  const bool discrepancy = !o.discrepancy_scale.empty();
+  OVERTAKE_CHECK(!discrepancy || (o.discrepancy_scale.size() == 6 && o.discrepancy_map.rows() == 6 &&
+                                  o.discrepancy_map.cols() == static_cast<Eigen::Index>(rom::kQuasiSteadyParameters)),
+                 "a synthetic discrepancy of 6 scales and a 6 x 18 map");
   run.grid_description = std::to_string(o.nx) + " x " + std::to_string(o.ny) + " box cells (closed forms, no grid)";
   run.time_step = o.time_step;
   run.snapshot_every_steps = o.snapshot_every_steps;
@@ -156,7 +162,12 @@ SyntheticTruth make_synthetic_dataset(const SyntheticDatasetOptions& o, const st
       const rom::QuasiSteadyInputs in = rom::quasi_steady_inputs(f);
       for (Eigen::Index i = 0; i < 6; ++i) {
         const Eigen::RowVectorXd p = truth.coefficient_map[c].row(i);
-        r.coefficients[static_cast<std::size_t>(i)] = rom::quasi_steady(p.data(), in) + remainder[c](i) + o.coefficient_noise * normal(rng);
+        double value = rom::quasi_steady(p.data(), in) + remainder[c](i);
+        if (discrepancy) {
+          const Eigen::RowVectorXd d = o.discrepancy_map.row(i);
+          value = o.discrepancy_scale[static_cast<std::size_t>(i)] * value + rom::quasi_steady(d.data(), in);
+        }
+        r.coefficients[static_cast<std::size_t>(i)] = value + o.coefficient_noise * normal(rng);
       }
       const base::AeroCoefficients ac{r.coefficients[0], r.coefficients[1], r.coefficients[2],
                                       r.coefficients[3], r.coefficients[4], r.coefficients[5]};

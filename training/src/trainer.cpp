@@ -98,9 +98,6 @@ std::vector<Run> read_runs(const std::vector<std::filesystem::path>& paths, doub
                              "the run's status is '" + status + "', expected 'complete': " +
                                  (status == "segment" ? std::string("this is one segment of a run in progress (train on its dataset when it ends)")
                                                       : std::string("resume or rerun it, or leave it out")));
-    if (!runs.empty() && r.reader->run().fidelity != runs.front().reader->run().fidelity)
-      throw base::NotAvailable(p.string() + ": its fidelity is '" + r.reader->run().fidelity + "', " + runs.front().path.string() +
-                               "'s '" + runs.front().reader->run().fidelity + "': training on datasets of two fidelities");
     r.group = r.reader->run().configuration.empty() ? "file:" + p.string() : io::comparable_configuration(r.reader->run().configuration);
     r.time = r.reader->time();
     const auto all_steps = static_cast<std::int64_t>(r.time.size());
@@ -143,10 +140,17 @@ std::vector<Run> read_runs(const std::vector<std::filesystem::path>& paths, doub
       if (std::abs(r.reader->run().time_step - first.reader->run().time_step) > 1e-12)
         throw base::InputError(p.string(), "time_step", "differs from " + first.path.string() + "'s: one exchange step per model");
       for (std::size_t c = 0; c < r.cars.size(); ++c)
-        if (r.reader->cars()[c].box.shape != first.reader->cars()[c].box.shape ||
-            r.reader->cars()[c].stations.rows() != first.reader->cars()[c].stations.rows())
-          throw base::InputError(p.string(), "/cars/" + r.reader->cars()[c].name + "/snapshots/box",
-                                 "differs from " + first.path.string() + "'s: the POD needs one sampling box per car");
+        if (r.reader->run().fidelity != first.reader->run().fidelity && r.reader->cars()[c].name != first.reader->cars()[c].name)
+          throw base::InputError(p.string(), "/cars", "its car " + std::to_string(c + 1) + " is '" + r.reader->cars()[c].name + "', " +
+                                                          first.path.string() + "'s '" + first.reader->cars()[c].name + "': one car per slot");
+      // The POD is of the runs of one fidelity (the base runs where there are two): their boxes.
+      const auto same_fidelity = std::find_if(runs.begin(), runs.end(), [&](const Run& o) { return o.reader->run().fidelity == r.reader->run().fidelity; });
+      if (same_fidelity != runs.end())
+        for (std::size_t c = 0; c < r.cars.size(); ++c)
+          if (r.reader->cars()[c].box.shape != same_fidelity->reader->cars()[c].box.shape ||
+              r.reader->cars()[c].stations.rows() != same_fidelity->reader->cars()[c].stations.rows())
+            throw base::InputError(p.string(), "/cars/" + r.reader->cars()[c].name + "/snapshots/box",
+                                   "differs from " + same_fidelity->path.string() + "'s: the POD needs one sampling box per car");
     }
     runs.push_back(std::move(r));
   }
@@ -909,6 +913,8 @@ void report_cross_validation(std::ostream& md, const std::filesystem::path& dir,
   }
 }
 
+void report_correction(std::ostream& md, const TrainResult& result);
+
 void write_report(const TrainResult& result, const FoldModel& final_model, const std::vector<Run>& runs,
                   const std::vector<std::pair<std::size_t, std::vector<Prediction>>>& predictions, const TrainOptions& o) {
   const std::filesystem::path dir = result.report_path.parent_path();
@@ -928,6 +934,7 @@ void write_report(const TrainResult& result, const FoldModel& final_model, const
   report_pod(md, dir, final_model, o);
   report_remainder(md, result, final_model, o);
   report_cross_validation(md, dir, result, final_model, runs, predictions);
+  report_correction(md, result);
   report.commit();
 }
 
@@ -969,6 +976,185 @@ void run_jobs(std::size_t jobs, std::size_t threads, const std::function<void(st
   for (std::thread& th : pool) th.join();
   for (const std::exception_ptr& f : failures)
     if (f) std::rethrow_exception(f);
+}
+
+// --- 7. Fidelity correction ------------------------------------------------------------------
+
+// With runs of the 2D plan view and of 3D: the 3D runs, moved out of `runs`. The model then stands
+// for 3D: its map and remainder are learned from the 2D runs (the many cheap ones), its correction
+// (rom::FidelityCorrection) from the 3D ones. With runs of one fidelity: none.
+constexpr const char* kBaseFidelity = "plan-view-2d";
+constexpr const char* kHighFidelity = "3d";
+
+std::vector<Run> split_fidelities(std::vector<Run>& runs) {
+  std::vector<std::string> fidelities;
+  for (const Run& r : runs)
+    if (std::find(fidelities.begin(), fidelities.end(), r.reader->run().fidelity) == fidelities.end()) fidelities.push_back(r.reader->run().fidelity);
+  if (fidelities.size() == 1) return {};
+  const auto has = [&](const char* f) { return std::find(fidelities.begin(), fidelities.end(), f) != fidelities.end(); };
+  if (fidelities.size() != 2 || !has(kBaseFidelity) || !has(kHighFidelity)) {
+    std::string list;
+    for (const std::string& f : fidelities) list += (list.empty() ? "'" : ", '") + f + "'";
+    throw base::NotAvailable("training on datasets of the fidelities " + list + " (a model is trained on runs of one fidelity, or on " +
+                             kBaseFidelity + " runs with a correction from " + kHighFidelity + " runs)");
+  }
+  std::vector<Run> low, high;
+  for (Run& r : runs) (r.reader->run().fidelity == kHighFidelity ? high : low).push_back(std::move(r));
+  runs = std::move(low);
+  return high;
+}
+
+// The base model's coefficients along one run's features, open loop as evaluate() runs them: [n, 6].
+Eigen::MatrixXd base_answer(const rom::Model& model, std::size_t car, const CarRun& cr) {
+  rom::RomState state = model.make_state(car);
+  state.amplitudes = false;
+  state.correction = false;
+  Eigen::MatrixXd out(cr.features.rows(), static_cast<Eigen::Index>(rom::kCoefficients));
+  for (Eigen::Index k = 0; k < cr.features.rows(); ++k) {
+    const Eigen::RowVectorXd row = cr.features.row(k);
+    const base::AeroCoefficients c = model.step(car, base::from_feature_row(std::span<const double>(row.data(), static_cast<std::size_t>(row.size()))), state);
+    out.row(k) << c.drag, c.side, c.lift, c.roll, c.pitch, c.yaw;
+  }
+  return out;
+}
+
+// The corrected answer of `base` (one coefficient's column of base_answer) along a run.
+Eigen::VectorXd corrected(const Eigen::VectorXd& base, const CarRun& cr, double scale, const Eigen::RowVectorXd& map) {
+  Eigen::VectorXd out(base.size());
+  for (Eigen::Index k = 0; k < base.size(); ++k) {
+    const Eigen::RowVectorXd row = cr.features.row(k);
+    out(k) = scale * base(k) + rom::quasi_steady(map.data(), rom::quasi_steady_inputs(std::span<const double>(row.data(), static_cast<std::size_t>(row.size()))));
+  }
+  return out;
+}
+
+// Car `car`'s correction from the high-fidelity runs `which` (their base answers precomputed).
+rom::FidelityCorrection fit_correction(const std::vector<Run>& high, const std::vector<Eigen::MatrixXd>& answers /*[run * cars + car]*/,
+                                       const std::vector<std::size_t>& which, std::size_t car, std::size_t n_cars, const CorrectionFitOptions& o) {
+  std::vector<rom::QuasiSteadyInputs> in;
+  Eigen::Index n = 0;
+  for (std::size_t r : which) n += high[r].cars[car].features.rows();
+  Eigen::MatrixXd base(n, 6), y(n, 6);
+  rom::FidelityCorrection k;
+  Eigen::Index at = 0;
+  for (std::size_t r : which) {
+    const CarRun& cr = high[r].cars[car];
+    for (Eigen::Index i = 0; i < cr.features.rows(); ++i) {
+      const Eigen::RowVectorXd row = cr.features.row(i);
+      in.push_back(rom::quasi_steady_inputs(std::span<const double>(row.data(), static_cast<std::size_t>(row.size()))));
+    }
+    base.middleRows(at, cr.features.rows()) = answers[r * n_cars + car];
+    y.middleRows(at, cr.features.rows()) = cr.coefficients;
+    at += cr.features.rows();
+    for (const Eigen::MatrixXd* f : {&cr.startup_features, &cr.features})
+      for (Eigen::Index i = 0; i < f->rows(); ++i) k.envelope.include(std::span<const double>(f->row(i).eval().data(), static_cast<std::size_t>(f->cols())));
+  }
+  k.scale.resize(6);
+  k.map.resize(6, static_cast<Eigen::Index>(rom::kQuasiSteadyParameters));
+  for (Eigen::Index c = 0; c < 6; ++c) {
+    const CorrectionFit fit = fit_fidelity_correction(in, base.col(c), y.col(c), o);
+    k.scale(c) = fit.scale;
+    for (std::size_t j = 0; j < rom::kQuasiSteadyParameters; ++j) k.map(c, static_cast<Eigen::Index>(j)) = fit.map[j];
+  }
+  return k;
+}
+
+// The six RMS errors of the base and the corrected answer on one run and car over its own
+// peak-to-peak of each coefficient.
+CorrectionError correction_error(const Run& run, std::size_t car, const std::string& car_name, const Eigen::MatrixXd& answer,
+                                 const rom::FidelityCorrection& k) {
+  CorrectionError e{run.scenario, car_name, {}, {}};
+  const CarRun& cr = run.cars[car];
+  for (Eigen::Index c = 0; c < 6; ++c) {
+    const Eigen::VectorXd truth = cr.coefficients.col(c);
+    const double range = std::max(truth.maxCoeff() - truth.minCoeff(), 1e-12);
+    const auto rms = [&](const Eigen::VectorXd& v) { return std::sqrt((v - truth).squaredNorm() / static_cast<double>(truth.size())) / range; };
+    e.base[static_cast<std::size_t>(c)] = rms(answer.col(c));
+    e.corrected[static_cast<std::size_t>(c)] = rms(corrected(answer.col(c), cr, k.scale(c), k.map.row(c)));
+  }
+  return e;
+}
+
+// The correction of every car slot of `model` from the high-fidelity runs, its leave-one-scenario-
+// out scores, and the model turned into one that stands for the high fidelity.
+void add_correction(rom::Model& model, const std::vector<Run>& high, const TrainOptions& o, TrainResult& result) {
+  const std::size_t n_cars = model.cars.size();
+  std::vector<Eigen::MatrixXd> answers(high.size() * n_cars);
+  for (std::size_t r = 0; r < high.size(); ++r)
+    for (std::size_t c = 0; c < n_cars; ++c) answers[r * n_cars + c] = base_answer(model, c, high[r].cars[c]);
+  std::vector<std::size_t> all(high.size());
+  for (std::size_t r = 0; r < high.size(); ++r) all[r] = r;
+  std::vector<std::string> groups;
+  for (const Run& r : high)
+    if (std::find(groups.begin(), groups.end(), r.group) == groups.end()) groups.push_back(r.group);
+  std::vector<std::vector<double>> run_errors(high.size());
+  if (o.cross_validation && groups.size() >= 2)
+    for (const std::string& g : groups) {
+      std::vector<std::size_t> which, held;
+      for (std::size_t r = 0; r < high.size(); ++r) (high[r].group == g ? held : which).push_back(r);
+      for (std::size_t c = 0; c < n_cars; ++c) {
+        const rom::FidelityCorrection k = fit_correction(high, answers, which, c, n_cars, o.correction);
+        for (std::size_t r : held) {
+          result.correction_cross_validation.push_back(correction_error(high[r], c, model.cars[c].name, answers[r * n_cars + c], k));
+          const auto& e = result.correction_cross_validation.back().corrected;
+          run_errors[r].insert(run_errors[r].end(), e.begin(), e.end());
+        }
+      }
+    }
+  for (std::size_t c = 0; c < n_cars; ++c) {
+    model.cars[c].correction = fit_correction(high, answers, all, c, n_cars, o.correction);
+    for (std::size_t r = 0; r < high.size(); ++r)
+      result.correction_fit.push_back(correction_error(high[r], c, model.cars[c].name, answers[r * n_cars + c], model.cars[c].correction));
+  }
+  model.base_fidelity = kBaseFidelity;
+  model.fidelity = kHighFidelity;
+  for (std::size_t r = 0; r < high.size(); ++r) {
+    rom::SourceDataset s{std::filesystem::absolute(high[r].path).string(), high[r].scenario, base::fnv1a64_file(high[r].path),
+                         std::filesystem::file_size(high[r].path), {}, {}};
+    if (high[r].reader->cars().size() >= 2) {
+      try {
+        const base::ScenarioInputs x = io::dataset_scenario_inputs(*high[r].reader);
+        s.inputs.assign(x.begin(), x.end());
+      } catch (const base::BadFile&) {
+      }
+    }
+    if (run_errors[r].size() == 6 * n_cars) s.cross_validation_error = run_errors[r];
+    model.correction_sources.push_back(std::move(s));
+  }
+}
+
+// The report's fidelity-correction section.
+void report_correction(std::ostream& md, const TrainResult& result) {
+  if (!result.model.corrected()) return;
+  const std::array<const char*, 6> loads = {"C_D", "C_S", "C_L", "C_Mx", "C_My", "C_Mz"};
+  md << "## Fidelity correction\n\nThe model stands for `" << result.model.fidelity << "`: its map and remainder come from the "
+     << result.model.sources.size() << " `" << result.model.base_fidelity << "` runs, and a correction C = rho C_base + Q(f; d) per "
+     << "coefficient (docs/rom.md, \"Multi-fidelity\") from the " << result.model.correction_sources.size() << " `" << result.model.fidelity
+     << "` runs.\n\n| car | coefficient | rho | d: c0 | c_beta | a1 | mu1 | a2 | mu2 |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const rom::CarModel& m : result.model.cars)
+    for (Eigen::Index c = 0; c < 6; ++c) {
+      const auto d = m.correction.map.row(c);
+      md << "| " << m.name << " | " << loads[static_cast<std::size_t>(c)] << " | " << fixed(m.correction.scale(c), 3) << " | " << fixed(d(0), 4) << " | "
+         << fixed(d(1), 4) << " | " << fixed(d(4), 4) << " | " << fixed(d(7), 2) << " | " << fixed(d(11), 4) << " | " << fixed(d(14), 2) << " |\n";
+    }
+  auto table = [&](const std::vector<CorrectionError>& rows, const char* title) {
+    md << "\n" << title << "\n\n| run | car |";
+    for (const char* l : loads) md << " " << l << " base | " << l << " corrected |";
+    md << "\n|---|---|";
+    for (std::size_t i = 0; i < loads.size(); ++i) md << "---|---|";
+    md << "\n";
+    for (const CorrectionError& e : rows) {
+      md << "| " << e.scenario << " | " << e.car << " |";
+      for (std::size_t i = 0; i < loads.size(); ++i) md << " " << fixed(100.0 * e.base[i], 1) << " % | " << fixed(100.0 * e.corrected[i], 1) << " % |";
+      md << "\n";
+    }
+  };
+  if (!result.correction_cross_validation.empty())
+    table(result.correction_cross_validation,
+          "Leave one high-fidelity scenario out (the correction fitted on the others): RMS error over the run's own peak-to-peak, "
+          "of the base model alone and of the corrected model.");
+  table(result.correction_fit, "In-sample (the correction fitted on every high-fidelity run), the same scores.");
+  md << "\n";
 }
 
 }  // namespace
@@ -1016,6 +1202,7 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
     throw base::InputError(datasets.front().string(), "datasets", "cross-validation needs at least 2 datasets (or --no-cross-validation)");
   std::vector<std::string> read_warnings;
   std::vector<Run> runs = read_runs(datasets, o.skip_start_seconds, read_warnings);
+  const std::vector<Run> high = split_fidelities(runs);
   const double pressure_scale = 1.0 / (runs.front().reader->run().density * o.reference_speed);
   const std::size_t n_cars = runs.front().cars.size();
   const bool all_cached = cache_snapshots(runs, o);
@@ -1122,6 +1309,15 @@ TrainResult train(const std::vector<std::filesystem::path>& datasets, const std:
     }
     if (run_errors[i].size() == 3 * n_cars) source.cross_validation_error = run_errors[i];
     final_model.model.sources.push_back(std::move(source));
+  }
+  if (!high.empty()) {
+    add_correction(final_model.model, high, o, result);
+    std::ostringstream y;
+    y << "  correction: {from: " << kBaseFidelity << ", to: " << kHighFidelity << ", form: \"rho C_base + Q(f; d)\", huber_scale: "
+      << o.correction.huber_scale << ", regularization: " << o.correction.regularization << ", fit_scale: " << (o.correction.fit_scale ? "true" : "false")
+      << ", max_samples: " << o.correction.max_samples << "}\n  correction_datasets:\n";
+    for (const Run& r : high) y << "    - " << r.path.string() << "\n";
+    final_model.model.settings += y.str();
   }
   result.warnings = read_warnings;
   result.warnings.insert(result.warnings.end(), final_model.warnings.begin(), final_model.warnings.end());

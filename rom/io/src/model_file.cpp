@@ -195,6 +195,124 @@ rom::HeldOutVerification read_held_out(const h5::Group& g, std::size_t n_cars) {
   return v;
 }
 
+// A list of training runs (/sources, /correction_sources): path, scenario, checksum and size of
+// each, and, where every run has them, its scenario inputs and cross-validated errors.
+void write_sources(h5::Group sources, const std::vector<rom::SourceDataset>& runs, std::size_t cv_columns, const std::string& cv_meaning,
+                   const std::string& cv_units) {
+  std::vector<std::string> paths, scenarios, checksums;
+  std::vector<std::int64_t> bytes;
+  for (const rom::SourceDataset& s : runs) {
+    paths.push_back(s.path);
+    scenarios.push_back(s.scenario);
+    checksums.push_back(base::to_hex(s.fnv1a64));
+    bytes.push_back(static_cast<std::int64_t>(s.bytes));
+  }
+  sources.set_attribute("checksum", std::string("FNV-1a 64 of the file bytes, hexadecimal"));
+  if (runs.empty()) return;
+  sources.write_strings("path", paths);
+  sources.write_strings("scenario", scenarios);
+  sources.write_strings("fnv1a64", checksums);
+  sources.write("bytes", std::span<const std::int64_t>(bytes));
+  const auto n = static_cast<Eigen::Index>(runs.size());
+  auto all_sized = [&](auto member, std::size_t size) {
+    for (const rom::SourceDataset& s : runs)
+      if ((s.*member).size() != size || size == 0) return false;
+    return true;
+  };
+  if (all_sized(&rom::SourceDataset::inputs, base::kScenarioInputs)) {
+    Eigen::MatrixXd x(n, static_cast<Eigen::Index>(base::kScenarioInputs));
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index k = 0; k < x.cols(); ++k) x(i, k) = runs[static_cast<std::size_t>(i)].inputs[static_cast<std::size_t>(k)];
+    sources.write("inputs", x);
+    sources.set_attribute("inputs_columns", std::vector<std::string>(base::kScenarioInputNames.begin(), base::kScenarioInputNames.end()));
+    sources.set_attribute("inputs_units", std::vector<std::string>(base::kScenarioInputUnits.begin(), base::kScenarioInputUnits.end()));
+  }
+  if (all_sized(&rom::SourceDataset::cross_validation_error, cv_columns)) {
+    Eigen::MatrixXd e(n, static_cast<Eigen::Index>(cv_columns));
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index k = 0; k < e.cols(); ++k) e(i, k) = runs[static_cast<std::size_t>(i)].cross_validation_error[static_cast<std::size_t>(k)];
+    sources.write("cross_validation_error", e);
+    sources.set_attribute("cross_validation_error_columns", cv_meaning);
+    sources.set_attribute("cross_validation_error_units", cv_units);
+  }
+}
+
+std::vector<rom::SourceDataset> read_sources(const h5::Group& sources, std::size_t cv_columns) {
+  std::vector<rom::SourceDataset> runs;
+  if (!sources.exists("path")) return runs;
+  const auto paths = sources.read_strings("path");
+  const auto scenarios = sources.read_strings("scenario");
+  const auto sums = sources.read_strings("fnv1a64");
+  const auto bytes = sources.read_int64("bytes");
+  if (scenarios.size() != paths.size() || sums.size() != paths.size() || bytes.size() != paths.size())
+    throw base::BadFile(sources.file(), "'" + sources.path() + "' arrays differ in length (corrupt model file?)");
+  for (std::size_t i = 0; i < paths.size(); ++i)
+    runs.push_back({paths[i], scenarios[i], std::stoull(sums[i], nullptr, 16), static_cast<std::uint64_t>(bytes[i]), {}, {}});
+  auto rows = [&](const char* name, std::size_t columns, auto member) {
+    if (!sources.exists(name)) return;
+    const Eigen::MatrixXd m = sources.read_matrix(name);
+    if (m.rows() != static_cast<Eigen::Index>(paths.size()) || m.cols() != static_cast<Eigen::Index>(columns))
+      throw base::BadFile(sources.file(), "'" + sources.path() + "/" + name + "' is " + std::to_string(m.rows()) + " x " +
+                                              std::to_string(m.cols()) + ", expected " + std::to_string(paths.size()) + " x " +
+                                              std::to_string(columns) + " (corrupt model file?)");
+    for (std::size_t i = 0; i < paths.size(); ++i)
+      for (std::size_t k = 0; k < columns; ++k) (runs[i].*member).push_back(m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)));
+  };
+  rows("inputs", base::kScenarioInputs, &rom::SourceDataset::inputs);
+  rows("cross_validation_error", cv_columns, &rom::SourceDataset::cross_validation_error);
+  return runs;
+}
+
+void write_envelope(h5::Group& g, const std::string& min_name, const std::string& max_name, const rom::Envelope& e) {
+  const std::vector<std::string> feature_names(base::kFeatureColumns.begin(), base::kFeatureColumns.end());
+  const std::vector<double> lo(e.min.begin(), e.min.end()), hi(e.max.begin(), e.max.end());
+  g.write(min_name, std::span<const double>(lo));
+  g.write(max_name, std::span<const double>(hi));
+  g.set_attribute("columns", feature_names, min_name);
+  g.set_attribute("columns", feature_names, max_name);
+}
+
+rom::Envelope read_envelope(const h5::Group& g, const std::string& min_name, const std::string& max_name) {
+  const Eigen::VectorXd lo = read_vector(g, min_name, static_cast<Eigen::Index>(base::kFeatureCount));
+  const Eigen::VectorXd hi = read_vector(g, max_name, static_cast<Eigen::Index>(base::kFeatureCount));
+  rom::Envelope e;
+  for (std::size_t i = 0; i < base::kFeatureCount; ++i) {
+    e.min[i] = lo(static_cast<Eigen::Index>(i));
+    e.max[i] = hi(static_cast<Eigen::Index>(i));
+  }
+  return e;
+}
+
+// The fidelity correction of one car slot (rom::FidelityCorrection): /cars/car<i>/correction with
+// its scales and map, and the envelope of the runs it was fitted on in /cars/car<i>/envelopes/<fidelity>.
+void write_correction(h5::Group& car, const rom::Model& model, const rom::FidelityCorrection& k) {
+  h5::Group g = car.create_group("correction");
+  g.set_attribute("from_fidelity", model.base_fidelity);
+  g.set_attribute("to_fidelity", model.fidelity);
+  g.set_attribute("form", std::string("C_to = scale * C_from + Q(f; map) per coefficient, Q of rom/include/overtake/rom/quasi_steady.hpp"));
+  write_vector(g, "scale", k.scale);
+  g.set_attribute("rows", std::vector<std::string>(io::kCoefficientColumns.begin(), io::kCoefficientColumns.end()), "scale");
+  g.write("map", k.map);
+  g.set_attribute("parameters", std::vector<std::string>(rom::kQuasiSteadyParameterNames.begin(), rom::kQuasiSteadyParameterNames.end()), "map");
+  h5::Group e = car.create_group("envelopes").create_group(model.fidelity);
+  write_envelope(e, "min", "max", k.envelope);
+}
+
+rom::FidelityCorrection read_correction(const h5::Group& car, const rom::Model& model) {
+  const h5::Group g = car.group("correction");
+  if (g.attribute_string("from_fidelity") != model.base_fidelity || g.attribute_string("to_fidelity") != model.fidelity)
+    throw base::BadFile(g.file(), "'" + g.path() + "' corrects '" + g.attribute_string("from_fidelity") + "' to '" + g.attribute_string("to_fidelity") +
+                                      "', the model says '" + model.base_fidelity + "' to '" + model.fidelity + "' (corrupt model file?)");
+  rom::FidelityCorrection k;
+  k.scale = read_vector(g, "scale", static_cast<Eigen::Index>(rom::kCoefficients));
+  k.map = read_checked(g, "map", static_cast<Eigen::Index>(rom::kCoefficients), static_cast<Eigen::Index>(rom::kQuasiSteadyParameters));
+  const std::string envelope = "envelopes/" + model.fidelity;
+  if (!car.exists("envelopes") || !car.group("envelopes").exists(model.fidelity))
+    throw base::BadFile(car.file(), "'" + car.path() + "' has a correction but no '" + envelope + "' (corrupt model file?)");
+  k.envelope = read_envelope(car.group("envelopes").group(model.fidelity), "min", "max");
+  return k;
+}
+
 }  // namespace
 
 void write_model(const rom::Model& model, const std::filesystem::path& path) {
@@ -206,60 +324,23 @@ void write_model(const rom::Model& model, const std::filesystem::path& path) {
   file.set_attribute("n_cars", static_cast<std::int64_t>(model.cars.size()));
   file.set_attribute("quasi_steady_form", std::string("rom/include/overtake/rom/quasi_steady.hpp, 2 Gaussian bumps"));
   file.set_attribute("fidelity", model.fidelity);
+  if (model.corrected()) file.set_attribute("base_fidelity", model.base_fidelity);
   file.set_attribute("trained_utc", model.trained_utc.empty() ? h5::utc_now() : model.trained_utc);
   file.set_attribute("trained_build_version", model.trained_build_version.empty() ? std::string(h5::build_version()) : model.trained_build_version);
   if (model.modes_fnv1a64 != 0) file.set_attribute("modes_fnv1a64", base::to_hex(model.modes_fnv1a64));
 
-  {
-  h5::Group sources = file.create_group("sources");
-  std::vector<std::string> paths, scenarios, checksums;
-  std::vector<std::int64_t> bytes;
-  for (const rom::SourceDataset& s : model.sources) {
-    paths.push_back(s.path);
-    scenarios.push_back(s.scenario);
-    checksums.push_back(base::to_hex(s.fnv1a64));
-    bytes.push_back(static_cast<std::int64_t>(s.bytes));
-  }
-  sources.set_attribute("checksum", std::string("FNV-1a 64 of the file bytes, hexadecimal"));
-  if (!model.sources.empty()) {
-    sources.write_strings("path", paths);
-    sources.write_strings("scenario", scenarios);
-    sources.write_strings("fnv1a64", checksums);
-    sources.write("bytes", std::span<const std::int64_t>(bytes));
-    // Per run: its scenario inputs and its cross-validated errors, when every run has them.
-    const auto n = static_cast<Eigen::Index>(model.sources.size());
-    auto all_sized = [&](auto member, std::size_t size) {
-      for (const rom::SourceDataset& s : model.sources)
-        if ((s.*member).size() != size || size == 0) return false;
-      return true;
-    };
-    if (all_sized(&rom::SourceDataset::inputs, base::kScenarioInputs)) {
-      Eigen::MatrixXd x(n, static_cast<Eigen::Index>(base::kScenarioInputs));
-      for (Eigen::Index i = 0; i < n; ++i)
-        for (Eigen::Index k = 0; k < x.cols(); ++k) x(i, k) = model.sources[static_cast<std::size_t>(i)].inputs[static_cast<std::size_t>(k)];
-      sources.write("inputs", x);
-      sources.set_attribute("inputs_columns", std::vector<std::string>(base::kScenarioInputNames.begin(), base::kScenarioInputNames.end()));
-      sources.set_attribute("inputs_units", std::vector<std::string>(base::kScenarioInputUnits.begin(), base::kScenarioInputUnits.end()));
-    }
-    const std::size_t cv = 3 * model.cars.size();
-    if (all_sized(&rom::SourceDataset::cross_validation_error, cv)) {
-      Eigen::MatrixXd e(n, static_cast<Eigen::Index>(cv));
-      for (Eigen::Index i = 0; i < n; ++i)
-        for (Eigen::Index k = 0; k < e.cols(); ++k)
-          e(i, k) = model.sources[static_cast<std::size_t>(i)].cross_validation_error[static_cast<std::size_t>(k)];
-      sources.write("cross_validation_error", e);
-      sources.set_attribute("cross_validation_error_columns", std::string("per car in order: drag, side force, yaw moment"));
-      sources.set_attribute("cross_validation_error_units", std::string("RMS error / the campaign's full-order peak-to-peak of the load"));
-    }
-  }
-  }
+  write_sources(file.create_group("sources"), model.sources, 3 * model.cars.size(), "per car in order: drag, side force, yaw moment",
+                "RMS error / the campaign's full-order peak-to-peak of the load");
+  if (model.corrected())
+    write_sources(file.create_group("correction_sources"), model.correction_sources, 6 * model.cars.size(),
+                  "per car in order: drag, side force, lift, roll moment, pitch moment, yaw moment",
+                  "RMS error of the corrected model / the run's own full-order peak-to-peak of the load");
 
   if (!model.held_out.empty()) write_held_out(file.create_group("verification"), model.held_out, model.cars.size());
 
   {
   h5::Group cars = file.create_group("cars");
   const std::vector<std::string> parameter_names(rom::kQuasiSteadyParameterNames.begin(), rom::kQuasiSteadyParameterNames.end());
-  const std::vector<std::string> feature_names(base::kFeatureColumns.begin(), base::kFeatureColumns.end());
   for (std::size_t c = 0; c < model.cars.size(); ++c) {
     const rom::CarModel& m = model.cars[c];
     h5::Group g = cars.create_group(car_group_name(c));
@@ -296,12 +377,9 @@ void write_model(const rom::Model& model, const std::filesystem::path& path) {
     g.set_attribute("columns", std::vector<std::string>{"real", "imaginary"}, "eigenvalues");
     write_vector(g, "field_singular_values", m.field_singular_values);
     write_vector(g, "surface_singular_values", m.surface_singular_values);
-    const std::vector<double> lo(m.envelope.min.begin(), m.envelope.min.end()), hi(m.envelope.max.begin(), m.envelope.max.end());
-    g.write("envelope_min", std::span<const double>(lo));
-    g.write("envelope_max", std::span<const double>(hi));
-    g.set_attribute("columns", feature_names, "envelope_min");
-    g.set_attribute("columns", feature_names, "envelope_max");
+    write_envelope(g, "envelope_min", "envelope_max", m.envelope);
     if (!m.library.empty()) write_library(g, m.library);
+    if (!m.correction.empty()) write_correction(g, model, m.correction);
   }
   }
   file.commit();
@@ -323,6 +401,7 @@ rom::Model read_model(const std::filesystem::path& path) {
                                              std::to_string(kModelSchemaVersion) + ")");
   rom::Model model;
   if (version >= 3) model.fidelity = file.attribute_string("fidelity");
+  if (version >= 3 && file.has_attribute("base_fidelity")) model.base_fidelity = file.attribute_string("base_fidelity");
   // A model written before these attributes was trained when its file was written.
   model.trained_utc = file.attribute_string(file.has_attribute("trained_utc") ? "trained_utc" : "created_utc");
   model.trained_build_version = file.attribute_string(file.has_attribute("trained_build_version") ? "trained_build_version" : "build_version");
@@ -342,29 +421,11 @@ rom::Model read_model(const std::filesystem::path& path) {
   model.settings = file.exists("configuration") ? file.read_string("configuration") : "";
   if (!(model.time_step > 0.0)) throw base::BadFile(path.string(), "attribute 'time_step' must be > 0 (corrupt model file?)");
   const std::int64_t n_cars = file.attribute_int("n_cars");
-  h5::Group sources = file.group("sources");
-  if (sources.exists("path")) {
-    const auto paths = sources.read_strings("path");
-    const auto scenarios = sources.read_strings("scenario");
-    const auto sums = sources.read_strings("fnv1a64");
-    const auto bytes = sources.read_int64("bytes");
-    if (scenarios.size() != paths.size() || sums.size() != paths.size() || bytes.size() != paths.size())
-      throw base::BadFile(path.string(), "'/sources' arrays differ in length (corrupt model file?)");
-    for (std::size_t i = 0; i < paths.size(); ++i)
-      model.sources.push_back({paths[i], scenarios[i], std::stoull(sums[i], nullptr, 16), static_cast<std::uint64_t>(bytes[i]), {}, {}});
-    auto rows = [&](const char* name, std::size_t columns, auto member) {
-      if (!sources.exists(name)) return;
-      const Eigen::MatrixXd m = sources.read_matrix(name);
-      if (m.rows() != static_cast<Eigen::Index>(paths.size()) || m.cols() != static_cast<Eigen::Index>(columns))
-        throw base::BadFile(path.string(), std::string("'/sources/") + name + "' is " + std::to_string(m.rows()) + " x " +
-                                               std::to_string(m.cols()) + ", expected " + std::to_string(paths.size()) + " x " +
-                                               std::to_string(columns) + " (corrupt model file?)");
-      for (std::size_t i = 0; i < paths.size(); ++i)
-        for (std::size_t k = 0; k < columns; ++k)
-          (model.sources[i].*member).push_back(m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)));
-    };
-    rows("inputs", base::kScenarioInputs, &rom::SourceDataset::inputs);
-    rows("cross_validation_error", 3 * static_cast<std::size_t>(std::max<std::int64_t>(n_cars, 0)), &rom::SourceDataset::cross_validation_error);
+  model.sources = read_sources(file.group("sources"), 3 * static_cast<std::size_t>(std::max<std::int64_t>(n_cars, 0)));
+  if (model.corrected()) {
+    if (!file.exists("correction_sources"))
+      throw base::BadFile(path.string(), "corrected from '" + model.base_fidelity + "' but has no '/correction_sources' (corrupt model file?)");
+    model.correction_sources = read_sources(file.group("correction_sources"), 6 * static_cast<std::size_t>(std::max<std::int64_t>(n_cars, 0)));
   }
   if (file.exists("verification") && n_cars > 0) model.held_out = read_held_out(file.group("verification"), static_cast<std::size_t>(n_cars));
   h5::Group cars = file.group("cars");
@@ -413,13 +474,9 @@ rom::Model read_model(const std::filesystem::path& path) {
     }
     m.field_singular_values = read_vector(g, "field_singular_values", -1);
     m.surface_singular_values = read_vector(g, "surface_singular_values", -1);
-    const Eigen::VectorXd lo = read_vector(g, "envelope_min", static_cast<Eigen::Index>(base::kFeatureCount));
-    const Eigen::VectorXd hi = read_vector(g, "envelope_max", static_cast<Eigen::Index>(base::kFeatureCount));
-    for (std::size_t i = 0; i < base::kFeatureCount; ++i) {
-      m.envelope.min[i] = lo(static_cast<Eigen::Index>(i));
-      m.envelope.max[i] = hi(static_cast<Eigen::Index>(i));
-    }
+    m.envelope = read_envelope(g, "envelope_min", "envelope_max");
     if (version >= 2 && g.exists("library")) m.library = read_library(g);
+    if (version >= 3 && g.exists("correction")) m.correction = read_correction(g, model);
     model.cars.push_back(std::move(m));
   }
   if (const std::string problem = rom::model_problem(model); !problem.empty())

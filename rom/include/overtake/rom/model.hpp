@@ -46,6 +46,23 @@ struct Envelope {
   bool contains(const base::FeatureRow& row, double tolerance = 0.0) const;
 };
 
+/// A model's correction from the fidelity of its base (the map, remainder and library, learned from
+/// the many cheap runs) to the fidelity it stands for (learned from a few costly runs), per
+/// coefficient c, in the autoregressive form of Kennedy & O'Hagan (2000, Biometrika 87(1)):
+///
+///   C_c,high(f) = rho_c C_c,base(f) + delta_c(f),      delta_c = Q(f; d_c)
+///
+/// with Q the quasi-steady template (quasi_steady.hpp) as the discrepancy's form: an offset and its
+/// apparent-yaw terms, and two interaction bumps over X/L that decay with the gap. Why this form
+/// and how it is fitted: docs/rom.md, "Multi-fidelity".
+struct FidelityCorrection {
+  Eigen::VectorXd scale;  ///< rho [6]
+  Eigen::MatrixXd map;    ///< d [6, kQuasiSteadyParameters]
+  /// The envelope of the features of the high-fidelity runs it was fitted on.
+  Envelope envelope;
+  bool empty() const { return scale.size() == 0; }
+};
+
 /// One car slot of the campaign (cars are matched by their index in scenario order).
 struct CarModel {
   std::string name;
@@ -76,7 +93,11 @@ struct CarModel {
   Eigen::VectorXd surface_singular_values;
   double field_energy = 0.0;    ///< fraction of the fluctuation energy the kept field modes hold
   double surface_energy = 0.0;
+  /// The training envelope of the runs the map and remainder were learned from (those of the
+  /// model's base fidelity).
   Envelope envelope;
+  /// Empty: the model stands for the fidelity of its training runs.
+  FidelityCorrection correction;
 };
 
 /// A training dataset the model came from.
@@ -129,6 +150,9 @@ struct RomState {
   Eigen::VectorXd input;      ///< u_k [kControlInputs]
   Eigen::VectorXd field_amplitudes;    ///< a_k of the flow field POD
   Eigen::VectorXd surface_amplitudes;  ///< a_k of the surface-pressure POD
+  /// Apply the model's fidelity correction (false: its base fidelity's answer, the 2D-only ROM that
+  /// verify sets beside a 3D-corrected one). No effect on a model without a correction.
+  bool correction = true;
   /// Evaluate the POD amplitude maps every step (for a field or surface-pressure reconstruction).
   /// A study that needs the loads alone turns this off: the maps cost 70 % of a step.
   bool amplitudes = true;
@@ -146,9 +170,19 @@ struct Model {
   double reference_length = 5.0;  ///< L of X/L [m]
   std::string settings;           ///< effective training settings (YAML text)
   std::vector<CarModel> cars;
+  /// The runs its map and remainder were trained on (of its base fidelity where it has a correction).
   std::vector<SourceDataset> sources;
+  /// The runs its fidelity correction was fitted on (of the model's fidelity; empty without one).
+  /// Their cross_validation_error: per car, the corrected model's leave-one-run-out RMS error of
+  /// the six loads (drag, side force, lift, roll, pitch, yaw moment) over the run's own
+  /// peak-to-peak of the load, when trained with cross-validation of two or more such runs.
+  std::vector<SourceDataset> correction_sources;
   /// The fidelity its outputs stand for, as its training datasets name it ("plan-view-2d", "3d").
   std::string fidelity = "plan-view-2d";
+  /// With a fidelity correction (every car slot has one): the fidelity of the runs its map and
+  /// remainder come from, which the correction lifts to `fidelity`; empty without one.
+  std::string base_fidelity;
+  bool corrected() const { return !base_fidelity.empty(); }
   /// FNV-1a 64 of its companion modes file's bytes (0: none recorded: a model written without
   /// modes, or a file of schema version < 3).
   std::uint64_t modes_fnv1a64 = 0;

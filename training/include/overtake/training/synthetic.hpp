@@ -44,6 +44,13 @@ struct SyntheticDatasetOptions {
   /// default), "uncoupled" or "one-way" say so, and the trainer keeps such runs out of its
   /// remainder library.
   std::string coupling = "forced";
+  /// The fidelity the dataset records ("plan-view-2d" or "3d": a synthetic stand-in for a run of
+  /// another solver), and a discrepancy planted into its coefficients, per coefficient c:
+  /// C_c = discrepancy_scale[c] C_c,closed form + Q(f; discrepancy_map row c) (rom::FidelityCorrection's
+  /// form). Empty: none.
+  std::string fidelity = "plan-view-2d";
+  std::vector<double> discrepancy_scale;  ///< [6]
+  Eigen::MatrixXd discrepancy_map;        ///< [6, kQuasiSteadyParameters]
 };
 
 /// The closed forms a dataset was made from.

@@ -12,6 +12,7 @@
 //   6. the final model on every run; model file, modes file, report (markdown and PNG plots).
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "overtake/io/progress.hpp"
 #include "overtake/rom/model.hpp"
 #include "overtake/training/dmd.hpp"
+#include "overtake/training/fidelity_correction.hpp"
 #include "overtake/training/pod.hpp"
 #include "overtake/training/quasi_steady_fit.hpp"
 
@@ -71,6 +73,8 @@ struct TrainOptions {
   EigenvalueCheck eigenvalues;
   RemainderModel remainder = RemainderModel::library;
   LibraryOptions library;
+  /// The fit of the fidelity correction, with datasets of two fidelities (fidelity_correction.hpp).
+  CorrectionFitOptions correction;
   io::ProgressStyle progress = io::ProgressStyle::none;
   bool write_report = true;
 };
@@ -85,9 +89,24 @@ struct RunError {
   double field_error = 0.0;            ///< mean relative L2 error of the predicted flow field
 };
 
+/// The fidelity correction on one high-fidelity run and car, held out of the correction's fit:
+/// the RMS error of each of the six coefficients (C_D, C_S, C_L, C_Mx, C_My, C_Mz) over the run's
+/// own peak-to-peak of it, of the base model alone and of the corrected model.
+struct CorrectionError {
+  std::string scenario;
+  std::string car;
+  std::array<double, 6> base{};
+  std::array<double, 6> corrected{};
+};
+
 struct TrainResult {
   rom::Model model;
   std::vector<RunError> cross_validation;
+  /// With runs of two fidelities: the correction's leave-one-run-out scores (one entry per
+  /// high-fidelity run and car; empty with runs of one high-fidelity scenario or without
+  /// cross-validation) and its fit on them all (in-sample, the same scores).
+  std::vector<CorrectionError> correction_cross_validation;
+  std::vector<CorrectionError> correction_fit;
   std::filesystem::path model_path, modes_path, report_path;
   double seconds = 0.0;
   std::vector<std::string> warnings;  ///< e.g. unstable eigenvalues projected
