@@ -68,6 +68,15 @@ std::string describe_car(const rom::CarModel& c, std::size_t slot) {
     if (unit == "rad") out << format("  (%.3g .. %.3g deg)", c.envelope.min[k] * 180.0 / std::numbers::pi, c.envelope.max[k] * 180.0 / std::numbers::pi);
     out << "\n";
   }
+  if (!c.correction.empty()) {
+    static constexpr std::array<const char*, 6> kCoefficients = {"C_D", "C_S", "C_L", "C_Mx", "C_My", "C_Mz"};
+    out << "  fidelity correction C = rho C_base + Q(f; d), rho per coefficient:";
+    for (std::size_t k = 0; k < 6; ++k) out << " " << kCoefficients[k] << " " << format("%.3f", c.correction.scale(static_cast<Eigen::Index>(k)));
+    out << "\n  envelope of the runs the correction was fitted on (outside it the correction extrapolates):\n";
+    for (std::size_t k = 0; k < base::kFeatureCount; ++k)
+      out << "    " << base::kFeatureColumns[k] << " [" << base::kFeatureUnits[k] << "]: "
+          << format("%.4g .. %.4g", c.correction.envelope.min[k], c.correction.envelope.max[k]) << "\n";
+  }
   out << "  POD: field " << c.field_amplitude_map.rows() << " modes of " << c.field_dofs << " dofs, energy " << format("%.6f", c.field_energy)
       << "; surface " << c.surface_amplitude_map.rows() << " modes of " << c.surface_dofs << " stations, energy "
       << format("%.6f", c.surface_energy) << "\n";
@@ -161,7 +170,12 @@ std::string describe_model(const fs::path& file) {
       << f.schema_version() << "\n"
       << "  trained by overtake " << m.trained_build_version << " at " << m.trained_utc
       << (f.attribute_string("created_utc") != m.trained_utc ? ", file written at " + f.attribute_string("created_utc") : std::string()) << "\n"
-      << "  fidelity: " << m.fidelity << (m.fidelity == "plan-view-2d" ? " (trained on the 2D plan view, its loads scaled to 3D)" : "") << "\n"
+      << "  fidelity: " << m.fidelity
+      << (m.corrected() ? " (its map and remainder from " + std::to_string(m.sources.size()) + " " + m.base_fidelity + " runs, corrected to " +
+                              m.fidelity + " by " + std::to_string(m.correction_sources.size()) + " " + m.fidelity + " runs)"
+          : m.fidelity == "plan-view-2d" ? std::string(" (trained on the 2D plan view, its loads scaled to 3D)")
+                                          : std::string())
+      << "\n"
       << "  integrity: "
       << (f.schema_version() >= 3 ? std::string("every array checked against its Fletcher-32 checksum") +
                                         (m.modes_fnv1a64 ? ", modes file " + rom_io::modes_path_for(file).filename().string() +
@@ -175,6 +189,17 @@ std::string describe_model(const fs::path& file) {
   for (std::size_t i = 0; i < m.cars.size(); ++i) out << describe_car(m.cars[i], i);
   out << "training runs (" << m.sources.size() << "):\n";
   for (const rom::SourceDataset& s : m.sources) out << describe_source(s);
+  if (m.corrected()) {
+    out << "runs of the fidelity correction (" << m.correction_sources.size() << "):\n";
+    for (const rom::SourceDataset& s : m.correction_sources) {
+      out << describe_source(s);
+      if (s.cross_validation_error.size() == 6 * m.cars.size()) {
+        out << "      leave-one-run-out RMS error of the corrected model / the run's range, per car C_D C_S C_L C_Mx C_My C_Mz:";
+        for (std::size_t k = 0; k < s.cross_validation_error.size(); ++k) out << (k % 6 == 0 ? "  " : " ") << format("%.1f %%", 100 * s.cross_validation_error[k]);
+        out << "\n";
+      }
+    }
+  }
   // The region the campaign covers (rom/coverage.hpp): each run's scenario inputs and its
   // cross-validated errors, and the campaign's spacing in them.
   const rom::CampaignSpace space = rom::campaign_space(m);

@@ -54,10 +54,11 @@ std::vector<std::string> EnvelopeReport::describe() const {
 // state, and the loads from them over the apparent wind's dynamic pressure.
 class RomStudy::RomAero final : public exchange::AeroModel {
  public:
-  RomAero(const rom::Model& model, const base::OvertakingOptions& ot, bool amplitudes) : model_(model) {
+  RomAero(const rom::Model& model, const base::OvertakingOptions& ot, bool amplitudes, bool correction) : model_(model) {
     for (std::size_t i = 0; i < ot.cars.size(); ++i) {
       state_.push_back(model_.make_state(i));
       state_.back().amplitudes = amplitudes;  // off: the study needs the loads only
+      state_.back().correction = correction;
       body_.push_back(&ot.cars[i].body);
     }
     out_.resize(ot.cars.size());
@@ -118,7 +119,7 @@ RomStudy::RomStudy(const base::Scenario& scenario, const rom::Model& model, cons
     }
   exchange_ = std::make_unique<exchange::Exchange>(scenario_, specs);
   exchange_->end_at_contact(scenario_.time.end_at_contact || options_.end_at_contact);
-  aero_ = std::make_unique<RomAero>(model_, ot, options_.field_amplitudes);
+  aero_ = std::make_unique<RomAero>(model_, ot, options_.field_amplitudes, options_.fidelity_correction);
   own_specs_.clear();  // the vehicle models keep their own copies
   outside_.assign(n, {});
   // Columns of the series (docs/runtime.md): time, then per car, then the pair/edge metrics.

@@ -415,6 +415,32 @@ TEST(Verify, EndToEndOnShortCoarseRuns) {
     const int refused = std::system(other.c_str());
     ASSERT_TRUE(WIFEXITED(refused));
     EXPECT_EQ(WEXITSTATUS(refused), 2);
+    // A model that stands for the 3D fidelity refuses a plan-view dataset, and so does a plan-view
+    // model asked for --fidelity 3d; --across-fidelities compares them.
+    rom::Model m3 = rom_io::read_model(f.model);
+    m3.fidelity = "3d";
+    const fs::path m3_path = dir / "model_3d.h5";
+    fs::copy_file(rom_io::modes_path_for(f.model), rom_io::modes_path_for(m3_path));
+    rom_io::write_model(m3, m3_path);
+    auto exit_of = [&](const std::string& rom, const std::string& extra, const std::string& log) {
+      const int st = std::system((std::string(OVERTAKE_BINARY) + " verify " + scenario_file.string() + " --rom " + rom + " --fom " + f.datasets[0].string() +
+                                  " --report " + (dir / ("report_" + log)).string() + " --progress none " + extra + " > " + (dir / (log + ".log")).string() + " 2>&1")
+                                     .c_str());
+      return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    };
+    auto log_of = [&](const std::string& log) {
+      std::ifstream in(dir / (log + ".log"));
+      return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    };
+    EXPECT_EQ(exit_of(m3_path.string(), "", "model3d"), 2);
+    EXPECT_NE(log_of("model3d").find("of the 'plan-view-2d' fidelity, the verification of '3d'"), std::string::npos) << log_of("model3d");
+    EXPECT_EQ(exit_of(f.model.string(), "--fidelity 3d", "ask3d"), 2);
+    EXPECT_NE(log_of("ask3d").find("fidelity"), std::string::npos) << log_of("ask3d");
+    EXPECT_EQ(exit_of(m3_path.string(), "--across-fidelities --max-drag 9 --max-side 9 --max-yaw-moment 9 --max-peak-shift 9 --max-peak-yaw 9 --max-peak-lateral 9",
+                      "across"),
+              0)
+        << log_of("across");
+    EXPECT_EQ(exit_of(f.model.string(), "--fidelity 2d", "badfidelity"), 2);
   }
   {
     // A one-minus-cosine gust: the full order runs it (its inflow carries the scenario's wind

@@ -163,6 +163,17 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
     md += force_row("drag", c.drag, c.qs_drag, r.baseline_available);
     md += force_row("side force", c.side, c.qs_side, r.baseline_available);
     md += force_row("yaw moment", c.yaw_moment, c.qs_yaw_moment, r.baseline_available);
+    md += "\nThe other loads (RMS error" + std::string(o.all_six_loads ? ", threshold " + fmt("%.0f %%", 100 * o.thresholds.lift) + " each: all six loads come from the 3D flow" :
+                                                            ": reported, not held, since the plan view's come from its calibration") +
+          "): lift " + fmt("%.1f %%", 100 * c.lift.rms) + ", roll moment " + fmt("%.1f %%", 100 * c.roll_moment.rms) + ", pitch moment " +
+          fmt("%.1f %%", 100 * c.pitch_moment.rms) + ".\n";
+    for (const CarScore& u : r.uncorrected)
+      if (u.name == c.name)
+        md += "\nThe same model without its fidelity correction (its base fidelity's answer), RMS error: drag " + fmt("%.1f %%", 100 * u.drag.rms) +
+              ", side force " + fmt("%.1f %%", 100 * u.side.rms) + ", lift " + fmt("%.1f %%", 100 * u.lift.rms) + ", roll moment " +
+              fmt("%.1f %%", 100 * u.roll_moment.rms) + ", pitch moment " + fmt("%.1f %%", 100 * u.pitch_moment.rms) + ", yaw moment " +
+              fmt("%.1f %%", 100 * u.yaw_moment.rms) + "; peak yaw " + fmt("%+.1f %%", 100 * u.peak_yaw_error) + ", peak lateral " +
+              fmt("%+.1f %%", 100 * u.peak_lateral_error) + ".\n";
     md += "\nPeak |yaw angle|: full order " + fmt("%.3f", c.fom_peak_yaw_deg) + " deg, ROM " + fmt("%.3f", c.rom_peak_yaw_deg) + " deg (" +
           fmt("%+.1f %%", 100 * c.peak_yaw_error) + "). Peak |lateral displacement|: full order " + fmt("%.4f", c.fom_peak_lateral) + " m, ROM " +
           fmt("%.4f", c.rom_peak_lateral) + " m (" + fmt("%+.1f %%", 100 * c.peak_lateral_error) + ").\n\n";
@@ -233,7 +244,7 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
   }
   io::write_text_file(dir / "verify_report.md", md);
 
-  std::string js = "{\n  \"scenario\": \"" + r.scenario + "\",\n  \"passed\": " + (r.passed() ? "true" : "false") +
+  std::string js = "{\n  \"scenario\": \"" + r.scenario + "\",\n  \"fidelity\": \"" + r.fidelity + "\",\n  \"passed\": " + (r.passed() ? "true" : "false") +
                    ",\n  \"inside_envelope\": " + (r.inside_envelope ? "true" : "false") + ",\n  \"full_order_runs\": " +
                    std::to_string(r.ensemble_size) + ",\n  \"wall_time_ratio\": " + fmt("%.6g", r.wall_ratio) +
                    ",\n  \"min_gap_fom\": " + fmt("%.6g", r.min_gap_fom) + ",\n  \"min_gap_rom\": " + fmt("%.6g", r.min_gap_rom) + ",\n  \"cars\": [\n";
@@ -251,6 +262,13 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
       js += ", \"single_run\": {\"drag\": " + json_force(c.single_drag) + ", \"side\": " + json_force(c.single_side) + ", \"yaw_moment\": " +
             json_force(c.single_yaw_moment) + "}, \"member_vs_others\": {\"drag\": " + json_force(c.member_drag) + ", \"side\": " +
             json_force(c.member_side) + ", \"yaw_moment\": " + json_force(c.member_yaw_moment) + "}";
+    js += ", \"lift\": " + json_force(c.lift) + ", \"roll_moment\": " + json_force(c.roll_moment) + ", \"pitch_moment\": " + json_force(c.pitch_moment);
+    for (const CarScore& u : r.uncorrected)
+      if (u.name == c.name)
+        js += ", \"without_correction\": {\"drag\": " + json_force(u.drag) + ", \"side\": " + json_force(u.side) + ", \"lift\": " + json_force(u.lift) +
+              ", \"roll_moment\": " + json_force(u.roll_moment) + ", \"pitch_moment\": " + json_force(u.pitch_moment) + ", \"yaw_moment\": " +
+              json_force(u.yaw_moment) + ", \"peak_yaw_error\": " + fmt("%.6g", u.peak_yaw_error) + ", \"peak_lateral_error\": " +
+              fmt("%.6g", u.peak_lateral_error) + "}";
     js += ", \"peak_yaw_error\": " + fmt("%.6g", c.peak_yaw_error) + ", \"peak_lateral_error\": " + fmt("%.6g", c.peak_lateral_error) + "}" +
           (i + 1 < r.cars.size() ? ",\n" : "\n");
   }
@@ -274,16 +292,22 @@ struct FullOrder {
   History mean;
   std::optional<History> mean_baseline;
   std::string grid;
+  std::string fidelity;
   long steps = 0;
   double time_step = 0.0;
 };
-FullOrder read_full_order(const std::vector<fs::path>& files, const base::Scenario& sc) {
+FullOrder read_full_order(const std::vector<fs::path>& files, const base::Scenario& sc, const VerifyOptions& o) {
   FullOrder f;
   std::vector<History> baselines;
   bool baseline = true;
   for (const fs::path& file : files) {
     const io::SnapshotReader r(file);
     if (r.run().status != "complete") throw base::InputError(file.string(), "status", "the full-order run is '" + r.run().status + "'");
+    if (!o.across_fidelities && r.run().fidelity != o.fidelity)
+      throw base::InputError(file.string(), "fidelity", "the full-order run is of the '" + r.run().fidelity + "' fidelity, the verification of '" +
+                                                            o.fidelity + "' (the model's, or --fidelity): give a run of that fidelity, or "
+                                                            "--across-fidelities to compare the two");
+    if (f.fidelity.empty()) f.fidelity = r.run().fidelity;
     check_same_scenario(r, sc);
     f.members.push_back(fom_history(r, sc));
     std::optional<History> q = quasi_steady_history(r, sc);
@@ -311,7 +335,7 @@ runtime::StudyOptions study_options(double tolerance) {
 }
 
 Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std::vector<fs::path>& fom_files, const fs::path& out,
-                   const VerifyOptions& o, io::ProgressStyle progress, const FullOrderRun& run_full_order,
+                   const VerifyOptions& options, io::ProgressStyle progress, const FullOrderRun& run_full_order,
                    const std::optional<base::Scenario>& uncoupled = std::nullopt,
                    const std::vector<fs::path>& uncoupled_files = {}, const fs::path& replica_file = {}) {
   fs::create_directories(out);
@@ -322,7 +346,9 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
     fsc.output.directory = out / "fom";
     fom_paths = {run_full_order(fsc, progress)};
   }
-  FullOrder fo = read_full_order(fom_paths, sc);
+  FullOrder fo = read_full_order(fom_paths, sc, options);
+  VerifyOptions o = options;
+  o.all_six_loads = fo.fidelity == "3d";  // all six loads from the flow
   History& fh = fo.mean;  // cut in place when the runs ended at contact (match_lengths)
   std::optional<History>& qs = fo.mean_baseline;
 
@@ -342,6 +368,17 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
   oc.datasets = fom_paths;
   oc.result = score(fh, rh, qs, sc.time.step, sc.overtaking.cars.front().body.length, o);
   oc.result.scenario = sc.name;
+  oc.result.fidelity = fo.fidelity;
+  // A model corrected from its base fidelity: the same model without its correction beside it.
+  if (model.corrected()) {
+    runtime::StudyOptions uo = study_options(0.02);
+    uo.fidelity_correction = false;
+    runtime::RomStudy base_study(sc, model, uo);
+    base_study.run();
+    History bh = rom_history(base_study);
+    if (bh.cars.front().t.size() == rh.cars.front().t.size()) oc.result.uncorrected = score(fh, bh, std::nullopt, sc.time.step, sc.overtaking.cars.front().body.length, o).cars;
+    else oc.result.notes.push_back("the model without its correction ended at another step than with it: not scored beside it");
+  }
   if (fo.members.size() > 1) score_ensemble(fo.members, rh, sc.time.step, sc.overtaking.cars.front().body.length, o, oc.result);
   if (!cut_note.empty()) oc.result.notes.push_back(cut_note);
   oc.result.inside_envelope = !summary.envelope.left();
@@ -381,7 +418,7 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
   }
   if (uncoupled) {
     // The reference study's central result: the difference between coupled and uncoupled forces.
-    const FullOrder ufo = read_full_order(uncoupled_files, *uncoupled);
+    const FullOrder ufo = read_full_order(uncoupled_files, *uncoupled, options);
     const History& uf = ufo.mean;
     runtime::RomStudy ustudy(*uncoupled, model, study_options(0.0));
     ustudy.run();
@@ -467,6 +504,13 @@ void print(const Outcome& oc) {
     std::printf("  %-6s RMS error drag %5.1f %%  side %5.1f %%  yaw moment %5.1f %%  | quasi-steady %5.1f / %5.1f / %5.1f %%  | peak yaw %+5.1f %%  lateral %+5.1f %%\n",
                 c.name.c_str(), 100 * c.drag.rms, 100 * c.side.rms, 100 * c.yaw_moment.rms, 100 * c.qs_drag.rms, 100 * c.qs_side.rms,
                 100 * c.qs_yaw_moment.rms, 100 * c.peak_yaw_error, 100 * c.peak_lateral_error);
+  for (const CarScore& c : r.cars)
+    std::printf("  %-6s lift %5.1f %%  roll moment %5.1f %%  pitch moment %5.1f %%%s\n", c.name.c_str(), 100 * c.lift.rms, 100 * c.roll_moment.rms,
+                100 * c.pitch_moment.rms, r.fidelity == "3d" ? "" : "  (the plan view's, from its calibration: not held)");
+  for (const CarScore& c : r.uncorrected)
+    std::printf("  %-6s without the fidelity correction: drag %5.1f %%  side %5.1f %%  yaw moment %5.1f %%  lift %5.1f %%  roll %5.1f %%  pitch %5.1f %%  | peak yaw %+5.1f %%  lateral %+5.1f %%\n",
+                c.name.c_str(), 100 * c.drag.rms, 100 * c.side.rms, 100 * c.yaw_moment.rms, 100 * c.lift.rms, 100 * c.roll_moment.rms,
+                100 * c.pitch_moment.rms, 100 * c.peak_yaw_error, 100 * c.peak_lateral_error);
   if (r.replica_available)
     for (const CarScore& c : r.cars)
       std::printf("  %-6s full-order replica (%s): drag %5.1f %%  side %5.1f %%  yaw moment %5.1f %%\n", c.name.c_str(), r.replica_difference.c_str(),
@@ -536,6 +580,12 @@ io::Command add_verify_command(CLI::App& parent, FullOrderRun run_full_order) {
   cmd->add_option("--max-peak-lateral", options->thresholds.peak_lateral, "Peak lateral displacement relative error threshold")->capture_default_str();
   cmd->add_option("--max-coupling-effect", options->thresholds.coupling_effect, "With --uncoupled-fom: |ROM / full-order coupling effect - 1| threshold")
       ->capture_default_str();
+  cmd->add_option("--fidelity", options->fidelity,
+                  "Fidelity of the full order to verify against: plan-view-2d or 3d (default: the model's). A scenario of the other "
+                  "fidelity is rerun at this one (3D on the coarse grid unless --set cfd.grid=... says otherwise); a dataset of the "
+                  "other fidelity is refused");
+  cmd->add_flag("--across-fidelities", options->across_fidelities,
+                "Compare the model with full-order runs of another fidelity than its own (e.g. a 2D-only model against 3D runs)");
   io::add_common_overrides(*cmd, *common);
   io::add_progress_option(*cmd, *progress);
   cmd->footer("Exit status: 0 when every score is within its threshold, 5 when one is not, 2 on bad input (e.g. a full-order result of another scenario).");
@@ -544,8 +594,31 @@ io::Command add_verify_command(CLI::App& parent, FullOrderRun run_full_order) {
             if (*record_scores && campaign->empty()) throw base::InputError("command line", "--record", "records a held-out --campaign, not one scenario");
             if (!campaign->empty() && !replica->empty()) throw base::InputError("command line", "--fom-replica", "verifies one scenario, not a --campaign");
             const rom::Model model = runtime::load_model(*rom);
+            VerifyOptions vo = *options;
+            if (vo.fidelity.empty()) vo.fidelity = model.fidelity;
+            if (vo.fidelity != "plan-view-2d" && vo.fidelity != "3d")
+              throw base::InputError("command line", "--fidelity", "'" + vo.fidelity + "': expected plan-view-2d or 3d");
+            // A scenario of another fidelity than the verification's is rerun at it (the user's --set last, so theirs win).
+            const auto overrides_at = [&](int dimension) {
+              std::vector<io::Override> ov;
+              const int wanted = vo.fidelity == "3d" ? 3 : 2;
+              if (!vo.across_fidelities && dimension != wanted) {
+                ov.push_back({"cfd.dimension", YAML::Node(wanted), "--fidelity " + vo.fidelity});
+                ov.push_back({"cfd.grid", YAML::Node(wanted == 3 ? "coarse" : "default"), "--fidelity " + vo.fidelity});
+                std::printf("verifying at the %s fidelity: the scenarios' full order at cfd.dimension %d on the %s grid\n", vo.fidelity.c_str(), wanted,
+                            wanted == 3 ? "coarse" : "default");
+              }
+              for (const io::Override& o : io::to_overrides(*common)) ov.push_back(o);
+              return ov;
+            };
             if (!campaign->empty()) {
-              const io::Study st = io::load_study(*campaign, io::to_overrides(*common));
+              io::Study st = io::load_study(*campaign, io::to_overrides(*common));
+              for (const io::StudyRun& r : st.runs)
+                if (r.scenario) {
+                  if (r.scenario->cfd.dimension != (vo.fidelity == "3d" ? 3 : 2) && !vo.across_fidelities)
+                    st = io::load_study(*campaign, overrides_at(r.scenario->cfd.dimension));
+                  break;
+                }
               const fs::path dir = out->empty() ? fs::path("out/verify") / st.name : fs::path(*out);
               const io::OutputClaim claim(dir, st.name, {"*"}, *overwrite);  // the folder is the report's
               std::string table =
@@ -566,7 +639,7 @@ io::Command add_verify_command(CLI::App& parent, FullOrderRun run_full_order) {
                     throw base::InputError(*fom_dir, member.name, "no full-order dataset " + f.string() + " (run `overtake campaign` on the file first)");
                   files.push_back(f);
                 }
-                const Outcome oc = verify_one(*run.scenario, model, files, dir / run.name, *options, *progress, run_full_order);
+                const Outcome oc = verify_one(*run.scenario, model, files, dir / run.name, vo, *progress, run_full_order);
                 print(oc);
                 if (!oc.result.passed()) ++failed;
                 if (*record_scores) record.runs.push_back(held_out_run(run.name, oc, model));
@@ -594,18 +667,21 @@ io::Command add_verify_command(CLI::App& parent, FullOrderRun run_full_order) {
               }
               return failed == 0 ? 0 : base::to_int(base::ExitCode::check_failed);
             }
-            const base::Scenario sc = io::load_scenario(*file, io::to_overrides(*common));
+            base::Scenario sc = io::load_scenario(*file, io::to_overrides(*common));
+            const std::vector<io::Override> at_fidelity = overrides_at(sc.cfd.dimension);
+            if (sc.kind == base::ScenarioKind::overtaking && sc.cfd.dimension != (vo.fidelity == "3d" ? 3 : 2) && !vo.across_fidelities)
+              sc = io::load_scenario(*file, at_fidelity);
             if (sc.kind != base::ScenarioKind::overtaking) throw base::InputError(*file, "kind", "overtake verify needs an overtaking scenario");
             const fs::path dir = out->empty() ? fs::path("out/verify") / sc.name : fs::path(*out);
             const io::OutputClaim claim(dir, sc.name, {"*"}, *overwrite);
             std::optional<base::Scenario> unc;
             if (!uncoupled->empty()) {
-              std::vector<io::Override> ov = io::to_overrides(*common);
+              std::vector<io::Override> ov = at_fidelity;
               ov.push_back({"coupling", YAML::Node("uncoupled"), "--uncoupled-fom"});
               unc = io::load_scenario(*file, ov);
             }
             const auto paths = [](const std::vector<std::string>& v) { return std::vector<fs::path>(v.begin(), v.end()); };
-            const Outcome oc = verify_one(sc, model, paths(*fom), dir, *options, *progress, run_full_order, unc, paths(*uncoupled), *replica);
+            const Outcome oc = verify_one(sc, model, paths(*fom), dir, vo, *progress, run_full_order, unc, paths(*uncoupled), *replica);
             print(oc);
             return oc.result.passed() ? 0 : base::to_int(base::ExitCode::check_failed);
           }};

@@ -99,7 +99,7 @@ void keep_first_steps(History& h, std::size_t steps) {
     if (v.size() > steps) v.resize(steps);
   };
   for (base::CarSeries& c : h.cars)
-    for (std::vector<double>* v : {&c.t, &c.xl, &c.drag, &c.side, &c.yaw_moment, &c.yaw, &c.lateral}) cut(*v);
+    for (const base::CarSeriesColumn& column : base::kCarSeriesColumns) cut(c.*column.values);
   cut(h.gap);
 }
 
@@ -148,8 +148,9 @@ History ensemble_mean(const std::vector<History>& members) {
     base::CarSeries c;
     c.car = first.cars[i].car;
     c.t = first.cars[i].t;
-    for (auto member : {&base::CarSeries::xl, &base::CarSeries::drag, &base::CarSeries::side, &base::CarSeries::yaw_moment, &base::CarSeries::yaw, &base::CarSeries::lateral})
-      c.*member = mean_of([&](const History& m) -> const std::vector<double>& { return m.cars[i].*member; });
+    for (const base::CarSeriesColumn& column : base::kCarSeriesColumns)
+      if (column.values != &base::CarSeries::t)
+        c.*column.values = mean_of([&](const History& m) -> const std::vector<double>& { return m.cars[i].*column.values; });
     h.cars.push_back(std::move(c));
   }
   return h;
@@ -295,6 +296,15 @@ VerifyResult score(const History& fom, const History& rom, const std::optional<H
     CarScore c;
     c.name = f.car;
     score_loads(f, m, fom.closing_speed, dt, L, o, c.drag, c.side, c.yaw_moment);
+    // The other three loads, where both histories carry them.
+    bool other_loads = true;
+    for (std::vector<double> base::CarSeries::*load : {&base::CarSeries::lift, &base::CarSeries::roll_moment, &base::CarSeries::pitch_moment})
+      other_loads = other_loads && (f.*load).size() == f.xl.size() && (m.*load).size() == m.xl.size();
+    if (other_loads) {
+      c.lift = score_force(f.xl, f.lift, m.xl, m.lift, dt, fom.closing_speed, L, o);
+      c.roll_moment = score_force(f.xl, f.roll_moment, m.xl, m.roll_moment, dt, fom.closing_speed, L, o);
+      c.pitch_moment = score_force(f.xl, f.pitch_moment, m.xl, m.pitch_moment, dt, fom.closing_speed, L, o);
+    }
     if (baseline) {
       const base::CarSeries& q = baseline->cars.at(i);
       score_loads(f, q, fom.closing_speed, dt, L, o, c.qs_drag, c.qs_side, c.qs_yaw_moment);
@@ -313,6 +323,11 @@ VerifyResult score(const History& fom, const History& rom, const std::optional<H
     check("drag RMS error", c.drag.rms, th.drag);
     check("side force RMS error", c.side.rms, th.side_force);
     check("yaw moment RMS error", c.yaw_moment.rms, th.yaw_moment);
+    if (o.all_six_loads && other_loads) {
+      check("lift RMS error", c.lift.rms, th.lift);
+      check("roll moment RMS error", c.roll_moment.rms, th.roll_moment);
+      check("pitch moment RMS error", c.pitch_moment.rms, th.pitch_moment);
+    }
     // A full-order extreme at the window's edge is not a peak: its position is not held to the threshold.
     auto check_peak = [&](const char* what, const ForceScore& s) {
       if (!s.fom_peak_at_edge) check(what, s.peak_position, th.peak_position);

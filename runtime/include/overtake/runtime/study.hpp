@@ -85,6 +85,10 @@ struct StudyOptions {
   /// rom_state(car).field_amplitudes then holds the step's amplitudes. They cost about 70 % of a
   /// step, so a study that needs the loads alone leaves this off.
   bool field_amplitudes = false;
+  /// Apply the model's fidelity correction (a model trained on 2D runs with a 3D correction); false:
+  /// its base fidelity's answer, the 2D-only ROM that verify scores beside it. No effect on a model
+  /// of one fidelity.
+  bool fidelity_correction = true;
 };
 
 /// Steps on which each input of each car lay outside the model's training envelope.

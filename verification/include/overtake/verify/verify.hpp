@@ -45,12 +45,22 @@ struct Thresholds {
   double peak_lateral = 0.10;    ///< relative error of the peak |lateral displacement|
   double baseline_ratio = 2.0;   ///< the ROM's force errors at least this many times below the baseline's (reported)
   double coupling_effect = 0.25; ///< |ROM / full-order size of (two-way - uncoupled) - 1|, same sign required
+  /// RMS errors of lift, roll and pitch moment / p2p, held to them where VerifyOptions::all_six_loads.
+  double lift = 0.15, roll_moment = 0.15, pitch_moment = 0.15;
 };
 
 struct VerifyOptions {
   double lowpass_hz = 3.0;
   double window_min = -2.0, window_max = 2.0;  ///< X/L window of the scores
   Thresholds thresholds;
+  /// The fidelity of the full order verified against ("plan-view-2d", "3d"); empty: the model's.
+  std::string fidelity;
+  /// Compare with a full order of another fidelity than `fidelity` (else such a dataset is refused).
+  bool across_fidelities = false;
+  /// Hold lift, roll and pitch moment to their thresholds too: set for a 3D full order, whose six
+  /// loads all come from the flow (the plan view's lift and moments about x and y come from its
+  /// calibration, and are scored but not held).
+  bool all_six_loads = false;
 };
 
 /// One car's histories, one row per exchange step.
@@ -75,6 +85,7 @@ struct ForceScore {
 struct CarScore {
   std::string name;
   ForceScore drag, side, yaw_moment;  ///< the ROM's
+  ForceScore lift, roll_moment, pitch_moment;  ///< the ROM's, of the other three loads
   ForceScore qs_drag, qs_side, qs_yaw_moment;  ///< the quasi-steady baseline's
   double peak_yaw_error = 0.0;      ///< relative
   double peak_lateral_error = 0.0;  ///< relative
@@ -134,6 +145,12 @@ struct VerifyResult {
   /// X/L = -2, 0 and +1, per car (empty: the model has no modes file or the run no snapshots of
   /// the modes' box). Reported, not a pass criterion.
   std::vector<FieldError> field;
+  /// The fidelity of the full-order runs scored against.
+  std::string fidelity;
+  /// With a model corrected from its base fidelity (rom::FidelityCorrection): the same model without
+  /// its correction scored the same way (its base fidelity's answer, e.g. the 2D-only ROM beside the
+  /// 3D-corrected one). Informational; empty otherwise.
+  std::vector<CarScore> uncorrected;
   bool passed() const { return failures.empty(); }
 };
 
