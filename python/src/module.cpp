@@ -116,6 +116,8 @@ void warn(const runtime::StudySummary& s) {
   const py::object warnings = py::module_::import("warnings");
   if (s.envelope.left())
     for (const std::string& n : s.envelope.describe()) warnings.attr("warn")("outside the model's training envelope: " + n, py::module_::import("builtins").attr("UserWarning"), 2);
+  for (const std::string& n : s.correction_envelope.describe())
+    warnings.attr("warn")("outside the envelope of the model's fidelity correction: " + n, py::module_::import("builtins").attr("UserWarning"), 2);
   for (const std::string& o : s.other_vehicles) warnings.attr("warn")("another vehicle than the model's: " + o, py::module_::import("builtins").attr("UserWarning"), 2);
   if (s.coverage.available && !s.coverage.covered)
     warnings.attr("warn")("outside the region the model's campaign covers (nearest run " + s.coverage_nearest + ")",
@@ -308,6 +310,8 @@ PYBIND11_MODULE(overtake, m) {
 
   py::class_<rom::Model, std::shared_ptr<rom::Model>>(m, "Model", "A reduced-order model file, checked: load_model()")
       .def_property_readonly("fidelity", [](const rom::Model& x) { return x.fidelity; })
+      .def_property_readonly("base_fidelity", [](const rom::Model& x) { return x.base_fidelity; },
+                             "The fidelity of the runs its map and remainder come from, where a correction lifts them to `fidelity`; '' without one")
       .def_property_readonly("time_step", [](const rom::Model& x) { return x.time_step; }, "the exchange step studies must use [s]")
       .def_property_readonly("reference_length", [](const rom::Model& x) { return x.reference_length; }, "L of X/L [m]")
       .def_property_readonly("file", [](const rom::Model& x) { return x.file; }, "the model file it was read from")

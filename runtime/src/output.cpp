@@ -95,6 +95,11 @@ std::string summary_text(const StudySummary& s) {
            std::to_string(s.envelope.steps) + " steps (results there are extrapolated):\n";
     for (const std::string& line : s.envelope.describe()) out += "  " + line + "\n";
   }
+  if (s.correction_envelope.left()) {
+    out += "warning: the run left the envelope of the model's fidelity correction on " + std::to_string(s.correction_envelope.steps_any_outside) +
+           " of " + std::to_string(s.correction_envelope.steps) + " steps (its correction is extrapolated there):\n";
+    for (const std::string& line : s.correction_envelope.describe()) out += "  " + line + "\n";
+  }
   return out;
 }
 
@@ -136,6 +141,12 @@ RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, co
     std::string warning;
     for (const std::string& line : s.envelope.describe()) warning += line + "\n";
     env.set_attribute("warning", s.envelope.left() ? "outside the training envelope: " + warning : std::string("inside"));
+    if (!s.correction_envelope.cars.empty()) {
+      std::string lines;
+      for (const std::string& line : s.correction_envelope.describe()) lines += line + "\n";
+      env.set_attribute("correction_steps_any_outside", static_cast<std::int64_t>(s.correction_envelope.steps_any_outside));
+      env.set_attribute("correction_warning", s.correction_envelope.left() ? "outside the envelope of the fidelity correction: " + lines : std::string("inside"));
+    }
     }
     {
     io::h5::Group sum = f.create_group("summary");

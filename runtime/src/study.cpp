@@ -121,7 +121,8 @@ RomStudy::RomStudy(const base::Scenario& scenario, const rom::Model& model, cons
   exchange_->end_at_contact(scenario_.time.end_at_contact || options_.end_at_contact);
   aero_ = std::make_unique<RomAero>(model_, ot, options_.field_amplitudes, options_.fidelity_correction);
   own_specs_.clear();  // the vehicle models keep their own copies
-  outside_.assign(n, {});
+  training_.outside.assign(n, {});
+  if (model_.corrected()) correction_.outside.assign(n, {});
   // Columns of the series (docs/runtime.md): time, then per car, then the pair/edge metrics.
   columns_ = {"time"};
   units_ = {"s"};
@@ -162,25 +163,28 @@ void RomStudy::step() {
 }
 
 void RomStudy::check_envelope(std::size_t car, const base::FeatureRow& row) {
-  const rom::Envelope& env = model_.cars[car].envelope;
-  bool outside = false;
-  for (std::size_t k = 0; k < base::kFeatureCount; ++k) {
-    const double margin = std::max(options_.envelope_tolerance * (env.max[k] - env.min[k]),
-                                   options_.envelope_magnitude_margin * std::max(std::fabs(env.min[k]), std::fabs(env.max[k])));
-    if (row[k] < env.min[k] - margin || row[k] > env.max[k] + margin) {
-      ++outside_[car][k];
-      outside = true;
+  const auto tally = [&](const rom::Envelope& env, EnvelopeTally& t) {
+    bool outside = false;
+    for (std::size_t k = 0; k < base::kFeatureCount; ++k) {
+      const double margin = std::max(options_.envelope_tolerance * (env.max[k] - env.min[k]),
+                                     options_.envelope_magnitude_margin * std::max(std::fabs(env.min[k]), std::fabs(env.max[k])));
+      if (row[k] < env.min[k] - margin || row[k] > env.max[k] + margin) {
+        ++t.outside[car][k];
+        outside = true;
+      }
     }
-  }
-  // Counted once per step however many cars and inputs leave it: the flag is reset by record().
-  if (outside && !step_outside_) {
-    step_outside_ = true;
-    ++steps_any_outside_;
-  }
+    // Counted once per step however many cars and inputs leave it.
+    if (outside && !t.step_outside) {
+      t.step_outside = true;
+      ++t.steps_any_outside;
+    }
+  };
+  tally(model_.cars[car].envelope, training_);
+  if (!correction_.outside.empty()) tally(model_.cars[car].correction.envelope, correction_);
 }
 
 void RomStudy::record(double t1) {
-  step_outside_ = false;
+  training_.step_outside = correction_.step_outside = false;
   const exchange::Exchange& ex = *exchange_;
   const std::size_t n = ex.car_count();
   const base::RoadOptions& road = scenario_.overtaking.road;
@@ -341,9 +345,15 @@ StudySummary RomStudy::summary() const {
   s.other_vehicles = other_vehicles_;
   if (!std::isnan(left_road_time_)) s.left_road = name(left_road_car_) + (left_road_right_ ? " right edge" : " left edge");
   s.envelope.steps = ex.steps_done();
-  s.envelope.steps_any_outside = steps_any_outside_;
-  s.envelope.steps_outside = outside_;
+  s.envelope.steps_any_outside = training_.steps_any_outside;
+  s.envelope.steps_outside = training_.outside;
   for (std::size_t i = 0; i < ex.car_count(); ++i) s.envelope.cars.push_back(name(i));
+  if (!correction_.outside.empty()) {
+    s.correction_envelope.steps = ex.steps_done();
+    s.correction_envelope.steps_any_outside = correction_.steps_any_outside;
+    s.correction_envelope.steps_outside = correction_.outside;
+    s.correction_envelope.cars = s.envelope.cars;
+  }
   if (ex.car_count() >= 2) {
     s.coverage = rom::coverage(model_, base::scenario_inputs(scenario_));
     if (s.coverage.available) s.coverage_nearest = model_.sources[s.coverage.nearest].scenario;

@@ -71,6 +71,7 @@ json summary_json(const runtime::StudySummary& s) {
 json warnings_json(const runtime::StudySummary& s) {
   json w = json::array();
   for (const std::string& n : s.envelope.describe()) w.push_back("outside the model's training envelope: " + n);
+  for (const std::string& n : s.correction_envelope.describe()) w.push_back("outside the envelope of the model's fidelity correction: " + n);
   for (const std::string& o : s.other_vehicles) w.push_back("another vehicle than the model's: " + o);
   if (s.coverage.available && !s.coverage.covered) w.push_back("outside the region the model's campaign covers (nearest run " + s.coverage_nearest + ")");
   if (!std::isnan(s.contact_time)) w.push_back("the cars touched at t = " + std::to_string(s.contact_time) + " s (" + s.contact_cars + "): the study ended there");

@@ -110,6 +110,59 @@ TEST(ModelFile, RoundTripKeepsEverything) {
   }
 }
 
+// A model corrected from the 2D plan view to 3D: the correction, its envelope and its runs come
+// back, the step applies C = rho C_base + Q(f; d) (and the base alone with the correction off),
+// and a model whose cars disagree about being corrected is not usable.
+TEST(ModelFile, AFidelityCorrectionRoundTripsAndIsApplied) {
+  const fs::path path = temp_dir() / "corrected.h5";
+  Model m = example_model();
+  m.fidelity = "3d";
+  m.base_fidelity = "plan-view-2d";
+  for (CarModel& car : m.cars) {
+    car.correction.scale = Eigen::VectorXd::LinSpaced(6, 0.9, 1.15);
+    car.correction.map = car.coefficient_map * 0.1;
+    base::FeatureRow row{};
+    row.fill(-0.5);
+    car.correction.envelope.include(row);
+    row.fill(0.5);
+    car.correction.envelope.include(row);
+  }
+  m.correction_sources.push_back({"/data/run3d.h5", "run3d", 0xfedcba9876543210ull, 99, {}, std::vector<double>(12, 0.02)});
+  write_model(m, path);
+  const Model r = read_model(path);
+  EXPECT_EQ(r.fidelity, "3d");
+  EXPECT_EQ(r.base_fidelity, "plan-view-2d");
+  ASSERT_EQ(r.correction_sources.size(), 1u);
+  EXPECT_EQ(r.correction_sources[0].fnv1a64, 0xfedcba9876543210ull);
+  EXPECT_EQ(r.correction_sources[0].cross_validation_error, m.correction_sources[0].cross_validation_error);
+  EXPECT_EQ(r.sources.size(), 1u);
+  for (std::size_t c = 0; c < 2; ++c) {
+    EXPECT_EQ(r.cars[c].correction.scale, m.cars[c].correction.scale);
+    EXPECT_EQ(r.cars[c].correction.map, m.cars[c].correction.map);
+    EXPECT_EQ(r.cars[c].correction.envelope.min[4], -0.5);
+    EXPECT_EQ(r.cars[c].correction.envelope.max[4], 0.5);
+  }
+  base::CarFeatures f;
+  f.has_partner = true;
+  f.x_over_L = -0.3;
+  f.lateral_gap = 1.0;
+  f.apparent_yaw = 0.4;
+  f.apparent_speed = 22.0;
+  RomState on = r.make_state(0), off = r.make_state(0);
+  off.correction = false;
+  const base::AeroCoefficients a = r.step(0, f, on), b = r.step(0, f, off);
+  const QuasiSteadyInputs in = quasi_steady_inputs(f);
+  const Eigen::RowVectorXd d = r.cars[0].correction.map.row(1);
+  EXPECT_DOUBLE_EQ(a.side, r.cars[0].correction.scale(1) * b.side + quasi_steady(d.data(), in));
+  // Corrected without a correction on every car: not usable, never written.
+  Model half = m;
+  half.cars[1].correction = {};
+  EXPECT_NE(model_problem(half).find("has no correction"), std::string::npos) << model_problem(half);
+  Model unnamed = m;
+  unnamed.base_fidelity.clear();
+  EXPECT_NE(model_problem(unnamed).find("names no base fidelity"), std::string::npos) << model_problem(unnamed);
+}
+
 TEST(ModelFile, ADmdcOfLowerRankThanItsOperatorLoads) {
   // Rank-deficient remainders give fewer reduced eigenvalues than A has rows (seen on the first
   // coarse full-order campaign: 4 eigenvalues for a 6 x 6 A).

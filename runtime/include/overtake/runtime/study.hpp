@@ -134,6 +134,10 @@ struct StudySummary {
   /// car slot's ("car2: frontal area 4.5 m^2, the model's 2.334 m^2"); empty when none does.
   std::vector<std::string> other_vehicles;
   EnvelopeReport envelope;
+  /// With a model corrected to another fidelity: the steps outside the envelope of the runs its
+  /// correction was fitted on (its answer there is the base's with an extrapolated correction);
+  /// no cars otherwise.
+  EnvelopeReport correction_envelope;
   /// Where the scenario lies against the model's training runs (rom/coverage.hpp); not available
   /// for a model that does not record its runs' inputs, or a study of one car.
   rom::Coverage coverage;
@@ -201,9 +205,13 @@ class RomStudy {
   std::vector<std::string> columns_, units_;
   std::vector<double> series_;
   // Envelope and extremes, indexed by car (pairs: i * n + j).
-  std::vector<std::array<long, base::kFeatureCount>> outside_;
-  long steps_any_outside_ = 0;
-  bool step_outside_ = false;
+  // One envelope's tally: steps outside it per car and feature, and steps with any input outside.
+  struct EnvelopeTally {
+    std::vector<std::array<long, base::kFeatureCount>> outside;
+    long steps_any_outside = 0;
+    bool step_outside = false;  // this step already counted (reset by record())
+  };
+  EnvelopeTally training_, correction_;
   struct Running {
     double value = 0.0, time = 0.0;
     std::size_t a = 0, b = 0;
