@@ -24,7 +24,9 @@ io::Command add_train_command(CLI::App& parent) {
   auto memory = std::make_shared<double>(0.0);
   auto no_cv = std::make_shared<bool>(false);
   auto progress = std::make_shared<io::ProgressStyle>(io::ProgressStyle::bar);
-  cmd->add_option("datasets", *inputs, "Campaign manifest (a text file listing dataset paths, one per line) or snapshot dataset files (HDF5)")
+  cmd->add_option("datasets", *inputs, "Campaign manifests (text files listing dataset paths, one per line) or snapshot dataset files (HDF5). Runs of the 2D "
+                  "plan view and of 3D given together train a model that stands for 3D: its map and remainder from the 2D runs, a "
+                  "correction from the 3D ones")
       ->required();
   cmd->add_option("--out", *out, "Model file to write (HDF5, at most 20 MB); the report goes beside it")->required();
   auto* r = cmd->add_option("--rank", *rank, "Truncate the POD at this many modes")->check(CLI::PositiveNumber);

@@ -295,6 +295,7 @@ struct FlowSolver::State {
   std::vector<double> wall_normal_z;           ///< 3D: its z component (the ground's is 1)
   std::vector<double> wall_velocity_z;         ///< 3D: the z component of wall_velocity (0 on the ground)
   std::vector<double> scratch;         ///< per-thread line-solver work space
+  std::vector<double> batch_scratch;   ///< per-thread work space of kLineBatch lines solved together (line_solver.hpp)
   int line_length = 0;
   std::vector<double> rhs;             ///< pressure right-hand side / solution, one per cell
   std::vector<double> flat_u, flat_v, flat_w;  ///< unpadded copies for face_u()/face_v()/face_w()

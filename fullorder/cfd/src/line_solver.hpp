@@ -2,6 +2,9 @@
 // Internal header.
 #pragma once
 
+#include <cstddef>
+#include <vector>
+
 namespace overtake::cfd {
 
 /// Solves a_k x_{k-1} + b_k x_k + c_k x_{k+1} = d_k, k in [0, m), in place in d (a_0 and
@@ -17,5 +20,49 @@ inline void thomas(int m, const double* a, double* b, double* c, double* d) {
   }
   for (int k = m - 2; k >= 0; --k) d[k] -= c[k] * d[k + 1];
 }
+
+/// Lines solved together by thomas_batch: the y lines of a plane, whose elements lie along x, are
+/// taken kLineBatch neighbours at a time, so that each element's values are read contiguously and
+/// the lines' dependency chains (a division per row) overlap.
+inline constexpr int kLineBatch = 8;
+
+/// kLineBatch systems at once, interleaved: row k of line l at [k * kLineBatch + l]. Each line
+/// goes through exactly the operations of thomas() in the same order, so the results are the
+/// same to the bit; a line that is not wanted can be an identity row set (a = c = 0, b = 1).
+inline void thomas_batch(int m, const double* a, double* b, double* c, double* d) {
+  constexpr int W = kLineBatch;
+  for (int l = 0; l < W; ++l) {
+    c[l] /= b[l];
+    d[l] /= b[l];
+  }
+  for (int k = 1; k < m; ++k) {
+    const double* ak = a + k * W;
+    const double* bk = b + k * W;
+    double* ck = c + k * W;
+    double* dk = d + k * W;
+    const double* cp = c + (k - 1) * W;
+    const double* dp = d + (k - 1) * W;
+    for (int l = 0; l < W; ++l) {
+      const double denom = bk[l] - ak[l] * cp[l];
+      ck[l] /= denom;
+      dk[l] = (dk[l] - ak[l] * dp[l]) / denom;
+    }
+  }
+  for (int k = m - 2; k >= 0; --k)
+    for (int l = 0; l < W; ++l) d[k * W + l] -= c[k * W + l] * d[(k + 1) * W + l];
+}
+
+/// The four interleaved arrays of one thread's batch (State::batch_scratch, rows of length m).
+struct LineBatch {
+  double *a, *b, *c, *d;
+  LineBatch(std::vector<double>& scratch, int thread, int m) {
+    const std::size_t block = static_cast<std::size_t>(kLineBatch) * static_cast<std::size_t>(m);
+    double* s = scratch.data() + static_cast<std::size_t>(thread) * 4 * block;
+    a = s;
+    b = s + block;
+    c = s + 2 * block;
+    d = s + 3 * block;
+  }
+};
 
 }  // namespace overtake::cfd

@@ -46,21 +46,32 @@ void FlowSolver::State::explicit_terms(PaddedField& uu, PaddedField& vv, PaddedF
     for (int j = 0; j < ny; ++j) {
       const double dy = Y.size(j);
       const double yn = Y.face(j + 1), ys = Y.face(j);
+      // The east face of the u control volume of face i is the west face of face i + 1's: its
+      // flux is carried along the row (the same value, computed once).
+      double carried_flux = 0.0;
+      int carried_to = -1;
       for (int i = 0; i <= nx; ++i) {
         if (!u_unknown(i)) continue;
         const double xw = X.centre(i - 1), xe = X.centre(i);
         const double dxu = xe - xw;
         // East and west faces of the u control volume.
         const double ua_e = 0.5 * (uu(i, j, k) + uu(i + 1, j, k));
-        const double ua_w = 0.5 * (uu(i - 1, j, k) + uu(i, j, k));
         const double phi_e = ua_e >= 0.0 ? interpolate_face(scheme, uu(i - 1, j, k), uu(i, j, k), uu(i + 1, j, k), X.face(i - 1), X.face(i),
                                                             X.face(i + 1), xe)
                                          : interpolate_face(scheme, uu(i + 2, j, k), uu(i + 1, j, k), uu(i, j, k), X.face(i + 2),
                                                             X.face(i + 1), X.face(i), xe);
-        const double phi_w = ua_w >= 0.0 ? interpolate_face(scheme, uu(i - 2, j, k), uu(i - 1, j, k), uu(i, j, k), X.face(i - 2),
-                                                            X.face(i - 1), X.face(i), xw)
-                                         : interpolate_face(scheme, uu(i + 1, j, k), uu(i, j, k), uu(i - 1, j, k), X.face(i + 1), X.face(i),
-                                                            X.face(i - 1), xw);
+        double flux_w = carried_flux;
+        if (carried_to != i) {
+          const double ua_w = 0.5 * (uu(i - 1, j, k) + uu(i, j, k));
+          const double phi_w = ua_w >= 0.0 ? interpolate_face(scheme, uu(i - 2, j, k), uu(i - 1, j, k), uu(i, j, k), X.face(i - 2),
+                                                              X.face(i - 1), X.face(i), xw)
+                                           : interpolate_face(scheme, uu(i + 1, j, k), uu(i, j, k), uu(i - 1, j, k), X.face(i + 1), X.face(i),
+                                                              X.face(i - 1), xw);
+          flux_w = ua_w * phi_w;
+        }
+        const double flux_e = ua_e * phi_e;
+        carried_flux = flux_e;
+        carried_to = i + 1;
         // North and south faces: v interpolated to (x_face(i), y_face).
         const double wx = (X.face(i) - X.centre(i - 1)) / (X.centre(i) - X.centre(i - 1));
         const double va_n = (1.0 - wx) * vv(i - 1, j + 1, k) + wx * vv(i, j + 1, k);
@@ -73,7 +84,7 @@ void FlowSolver::State::explicit_terms(PaddedField& uu, PaddedField& vv, PaddedF
                                                             Y.centre(j - 1), Y.centre(j), ys)
                                          : interpolate_face(scheme, uu(i, j + 1, k), uu(i, j, k), uu(i, j - 1, k), Y.centre(j + 1),
                                                             Y.centre(j), Y.centre(j - 1), ys);
-        double conv = (ua_e * phi_e - ua_w * phi_w) / dxu + (va_n * phi_n - va_s * phi_s) / dy;
+        double conv = (flux_e - flux_w) / dxu + (va_n * phi_n - va_s * phi_s) / dy;
         if (three_d) {
           // Top and bottom faces: w interpolated to (x_face(i), z_face).
           const double zt = Z.face(k + 1), zb = Z.face(k);
@@ -101,6 +112,8 @@ void FlowSolver::State::explicit_terms(PaddedField& uu, PaddedField& vv, PaddedF
       const double ys = Y.centre(j - 1), yn = Y.centre(j);
       const double dyv = yn - ys;
       const double wy = (Y.face(j) - Y.centre(j - 1)) / (Y.centre(j) - Y.centre(j - 1));
+      // The east face of cell i is the west face of cell i + 1: its flux is carried along the row.
+      double carried_flux = 0.0;
       for (int i = 0; i < nx; ++i) {
         const double dx = X.size(i);
         const double xe = X.face(i + 1), xw = X.face(i);
@@ -115,16 +128,22 @@ void FlowSolver::State::explicit_terms(PaddedField& uu, PaddedField& vv, PaddedF
                                          : interpolate_face(scheme, vv(i, j + 1, k), vv(i, j, k), vv(i, j - 1, k), Y.face(j + 1), Y.face(j),
                                                             Y.face(j - 1), ys);
         const double ua_e = (1.0 - wy) * uu(i + 1, j - 1, k) + wy * uu(i + 1, j, k);
-        const double ua_w = (1.0 - wy) * uu(i, j - 1, k) + wy * uu(i, j, k);
         const double phi_e = ua_e >= 0.0 ? interpolate_face(scheme, vv(i - 1, j, k), vv(i, j, k), vv(i + 1, j, k), X.centre(i - 1),
                                                             X.centre(i), X.centre(i + 1), xe)
                                          : interpolate_face(scheme, vv(i + 2, j, k), vv(i + 1, j, k), vv(i, j, k), X.centre(i + 2),
                                                             X.centre(i + 1), X.centre(i), xe);
-        const double phi_w = ua_w >= 0.0 ? interpolate_face(scheme, vv(i - 2, j, k), vv(i - 1, j, k), vv(i, j, k), X.centre(i - 2),
-                                                            X.centre(i - 1), X.centre(i), xw)
-                                         : interpolate_face(scheme, vv(i + 1, j, k), vv(i, j, k), vv(i - 1, j, k), X.centre(i + 1),
-                                                            X.centre(i), X.centre(i - 1), xw);
-        double conv = (va_n * phi_n - va_s * phi_s) / dyv + (ua_e * phi_e - ua_w * phi_w) / dx;
+        double flux_w = carried_flux;
+        if (i == 0) {
+          const double ua_w = (1.0 - wy) * uu(i, j - 1, k) + wy * uu(i, j, k);
+          const double phi_w = ua_w >= 0.0 ? interpolate_face(scheme, vv(i - 2, j, k), vv(i - 1, j, k), vv(i, j, k), X.centre(i - 2),
+                                                              X.centre(i - 1), X.centre(i), xw)
+                                           : interpolate_face(scheme, vv(i + 1, j, k), vv(i, j, k), vv(i - 1, j, k), X.centre(i + 1),
+                                                              X.centre(i), X.centre(i - 1), xw);
+          flux_w = ua_w * phi_w;
+        }
+        const double flux_e = ua_e * phi_e;
+        carried_flux = flux_e;
+        double conv = (va_n * phi_n - va_s * phi_s) / dyv + (flux_e - flux_w) / dx;
         if (three_d) {
           const double zt = Z.face(k + 1), zb = Z.face(k);
           const double wa_t = (1.0 - wy) * ww(i, j - 1, k + 1) + wy * ww(i, j, k + 1);

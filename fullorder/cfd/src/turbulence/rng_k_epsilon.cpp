@@ -133,58 +133,106 @@ void FlowSolver::State::update_wall_cells() {
 void FlowSolver::State::scalar_adi(PaddedField& delta, const PaddedField& gamma, const PaddedField& scale, double dt_, bool dirichlet_inflow) {
   const int m = line_length;
   // [I - dt Dx / scale] w = rhs / scale, then [I - dt Dy / scale] delta = w (3D: and a z sweep).
+  // x lines kLineBatch neighbouring rows at a time (line_solver.hpp); lanes beyond the plane are
+  // identity rows. Periodic scalar lines (tests of homogeneous turbulence only) are approximate:
+  // the wrap coupling is taken from the right-hand side, which is exact for homogeneous fields.
+  {
+    const int row_blocks = (ny + kLineBatch - 1) / kLineBatch;
+    const bool x_lo = dirichlet_inflow && bc[x_min] == BoundaryKind::inflow, x_hi = dirichlet_inflow && bc[x_max] == BoundaryKind::inflow;
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int kz = 0; kz < nz; ++kz)
+      for (int blk = 0; blk < row_blocks; ++blk) {
+        LineBatch L(batch_scratch, omp_get_thread_num(), m);
+        const int j0 = blk * kLineBatch;
+        const int lanes = std::min(kLineBatch, ny - j0);
+        for (int i = 0; i < nx; ++i) {
+          const double dx = ax.size(i);
+          const double de = (ax.centre(i + 1) - ax.centre(i)) * dx, dwest = (ax.centre(i) - ax.centre(i - 1)) * dx;
+          double* a_ = L.a + i * kLineBatch;
+          double* b_ = L.b + i * kLineBatch;
+          double* c_ = L.c + i * kLineBatch;
+          double* d_ = L.d + i * kLineBatch;
+          for (int l = 0; l < kLineBatch; ++l) {
+            if (l >= lanes) {
+              a_[l] = c_[l] = d_[l] = 0.0;
+              b_[l] = 1.0;
+              continue;
+            }
+            const int j = j0 + l;
+            const double ge = 0.5 * (gamma(i, j, kz) + gamma(i + 1, j, kz)), gw = 0.5 * (gamma(i - 1, j, kz) + gamma(i, j, kz));
+            const double ae = dt_ * ge / de / scale(i, j, kz);
+            const double aw = dt_ * gw / dwest / scale(i, j, kz);
+            a_[l] = -aw;
+            c_[l] = -ae;
+            b_[l] = 1.0 + aw + ae;
+            d_[l] = delta(i, j, kz) / scale(i, j, kz);
+          }
+        }
+        double* last_b = L.b + (nx - 1) * kLineBatch;
+        const double* last_c = L.c + (nx - 1) * kLineBatch;
+        double* last_d = L.d + (nx - 1) * kLineBatch;
+        for (int l = 0; l < lanes; ++l) {
+          const int j = j0 + l;
+          if (!periodic_x) {
+            L.b[l] += x_lo ? -L.a[l] : L.a[l];
+            last_b[l] += x_hi ? -last_c[l] : last_c[l];
+          } else {
+            L.d[l] -= L.a[l] * delta(nx - 1, j, kz) / scale(nx - 1, j, kz);
+            last_d[l] -= last_c[l] * delta(0, j, kz) / scale(0, j, kz);
+          }
+        }
+        thomas_batch(nx, L.a, L.b, L.c, L.d);
+        for (int l = 0; l < lanes; ++l)
+          for (int i = 0; i < nx; ++i) delta(i, j0 + l, kz) = L.d[i * kLineBatch + l];
+      }
+  }
+  // y lines kLineBatch neighbours at a time (line_solver.hpp); lanes beyond the plane are identity rows.
+  const int blocks = (nx + kLineBatch - 1) / kLineBatch;
+  const bool mirror_lo = dirichlet_inflow && bc[y_min] == BoundaryKind::inflow, mirror_hi = dirichlet_inflow && bc[y_max] == BoundaryKind::inflow;
 #pragma omp parallel for collapse(2) schedule(static)
   for (int kz = 0; kz < nz; ++kz)
-    for (int j = 0; j < ny; ++j) {
-      double* s = scratch.data() + static_cast<std::size_t>(omp_get_thread_num()) * 7 * static_cast<std::size_t>(m);
-      double *a = s, *bd = s + m, *c = s + 2 * m, *d = s + 3 * m;
-      for (int i = 0; i < nx; ++i) {
-        const double dx = ax.size(i);
-        const double ge = 0.5 * (gamma(i, j, kz) + gamma(i + 1, j, kz)), gw = 0.5 * (gamma(i - 1, j, kz) + gamma(i, j, kz));
-        const double ae = dt_ * ge / ((ax.centre(i + 1) - ax.centre(i)) * dx) / scale(i, j, kz);
-        const double aw = dt_ * gw / ((ax.centre(i) - ax.centre(i - 1)) * dx) / scale(i, j, kz);
-        a[i] = -aw;
-        c[i] = -ae;
-        bd[i] = 1.0 + aw + ae;
-        d[i] = delta(i, j, kz) / scale(i, j, kz);
-      }
-      if (!periodic_x) {
-        bd[0] += (dirichlet_inflow && bc[x_min] == BoundaryKind::inflow) ? -a[0] : a[0];
-        bd[nx - 1] += (dirichlet_inflow && bc[x_max] == BoundaryKind::inflow) ? -c[nx - 1] : c[nx - 1];
-        thomas(nx, a, bd, c, d);
-      } else {
-        // Periodic scalar lines (tests of homogeneous turbulence only): approximate, the wrap
-        // coupling is taken from the right-hand side, which is exact for homogeneous fields.
-        d[0] -= a[0] * delta(nx - 1, j, kz) / scale(nx - 1, j, kz);
-        d[nx - 1] -= c[nx - 1] * delta(0, j, kz) / scale(0, j, kz);
-        thomas(nx, a, bd, c, d);
-      }
-      for (int i = 0; i < nx; ++i) delta(i, j, kz) = d[i];
-    }
-#pragma omp parallel for collapse(2) schedule(static)
-  for (int kz = 0; kz < nz; ++kz)
-    for (int i = 0; i < nx; ++i) {
-      double* s = scratch.data() + static_cast<std::size_t>(omp_get_thread_num()) * 7 * static_cast<std::size_t>(m);
-      double *a = s, *bd = s + m, *c = s + 2 * m, *d = s + 3 * m;
+    for (int blk = 0; blk < blocks; ++blk) {
+      LineBatch L(batch_scratch, omp_get_thread_num(), m);
+      const int i0 = blk * kLineBatch;
+      const int lanes = std::min(kLineBatch, nx - i0);
       for (int j = 0; j < ny; ++j) {
         const double dy = ay.size(j);
-        const double gn = 0.5 * (gamma(i, j, kz) + gamma(i, j + 1, kz)), gs = 0.5 * (gamma(i, j - 1, kz) + gamma(i, j, kz));
-        const double an = dt_ * gn / ((ay.centre(j + 1) - ay.centre(j)) * dy) / scale(i, j, kz);
-        const double as = dt_ * gs / ((ay.centre(j) - ay.centre(j - 1)) * dy) / scale(i, j, kz);
-        a[j] = -as;
-        c[j] = -an;
-        bd[j] = 1.0 + as + an;
-        d[j] = delta(i, j, kz);
+        const double dn = (ay.centre(j + 1) - ay.centre(j)) * dy, ds = (ay.centre(j) - ay.centre(j - 1)) * dy;
+        double* a_ = L.a + j * kLineBatch;
+        double* b_ = L.b + j * kLineBatch;
+        double* c_ = L.c + j * kLineBatch;
+        double* d_ = L.d + j * kLineBatch;
+        for (int l = 0; l < kLineBatch; ++l) {
+          if (l >= lanes) {
+            a_[l] = c_[l] = d_[l] = 0.0;
+            b_[l] = 1.0;
+            continue;
+          }
+          const int i = i0 + l;
+          const double gn = 0.5 * (gamma(i, j, kz) + gamma(i, j + 1, kz)), gs = 0.5 * (gamma(i, j - 1, kz) + gamma(i, j, kz));
+          const double an = dt_ * gn / dn / scale(i, j, kz);
+          const double as = dt_ * gs / ds / scale(i, j, kz);
+          a_[l] = -as;
+          c_[l] = -an;
+          b_[l] = 1.0 + as + an;
+          d_[l] = delta(i, j, kz);
+        }
       }
-      if (!periodic_y) {
-        bd[0] += (dirichlet_inflow && bc[y_min] == BoundaryKind::inflow) ? -a[0] : a[0];
-        bd[ny - 1] += (dirichlet_inflow && bc[y_max] == BoundaryKind::inflow) ? -c[ny - 1] : c[ny - 1];
-      } else {
-        d[0] -= a[0] * delta(i, ny - 1, kz);
-        d[ny - 1] -= c[ny - 1] * delta(i, 0, kz);
+      double* last_b = L.b + (ny - 1) * kLineBatch;
+      const double* last_c = L.c + (ny - 1) * kLineBatch;
+      double* last_d = L.d + (ny - 1) * kLineBatch;
+      for (int l = 0; l < lanes; ++l) {
+        if (!periodic_y) {
+          L.b[l] += mirror_lo ? -L.a[l] : L.a[l];
+          last_b[l] += mirror_hi ? -last_c[l] : last_c[l];
+        } else {
+          L.d[l] -= L.a[l] * delta(i0 + l, ny - 1, kz);
+          last_d[l] -= last_c[l] * delta(i0 + l, 0, kz);
+        }
       }
-      thomas(ny, a, bd, c, d);
-      for (int j = 0; j < ny; ++j) delta(i, j, kz) = d[j];
+      thomas_batch(ny, L.a, L.b, L.c, L.d);
+      for (int j = 0; j < ny; ++j)
+        for (int l = 0; l < lanes; ++l) delta(i0 + l, j, kz) = L.d[j * kLineBatch + l];
     }
   if (!three_d) return;
   // z lines: zero-gradient ghosts on slip and wall sides (the wall cells' values are set by the
@@ -322,7 +370,10 @@ void RngKEpsilon::correct(FlowSolver::State& s) {
   const PaddedAxis& Z = az;
 #pragma omp parallel for collapse(2) schedule(static)
   for (int kz = 0; kz < nz; ++kz)
-    for (int j = 0; j < ny; ++j)
+    for (int j = 0; j < ny; ++j) {
+      struct WestFace {
+        double conv_k, conv_e, diff_k, diff_e;  // convective and diffusive fluxes of k and eps
+      } row{0.0, 0.0, 0.0, 0.0};
       for (int i = 0; i < nx; ++i) {
         const auto idx = static_cast<std::size_t>(s.cell(i, j, kz));
         const double dx = ax.size(i), dy = ay.size(j), dz = Z.size(kz);
@@ -393,9 +444,11 @@ void RngKEpsilon::correct(FlowSolver::State& s) {
                                  : interpolate_face(scheme, f(i, j, face + 1), f(i, j, face), f(i, j, face - 1), Z.centre(face + 1),
                                                     Z.centre(face), Z.centre(face - 1), zf));
         };
-        auto diffusion = [&](const PaddedField& f, const PaddedField& g) {
-          const double fe = 0.5 * (g(i, j, kz) + g(i + 1, j, kz)) * (f(i + 1, j, kz) - f(i, j, kz)) / (ax.centre(i + 1) - ax.centre(i));
-          const double fw = 0.5 * (g(i - 1, j, kz) + g(i, j, kz)) * (f(i, j, kz) - f(i - 1, j, kz)) / (ax.centre(i) - ax.centre(i - 1));
+        // The x-face fluxes: the east face's of cell i is the west face's of cell i + 1, carried along the row.
+        auto diffusive_x = [&](const PaddedField& f, const PaddedField& g, int face) {  // face between cells face-1 and face
+          return 0.5 * (g(face - 1, j, kz) + g(face, j, kz)) * (f(face, j, kz) - f(face - 1, j, kz)) / (ax.centre(face) - ax.centre(face - 1));
+        };
+        auto diffusion = [&](const PaddedField& f, const PaddedField& g, double fe, double fw) {
           const double fn = 0.5 * (g(i, j, kz) + g(i, j + 1, kz)) * (f(i, j + 1, kz) - f(i, j, kz)) / (ay.centre(j + 1) - ay.centre(j));
           const double fs = 0.5 * (g(i, j - 1, kz) + g(i, j, kz)) * (f(i, j, kz) - f(i, j - 1, kz)) / (ay.centre(j) - ay.centre(j - 1));
           double sum = (fe - fw) / dx + (fn - fs) / dy;
@@ -406,8 +459,19 @@ void RngKEpsilon::correct(FlowSolver::State& s) {
           }
           return sum;
         };
-        double ck = (flux_x(tke, i + 1) - flux_x(tke, i)) / dx + (flux_y(tke, j + 1) - flux_y(tke, j)) / dy;
-        double ce = (flux_x(dissipation, i + 1) - flux_x(dissipation, i)) / dx + (flux_y(dissipation, j + 1) - flux_y(dissipation, j)) / dy;
+        if (i == 0) {
+          row.conv_k = flux_x(tke, 0);
+          row.conv_e = flux_x(dissipation, 0);
+          row.diff_k = diffusive_x(tke, gamma_k, 0);
+          row.diff_e = diffusive_x(dissipation, gamma_e, 0);
+        }
+        const double conv_k_e = flux_x(tke, i + 1), conv_e_e = flux_x(dissipation, i + 1);
+        const double diff_k_e = diffusive_x(tke, gamma_k, i + 1), diff_e_e = diffusive_x(dissipation, gamma_e, i + 1);
+        double ck = (conv_k_e - row.conv_k) / dx + (flux_y(tke, j + 1) - flux_y(tke, j)) / dy;
+        double ce = (conv_e_e - row.conv_e) / dx + (flux_y(dissipation, j + 1) - flux_y(dissipation, j)) / dy;
+        const double diffusion_k = diffusion(tke, gamma_k, diff_k_e, row.diff_k);
+        const double diffusion_e = diffusion(dissipation, gamma_e, diff_e_e, row.diff_e);
+        row = {conv_k_e, conv_e_e, diff_k_e, diff_e_e};
         if (three_d) {
           ck += (flux_z(tke, kz + 1) - flux_z(tke, kz)) / dz;
           ce += (flux_z(dissipation, kz + 1) - flux_z(dissipation, kz)) / dz;
@@ -416,11 +480,12 @@ void RngKEpsilon::correct(FlowSolver::State& s) {
         const double se = std::max(c2, 0.0) * ee / kk;     // eps sink rate; a negative C2* acts as a source
         const double extra_e = c2 < 0.0 ? -c2 * ee * ee / kk : 0.0;
         // Delta-form right-hand sides: dt (RHS at n) with the implicit sinks.
-        k_new(i, j, kz) = dt * (-ck + diffusion(tke, gamma_k) + P - sk * kk);
-        eps_new(i, j, kz) = wall ? 0.0 : dt * (-ce + diffusion(dissipation, gamma_e) + co.C_1eps * sk * P - se * ee + extra_e);
+        k_new(i, j, kz) = dt * (-ck + diffusion_k + P - sk * kk);
+        eps_new(i, j, kz) = wall ? 0.0 : dt * (-ce + diffusion_e + co.C_1eps * sk * P - se * ee + extra_e);
         scale_k(i, j, kz) = 1.0 + dt * sk;
         scale_e(i, j, kz) = 1.0 + dt * se;
       }
+    }
   s.fill_scalar_ghosts(scale_k, 1.0);
   s.fill_scalar_ghosts(scale_e, 1.0);
   s.scalar_adi(k_new, gamma_k, scale_k, dt, true);
