@@ -65,4 +65,42 @@ struct LineBatch {
   }
 };
 
+/// Solves up to kLineBatch lines of n rows together: `row(q, l, a, b, c, d)` sets row q of lane l
+/// (for the lanes `lane` marks; the others are identity rows), `ends(L)` adjusts the end rows
+/// (ghosts, a periodic wrap) of the assembled batch, and `store(q, l, x)` takes each marked
+/// lane's solution. The arithmetic of each line is thomas()'s.
+template <class Row, class Ends, class Store>
+inline void solve_line_batch(LineBatch& L, int n, const bool* lane, Row&& row, Ends&& ends, Store&& store) {
+  constexpr int W = kLineBatch;
+  for (int q = 0; q < n; ++q) {
+    double* a = L.a + q * W;
+    double* b = L.b + q * W;
+    double* c = L.c + q * W;
+    double* d = L.d + q * W;
+    for (int l = 0; l < W; ++l) {
+      if (!lane[l]) {
+        a[l] = c[l] = d[l] = 0.0;
+        b[l] = 1.0;
+        continue;
+      }
+      row(q, l, a[l], b[l], c[l], d[l]);
+    }
+  }
+  ends(L);
+  thomas_batch(n, L.a, L.b, L.c, L.d);
+  for (int l = 0; l < W; ++l)
+    if (lane[l])
+      for (int q = 0; q < n; ++q) store(q, l, L.d[q * W + l]);
+}
+
+/// The end-row ghost rule of non-periodic lines for the marked lanes: b_0 += lo a_0 and
+/// b_(n-1) += hi c_(n-1) (lo, hi: -1 mirrors a Dirichlet value, +1 copies, 0 leaves it out).
+inline void line_batch_ghosts(LineBatch& L, int n, const bool* lane, double lo, double hi) {
+  for (int l = 0; l < kLineBatch; ++l) {
+    if (!lane[l]) continue;
+    L.b[l] += lo * L.a[l];
+    L.b[(n - 1) * kLineBatch + l] += hi * L.c[(n - 1) * kLineBatch + l];
+  }
+}
+
 }  // namespace overtake::cfd

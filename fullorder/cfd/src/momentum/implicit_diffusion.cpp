@@ -169,132 +169,79 @@ struct Line {
 
 }  // namespace
 
+namespace {
+
+// One ADI sweep of a lattice: in each of `planes` planes, `lines` lines of n rows from row
+// `first`. row(plane, line, r, lower, diagonal, upper, right) gives the coefficients of row r,
+// store(plane, line, r, x) takes its solution; wanted(plane, line) says which lines are unknowns.
+// Periodic lines one at a time by the cyclic solver; the others kLineBatch neighbours at a time
+// (line_solver.hpp), with the end rows' ghost rule lo, hi (-1 mirror, +1 copy, 0 none): the same
+// operations per line either way.
+template <class Wanted, class Row, class Store>
+void sweep_lines(std::vector<double>& scratch, std::vector<double>& batch_scratch, int m, int planes, int lines, int n, int first, bool periodic,
+                 double lo, double hi, Wanted wanted, Row row, Store store) {
+  if (periodic) {
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int k = 0; k < planes; ++k)
+      for (int p = 0; p < lines; ++p) {
+        if (!wanted(k, p)) continue;
+        Line L(scratch, m);
+        for (int q = 0; q < n; ++q) row(k, p, first + q, L.a[q], L.b[q], L.c[q], L.d[q]);
+        L.solve(n, true, 0, 0);
+        for (int q = 0; q < n; ++q) store(k, p, first + q, L.d[q]);
+      }
+    return;
+  }
+  const int blocks = (lines + kLineBatch - 1) / kLineBatch;
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < planes; ++k)
+    for (int blk = 0; blk < blocks; ++blk) {
+      LineBatch L(batch_scratch, omp_get_thread_num(), m);
+      const int p0 = blk * kLineBatch;
+      bool lane[kLineBatch];
+      for (int l = 0; l < kLineBatch; ++l) lane[l] = p0 + l < lines && wanted(k, p0 + l);
+      solve_line_batch(
+          L, n, lane,
+          [&](int q, int l, double& lower, double& diagonal, double& upper, double& right) { row(k, p0 + l, first + q, lower, diagonal, upper, right); },
+          [&](LineBatch& batch) { line_batch_ghosts(batch, n, lane, lo, hi); },
+          [&](int q, int l, double x) { store(k, p0 + l, first + q, x); });
+    }
+}
+
+}  // namespace
+
 void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& delta_v, PaddedField& delta_w, double b) {
   const int m = line_length;
   const PaddedAxis& Z = az;
   // Ghost rule of a tangential line's ends: +1 copy (slip, outflow), -1 mirror (inflow, wall), 0 none.
   auto tangential = [](BoundaryKind kind) { return kind == BoundaryKind::inflow || kind == BoundaryKind::wall ? -1 : 1; };
   // ---- u lattice: x lines (faces i), then y lines (cells j), then z lines (cells k).
-  if (periodic_x) {
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 0; k < nz; ++k)
-      for (int j = 0; j < ny; ++j) {
-        Line L(scratch, m);
-        const int n = nx;
-        for (int i = 0; i < n; ++i) {
-          const double dxu = ax.centre(i) - ax.centre(i - 1);
-          const double ae = b * nu_eff(i, j, k) / ((ax.face(i + 1) - ax.face(i)) * dxu);
-          const double aw = b * nu_eff(i - 1, j, k) / ((ax.face(i) - ax.face(i - 1)) * dxu);
-          L.a[i] = -aw;
-          L.c[i] = -ae;
-          L.b[i] = 1.0 + aw + ae;
-          L.d[i] = delta_u(i, j, k);
-        }
-        L.solve(n, true, 0, 0);
-        for (int i = 0; i < n; ++i) delta_u(i, j, k) = L.d[i];
-      }
-  } else {
-    // The interior faces i = 1 .. nx - 1 (the boundary faces' deltas are 0), kLineBatch
-    // neighbouring rows at a time.
-    const int n = nx - 1;
-    const int blocks = (ny + kLineBatch - 1) / kLineBatch;
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 0; k < nz; ++k)
-      for (int blk = 0; blk < blocks; ++blk) {
-        LineBatch L(batch_scratch, omp_get_thread_num(), m);
-        const int j0 = blk * kLineBatch;
-        const int lanes = std::min(kLineBatch, ny - j0);
-        for (int q = 0; q < n; ++q) {
-          const int i = 1 + q;
-          const double dxu = ax.centre(i) - ax.centre(i - 1);
-          const double de = (ax.face(i + 1) - ax.face(i)) * dxu, dwest = (ax.face(i) - ax.face(i - 1)) * dxu;
-          double* a_ = L.a + q * kLineBatch;
-          double* b_ = L.b + q * kLineBatch;
-          double* c_ = L.c + q * kLineBatch;
-          double* d_ = L.d + q * kLineBatch;
-          for (int l = 0; l < kLineBatch; ++l) {
-            if (l >= lanes) {
-              a_[l] = c_[l] = d_[l] = 0.0;
-              b_[l] = 1.0;
-              continue;
-            }
-            const int j = j0 + l;
-            const double ae = b * nu_eff(i, j, k) / de;
-            const double aw = b * nu_eff(i - 1, j, k) / dwest;
-            a_[l] = -aw;
-            c_[l] = -ae;
-            b_[l] = 1.0 + aw + ae;
-            d_[l] = delta_u(i, j, k);
-          }
-        }
-        thomas_batch(n, L.a, L.b, L.c, L.d);
-        for (int l = 0; l < lanes; ++l)
-          for (int q = 0; q < n; ++q) delta_u(1 + q, j0 + l, k) = L.d[q * kLineBatch + l];
-      }
-  }
-  if (periodic_y) {
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 0; k < nz; ++k)
-      for (int i = 0; i <= nx; ++i) {
-        if (!u_unknown(i)) continue;
-        Line L(scratch, m);
-        for (int j = 0; j < ny; ++j) {
-          const double dy = ay.size(j);
-          const double an = b * viscosity_xy(i, j + 1, k) / ((ay.centre(j + 1) - ay.centre(j)) * dy);
-          const double as = b * viscosity_xy(i, j, k) / ((ay.centre(j) - ay.centre(j - 1)) * dy);
-          L.a[j] = -as;
-          L.c[j] = -an;
-          L.b[j] = 1.0 + as + an;
-          L.d[j] = delta_u(i, j, k);
-        }
-        L.solve(ny, true, 0, 0);
-        for (int j = 0; j < ny; ++j) delta_u(i, j, k) = L.d[j];
-      }
-  } else {
-    // kLineBatch neighbouring lines at a time (line_solver.hpp); lanes beyond the plane or on a
-    // face that is not an unknown are identity rows, not written back. Ghost rows: inflow mirrors
-    // delta (Dirichlet tangential value), the others copy it.
-    const double lo = tangential(bc[y_min]), hi = tangential(bc[y_max]);
-    const int blocks = (nx + 1 + kLineBatch - 1) / kLineBatch;
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 0; k < nz; ++k)
-      for (int blk = 0; blk < blocks; ++blk) {
-        LineBatch L(batch_scratch, omp_get_thread_num(), m);
-        const int i0 = blk * kLineBatch;
-        bool lane[kLineBatch];
-        for (int l = 0; l < kLineBatch; ++l) lane[l] = i0 + l <= nx && u_unknown(i0 + l);
-        for (int j = 0; j < ny; ++j) {
-          const double dy = ay.size(j);
-          const double dn = (ay.centre(j + 1) - ay.centre(j)) * dy, ds = (ay.centre(j) - ay.centre(j - 1)) * dy;
-          double* a_ = L.a + j * kLineBatch;
-          double* b_ = L.b + j * kLineBatch;
-          double* c_ = L.c + j * kLineBatch;
-          double* d_ = L.d + j * kLineBatch;
-          for (int l = 0; l < kLineBatch; ++l) {
-            if (!lane[l]) {
-              a_[l] = c_[l] = d_[l] = 0.0;
-              b_[l] = 1.0;
-              continue;
-            }
-            const int i = i0 + l;
-            const double an = b * viscosity_xy(i, j + 1, k) / dn;
-            const double as = b * viscosity_xy(i, j, k) / ds;
-            a_[l] = -as;
-            c_[l] = -an;
-            b_[l] = 1.0 + as + an;
-            d_[l] = delta_u(i, j, k);
-          }
-        }
-        for (int l = 0; l < kLineBatch; ++l) {
-          L.b[l] += lo * L.a[l];
-          L.b[(ny - 1) * kLineBatch + l] += hi * L.c[(ny - 1) * kLineBatch + l];
-        }
-        thomas_batch(ny, L.a, L.b, L.c, L.d);
-        for (int j = 0; j < ny; ++j)
-          for (int l = 0; l < kLineBatch; ++l)
-            if (lane[l]) delta_u(i0 + l, j, k) = L.d[j * kLineBatch + l];
-      }
-  }
+  // x lines: non-periodic ends are the boundary faces, whose delta is 0 (rows 1 .. nx - 1).
+  sweep_lines(
+      scratch, batch_scratch, m, nz, ny, periodic_x ? nx : nx - 1, periodic_x ? 0 : 1, periodic_x, 0.0, 0.0, [](int, int) { return true; },
+      [&](int k, int j, int i, double& lower, double& diagonal, double& upper, double& right) {
+        const double dxu = ax.centre(i) - ax.centre(i - 1);
+        const double ae = b * nu_eff(i, j, k) / ((ax.face(i + 1) - ax.face(i)) * dxu);
+        const double aw = b * nu_eff(i - 1, j, k) / ((ax.face(i) - ax.face(i - 1)) * dxu);
+        lower = -aw;
+        upper = -ae;
+        diagonal = 1.0 + aw + ae;  // non-periodic ends: the boundary face's delta is 0
+        right = delta_u(i, j, k);
+      },
+      [&](int k, int j, int i, double x) { delta_u(i, j, k) = x; });
+  // y lines: ghost rows, inflow mirrors delta (Dirichlet tangential value), the others copy it.
+  sweep_lines(
+      scratch, batch_scratch, m, nz, nx + 1, ny, 0, periodic_y, tangential(bc[y_min]), tangential(bc[y_max]), [&](int, int i) { return u_unknown(i); },
+      [&](int k, int i, int j, double& lower, double& diagonal, double& upper, double& right) {
+        const double dy = ay.size(j);
+        const double an = b * viscosity_xy(i, j + 1, k) / ((ay.centre(j + 1) - ay.centre(j)) * dy);
+        const double as = b * viscosity_xy(i, j, k) / ((ay.centre(j) - ay.centre(j - 1)) * dy);
+        lower = -as;
+        upper = -an;
+        diagonal = 1.0 + as + an;
+        right = delta_u(i, j, k);
+      },
+      [&](int k, int i, int j, double x) { delta_u(i, j, k) = x; });
   if (three_d) {
 #pragma omp parallel for collapse(2) schedule(static)
     for (int j = 0; j < ny; ++j)
@@ -315,125 +262,31 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
       }
   }
   // ---- v lattice: x lines (cells i), then y lines (faces j), then z lines (cells k).
-  if (periodic_x) {
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 0; k < nz; ++k)
-      for (int j = 0; j <= ny; ++j) {
-        if (!v_unknown(j)) continue;
-        Line L(scratch, m);
-        for (int i = 0; i < nx; ++i) {
-          const double dx = ax.size(i);
-          const double ae = b * viscosity_xy(i + 1, j, k) / ((ax.centre(i + 1) - ax.centre(i)) * dx);
-          const double aw = b * viscosity_xy(i, j, k) / ((ax.centre(i) - ax.centre(i - 1)) * dx);
-          L.a[i] = -aw;
-          L.c[i] = -ae;
-          L.b[i] = 1.0 + aw + ae;
-          L.d[i] = delta_v(i, j, k);
-        }
-        L.solve(nx, true, 0, 0);
-        for (int i = 0; i < nx; ++i) delta_v(i, j, k) = L.d[i];
-      }
-  } else {
-    // kLineBatch neighbouring rows of faces at a time; a face row that is not an unknown is an
-    // identity lane, not written back.
-    const double lo = tangential(bc[x_min]), hi = tangential(bc[x_max]);
-    const int blocks = (ny + 1 + kLineBatch - 1) / kLineBatch;
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 0; k < nz; ++k)
-      for (int blk = 0; blk < blocks; ++blk) {
-        LineBatch L(batch_scratch, omp_get_thread_num(), m);
-        const int j0 = blk * kLineBatch;
-        bool lane[kLineBatch];
-        for (int l = 0; l < kLineBatch; ++l) lane[l] = j0 + l <= ny && v_unknown(j0 + l);
-        for (int i = 0; i < nx; ++i) {
-          const double dx = ax.size(i);
-          const double de = (ax.centre(i + 1) - ax.centre(i)) * dx, dwest = (ax.centre(i) - ax.centre(i - 1)) * dx;
-          double* a_ = L.a + i * kLineBatch;
-          double* b_ = L.b + i * kLineBatch;
-          double* c_ = L.c + i * kLineBatch;
-          double* d_ = L.d + i * kLineBatch;
-          for (int l = 0; l < kLineBatch; ++l) {
-            if (!lane[l]) {
-              a_[l] = c_[l] = d_[l] = 0.0;
-              b_[l] = 1.0;
-              continue;
-            }
-            const int j = j0 + l;
-            const double ae = b * viscosity_xy(i + 1, j, k) / de;
-            const double aw = b * viscosity_xy(i, j, k) / dwest;
-            a_[l] = -aw;
-            c_[l] = -ae;
-            b_[l] = 1.0 + aw + ae;
-            d_[l] = delta_v(i, j, k);
-          }
-        }
-        for (int l = 0; l < kLineBatch; ++l) {
-          L.b[l] += lo * L.a[l];
-          L.b[(nx - 1) * kLineBatch + l] += hi * L.c[(nx - 1) * kLineBatch + l];
-        }
-        thomas_batch(nx, L.a, L.b, L.c, L.d);
-        for (int l = 0; l < kLineBatch; ++l)
-          if (lane[l])
-            for (int i = 0; i < nx; ++i) delta_v(i, j0 + l, k) = L.d[i * kLineBatch + l];
-      }
-  }
-  if (periodic_y) {
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 0; k < nz; ++k)
-      for (int i = 0; i < nx; ++i) {
-        Line L(scratch, m);
-        const int n = ny;
-        for (int j = 0; j < n; ++j) {
-          const double dyv = ay.centre(j) - ay.centre(j - 1);
-          const double an = b * nu_eff(i, j, k) / ((ay.face(j + 1) - ay.face(j)) * dyv);
-          const double as = b * nu_eff(i, j - 1, k) / ((ay.face(j) - ay.face(j - 1)) * dyv);
-          L.a[j] = -as;
-          L.c[j] = -an;
-          L.b[j] = 1.0 + as + an;
-          L.d[j] = delta_v(i, j, k);
-        }
-        L.solve(n, true, 0, 0);
-        for (int j = 0; j < n; ++j) delta_v(i, j, k) = L.d[j];
-      }
-  } else {
-    // The interior faces j = 1 .. ny - 1, kLineBatch neighbouring lines at a time.
-    const int n = ny - 1;
-    const int blocks = (nx + kLineBatch - 1) / kLineBatch;
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 0; k < nz; ++k)
-      for (int blk = 0; blk < blocks; ++blk) {
-        LineBatch L(batch_scratch, omp_get_thread_num(), m);
-        const int i0 = blk * kLineBatch;
-        const int lanes = std::min(kLineBatch, nx - i0);
-        for (int q = 0; q < n; ++q) {
-          const int j = 1 + q;
-          const double dyv = ay.centre(j) - ay.centre(j - 1);
-          const double dn = (ay.face(j + 1) - ay.face(j)) * dyv, ds = (ay.face(j) - ay.face(j - 1)) * dyv;
-          double* a_ = L.a + q * kLineBatch;
-          double* b_ = L.b + q * kLineBatch;
-          double* c_ = L.c + q * kLineBatch;
-          double* d_ = L.d + q * kLineBatch;
-          for (int l = 0; l < kLineBatch; ++l) {
-            if (l >= lanes) {
-              a_[l] = c_[l] = d_[l] = 0.0;
-              b_[l] = 1.0;
-              continue;
-            }
-            const int i = i0 + l;
-            const double an = b * nu_eff(i, j, k) / dn;
-            const double as = b * nu_eff(i, j - 1, k) / ds;
-            a_[l] = -as;
-            c_[l] = -an;
-            b_[l] = 1.0 + as + an;
-            d_[l] = delta_v(i, j, k);
-          }
-        }
-        // No ghost rows: the boundary faces' deltas are 0.
-        thomas_batch(n, L.a, L.b, L.c, L.d);
-        for (int q = 0; q < n; ++q)
-          for (int l = 0; l < lanes; ++l) delta_v(i0 + l, 1 + q, k) = L.d[q * kLineBatch + l];
-      }
-  }
+  sweep_lines(
+      scratch, batch_scratch, m, nz, ny + 1, nx, 0, periodic_x, tangential(bc[x_min]), tangential(bc[x_max]), [&](int, int j) { return v_unknown(j); },
+      [&](int k, int j, int i, double& lower, double& diagonal, double& upper, double& right) {
+        const double dx = ax.size(i);
+        const double ae = b * viscosity_xy(i + 1, j, k) / ((ax.centre(i + 1) - ax.centre(i)) * dx);
+        const double aw = b * viscosity_xy(i, j, k) / ((ax.centre(i) - ax.centre(i - 1)) * dx);
+        lower = -aw;
+        upper = -ae;
+        diagonal = 1.0 + aw + ae;
+        right = delta_v(i, j, k);
+      },
+      [&](int k, int j, int i, double x) { delta_v(i, j, k) = x; });
+  // y lines: non-periodic ends are the boundary faces, whose delta is 0 (rows 1 .. ny - 1).
+  sweep_lines(
+      scratch, batch_scratch, m, nz, nx, periodic_y ? ny : ny - 1, periodic_y ? 0 : 1, periodic_y, 0.0, 0.0, [](int, int) { return true; },
+      [&](int k, int i, int j, double& lower, double& diagonal, double& upper, double& right) {
+        const double dyv = ay.centre(j) - ay.centre(j - 1);
+        const double an = b * nu_eff(i, j, k) / ((ay.face(j + 1) - ay.face(j)) * dyv);
+        const double as = b * nu_eff(i, j - 1, k) / ((ay.face(j) - ay.face(j - 1)) * dyv);
+        lower = -as;
+        upper = -an;
+        diagonal = 1.0 + as + an;
+        right = delta_v(i, j, k);
+      },
+      [&](int k, int i, int j, double x) { delta_v(i, j, k) = x; });
   if (!three_d) return;
 #pragma omp parallel for collapse(2) schedule(static)
   for (int j = 0; j <= ny; ++j)

@@ -133,107 +133,85 @@ void FlowSolver::State::update_wall_cells() {
 void FlowSolver::State::scalar_adi(PaddedField& delta, const PaddedField& gamma, const PaddedField& scale, double dt_, bool dirichlet_inflow) {
   const int m = line_length;
   // [I - dt Dx / scale] w = rhs / scale, then [I - dt Dy / scale] delta = w (3D: and a z sweep).
-  // x lines kLineBatch neighbouring rows at a time (line_solver.hpp); lanes beyond the plane are
-  // identity rows. Periodic scalar lines (tests of homogeneous turbulence only) are approximate:
-  // the wrap coupling is taken from the right-hand side, which is exact for homogeneous fields.
+  // x lines, then y lines, kLineBatch neighbours at a time (line_solver.hpp); lanes beyond the
+  // plane are identity rows. Periodic scalar lines (tests of homogeneous turbulence only) are
+  // approximate: the wrap coupling is taken from the right-hand side, which is exact for
+  // homogeneous fields. Ghosts: a Dirichlet inflow mirrors, the other sides copy.
+  const auto ghost = [&](Side side) { return dirichlet_inflow && bc[side] == BoundaryKind::inflow ? -1.0 : 1.0; };
   {
-    const int row_blocks = (ny + kLineBatch - 1) / kLineBatch;
-    const bool x_lo = dirichlet_inflow && bc[x_min] == BoundaryKind::inflow, x_hi = dirichlet_inflow && bc[x_max] == BoundaryKind::inflow;
+    const int blocks = (ny + kLineBatch - 1) / kLineBatch;
 #pragma omp parallel for collapse(2) schedule(static)
     for (int kz = 0; kz < nz; ++kz)
-      for (int blk = 0; blk < row_blocks; ++blk) {
+      for (int blk = 0; blk < blocks; ++blk) {
         LineBatch L(batch_scratch, omp_get_thread_num(), m);
         const int j0 = blk * kLineBatch;
-        const int lanes = std::min(kLineBatch, ny - j0);
-        for (int i = 0; i < nx; ++i) {
-          const double dx = ax.size(i);
-          const double de = (ax.centre(i + 1) - ax.centre(i)) * dx, dwest = (ax.centre(i) - ax.centre(i - 1)) * dx;
-          double* a_ = L.a + i * kLineBatch;
-          double* b_ = L.b + i * kLineBatch;
-          double* c_ = L.c + i * kLineBatch;
-          double* d_ = L.d + i * kLineBatch;
-          for (int l = 0; l < kLineBatch; ++l) {
-            if (l >= lanes) {
-              a_[l] = c_[l] = d_[l] = 0.0;
-              b_[l] = 1.0;
-              continue;
-            }
-            const int j = j0 + l;
-            const double ge = 0.5 * (gamma(i, j, kz) + gamma(i + 1, j, kz)), gw = 0.5 * (gamma(i - 1, j, kz) + gamma(i, j, kz));
-            const double ae = dt_ * ge / de / scale(i, j, kz);
-            const double aw = dt_ * gw / dwest / scale(i, j, kz);
-            a_[l] = -aw;
-            c_[l] = -ae;
-            b_[l] = 1.0 + aw + ae;
-            d_[l] = delta(i, j, kz) / scale(i, j, kz);
-          }
-        }
-        double* last_b = L.b + (nx - 1) * kLineBatch;
-        const double* last_c = L.c + (nx - 1) * kLineBatch;
-        double* last_d = L.d + (nx - 1) * kLineBatch;
-        for (int l = 0; l < lanes; ++l) {
-          const int j = j0 + l;
-          if (!periodic_x) {
-            L.b[l] += x_lo ? -L.a[l] : L.a[l];
-            last_b[l] += x_hi ? -last_c[l] : last_c[l];
-          } else {
-            L.d[l] -= L.a[l] * delta(nx - 1, j, kz) / scale(nx - 1, j, kz);
-            last_d[l] -= last_c[l] * delta(0, j, kz) / scale(0, j, kz);
-          }
-        }
-        thomas_batch(nx, L.a, L.b, L.c, L.d);
-        for (int l = 0; l < lanes; ++l)
-          for (int i = 0; i < nx; ++i) delta(i, j0 + l, kz) = L.d[i * kLineBatch + l];
+        bool lane[kLineBatch];
+        for (int l = 0; l < kLineBatch; ++l) lane[l] = j0 + l < ny;
+        solve_line_batch(
+            L, nx, lane,
+            [&](int i, int l, double& lower, double& diagonal, double& upper, double& right) {
+              const int j = j0 + l;
+              const double dx = ax.size(i);
+              const double ge = 0.5 * (gamma(i, j, kz) + gamma(i + 1, j, kz)), gw = 0.5 * (gamma(i - 1, j, kz) + gamma(i, j, kz));
+              const double ae = dt_ * ge / ((ax.centre(i + 1) - ax.centre(i)) * dx) / scale(i, j, kz);
+              const double aw = dt_ * gw / ((ax.centre(i) - ax.centre(i - 1)) * dx) / scale(i, j, kz);
+              lower = -aw;
+              upper = -ae;
+              diagonal = 1.0 + aw + ae;
+              right = delta(i, j, kz) / scale(i, j, kz);
+            },
+            [&](LineBatch& batch) {
+              if (!periodic_x) {
+                line_batch_ghosts(batch, nx, lane, ghost(x_min), ghost(x_max));
+                return;
+              }
+              for (int l = 0; l < kLineBatch; ++l) {
+                if (!lane[l]) continue;
+                const int j = j0 + l;
+                batch.d[l] -= batch.a[l] * delta(nx - 1, j, kz) / scale(nx - 1, j, kz);
+                batch.d[(nx - 1) * kLineBatch + l] -= batch.c[(nx - 1) * kLineBatch + l] * delta(0, j, kz) / scale(0, j, kz);
+              }
+            },
+            [&](int i, int l, double x) { delta(i, j0 + l, kz) = x; });
       }
   }
-  // y lines kLineBatch neighbours at a time (line_solver.hpp); lanes beyond the plane are identity rows.
-  const int blocks = (nx + kLineBatch - 1) / kLineBatch;
-  const bool mirror_lo = dirichlet_inflow && bc[y_min] == BoundaryKind::inflow, mirror_hi = dirichlet_inflow && bc[y_max] == BoundaryKind::inflow;
+  {
+    const int blocks = (nx + kLineBatch - 1) / kLineBatch;
 #pragma omp parallel for collapse(2) schedule(static)
-  for (int kz = 0; kz < nz; ++kz)
-    for (int blk = 0; blk < blocks; ++blk) {
-      LineBatch L(batch_scratch, omp_get_thread_num(), m);
-      const int i0 = blk * kLineBatch;
-      const int lanes = std::min(kLineBatch, nx - i0);
-      for (int j = 0; j < ny; ++j) {
-        const double dy = ay.size(j);
-        const double dn = (ay.centre(j + 1) - ay.centre(j)) * dy, ds = (ay.centre(j) - ay.centre(j - 1)) * dy;
-        double* a_ = L.a + j * kLineBatch;
-        double* b_ = L.b + j * kLineBatch;
-        double* c_ = L.c + j * kLineBatch;
-        double* d_ = L.d + j * kLineBatch;
-        for (int l = 0; l < kLineBatch; ++l) {
-          if (l >= lanes) {
-            a_[l] = c_[l] = d_[l] = 0.0;
-            b_[l] = 1.0;
-            continue;
-          }
-          const int i = i0 + l;
-          const double gn = 0.5 * (gamma(i, j, kz) + gamma(i, j + 1, kz)), gs = 0.5 * (gamma(i, j - 1, kz) + gamma(i, j, kz));
-          const double an = dt_ * gn / dn / scale(i, j, kz);
-          const double as = dt_ * gs / ds / scale(i, j, kz);
-          a_[l] = -as;
-          c_[l] = -an;
-          b_[l] = 1.0 + as + an;
-          d_[l] = delta(i, j, kz);
-        }
+    for (int kz = 0; kz < nz; ++kz)
+      for (int blk = 0; blk < blocks; ++blk) {
+        LineBatch L(batch_scratch, omp_get_thread_num(), m);
+        const int i0 = blk * kLineBatch;
+        bool lane[kLineBatch];
+        for (int l = 0; l < kLineBatch; ++l) lane[l] = i0 + l < nx;
+        solve_line_batch(
+            L, ny, lane,
+            [&](int j, int l, double& lower, double& diagonal, double& upper, double& right) {
+              const int i = i0 + l;
+              const double dy = ay.size(j);
+              const double gn = 0.5 * (gamma(i, j, kz) + gamma(i, j + 1, kz)), gs = 0.5 * (gamma(i, j - 1, kz) + gamma(i, j, kz));
+              const double an = dt_ * gn / ((ay.centre(j + 1) - ay.centre(j)) * dy) / scale(i, j, kz);
+              const double as = dt_ * gs / ((ay.centre(j) - ay.centre(j - 1)) * dy) / scale(i, j, kz);
+              lower = -as;
+              upper = -an;
+              diagonal = 1.0 + as + an;
+              right = delta(i, j, kz);
+            },
+            [&](LineBatch& batch) {
+              if (!periodic_y) {
+                line_batch_ghosts(batch, ny, lane, ghost(y_min), ghost(y_max));
+                return;
+              }
+              for (int l = 0; l < kLineBatch; ++l) {
+                if (!lane[l]) continue;
+                const int i = i0 + l;
+                batch.d[l] -= batch.a[l] * delta(i, ny - 1, kz);
+                batch.d[(ny - 1) * kLineBatch + l] -= batch.c[(ny - 1) * kLineBatch + l] * delta(i, 0, kz);
+              }
+            },
+            [&](int j, int l, double x) { delta(i0 + l, j, kz) = x; });
       }
-      double* last_b = L.b + (ny - 1) * kLineBatch;
-      const double* last_c = L.c + (ny - 1) * kLineBatch;
-      double* last_d = L.d + (ny - 1) * kLineBatch;
-      for (int l = 0; l < lanes; ++l) {
-        if (!periodic_y) {
-          L.b[l] += mirror_lo ? -L.a[l] : L.a[l];
-          last_b[l] += mirror_hi ? -last_c[l] : last_c[l];
-        } else {
-          L.d[l] -= L.a[l] * delta(i0 + l, ny - 1, kz);
-          last_d[l] -= last_c[l] * delta(i0 + l, 0, kz);
-        }
-      }
-      thomas_batch(ny, L.a, L.b, L.c, L.d);
-      for (int j = 0; j < ny; ++j)
-        for (int l = 0; l < lanes; ++l) delta(i0 + l, j, kz) = L.d[j * kLineBatch + l];
-    }
+  }
   if (!three_d) return;
   // z lines: zero-gradient ghosts on slip and wall sides (the wall cells' values are set by the
   // wall function), the periodic wrap from the right-hand side as in x.
