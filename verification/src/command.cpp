@@ -229,7 +229,9 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
     }
     md += "\n";
   }
-  if (!r.baseline_available) md += "No quasi-steady baseline: a car has no calibrated single-car curve on this grid.\n\n";
+  if (!r.baseline_available)
+    md += r.fidelity == "3d" ? "No quasi-steady baseline: the car-alone curves over yaw are calibrated for the plan view's grids, not yet for the 3D ones.\n\n"
+                             : "No quasi-steady baseline: a car has no calibrated single-car curve on this grid.\n\n";
   if (!r.field.empty()) {
     md += "## The rebuilt flow field\n\nThe ROM's POD amplitudes through the model's modes against the full order's snapshot nearest to each X/L: RMS of "
           "the velocity error over the box's fluid cells relative to the RMS of the full order's velocity there (the modes' mean field alone "

@@ -213,6 +213,9 @@ std::optional<History> quasi_steady_history(const io::SnapshotReader& r, const b
     const base::BodyDimensions& body = sc.overtaking.cars[i].body;
     if (body.calibration_file.empty()) return std::nullopt;
     const base::Calibration2D cal = io::load_calibration_2d(body.calibration_file);
+    // The calibration's curves are the plan view's, per 2D grid: a 3D run (whose grid names are
+    // the 3D presets') has none of its own yet, and gets no baseline rather than a 2D grid's.
+    if (r.run().fidelity != "plan-view-2d") return std::nullopt;
     const auto it = cal.grids.find(base::calibration_key(r.run().grid, sc.cfd.plan_view_relaxation_rate));
     if (it == cal.grids.end() || it->second.curve.size() < 2) return std::nullopt;
     base::Aero3DReference curve;
