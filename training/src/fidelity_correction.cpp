@@ -31,14 +31,16 @@ struct CorrectionResidual {
   }
 };
 
-// rho toward 1 in units of the base model's size; the discrepancy's shape terms toward 0 and its
-// decay lengths toward long (as the map's fit does, quasi_steady_fit.hpp).
+// rho toward 1 in units of the base model's size; the apparent-yaw slope and the discrepancy's
+// shape terms toward 0 and its decay lengths toward long (as the map's fit does,
+// quasi_steady_fit.hpp): what the runs cannot tell apart stays at the simplest correction.
 struct CorrectionRegularisation {
   double weight, base_size;
   template <class T>
   bool operator()(const T* rho, const T* d, T* residual) const {
     std::size_t k = 0;
     residual[k++] = weight * base_size * (rho[0] - 1.0);
+    residual[k++] = weight * d[1];  // the apparent-yaw slope: runs at one crosswind cannot tell it from the offset
     residual[k++] = weight * d[3];
     for (std::size_t j = 0; j < rom::kBumps; ++j) {
       residual[k++] = weight * d[bump(j, rom::kAmplitudeBeta)];
@@ -49,7 +51,7 @@ struct CorrectionRegularisation {
     return true;
   }
 };
-constexpr int kRegularisationResiduals = 2 + 4 * static_cast<int>(rom::kBumps);
+constexpr int kRegularisationResiduals = 3 + 4 * static_cast<int>(rom::kBumps);
 
 // The terms of the template the discrepancy leaves out (held at 0): the apparent yaw's square, the
 // relative yaw, the bumps' apparent-yaw amplitudes and their gap-dependent centres and widths. A
