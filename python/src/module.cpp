@@ -114,14 +114,7 @@ py::dict summary_dict(const runtime::StudySummary& s, const rom::Model& model) {
 // What the CLI prints as warnings, as Python warnings.
 void warn(const runtime::StudySummary& s) {
   const py::object warnings = py::module_::import("warnings");
-  if (s.envelope.left())
-    for (const std::string& n : s.envelope.describe()) warnings.attr("warn")("outside the model's training envelope: " + n, py::module_::import("builtins").attr("UserWarning"), 2);
-  for (const std::string& n : s.correction_envelope.describe())
-    warnings.attr("warn")("outside the envelope of the model's fidelity correction: " + n, py::module_::import("builtins").attr("UserWarning"), 2);
-  for (const std::string& o : s.other_vehicles) warnings.attr("warn")("another vehicle than the model's: " + o, py::module_::import("builtins").attr("UserWarning"), 2);
-  if (s.coverage.available && !s.coverage.covered)
-    warnings.attr("warn")("outside the region the model's campaign covers (nearest run " + s.coverage_nearest + ")",
-                          py::module_::import("builtins").attr("UserWarning"), 2);
+  for (const std::string& w : runtime::study_warnings(s)) warnings.attr("warn")(w, py::module_::import("builtins").attr("UserWarning"), 2);
 }
 
 // A finished ROM study: its series as numpy views (no copy) and its summary.

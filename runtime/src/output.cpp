@@ -103,6 +103,17 @@ std::string summary_text(const StudySummary& s) {
   return out;
 }
 
+std::vector<std::string> study_warnings(const StudySummary& s) {
+  std::vector<std::string> w;
+  for (const std::string& n : s.envelope.describe()) w.push_back("outside the model's training envelope: " + n);
+  for (const std::string& n : s.correction_envelope.describe()) w.push_back("outside the envelope of the model's fidelity correction: " + n);
+  for (const std::string& o : s.other_vehicles) w.push_back("another vehicle than the model's: " + o);
+  if (s.coverage.available && !s.coverage.covered) w.push_back("outside the region the model's campaign covers (nearest run " + s.coverage_nearest + ")");
+  if (!std::isnan(s.contact_time)) w.push_back("the cars touched at t = " + std::to_string(s.contact_time) + " s (" + s.contact_cars + "): the study ended there");
+  if (!std::isnan(s.left_road_time)) w.push_back(s.left_road + " left the road at t = " + std::to_string(s.left_road_time) + " s");
+  return w;
+}
+
 RunFiles write_run_outputs(const RomStudy& study, const fs::path& model_path, const fs::path& directory, bool plots) {
   fs::create_directories(directory);
   const base::Scenario& sc = study.scenario();

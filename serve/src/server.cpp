@@ -68,16 +68,7 @@ json summary_json(const runtime::StudySummary& s) {
 }
 
 /// The warnings `overtake run` prints for a study, one line each.
-json warnings_json(const runtime::StudySummary& s) {
-  json w = json::array();
-  for (const std::string& n : s.envelope.describe()) w.push_back("outside the model's training envelope: " + n);
-  for (const std::string& n : s.correction_envelope.describe()) w.push_back("outside the envelope of the model's fidelity correction: " + n);
-  for (const std::string& o : s.other_vehicles) w.push_back("another vehicle than the model's: " + o);
-  if (s.coverage.available && !s.coverage.covered) w.push_back("outside the region the model's campaign covers (nearest run " + s.coverage_nearest + ")");
-  if (!std::isnan(s.contact_time)) w.push_back("the cars touched at t = " + std::to_string(s.contact_time) + " s (" + s.contact_cars + "): the study ended there");
-  if (!std::isnan(s.left_road_time)) w.push_back(s.left_road + " left the road at t = " + std::to_string(s.left_road_time) + " s");
-  return w;
-}
+json warnings_json(const runtime::StudySummary& s) { return runtime::study_warnings(s); }
 
 /// The answer to a bad request: its status and {"error": message}.
 void fail(httplib::Response& res, int status, const std::string& message) {

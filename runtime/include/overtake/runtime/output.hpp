@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "overtake/rom/model.hpp"
 #include "overtake/runtime/study.hpp"
@@ -32,5 +33,10 @@ RunFiles write_run_outputs(const RomStudy& study, const std::filesystem::path& m
 
 /// The summary as text lines (peaks and minima with their times and cars, envelope warnings).
 std::string summary_text(const StudySummary& summary);
+
+/// The study's warnings, one sentence each (what summary_text warns of: the envelopes left, another
+/// vehicle than the model's, a scenario outside the campaign's region, contact, leaving the road),
+/// for the live page and the Python module.
+std::vector<std::string> study_warnings(const StudySummary& summary);
 
 }  // namespace overtake::runtime
