@@ -20,6 +20,7 @@ base::YawCurvePoint read_point(Section& s) {
   s.required("drag", p.drag, Range::closed(-5.0, 5.0));
   s.required("side", p.side, Range::closed(-5.0, 5.0));
   s.required("yaw_moment", p.yaw_moment, Range::closed(-5.0, 5.0));
+  s.optional("mirrored", p.mirrored);
   s.finish();
   return p;
 }
@@ -42,7 +43,8 @@ void expect_type(Section& root, const std::string& type) {
 
 std::string format_point(const base::YawCurvePoint& p) {
   char buf[160];
-  std::snprintf(buf, sizeof buf, "{yaw_deg: %.4f, drag: %.6f, side: %.6f, yaw_moment: %.6f}", p.yaw_deg, p.drag, p.side, p.yaw_moment);
+  std::snprintf(buf, sizeof buf, "{yaw_deg: %.4f, drag: %.6f, side: %.6f, yaw_moment: %.6f%s}", p.yaw_deg, p.drag, p.side, p.yaw_moment,
+                p.mirrored ? ", mirrored: true" : "");
   return buf;
 }
 
@@ -95,6 +97,24 @@ base::Calibration2D load_calibration_2d(const std::filesystem::path& file) {
   }
   grids.finish();
   if (c.grids.empty()) grids.fail("", "no grid preset (expected one or more of coarse, medium, default, fine)");
+  if (std::optional<Section> curves = root.child_optional("curves_3d")) {
+    const YAML::Node nodes = doc.node()["curves_3d"];
+    std::vector<std::string> presets;
+    if (nodes.IsMap())
+      for (const auto& kv : nodes) presets.push_back(kv.first.as<std::string>());
+    for (const std::string& preset : presets) {
+      if (std::find(kPresets.begin(), kPresets.end(), preset) == kPresets.end())
+        curves->fail(preset, "expected a 3D grid preset (coarse, medium, default, fine)");
+      Section g = curves->child(preset);
+      base::CarAloneCurve3D cc;
+      g.required("moment_length", cc.moment_length, Range{0.0, 20.0, false, true});
+      cc.curve = read_points(g, "curve", true);
+      if (cc.curve.size() < 2) g.fail("curve", "at least two yaw angles are needed");
+      g.finish();
+      c.curves_3d.emplace(preset, std::move(cc));
+    }
+    curves->finish();
+  }
   root.finish();
   return c;
 }
@@ -121,6 +141,16 @@ void write_calibration_2d(const base::Calibration2D& c, const std::filesystem::p
     if (!g.curve.empty()) {
       text += "    curve:\n";
       for (const base::YawCurvePoint& p : g.curve) text += "      - " + format_point(p) + "\n";
+    }
+  }
+  if (!c.curves_3d.empty()) {
+    text += "# curves_3d: the car alone in 3D over yaw per 3D grid preset, time-mean body-axis coefficients of\n"
+            "# single-body runs (not fitted; C_Mz on moment_length): the quasi-steady baseline of 3D runs.\n"
+            "curves_3d:\n";
+    for (const auto& [preset, cc] : c.curves_3d) {
+      std::snprintf(buf, sizeof buf, "  %s:\n    moment_length: %.6g\n    curve:\n", preset.c_str(), cc.moment_length);
+      text += buf;
+      for (const base::YawCurvePoint& p : cc.curve) text += "      - " + format_point(p) + "\n";
     }
   }
   write_text_file(file, text);

@@ -7,4 +7,4 @@ overtake_test(coupled
     test_geometry.cpp
     test_overtaking_3d.cpp
     test_single_body.cpp
-  LIBRARIES overtake_coupled overtake_training overtake_runtime)
+  LIBRARIES overtake_coupled overtake_training overtake_runtime overtake_verify)

@@ -175,10 +175,39 @@ TEST(Calibration, AThreeDimensionalRunIsReadInBodyAxesOnTheWheelbaseAndDrawnNotF
   int three_d_rows = 0;
   for (std::string line; std::getline(csv, line);)
     if (line.rfind("3D,medium,", 0) == 0) ++three_d_rows;
-  EXPECT_EQ(three_d_rows, 1);
+  EXPECT_EQ(three_d_rows, 1);  // the run, not its mirror image
+  // Written into the file as the 3D car-alone curve of its grid: the run and its mirror image.
+  ASSERT_EQ(c.curves_3d.count("medium"), 1u);
+  const base::CarAloneCurve3D& cc = c.curves_3d.at("medium");
+  EXPECT_DOUBLE_EQ(cc.moment_length, 2.85);
+  ASSERT_EQ(cc.curve.size(), 2u);
+  EXPECT_TRUE(cc.curve[0].mirrored);
+  EXPECT_FALSE(cc.curve[1].mirrored);
+  EXPECT_NEAR(cc.curve[0].yaw_deg, -10.0, 1e-9);
+  EXPECT_DOUBLE_EQ(cc.curve[0].drag, cc.curve[1].drag);
+  EXPECT_DOUBLE_EQ(cc.curve[0].side, -cc.curve[1].side);
+  EXPECT_DOUBLE_EQ(cc.curve[0].yaw_moment, -cc.curve[1].yaw_moment);
+  io::write_calibration_2d(c, dir / "with_3d.yaml");
+  const base::Calibration2D back = io::load_calibration_2d(dir / "with_3d.yaml");
+  ASSERT_EQ(back.curves_3d.count("medium"), 1u);
+  EXPECT_TRUE(back.curves_3d.at("medium").curve[0].mirrored);
+  EXPECT_NEAR(back.curves_3d.at("medium").curve[1].side, cc.curve[1].side, 1e-6);
+  EXPECT_DOUBLE_EQ(back.curves_3d.at("medium").moment_length, 2.85);
 
-  // 3D runs alone cannot be fitted; an unfinished 3D run is refused, naming the file.
+  // 3D runs alone cannot be fitted, but add their curve to an existing file's grids (--update),
+  // their yaw moment left on the runs' own length; an unfinished 3D run is refused, naming the file.
   EXPECT_THROW(coupled::fit_calibration({s}, ref, {}), base::InputError);
+  coupled::CalibrateOptions keep;
+  keep.keep_grids = back.grids;
+  const coupled::CarAloneSample alone = coupled::car_alone_sample(file, 2.0);
+  const base::Calibration2D added = coupled::fit_calibration({alone}, ref, keep);
+  EXPECT_EQ(added.grids.size(), 1u);
+  ASSERT_EQ(added.curves_3d.count("medium"), 1u);
+  EXPECT_DOUBLE_EQ(added.curves_3d.at("medium").moment_length, 5.0);
+  EXPECT_NEAR(added.curves_3d.at("medium").curve[1].yaw_moment, 0.04, 2e-4);
+  // Two runs at one angle (the car turned in the grid, the same 10 deg of apparent yaw) are refused.
+  const fs::path turned = write_3d_car_alone(dir / "turned.h5", 20.0, -0.6 * qa, 0.5 * qa, 0.04 * qa * 5.0, "complete");
+  EXPECT_THROW(coupled::fit_calibration({alone, coupled::car_alone_sample(turned, 2.0)}, ref, keep), base::InputError);
   const fs::path partial = write_3d_car_alone(dir / "partial.h5", 0.0, -0.6 * qa, 0.0, 0.0, "interrupted");
   try {
     coupled::car_alone_sample(partial, 2.0);

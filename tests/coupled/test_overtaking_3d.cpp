@@ -6,15 +6,18 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include "overtake/base/error.hpp"
 #include "overtake/cfd/surface.hpp"
 #include "overtake/coupled/coupled_run.hpp"
+#include "overtake/io/calibration_io.hpp"
 #include "overtake/io/scenario_io.hpp"
 #include "overtake/io/snapshots.hpp"
 #include "overtake/rom_io/model_file.hpp"
 #include "overtake/runtime/study.hpp"
 #include "overtake/training/trainer.hpp"
+#include "overtake/verify/verify.hpp"
 #include "sedan_spec_text.hpp"
 #include "xdmf_check.hpp"
 
@@ -210,4 +213,45 @@ TEST(Overtaking3D, TrainingReadsThreeDimensionalDatasets) {
   study.run();
   EXPECT_EQ(study.steps_done(), 8);
   EXPECT_TRUE(std::isfinite(study.car_loads(0).force.y()));
+}
+
+// The quasi-steady baseline of a 3D run is the car alone in 3D on the 3D preset of the run's grid
+// (the calibration file's curves_3d), with the yaw moment on that curve's length; the plan view's
+// curve of a grid of the same name is never taken for it.
+TEST(Overtaking3D, TheQuasiSteadyBaselineTakesTheCarAloneIn3DNeverThePlanViewsCurve) {
+  const io::SnapshotReader r(straight_dataset());
+  base::Scenario sc = tiny("straight");
+  base::Calibration2D cal = io::load_calibration_2d(sc.overtaking.cars[0].body.calibration_file);
+  ASSERT_EQ(cal.grids.count("coarse"), 1u);  // a plan-view curve under the same name, which must not be used
+  cal.curves_3d.clear();
+  const fs::path without = kRoot / "calibration_without_3d.yaml";
+  io::write_calibration_2d(cal, without);
+  for (base::CarOptions& c : sc.overtaking.cars) c.body.calibration_file = without;
+  EXPECT_FALSE(verify::quasi_steady_history(r, sc).has_value());
+
+  // A linear 3D curve over -40..40 deg (the run's apparent yaw is inside), moment on 4 m.
+  base::CarAloneCurve3D cc;
+  cc.moment_length = 4.0;
+  cc.curve = {{-40.0, 0.9, -1.6, -0.2}, {40.0, 0.9, 1.6, 0.2}};
+  cal.curves_3d["coarse"] = cc;
+  const fs::path with = kRoot / "calibration_with_3d.yaml";
+  io::write_calibration_2d(cal, with);
+  ASSERT_EQ(io::load_calibration_2d(with).curves_3d.at("coarse").curve.size(), 2u);
+  for (base::CarOptions& c : sc.overtaking.cars) c.body.calibration_file = with;
+  const std::optional<verify::History> qs = verify::quasi_steady_history(r, sc);
+  ASSERT_TRUE(qs.has_value());
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Eigen::MatrixXd f = r.features(i);
+    const base::BodyDimensions& body = sc.overtaking.cars[i].body;
+    const base::CarSeries& c = qs->cars[i];
+    ASSERT_EQ(c.t.size(), static_cast<std::size_t>(f.rows()));
+    for (Eigen::Index k = 0; k < f.rows(); ++k) {
+      const double beta = f(k, base::kApparentYaw) * 180.0 / std::numbers::pi;
+      ASSERT_LT(std::fabs(beta), 40.0);
+      const double qa = f(k, base::kDynamicPressure) * body.frontal_area;
+      EXPECT_NEAR(c.drag[static_cast<std::size_t>(k)], qa * 0.9, 1e-9 * qa);
+      EXPECT_NEAR(c.side[static_cast<std::size_t>(k)], qa * 1.6 * beta / 40.0, 1e-9 * qa);
+      EXPECT_NEAR(c.yaw_moment[static_cast<std::size_t>(k)], qa * 4.0 * 0.2 * beta / 40.0, 1e-9 * qa);
+    }
+  }
 }

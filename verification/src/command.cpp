@@ -230,7 +230,8 @@ void write_reports(const VerifyResult& r, const fs::path& dir, const VerifyOptio
     md += "\n";
   }
   if (!r.baseline_available)
-    md += r.fidelity == "3d" ? "No quasi-steady baseline: the car-alone curves over yaw are calibrated for the plan view's grids, not yet for the 3D ones.\n\n"
+    md += r.fidelity == "3d" ? "No quasi-steady baseline: a car's calibration file has no 3D car-alone curve on this grid (`curves_3d`, written by "
+                               "`overtake calibrate` from 3D runs of the car alone over yaw).\n\n"
                              : "No quasi-steady baseline: a car has no calibrated single-car curve on this grid.\n\n";
   if (!r.field.empty()) {
     md += "## The rebuilt flow field\n\nThe ROM's POD amplitudes through the model's modes against the full order's snapshot nearest to each X/L: RMS of "

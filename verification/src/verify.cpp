@@ -213,13 +213,24 @@ std::optional<History> quasi_steady_history(const io::SnapshotReader& r, const b
     const base::BodyDimensions& body = sc.overtaking.cars[i].body;
     if (body.calibration_file.empty()) return std::nullopt;
     const base::Calibration2D cal = io::load_calibration_2d(body.calibration_file);
-    // The calibration's curves are the plan view's, per 2D grid: a 3D run (whose grid names are
-    // the 3D presets') has none of its own yet, and gets no baseline rather than a 2D grid's.
-    if (r.run().fidelity != "plan-view-2d") return std::nullopt;
-    const auto it = cal.grids.find(base::calibration_key(r.run().grid, sc.cfd.plan_view_relaxation_rate));
-    if (it == cal.grids.end() || it->second.curve.size() < 2) return std::nullopt;
+    // A plan-view run: the calibrated 2D curve of its grid (and relaxation), the moment on the
+    // wheelbase. A 3D run: the car alone in 3D on the 3D preset of the same name (curves_3d), never
+    // a 2D grid's curve; none there, no baseline.
     base::Aero3DReference curve;
-    curve.points = it->second.curve;
+    double moment_length = body.wheelbase;
+    if (r.run().fidelity == "plan-view-2d") {
+      const auto it = cal.grids.find(base::calibration_key(r.run().grid, sc.cfd.plan_view_relaxation_rate));
+      if (it == cal.grids.end()) return std::nullopt;
+      curve.points = it->second.curve;
+    } else if (r.run().fidelity == "3d") {
+      const auto it = cal.curves_3d.find(r.run().grid);
+      if (it == cal.curves_3d.end()) return std::nullopt;
+      curve.points = it->second.curve;
+      moment_length = it->second.moment_length;
+    } else {
+      return std::nullopt;
+    }
+    if (curve.points.size() < 2) return std::nullopt;
     const Eigen::MatrixXd f = r.features(i);
     base::CarSeries& c = h.cars[i];
     for (std::size_t k = 0; k < c.t.size(); ++k) {
@@ -229,7 +240,7 @@ std::optional<History> quasi_steady_history(const io::SnapshotReader& r, const b
       const double qa = f(row, base::kDynamicPressure) * body.frontal_area;
       c.drag[k] = qa * p.drag;
       c.side[k] = qa * p.side;
-      c.yaw_moment[k] = qa * body.wheelbase * p.yaw_moment;
+      c.yaw_moment[k] = qa * moment_length * p.yaw_moment;
     }
   }
   return h;

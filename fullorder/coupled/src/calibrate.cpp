@@ -222,12 +222,41 @@ base::GridCalibration fit_grid(const std::string& grid, const std::vector<CarAlo
   return g;
 }
 
+}  // namespace
+
+base::CarAloneCurve3D car_alone_curve_3d(const std::string& grid, const std::vector<CarAloneSample>& runs) {
+  base::CarAloneCurve3D cc;
+  for (const CarAloneSample& s : runs) {
+    if (!s.three_d) throw base::InputError(s.dataset.string(), "datasets", "a 2D run among the 3D runs of the '" + grid + "' curve");
+    if (cc.moment_length == 0.0) cc.moment_length = s.wheelbase;
+    if (std::fabs(s.wheelbase - cc.moment_length) > 1e-9 * cc.moment_length)
+      throw base::InputError(s.dataset.string(), "body.reference_length", "the yaw moment's length differs from the other 3D runs of the '" + grid + "' grid");
+    for (const base::YawCurvePoint& p : cc.curve)
+      if (std::fabs(p.yaw_deg - s.yaw_deg) < 1e-3)
+        throw base::InputError(s.dataset.string(), "stream.direction_deg", "two 3D runs on the '" + grid + "' grid at the same yaw angle");
+    cc.curve.push_back({s.yaw_deg, s.drag, s.side, s.yaw_moment});
+  }
+  // Mirror images where the other sign was not run.
+  const std::vector<base::YawCurvePoint> run = cc.curve;
+  for (const base::YawCurvePoint& p : run) {
+    if (std::fabs(p.yaw_deg) < 1e-3) continue;
+    const bool has_mirror = std::any_of(run.begin(), run.end(), [&](const base::YawCurvePoint& o) { return std::fabs(o.yaw_deg + p.yaw_deg) < 1e-3; });
+    if (!has_mirror) cc.curve.push_back({-p.yaw_deg, p.drag, -p.side, -p.yaw_moment, true});
+  }
+  std::sort(cc.curve.begin(), cc.curve.end(), [](const base::YawCurvePoint& a, const base::YawCurvePoint& b) { return a.yaw_deg < b.yaw_deg; });
+  if (cc.curve.size() < 2)
+    throw base::InputError(runs.empty() ? std::string("command line") : runs.front().dataset.string(), "datasets",
+                           "a 3D curve needs runs at two yaw angles or more on the '" + grid + "' grid");
+  return cc;
+}
+
+namespace {
+
 // yaw_curves.png and .csv in `dir`: the 3D table, every grid's calibrated 2D curve and the 3D runs.
-void write_calibration_plots(const base::Calibration2D& c, const base::Aero3DReference& reference,
-                             const std::map<std::string, std::vector<CarAloneSample>>& three_d, const std::filesystem::path& dir) {
+void write_calibration_plots(const base::Calibration2D& c, const base::Aero3DReference& reference, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   io::Figure fig;
-  fig.title = "car alone over yaw: calibrated 2D (per grid)" + std::string(three_d.empty() ? "" : ", 3D runs") + " and the 3D table (" +
+  fig.title = "car alone over yaw: calibrated 2D (per grid)" + std::string(c.curves_3d.empty() ? "" : ", 3D runs") + " and the 3D table (" +
               reference.status + ")";
   // Body axes at the centre of the four hubs (docs/conventions.md): C_D, C_S, C_Mz on q, A and the wheelbase.
   std::string csv = "curve,grid,yaw_deg,drag,side,yaw_moment\n";
@@ -235,8 +264,9 @@ void write_calibration_plots(const base::Calibration2D& c, const base::Aero3DRef
   io::Panel& ps = fig.add_panel("apparent-wind yaw angle [deg]", "side force C_S [-]");
   io::Panel& pn = fig.add_panel("apparent-wind yaw angle [deg]", "yaw moment C_Mz [-] (hub centre)");
   // One line per panel for a curve.
-  auto add_curve = [&](const std::string& kind, const std::string& grid, const std::vector<base::YawCurvePoint>& curve, bool table) {
-    const std::string label = grid.empty() ? kind : kind + " " + grid;
+  auto add_curve = [&](const std::string& kind, const std::string& grid, const std::vector<base::YawCurvePoint>& curve, bool table,
+                       const std::string& note = "") {
+    const std::string label = (grid.empty() ? kind : kind + " " + grid) + note;
     std::vector<double> y, d, s, n;
     for (const base::YawCurvePoint& p : curve) {
       char row[160];
@@ -253,11 +283,14 @@ void write_calibration_plots(const base::Calibration2D& c, const base::Aero3DRef
   };
   add_curve("3D table", "", reference.points, true);
   for (const auto& [grid, g] : c.grids) add_curve("2D", grid, g.curve, false);
-  for (const auto& [grid, list] : three_d) {
+  for (const auto& [grid, cc] : c.curves_3d) {
     std::vector<base::YawCurvePoint> curve;
-    for (const CarAloneSample& s : list) curve.push_back({s.yaw_deg, s.drag, s.side, s.yaw_moment});
+    for (const base::YawCurvePoint& p : cc.curve)
+      if (!p.mirrored) curve.push_back(p);
+    char note[64];
+    std::snprintf(note, sizeof note, " (C_Mz on %.3g m)", cc.moment_length);
     const std::size_t first = pd.lines.size();
-    add_curve("3D", grid, curve, false);
+    add_curve("3D", grid, curve, false, note);
     for (io::Panel* p : {&pd, &ps, &pn}) p->lines[first].markers = p->lines[first].joined = true;
   }
   // One legend, where the side force's odd curves leave room; the others share it.
@@ -291,11 +324,15 @@ base::Calibration2D fit_calibration(const std::vector<CarAloneSample>& input, co
     c.outline = s.outline;
     by_grid[s.grid].push_back(s);
   }
-  if (by_grid.empty())
+  if (by_grid.empty() && (three_d.empty() || options.keep_grids.empty()))
     throw base::InputError(samples.empty() ? std::string("command line") : samples.front().dataset.string(), "datasets",
-                           "no 2D car-alone runs to fit (3D runs are only drawn beside them)");
+                           three_d.empty() ? "no car-alone runs" :
+                           "no 2D car-alone runs to fit: 3D runs alone only add their curves to an existing file (--update)");
   auto by_yaw = [](const CarAloneSample& a, const CarAloneSample& b) { return a.yaw_deg < b.yaw_deg; };
-  for (auto& [grid, list] : three_d) std::sort(list.begin(), list.end(), by_yaw);
+  for (auto& [grid, list] : three_d) {
+    std::sort(list.begin(), list.end(), by_yaw);
+    c.curves_3d.emplace(grid, car_alone_curve_3d(grid, list));
+  }
   for (auto& [grid, list] : by_grid) {
     std::sort(list.begin(), list.end(), by_yaw);
     for (std::size_t k = 1; k < list.size(); ++k)
@@ -305,8 +342,9 @@ base::Calibration2D fit_calibration(const std::vector<CarAloneSample>& input, co
     c.grids.emplace(grid, fit_grid(grid, list, reference, wheelbase.at(grid), options));
   }
   for (const auto& [grid, g] : options.keep_grids) c.grids.emplace(grid, g);  // emplace: a grid fitted now is not replaced
+  for (const auto& [grid, g] : options.keep_curves_3d) c.curves_3d.emplace(grid, g);
 
-  if (!options.plots.empty()) write_calibration_plots(c, reference, three_d, options.plots);
+  if (!options.plots.empty()) write_calibration_plots(c, reference, options.plots);
   return c;
 }
 
@@ -350,21 +388,31 @@ io::Command add_calibrate_command(CLI::App& parent) {
                 std::printf("  3D %-8s yaw %7.2f deg  C_D  %.4f +- %.4f  C_S  %.4f +- %.4f  C_Mz  %.4f +- %.4f  (not fitted)\n", s.grid.c_str(),
                             s.yaw_deg, s.drag, s.drag_std, s.side, s.side_std, s.yaw_moment, s.yaw_moment_std);
             CalibrateOptions o = *options;
+            std::string outline;
             if (*update && std::filesystem::exists(*out)) {
               const base::Calibration2D before = io::load_calibration_2d(*out);
+              outline = before.outline;
               if (before.reference != std::filesystem::path(*reference).filename().string())
                 std::fprintf(stderr, "overtake calibrate: warning: %s was fitted to %s, these runs to %s\n", out->c_str(), before.reference.c_str(),
                              reference->c_str());
               o.keep_grids = before.grids;
+              o.keep_curves_3d = before.curves_3d;
             }
             o.plots = plots->empty() ? std::filesystem::path(*out).parent_path() : std::filesystem::path(*plots);
             if (o.plots.empty()) o.plots = ".";
-            const base::Calibration2D c = fit_calibration(samples, ref, o);
+            base::Calibration2D c = fit_calibration(samples, ref, o);
+            if (c.outline.empty()) c.outline = outline;  // 3D runs alone: the kept grids' outline
             io::write_calibration_2d(c, *out);
             std::printf("%-8s %7s %12s %12s %12s  misfit (RMS, fraction of the table's max |C|)\n", "grid", "runs", "drag_h [m]", "side_h [m]", "yaw_h [m]");
             for (const auto& [grid, g] : c.grids)
               std::printf("%-8s %7zu %12.4f %12.4f %12.4f  %.3f %.3f %.3f\n", grid.c_str(), g.curve.size(), g.drag_height, g.side_height,
                           g.yaw_moment_height, g.drag_rms, g.side_rms, g.yaw_moment_rms);
+            for (const auto& [grid, cc] : c.curves_3d) {
+              std::size_t mirrored = 0;
+              for (const base::YawCurvePoint& p : cc.curve) mirrored += p.mirrored ? 1 : 0;
+              std::printf("3D curve %-8s %zu angles (%zu of them mirror images), %.4g to %.4g deg, C_Mz on %.4g m\n", grid.c_str(), cc.curve.size(),
+                          mirrored, cc.curve.front().yaw_deg, cc.curve.back().yaw_deg, cc.moment_length);
+            }
             std::printf("written: %s, plot %s, table %s\n", out->c_str(), (o.plots / "yaw_curves.png").c_str(),
                         (o.plots / "yaw_curves.csv").c_str());
             return 0;

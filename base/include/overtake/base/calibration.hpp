@@ -42,6 +42,7 @@ struct YawCurvePoint {
   double drag = 0.0;       ///< C_D = -Fx / (q A)
   double side = 0.0;       ///< C_S = Fy / (q A)
   double yaw_moment = 0.0; ///< C_Mz = Mz / (q A l)
+  bool mirrored = false;   ///< not run: the mirror image (-yaw, drag, -side, -yaw_moment) of a run of a symmetric car
 };
 
 /// Factors and fit quality on one grid preset.
@@ -53,6 +54,15 @@ struct GridCalibration {
   std::vector<YawCurvePoint> curve;  ///< the calibrated car-alone curve of this grid
 };
 
+/// The car alone over yaw in 3D on one 3D grid preset: the time-mean coefficients of single-body 3D
+/// runs (not fitted, not scaled), the quasi-steady baseline of 3D overtaking runs in `overtake
+/// verify`. Angles of one sign only are completed by their mirror images (the outline is
+/// left-right symmetric), marked as such.
+struct CarAloneCurve3D {
+  double moment_length = 0.0;        ///< l of C_Mz [m] (the wheelbase when written beside 2D runs)
+  std::vector<YawCurvePoint> curve;  ///< sorted by yaw
+};
+
 /// A calibration file (`type: calibration_2d3d`).
 struct Calibration2D {
   std::filesystem::path file;
@@ -61,6 +71,7 @@ struct Calibration2D {
   double fit_range_deg = 15.0;     ///< |yaw| range of the fit [deg]
   double roll_centre_height = 0.8; ///< z_cp [m]
   std::map<std::string, GridCalibration> grids;  ///< by grid preset name
+  std::map<std::string, CarAloneCurve3D> curves_3d;  ///< by 3D grid preset name (optional)
 };
 
 

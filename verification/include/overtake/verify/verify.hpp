@@ -7,8 +7,10 @@
 //    four hubs, docs/conventions.md), yaw angle, lateral displacement y - y0, and the pair's X/L
 //    (car 2 relative to car 1) and lateral gap.
 // 2. Quasi-steady baseline: each car alone at its apparent-wind yaw angle beta(t) and dynamic
-//    pressure q(t) along the full-order run, from the calibrated single-car curves of that grid
-//    (base/calibration.hpp): D = q A C_D(beta), Fy = q A C_S(beta), Mz = q A l C_Mz(beta).
+//    pressure q(t) along the full-order run, from the car's single-car curves of that grid
+//    (base/calibration.hpp): D = q A C_D(beta), Fy = q A C_S(beta), Mz = q A l C_Mz(beta). A
+//    plan-view run takes the calibrated 2D curve of its grid (l the wheelbase); a 3D run the car
+//    alone in 3D on the 3D preset of the same name (`curves_3d`, l its moment length).
 // 3. Scores (per car, ROM and baseline alike, forces after a zero-phase 3 Hz low-pass: a
 //    2nd-order Butterworth run forward and backward):
 //    - RMS error over -2 <= X/L <= 2 divided by the full-order peak-to-peak there;
@@ -194,7 +196,7 @@ void score_ensemble(const std::vector<History>& members, const History& rom, dou
                     VerifyResult& result);
 
 /// The quasi-steady baseline along the full-order run (step 2); nullopt when a car has no
-/// calibrated curve on the dataset's grid.
+/// single-car curve of the dataset's fidelity on its grid.
 std::optional<History> quasi_steady_history(const io::SnapshotReader& dataset, const base::Scenario& scenario);
 
 /// One force channel's scores (step 3).

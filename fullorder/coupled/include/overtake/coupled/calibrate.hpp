@@ -16,7 +16,10 @@
 // 4. 3D runs of the car alone among the inputs (the force files of
 //    data/scenarios/calibration_yaw_3d.yaml: single_body, dimension 3, fixed) are not fitted: their
 //    time-mean body-axis coefficients are printed, tabulated and drawn beside the table and the
-//    calibrated 2D curves, one curve per 3D grid preset ("3D <grid>").
+//    calibrated 2D curves, one curve per 3D grid preset ("3D <grid>"), and written into the file's
+//    `curves_3d` (base::CarAloneCurve3D), completed by mirror images where only one sign was run:
+//    the quasi-steady baseline of 3D overtaking runs. 3D runs alone add their curves to an existing
+//    file (`--update`), keeping its 2D factors.
 #pragma once
 
 #include <filesystem>
@@ -37,6 +40,7 @@ struct CalibrateOptions {
   /// Grids kept from an earlier file (`overtake calibrate --update`): written and drawn beside the
   /// fitted ones, unless these runs fit the same grid again.
   std::map<std::string, base::GridCalibration> keep_grids;
+  std::map<std::string, base::CarAloneCurve3D> keep_curves_3d;  ///< likewise for the 3D curves
 };
 
 /// One car-alone run: time means of its per-metre coefficients [1/m] at its mean yaw angle
@@ -60,6 +64,11 @@ CarAloneSample car_alone_sample(const std::filesystem::path& dataset, double ski
 /// vehicle (docs/conventions.md; a 3D run's coefficients use its own reference_length):
 /// C_Mz = C_Mz,run l_run / l. Refuses 2D samples of different wheelbases; no 2D samples: unchanged.
 void share_moment_length(std::vector<CarAloneSample>& samples);
+
+/// Step 4's curve of one 3D grid from its runs (sorted by yaw): their coefficients as they are, and
+/// the mirror image (-yaw, C_D, -C_S, -C_Mz, marked `mirrored`) of every angle whose opposite was not
+/// run. Refuses 2D samples, two runs at one angle, runs of different moment lengths, a single angle.
+base::CarAloneCurve3D car_alone_curve_3d(const std::string& grid, const std::vector<CarAloneSample>& runs);
 
 /// Steps 2 to 4 (3D samples are left out of the fit); with `options.plots`, yaw_curves.png and
 /// yaw_curves.csv (every curve: table, calibrated 2D per grid, 3D per grid) go there.
