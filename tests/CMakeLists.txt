@@ -1,8 +1,14 @@
+# The tests' main (tests/common/test_main.cpp): a scratch folder per test process, removed when
+# its tests pass.
+add_library(overtake_test_main STATIC common/test_main.cpp)
+target_link_libraries(overtake_test_main PUBLIC GTest::gtest)
+overtake_warnings(overtake_test_main)
+
 # One GoogleTest executable per module, each test labelled with its module for `ctest -L`.
 function(overtake_test module)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(test_${module} ${ARG_SOURCES})
-  target_link_libraries(test_${module} PRIVATE ${ARG_LIBRARIES} GTest::gtest_main)
+  target_link_libraries(test_${module} PRIVATE ${ARG_LIBRARIES} overtake_test_main)
   target_include_directories(test_${module} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
   target_compile_definitions(test_${module} PRIVATE
     OVERTAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

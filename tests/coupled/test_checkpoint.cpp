@@ -29,7 +29,11 @@ using namespace overtake;
 namespace {
 
 const fs::path kScenario = fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/paper_overtaking.yaml";
-const fs::path kRoot = fs::temp_directory_path() / ("overtake_test_checkpoint_" + std::to_string(::getpid()));
+// Under the test process's scratch folder (TMPDIR, set by the tests' main: not at static initialisation).
+const fs::path& root() {
+  static const fs::path p = fs::temp_directory_path() / ("overtake_test_checkpoint_" + std::to_string(::getpid()));
+  return p;
+}
 
 // The reference scenario on the coarse grid: 8 exchange steps of 4 ms, a snapshot every 2 steps,
 // a checkpoint every `every` steps.
@@ -41,7 +45,7 @@ base::Scenario tiny(const std::string& name, int every = 2, int keep = 2, double
                                    {"output.checkpoint_every_steps", YAML::Node(every), "test"},
                                    {"output.keep_checkpoints", YAML::Node(keep), "test"},
                                    {"output.plots", YAML::Node(false), "test"},
-                                   {"output.directory", YAML::Node((kRoot / name).string()), "test"}};
+                                   {"output.directory", YAML::Node((root() / name).string()), "test"}};
   if (wind >= 0.0) o.push_back({"wind.speed", YAML::Node(wind), "test"});
   return io::load_scenario(kScenario, o);
 }
@@ -201,14 +205,14 @@ TEST(Checkpoint, AKilledRunLeavesNoHalfWrittenFileAndResumes) {
   // `overtake fom` killed with SIGKILL while it writes checkpoints every step: whatever carries a
   // final name opens, and the run resumes to the uninterrupted dataset.
   const base::Scenario sc = tiny("sigkill", /*every=*/1, /*keep=*/2);
-  fs::create_directories(kRoot);
-  const fs::path scenario = kRoot / "sigkill.yaml";
+  fs::create_directories(root());
+  const fs::path scenario = root() / "sigkill.yaml";
   std::ofstream(scenario) << sc.effective_yaml;
   const fs::path folder = checkpoint_folder(sc);
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    const int fd = ::open((kRoot / "sigkill-first.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int fd = ::open((root() / "sigkill-first.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(fd, 1);
     ::dup2(fd, 2);
     ::execl(OVERTAKE_BINARY, OVERTAKE_BINARY, "fom", scenario.c_str(), "--progress", "none", "--threads", "1",
@@ -228,7 +232,7 @@ TEST(Checkpoint, AKilledRunLeavesNoHalfWrittenFileAndResumes) {
     ::waitpid(pid, &status, 0);
   }
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed:\n" << [] {
-    std::ifstream log(kRoot / "sigkill-first.log");
+    std::ifstream log(root() / "sigkill-first.log");
     std::stringstream text;
     text << log.rdbuf();
     return text.str();
@@ -241,9 +245,9 @@ TEST(Checkpoint, AKilledRunLeavesNoHalfWrittenFileAndResumes) {
   EXPECT_FALSE(fs::exists(sc.output.directory / (sc.name + ".h5")));
   // Resumed through the command line, as a campaign does.
   const std::string cmd = std::string(OVERTAKE_BINARY) + " fom " + scenario.string() + " --resume --progress none --threads 1 > " +
-                          (kRoot / "sigkill.log").string() + " 2>&1";
+                          (root() / "sigkill.log").string() + " 2>&1";
   const int resumed = std::system(cmd.c_str());
-  std::ifstream log(kRoot / "sigkill.log");
+  std::ifstream log(root() / "sigkill.log");
   std::stringstream text;
   text << log.rdbuf();
   ASSERT_EQ(resumed, 0) << "the resumed run failed:\n" << text.str();

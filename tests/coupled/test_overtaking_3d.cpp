@@ -27,7 +27,11 @@ using namespace overtake;
 namespace {
 
 const fs::path kScenario = fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/paper_overtaking.yaml";
-const fs::path kRoot = fs::temp_directory_path() / ("overtake_test_3d_" + std::to_string(::getpid()));
+// Under the test process's scratch folder (TMPDIR, set by the tests' main: not at static initialisation).
+const fs::path& root() {
+  static const fs::path p = fs::temp_directory_path() / ("overtake_test_3d_" + std::to_string(::getpid()));
+  return p;
+}
 
 // Car 2 at X/L = -1.2, 8 exchange steps of 3 ms, a snapshot and a checkpoint every 2 steps.
 std::vector<io::Override> tiny_overrides(const std::string& name) {
@@ -39,7 +43,7 @@ std::vector<io::Override> tiny_overrides(const std::string& name) {
           {"output.snapshot_every_steps", YAML::Node(2), "test"},
           {"output.checkpoint_every_steps", YAML::Node(2), "test"},
           {"output.plots", YAML::Node(false), "test"},
-          {"output.directory", YAML::Node((kRoot / name).string()), "test"}};
+          {"output.directory", YAML::Node((root() / name).string()), "test"}};
 }
 
 base::Scenario tiny(const std::string& name, std::vector<io::Override> more = {}) {
@@ -95,7 +99,7 @@ std::string message_of(const base::Scenario& sc) {
 
 // A variant of the sedan's spec written to `dir` with its surface replaced (or removed).
 fs::path sedan_variant(const std::string& name, const std::string& surface_line) {
-  const fs::path dir = kRoot / name;
+  const fs::path dir = root() / name;
   fs::create_directories(dir);
   std::string text = overtake::testing::sedan_spec_text();
   overtake::testing::replace_once(text, "  surface: " + std::string(OVERTAKE_SOURCE_DIR) + "/data/geometry/sedan.stl\n", surface_line);
@@ -167,18 +171,18 @@ TEST(Overtaking3D, BadInputIsRefusedWithTheReason) {
   const cfd::Surface sedan = cfd::Surface::load_stl(fs::path(OVERTAKE_SOURCE_DIR) / "data/geometry/sedan.stl");
   auto triangles = sedan.triangle_list();
   triangles.pop_back();
-  fs::create_directories(kRoot / "open");
-  cfd::Surface(triangles).save_stl(kRoot / "open" / "open.stl");
-  const fs::path open = sedan_variant("open", "  surface: " + (kRoot / "open" / "open.stl").string() + "\n");
+  fs::create_directories(root() / "open");
+  cfd::Surface(triangles).save_stl(root() / "open" / "open.stl");
+  const fs::path open = sedan_variant("open", "  surface: " + (root() / "open" / "open.stl").string() + "\n");
   m = message_of(tiny("open_run", {{"cars[0].vehicle", YAML::Node(open.string()), "test"}}));
   EXPECT_NE(m.find("not closed"), std::string::npos) << m;
   // The same surface in millimetres.
   auto mm = sedan.triangle_list();
   for (auto& t : mm)
     for (Eigen::Vector3d& p : t) p *= 1000.0;
-  fs::create_directories(kRoot / "mm");
-  cfd::Surface(mm).save_stl(kRoot / "mm" / "mm.stl");
-  const fs::path millimetres = sedan_variant("mm", "  surface: " + (kRoot / "mm" / "mm.stl").string() + "\n");
+  fs::create_directories(root() / "mm");
+  cfd::Surface(mm).save_stl(root() / "mm" / "mm.stl");
+  const fs::path millimetres = sedan_variant("mm", "  surface: " + (root() / "mm" / "mm.stl").string() + "\n");
   m = message_of(tiny("mm_run", {{"cars[0].vehicle", YAML::Node(millimetres.string()), "test"}}));
   EXPECT_NE(m.find("millimetres"), std::string::npos) << m;
   // Cars that start closer than a cell (0.2 m), side by side.
@@ -196,7 +200,7 @@ TEST(Overtaking3D, BadInputIsRefusedWithTheReason) {
 TEST(Overtaking3D, TrainingReadsThreeDimensionalDatasets) {
   const coupled::CoupledSummary windier = run(tiny("w12", {{"wind.speed", YAML::Node(12.0), "test"}}));
   ASSERT_FALSE(windier.diverged || windier.interrupted) << windier.message;
-  const fs::path model_path = kRoot / "model3d.h5";
+  const fs::path model_path = root() / "model3d.h5";
   training::TrainOptions o;
   o.cross_validation = false;
   o.write_report = false;
@@ -224,7 +228,7 @@ TEST(Overtaking3D, TheQuasiSteadyBaselineTakesTheCarAloneIn3DNeverThePlanViewsCu
   base::Calibration2D cal = io::load_calibration_2d(sc.overtaking.cars[0].body.calibration_file);
   ASSERT_EQ(cal.grids.count("coarse"), 1u);  // a plan-view curve under the same name, which must not be used
   cal.curves_3d.clear();
-  const fs::path without = kRoot / "calibration_without_3d.yaml";
+  const fs::path without = root() / "calibration_without_3d.yaml";
   io::write_calibration_2d(cal, without);
   for (base::CarOptions& c : sc.overtaking.cars) c.body.calibration_file = without;
   EXPECT_FALSE(verify::quasi_steady_history(r, sc).has_value());
@@ -234,7 +238,7 @@ TEST(Overtaking3D, TheQuasiSteadyBaselineTakesTheCarAloneIn3DNeverThePlanViewsCu
   cc.moment_length = 4.0;
   cc.curve = {{-40.0, 0.9, -1.6, -0.2}, {40.0, 0.9, 1.6, 0.2}};
   cal.curves_3d["coarse"] = cc;
-  const fs::path with = kRoot / "calibration_with_3d.yaml";
+  const fs::path with = root() / "calibration_with_3d.yaml";
   io::write_calibration_2d(cal, with);
   ASSERT_EQ(io::load_calibration_2d(with).curves_3d.at("coarse").curve.size(), 2u);
   for (base::CarOptions& c : sc.overtaking.cars) c.body.calibration_file = with;
