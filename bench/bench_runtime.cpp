@@ -1,12 +1,16 @@
 // bench_runtime: the ROM runtime on the shipped default model (data/rom/default.h5: quasi-steady
 // maps and the remainder library of its training campaign), or, when that file is absent, on a
 // model trained here from synthetic datasets at the 1 ms exchange step. Counters (targets):
-//   realtime_factor  one 10 s two-car study at 1 ms steps, simulated / wall time of the steps (>= 100)
+//   realtime_factor  one 10 s two-car study, simulated / wall time of the steps (>= 100)
 //   scenarios_per_s  a sweep of five-second two-car scenarios on 2 threads, construction included
 //                    (>= 16.7, i.e. 1000 scenarios in 60 s)
+// Each at the model's 1 ms exchange step and at 4 ms (the runtime's faster path: a whole multiple
+// of the model's step, the ROM and the vehicle models stepped a quarter as often; its answers
+// against 1 ms: tests/runtime, docs/runtime.md), the last argument in ms.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -68,10 +72,10 @@ const rom::Model& model() {
   return m;
 }
 
-std::string scenario_yaml(double duration, const char* coupling = "two-way") {
+std::string scenario_yaml(double duration, double step, const char* coupling = "two-way") {
   const std::string sedan = std::string(OVERTAKE_SOURCE_DIR) + "/data/vehicles/sedan.yaml";
   std::ostringstream s;
-  s << "kind: overtaking\nname: bench\ntime: {step: 0.001, duration: " << duration << "}\ncoupling: " << coupling << "\n"
+  s << "kind: overtaking\nname: bench\ntime: {step: " << step << ", duration: " << duration << "}\ncoupling: " << coupling << "\n"
     << "wind: {speed: 10.0, blows_toward_deg: 90, profile: {type: constant}}\ncars:\n"
     << "  - {name: car1, vehicle: " << sedan << ", speed: 20.0, y: 0.0, driver: {mode: lane_keeping}}\n"
     << "  - {name: car2, vehicle: " << sedan << ", speed: 30.0, x_over_L: -6.0, gap: 1.0, side: left, driver: {mode: lane_keeping}}\n"
@@ -82,9 +86,11 @@ std::string scenario_yaml(double duration, const char* coupling = "two-way") {
 }  // namespace
 
 static void BM_TwoCarStudyTenSeconds(benchmark::State& state) {
-  // range(0) = 1: uncoupled (no vehicle models), the runtime's own cost per step.
+  // range(0) = 1: uncoupled (no vehicle models), the runtime's own cost per step; range(1): the
+  // exchange step [ms].
+  const double step = 1e-3 * static_cast<double>(state.range(1));
   const base::Scenario sc =
-      io::parse_scenario(scenario_yaml(10.0, state.range(0) ? "uncoupled" : "two-way"), "bench.yaml", bench_dir());
+      io::parse_scenario(scenario_yaml(10.0, step, state.range(0) ? "uncoupled" : "two-way"), "bench.yaml", bench_dir());
   (void)model();  // trained once, outside the timings
   double wall = 0.0, construct = 0.0;
   for (auto _ : state) {
@@ -98,12 +104,19 @@ static void BM_TwoCarStudyTenSeconds(benchmark::State& state) {
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     benchmark::DoNotOptimize(study.car_state(0).y);
   }
-  const double steps = 10000.0 * static_cast<double>(state.iterations());
+  const double steps = std::round(10.0 / step) * static_cast<double>(state.iterations());
   state.counters["realtime_factor"] = 10.0 * static_cast<double>(state.iterations()) / wall;
   state.counters["us_per_step"] = 1e6 * wall / steps;
   state.counters["construct_ms"] = 1e3 * construct / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_TwoCarStudyTenSeconds)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_TwoCarStudyTenSeconds)
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Args({0, 4})
+    ->Args({1, 4})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
 
 // The parts of one exchange step, per car: the ROM evaluation alone (quasi-steady coefficients,
 // POD amplitudes and the DMDc remainder).
@@ -127,9 +140,9 @@ BENCHMARK(BM_RomStepPerCar);
 
 static void BM_SweepFiveSecondScenarios(benchmark::State& state) {
   (void)model();
-  const fs::path dir = bench_dir() / "sweep";
+  const fs::path dir = bench_dir() / ("sweep" + std::to_string(state.range(0)));
   fs::create_directories(dir);
-  std::ofstream(dir / "base.yaml") << scenario_yaml(5.0);
+  std::ofstream(dir / "base.yaml") << scenario_yaml(5.0, 1e-3 * static_cast<double>(state.range(0)));
   std::ofstream(dir / "sweep.yaml") << "kind: sweep\nname: bench\nbase: base.yaml\ngrid:\n"
                                        "  wind.speed: [4.0, 6.0, 8.0, 10.0, 12.0]\n  wind.blows_toward_deg: [60, 75, 90, 105]\n";
   const io::Study study = io::load_study(dir / "sweep.yaml");
@@ -149,7 +162,7 @@ static void BM_SweepFiveSecondScenarios(benchmark::State& state) {
   state.counters["scenarios_per_s"] = static_cast<double>(runs) / wall;
   state.counters["failed_runs"] = static_cast<double>(failed);
 }
-BENCHMARK(BM_SweepFiveSecondScenarios)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_SweepFiveSecondScenarios)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);

@@ -1,6 +1,7 @@
-// bench_vehicle: one car, 10 s of driving at 20 m/s with the aero load updated every 1 ms (the
-// coupled solver's and the runtime's exchange step). Counter realtime_factor = simulated time /
-// wall time. Target: >= 200 on one core.
+// bench_vehicle: one car, 10 s of driving at 20 m/s with the aero load updated every exchange
+// step: 1 ms (the coupled solver's and the model's step) and 4 ms (the runtime's faster path, one
+// integration step of the sedan's max_step per exchange). The argument is the step in ms. Counter
+// realtime_factor = simulated time / wall time. Target: >= 200 on one core.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -16,8 +17,8 @@ static void BM_VehicleTenSeconds(benchmark::State& state) {
       vehicle_io::load_vehicle_spec(std::string(OVERTAKE_SOURCE_DIR) + "/data/vehicles/sedan.yaml");
   vehicle::VehicleOptions options;
   options.speed = 20.0;
-  options.exchange_step = 1e-3;
-  const double duration = 10.0, dt = 1e-3;
+  const double duration = 10.0, dt = 1e-3 * static_cast<double>(state.range(0));
+  options.exchange_step = dt;
   const long steps = std::lround(duration / dt);
   double wall = 0.0;
   for (auto _ : state) {
@@ -39,6 +40,6 @@ static void BM_VehicleTenSeconds(benchmark::State& state) {
   state.counters["realtime_factor"] = duration * static_cast<double>(state.iterations()) / wall;
   state.counters["us_per_exchange"] = 1e6 * wall / (static_cast<double>(state.iterations()) * static_cast<double>(steps));
 }
-BENCHMARK(BM_VehicleTenSeconds)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_VehicleTenSeconds)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -142,7 +142,12 @@ driver:
   steering_rate_limit: 10.0
 
 integrator:
-  max_step: 0.001
+  # The largest step: an exchange step is split into equal sub-steps no longer than this. The
+  # full order and the model exchange every 1 ms (one 1 ms step); the runtime's faster path
+  # exchanges every 4 ms (one 4 ms step). This car's eigenvalues have |lambda| <= 103 1/s, so
+  # |h lambda| <= 0.41 at 4 ms, where Heun's |R| stays below 1 for every mode from 5 m/s up
+  # (docs/vehicle.md).
+  max_step: 0.004
   # Heun's two-stage table: two right-hand-side evaluations per step instead of Kutta RK3's three.
   # At 1 ms it stays within 1.4e-8 rad of yaw (20 m/s) and 4.7e-8 rad (5 m/s) of RK4 at 0.1 ms on a
   # 2000 N side-force step; this car's eigenvalues lie within |h lambda| <= 0.11 (docs/vehicle.md).

@@ -49,8 +49,16 @@ std::array<double, kControlInputs> control_inputs(const base::CarFeatures& f) {
   return {f.own_lateral_velocity / v, f.has_partner ? f.partner_lateral_velocity / v : 0.0};
 }
 
-RomState Model::make_state(std::size_t car) const {
+int Model::steps_per_exchange(double exchange_step) const {
+  if (!(exchange_step > 0.0) || !(time_step > 0.0)) return 0;
+  const double k = std::round(exchange_step / time_step);
+  if (k < 1.0 || k > 1000.0 || std::fabs(exchange_step - k * time_step) > 1e-9 * std::max(1.0, exchange_step)) return 0;
+  return static_cast<int>(k);
+}
+
+RomState Model::make_state(std::size_t car, int steps_per_exchange) const {
   OVERTAKE_CHECK(car < cars.size(), "car index within the model");
+  OVERTAKE_CHECK(steps_per_exchange >= 1, "Model::make_state: at least one model step per exchange");
   const CarModel& m = cars[car];
   RomState s;
   s.remainder = Eigen::VectorXd::Zero(m.A.rows());
@@ -59,6 +67,16 @@ RomState Model::make_state(std::size_t car) const {
   s.field_amplitudes = Eigen::VectorXd::Zero(m.field_amplitude_map.rows());
   s.surface_amplitudes = Eigen::VectorXd::Zero(m.surface_amplitude_map.rows());
   s.dynamic_remainder = m.A.size() > 0 && !(m.A.isZero(0.0) && m.B.isZero(0.0));
+  if (s.dynamic_remainder && steps_per_exchange > 1) {
+    // K steps of r <- A r + B u with u held: r <- A^K r + (A^(K-1) + ... + A + I) B u.
+    s.A_exchange = Eigen::MatrixXd::Identity(m.A.rows(), m.A.cols());
+    Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(m.A.rows(), m.A.cols());
+    for (int k = 0; k < steps_per_exchange; ++k) {
+      sum += s.A_exchange;
+      s.A_exchange = m.A * s.A_exchange;
+    }
+    s.B_exchange = sum * m.B;
+  }
   return s;
 }
 
@@ -113,8 +131,9 @@ base::AeroCoefficients Model::step(std::size_t car, const base::CarFeatures& f, 
   if (state.dynamic_remainder && m.A.size() > 0) {
     const auto u = control_inputs(f);
     for (Eigen::Index i = 0; i < state.input.size(); ++i) state.input(i) = u[static_cast<std::size_t>(i)];
-    state.next.noalias() = m.A * state.remainder;
-    state.next.noalias() += m.B * state.input;
+    const bool multi = state.A_exchange.size() > 0;
+    state.next.noalias() = (multi ? state.A_exchange : m.A) * state.remainder;
+    state.next.noalias() += (multi ? state.B_exchange : m.B) * state.input;
     state.remainder.swap(state.next);
   }
   return to_struct(c.data());

@@ -54,9 +54,9 @@ std::vector<std::string> EnvelopeReport::describe() const {
 // state, and the loads from them over the apparent wind's dynamic pressure.
 class RomStudy::RomAero final : public exchange::AeroModel {
  public:
-  RomAero(const rom::Model& model, const base::OvertakingOptions& ot, bool amplitudes, bool correction) : model_(model) {
+  RomAero(const rom::Model& model, const base::OvertakingOptions& ot, int steps_per_exchange, bool amplitudes, bool correction) : model_(model) {
     for (std::size_t i = 0; i < ot.cars.size(); ++i) {
-      state_.push_back(model_.make_state(i));
+      state_.push_back(model_.make_state(i, steps_per_exchange));
       state_.back().amplitudes = amplitudes;  // off: the study needs the loads only
       state_.back().correction = correction;
       body_.push_back(&ot.cars[i].body);
@@ -100,11 +100,13 @@ RomStudy::RomStudy(const base::Scenario& scenario, const rom::Model& model, cons
         throw base::InputError(file, "cars[" + std::to_string(i) + "]",
                                "the ROM's car slot " + std::to_string(i) + " ('" + model_.cars[i].name +
                                    "') was trained without a partner car, so it has no interaction inputs");
-  const double dt = scenario_.time.step;
-  if (!(std::fabs(dt - model_.time_step) <= 1e-9 * std::max(1.0, model_.time_step)))
+  // The exchange step: the model's, or a whole multiple of it (the runtime's faster path: fewer
+  // steps of the ROM and of the vehicle models, each vehicle sub-stepping at its max_step).
+  const int steps_per_exchange = model_.steps_per_exchange(scenario_.time.step);
+  if (steps_per_exchange == 0)
     throw base::InputError(file, "time.step",
-                           std::to_string(dt) + " s, but the ROM's unsteady part was identified at " + std::to_string(model_.time_step) +
-                               " s: set time.step to the model's step");
+                           std::to_string(scenario_.time.step) + " s, but the ROM was identified at " + std::to_string(model_.time_step) +
+                               " s: set time.step to the model's step or a whole multiple of it");
   check_vehicles();
 
   std::vector<const vehicle::VehicleSpec*> specs;
@@ -119,7 +121,7 @@ RomStudy::RomStudy(const base::Scenario& scenario, const rom::Model& model, cons
     }
   exchange_ = std::make_unique<exchange::Exchange>(scenario_, specs);
   exchange_->end_at_contact(scenario_.time.end_at_contact || options_.end_at_contact);
-  aero_ = std::make_unique<RomAero>(model_, ot, options_.field_amplitudes, options_.fidelity_correction);
+  aero_ = std::make_unique<RomAero>(model_, ot, steps_per_exchange, options_.field_amplitudes, options_.fidelity_correction);
   own_specs_.clear();  // the vehicle models keep their own copies
   training_.outside.assign(n, {});
   if (model_.corrected()) correction_.outside.assign(n, {});

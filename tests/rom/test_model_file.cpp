@@ -264,4 +264,44 @@ TEST(ModelFile, CorruptTruncatedAndWrongVersionGiveClearErrors) {
 }
 
 }  // namespace
+
+// A study whose exchange step is K model steps steps the DMDc remainder K times at once, the
+// inputs held: with the same features its remainder after one exchange equals K single steps'.
+// An exchange step that is not a whole multiple of the model's is told apart.
+TEST(ModelFile, AWholeMultipleOfTheStepAdvancesTheRemainderKStepsAtOnce) {
+  Model m = example_model();
+  m.cars[0].A = Eigen::MatrixXd::Random(6, 6) * 0.3;
+  m.cars[0].B = Eigen::MatrixXd::Random(6, 2);
+  EXPECT_EQ(m.steps_per_exchange(0.01), 1);
+  EXPECT_EQ(m.steps_per_exchange(0.04), 4);
+  EXPECT_EQ(m.steps_per_exchange(0.04 + 1e-13), 4);
+  EXPECT_EQ(m.steps_per_exchange(0.015), 0);
+  EXPECT_EQ(m.steps_per_exchange(0.005), 0);
+  EXPECT_EQ(m.steps_per_exchange(0.0), 0);
+  base::CarFeatures f;
+  f.has_partner = true;
+  f.x_over_L = -0.3;
+  f.lateral_gap = 1.0;
+  f.apparent_yaw = 0.4;
+  f.apparent_speed = 22.0;
+  f.own_lateral_velocity = 0.3;
+  f.partner_lateral_velocity = -0.2;
+  RomState one = m.make_state(0), four = m.make_state(0, 4);
+  ASSERT_TRUE(four.dynamic_remainder);
+  for (int exchange = 0; exchange < 3; ++exchange) {
+    const base::AeroCoefficients c4 = m.step(0, f, four);
+    base::AeroCoefficients c1{};
+    for (int k = 0; k < 4; ++k) {
+      const base::AeroCoefficients c = m.step(0, f, one);
+      if (k == 0) c1 = c;
+    }
+    // The coefficients at the exchange's start, and the remainder after it.
+    EXPECT_NEAR(c4.side, c1.side, 1e-12);
+    EXPECT_NEAR(c4.yaw, c1.yaw, 1e-12);
+    ASSERT_EQ(four.remainder.size(), one.remainder.size());
+    EXPECT_LT((four.remainder - one.remainder).norm(), 1e-12 * std::max(1.0, one.remainder.norm()));
+  }
+  EXPECT_GT(one.remainder.norm(), 1e-3);  // the remainder moved
+}
+
 }  // namespace overtake::rom

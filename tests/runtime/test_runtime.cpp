@@ -356,9 +356,66 @@ TEST(Runtime, ClearErrors) {
   } catch (const base::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("trained for 2"), std::string::npos) << e.what();
   }
-  base::Scenario other = scenario();
-  other.time.step = 0.001;
-  EXPECT_THROW(RomStudy(other, model()), base::InputError);
+  // A step that is not a whole multiple of the model's.
+  for (double step : {0.001, 0.015}) {
+    base::Scenario other = scenario();
+    other.time.step = step;
+    try {
+      RomStudy st(other, model());
+      FAIL() << step;
+    } catch (const base::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("whole multiple"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// The faster path: the shipped reference scenario on the shipped model at 4 ms exchanges (the ROM
+// and the vehicle models stepped a quarter as often) against the model's 1 ms. Bounds: yaw angle
+// and lateral displacement within 0.5 % of their peaks, the six loads within 1 % of their peaks,
+// compared at the common instants, and the peaks after the first 0.1 s likewise (the first 20 ms
+// hold the loads' start-up overshoot, whose top falls between the 4 ms instants).
+TEST(Runtime, TheFasterPathAtFourMillisecondsGivesTheOneMillisecondAnswers) {
+  const rom::Model shipped = load_model(fs::path(OVERTAKE_SOURCE_DIR) / "data/rom/default.h5");
+  const fs::path reference = fs::path(OVERTAKE_SOURCE_DIR) / "data/scenarios/paper_overtaking.yaml";
+  auto run_at = [&](double step) {
+    RomStudy s(io::load_scenario(reference, {{"output.directory", YAML::Node((work_dir() / "faster").string()), "test"},
+                                             {"time.step", YAML::Node(step), "test"}}),
+               shipped);
+    s.run();
+    return std::vector<base::CarSeries>{s.car_series(0), s.car_series(1)};
+  };
+  const std::vector<base::CarSeries> fine = run_at(0.001), fast = run_at(0.004);
+  for (std::size_t car = 0; car < 2; ++car) {
+    SCOPED_TRACE(fine[car].car);
+    const base::CarSeries &a = fine[car], &b = fast[car];
+    ASSERT_EQ(a.t.size(), 4000u);
+    ASSERT_EQ(b.t.size(), 1000u);
+    struct Channel {
+      const char* name;
+      std::vector<double> base::CarSeries::*values;
+      double bound;  // of the 1 ms peak
+    };
+    const Channel channels[] = {{"yaw", &base::CarSeries::yaw, 0.005},       {"lateral", &base::CarSeries::lateral, 0.005},
+                                {"drag", &base::CarSeries::drag, 0.01},      {"side", &base::CarSeries::side, 0.01},
+                                {"lift", &base::CarSeries::lift, 0.01},      {"roll", &base::CarSeries::roll_moment, 0.01},
+                                {"pitch", &base::CarSeries::pitch_moment, 0.01}, {"yaw moment", &base::CarSeries::yaw_moment, 0.01}};
+    for (const Channel& c : channels) {
+      const std::vector<double> &ya = a.*c.values, &yb = b.*c.values;
+      double peak_a = 0.0, late_a = 0.0, late_b = 0.0, diff = 0.0;
+      for (std::size_t k = 0; k < ya.size(); ++k) {
+        peak_a = std::max(peak_a, std::fabs(ya[k]));
+        if (a.t[k] >= 0.1) late_a = std::max(late_a, std::fabs(ya[k]));
+      }
+      for (std::size_t k = 0; k < yb.size(); ++k) {
+        ASSERT_NEAR(b.t[k], a.t[4 * k + 3], 1e-9);  // 4 ms step k ends where 1 ms step 4k + 3 does
+        if (b.t[k] >= 0.1) late_b = std::max(late_b, std::fabs(yb[k]));
+        diff = std::max(diff, std::fabs(yb[k] - ya[4 * k + 3]));
+      }
+      ASSERT_GT(peak_a, 0.0) << c.name;
+      EXPECT_LT(diff, c.bound * peak_a) << c.name << ": max difference " << diff << " against a peak of " << peak_a;
+      EXPECT_LT(std::fabs(late_b - late_a), c.bound * late_a) << c.name << ": peaks " << late_b << " against " << late_a;
+    }
+  }
 }
 
 TEST(Runtime, StepAllocatesNothing) {

@@ -67,7 +67,9 @@ TEST(VehicleIntegrator, SubSteppedExchangeReproducesSingleSteps) {
   VehicleOptions o;
   o.speed = 20.0;
   o.exchange_step = 2e-3;
-  Vehicle a(sedan(), o), b(sedan(), o);
+  VehicleSpec spec = sedan();
+  spec.integrator.max_step = 1e-3;
+  Vehicle a(spec, o), b(spec, o);
   for (int n = 0; n < 500; ++n) {
     const base::AeroLoads load = side_load(a.time());
     a.set_aero_loads(load);

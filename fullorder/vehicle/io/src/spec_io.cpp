@@ -166,7 +166,7 @@ vehicle::VehicleSpec read_vehicle_spec(io::YamlDocument& doc) {
   for (int corner = 0; corner < 4; corner += 2) {
     const vehicle::AxleSpec& a = corner == 0 ? spec.front : spec.rear;
     try {
-      (void)vehicle::suspension::KinematicsTable::solve(vehicle::corner_geometry(spec, corner, depth), spec.tables);
+      (void)vehicle::suspension::KinematicsTable::solve_remembered(vehicle::corner_geometry(spec, corner, depth), spec.tables);
     } catch (const vehicle::suspension::GeometryError& e) {
       throw base::InputError(spec.file.string(), a.key + ".hardpoints",
                              std::string("impossible suspension geometry: ") + e.what() +

@@ -47,7 +47,7 @@ void solve_spd6(double a[6][6], double b[6]) {
 Model::Model(const VehicleSpec& spec, double road_friction) : spec_(spec) {
   const double depth = spec_.body.reference_height;
   for (int i = 0; i < 4; ++i) {
-    tables_.push_back(suspension::KinematicsTable::solve(corner_geometry(spec_, i, depth), spec_.tables));
+    tables_.push_back(suspension::KinematicsTable::solve_remembered(corner_geometry(spec_, i, depth), spec_.tables));
     tires_.emplace_back(spec_.tire, i % 2 == 0 ? tire::TireSide::left : tire::TireSide::right, road_friction,
                         spec_.measured_friction);
     const AxleSpec& a = i < 2 ? spec_.front : spec_.rear;

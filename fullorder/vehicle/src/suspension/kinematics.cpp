@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <sstream>
 #include <type_traits>
 
@@ -102,7 +103,47 @@ std::string at_travel(double s, double rack) {
   return o.str();
 }
 
+bool same_link(const DistanceLink& a, const DistanceLink& b) {
+  return a.name == b.name && a.chassis == b.chassis && a.carrier == b.carrier && a.steered == b.steered;
+}
+
+// Every input of solve(), compared exactly: equal inputs give the same table bit for bit.
+bool same_corner(const CornerGeometry& a, const CornerGeometry& b) {
+  if (a.kind != b.kind || a.wheel_centre != b.wheel_centre || a.links.size() != b.links.size() || a.strut.has_value() != b.strut.has_value() ||
+      a.spring_chassis != b.spring_chassis || a.spring_carrier != b.spring_carrier || a.damper_chassis != b.damper_chassis ||
+      a.damper_carrier != b.damper_carrier || a.contact_depth != b.contact_depth)
+    return false;
+  if (a.strut && (a.strut->top_mount != b.strut->top_mount || a.strut->carrier_point != b.strut->carrier_point)) return false;
+  return std::equal(a.links.begin(), a.links.end(), b.links.begin(), same_link);
+}
+
+bool same_options(const TableOptions& a, const TableOptions& b) {
+  return a.travel_min == b.travel_min && a.travel_max == b.travel_max && a.travel_nodes == b.travel_nodes && a.rack_max == b.rack_max &&
+         a.rack_nodes == b.rack_nodes;
+}
+
 }  // namespace
+
+KinematicsTable KinematicsTable::solve_remembered(const CornerGeometry& g, const TableOptions& o) {
+  struct Entry {
+    CornerGeometry geometry;
+    TableOptions options;
+    KinematicsTable table;
+  };
+  static std::mutex mutex;
+  static std::vector<Entry> entries;  // the corners of the vehicles built so far, newest last
+  constexpr std::size_t kMaxEntries = 32;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (const Entry& e : entries)
+      if (same_options(e.options, o) && same_corner(e.geometry, g)) return e.table;
+  }
+  KinematicsTable t = solve(g, o);  // outside the lock: threads building other vehicles go on
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (entries.size() >= kMaxEntries) entries.erase(entries.begin());
+  entries.push_back({g, o, t});
+  return t;
+}
 
 KinematicsTable KinematicsTable::solve(const CornerGeometry& g, const TableOptions& o) {
   const std::size_t expected = g.strut ? 3u : 5u;

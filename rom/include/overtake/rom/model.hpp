@@ -159,6 +159,9 @@ struct RomState {
   /// Whether the DMDc remainder moves: false when its A and B are zero (a model whose remainder
   /// is the library or none), whose remainder then stays zero and is not stepped.
   bool dynamic_remainder = true;
+  /// The remainder's propagators over one exchange step of K model steps (K > 1, a dynamic
+  /// remainder: A^K and (A^(K-1) + ... + I) B, the inputs held over the exchange); empty: A, B.
+  Eigen::MatrixXd A_exchange, B_exchange;
   /// The study's start (lateral gap [m], apparent yaw [rad] at its first step with a partner): the
   /// remainder library's key. NaN until then.
   double start_gap = std::numeric_limits<double>::quiet_NaN();
@@ -194,7 +197,12 @@ struct Model {
   /// Its held-out verification (empty: none recorded).
   HeldOutVerification held_out;
 
-  RomState make_state(std::size_t car) const;
+  /// The state of car `car` for a study whose exchange step is `steps_per_exchange` of the model's.
+  RomState make_state(std::size_t car, int steps_per_exchange = 1) const;
+  /// K when `exchange_step` is K >= 1 times the model's step (within 1e-9), 0 otherwise. The map,
+  /// the library and the correction do not depend on the step; the DMDc remainder is stepped K
+  /// times at once (make_state).
+  int steps_per_exchange(double exchange_step) const;
   /// Coefficients of car `car` at this step for features `f`, and advances `state` one exchange
   /// step. Allocates nothing. Also fills state.field_amplitudes / surface_amplitudes.
   base::AeroCoefficients step(std::size_t car, const base::CarFeatures& f, RomState& state) const;

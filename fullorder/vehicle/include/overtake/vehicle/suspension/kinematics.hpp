@@ -85,6 +85,10 @@ class KinematicsTable {
  public:
   /// Solves and tabulates; throws GeometryError when the geometry is impossible.
   static KinematicsTable solve(const CornerGeometry& geometry, const TableOptions& options);
+  /// solve(), remembered for the process: a corner solved before (the same geometry and options,
+  /// compared exactly) is copied instead of solved again, so the vehicles of a sweep, which share
+  /// their specs, solve their corners once. The same table bit for bit; thread-safe.
+  static KinematicsTable solve_remembered(const CornerGeometry& geometry, const TableOptions& options);
 
   /// Linear interpolation in s, clamped to the table range. Allocates nothing.
   void at(double s, CornerState& out) const;
