@@ -36,8 +36,10 @@ void write_run_plots(const std::string& name, const std::string& coupling, const
   };
   for (std::size_t i = 0; i < own.size(); ++i) add(own[i], i < labels.size() ? labels[i] : own[i].car, false);
   if (!compare.empty()) {
-    const std::string other = io::SnapshotReader(compare).run().coupling;
-    for (const base::CarSeries& c : io::plot_series(compare)) add(c, c.car + " (" + other + ", " + compare.filename().string() + ")", true);
+    // The other run's coupling, fidelity and grid: an overlay may be another grid or the plan view.
+    const io::SnapshotRunInfo other = io::SnapshotReader(compare).run();
+    const std::string what = other.coupling + ", " + (other.fidelity == "3d" ? "3D " : "2D plan view, ") + other.grid + " grid";
+    for (const base::CarSeries& c : io::plot_series(compare)) add(c, c.car + " (" + what + ", " + compare.filename().string() + ")", true);
   }
   io::write_png(forces, out / "forces_vs_XL.png");
   io::write_png(motion, out / "motion.png");
