@@ -38,6 +38,17 @@ find_package(nlohmann_json 3 REQUIRED)               # nlohmann_json::nlohmann_j
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)   # PkgConfig::HTTPLIB (overtake serve; Debian builds it as a library)
 # Debian's plplot CMake export references Tcl libraries it does not install: use pkg-config.
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)   # PkgConfig::PLPLOT
+# The full order across MPI ranks (fullorder/parallel): PETSc and MPI, Debian's petsc-dev and
+# libopenmpi-dev (libsundials-dev depends on both). Without them the module is not built.
+option(OVERTAKE_MPI "Build the MPI module (fullorder/parallel) and its 2-rank tests when PETSc and MPI are found" ON)
+if(OVERTAKE_MPI)
+  find_package(MPI COMPONENTS CXX)                    # MPI::MPI_CXX
+  pkg_check_modules(PETSC IMPORTED_TARGET petsc)      # PkgConfig::PETSC
+  if(NOT MPI_FOUND OR NOT PETSC_FOUND)
+    message(STATUS "OVERTAKE_MPI: PETSc or MPI not found (scripts/setup installs them): fullorder/parallel is not built")
+    set(OVERTAKE_MPI OFF)
+  endif()
+endif()
 if(OVERTAKE_PYTHON)
   # Debian's interpreter, whose numpy and pytest scripts/setup installs, before any other on PATH.
   if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -88,6 +99,8 @@ include(OvertakeVersion)
 #   design      -> base, io, rom, rom_io   (campaign designs and suggestions: `overtake campaign design | suggest`)
 #   python      -> base, io, rom, rom_io, runtime, vehicle_io, verify   (the `overtake` Python module; never the CFD)
 #   serve       -> base, io, rom, rom_io, runtime   (`overtake serve`: the live page and its HTTP/JSON API; never the CFD)
+#   parallel    -> base, cfd     (fullorder/parallel: the full order across MPI ranks on PETSc; never
+#                                HDF5's serial build, which cannot share a process with PETSc's)
 #   overtake (executable) -> all
 overtake_allow(base)
 overtake_allow(io         base)
@@ -104,11 +117,15 @@ overtake_allow(verify     base io rom_io runtime)
 overtake_allow(design     base io rom rom_io)
 overtake_allow(python     base io rom rom_io runtime vehicle_io verify)
 overtake_allow(serve      base io rom rom_io runtime)
+overtake_allow(parallel   base cfd)
 
 add_subdirectory(base)
 add_subdirectory(io)
 add_subdirectory(fullorder/vehicle)
 add_subdirectory(fullorder/cfd)
+if(OVERTAKE_MPI)
+  add_subdirectory(fullorder/parallel)
+endif()
 add_subdirectory(exchange)
 add_subdirectory(fullorder/coupled)
 add_subdirectory(rom)

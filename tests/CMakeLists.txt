@@ -32,6 +32,9 @@ add_subdirectory(verification)
 add_subdirectory(reliability)
 add_subdirectory(design)
 add_subdirectory(serve)
+if(OVERTAKE_MPI)
+  add_subdirectory(parallel)
+endif()
 
 # The Python module's tests (pytest), label python.
 if(OVERTAKE_PYTHON)

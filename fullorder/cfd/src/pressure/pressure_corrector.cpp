@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "flow_state.hpp"
+#include "overtake/cfd/pressure_operator.hpp"
 
 namespace overtake::cfd {
 
@@ -50,30 +51,22 @@ std::pair<Eigen::MatrixXd, Eigen::VectorXd> axis_operator(const PaddedAxis& a, b
 
 }  // namespace
 
-void FlowSolver::State::assemble_pressure_operator() {
+PressureOperator pressure_operator(const Grid& grid, const std::array<BoundaryKind, 6>& bc) {
+  const bool periodic_x = bc[x_min] == BoundaryKind::periodic, periodic_y = bc[y_min] == BoundaryKind::periodic,
+             periodic_z = bc[4] == BoundaryKind::periodic;
+  PaddedAxis ax, ay, az;
+  ax.build(grid.x, periodic_x);
+  ay.build(grid.y, periodic_y);
+  az.build(grid.z, periodic_z);
+  const int nx = static_cast<int>(grid.nx()), ny = static_cast<int>(grid.ny()), nz = static_cast<int>(grid.nz());
+  const bool three_d = !grid.is_2d();
   const int n = nx * ny * nz;
-  rhs.assign(static_cast<std::size_t>(n), 0.0);
-  const bool outflow = std::find(bc.begin(), bc.end(), BoundaryKind::outflow) != bc.end();
-  use_separable = options.pressure_solver == PressureSolver::diagonalization ||
-                  (options.pressure_solver == PressureSolver::automatic && outflow && (three_d || !periodic_x));
-  if (use_separable) {
-    if (!outflow)
-      throw std::invalid_argument("the diagonalization pressure solver needs an outflow side (without one the operator is singular): use cholmod");
-    std::vector<Eigen::MatrixXd> ops;
-    std::vector<Eigen::VectorXd> sizes;
-    auto add = [&](const PaddedAxis& a, bool periodic, bool lo, bool hi) {
-      auto [d, h] = axis_operator(a, periodic, lo, hi);
-      ops.push_back(std::move(d));
-      sizes.push_back(std::move(h));
-    };
-    add(ax, periodic_x, bc[x_min] == BoundaryKind::outflow, bc[x_max] == BoundaryKind::outflow);
-    add(ay, periodic_y, bc[y_min] == BoundaryKind::outflow, bc[y_max] == BoundaryKind::outflow);
-    if (three_d) add(az, periodic_z, false, false);
-    separable.factorize(std::move(ops), std::move(sizes), /*lines_along_x=*/!periodic_x);
-    return;
-  }
-  std::vector<int> rows, cols;
-  std::vector<double> vals;
+  auto cell = [&](int i, int j, int k) { return (k * ny + j) * nx + i; };
+  PressureOperator op;
+  op.n = n;
+  std::vector<int>& rows = op.rows;
+  std::vector<int>& cols = op.cols;
+  std::vector<double>& vals = op.values;
   const std::size_t per_row = three_d ? 4 : 3;
   rows.reserve(per_row * static_cast<std::size_t>(n));
   cols.reserve(per_row * static_cast<std::size_t>(n));
@@ -138,7 +131,33 @@ void FlowSolver::State::assemble_pressure_operator() {
     cols.push_back(c);
     vals.push_back(c == pinned ? 1.0 : diag[static_cast<std::size_t>(c)]);
   }
-  pressure.factorize(n, rows, cols, vals);
+  return op;
+}
+
+void FlowSolver::State::assemble_pressure_operator() {
+  const int n = nx * ny * nz;
+  rhs.assign(static_cast<std::size_t>(n), 0.0);
+  const bool outflow = std::find(bc.begin(), bc.end(), BoundaryKind::outflow) != bc.end();
+  use_separable = options.pressure_solver == PressureSolver::diagonalization ||
+                  (options.pressure_solver == PressureSolver::automatic && outflow && (three_d || !periodic_x));
+  if (use_separable) {
+    if (!outflow)
+      throw std::invalid_argument("the diagonalization pressure solver needs an outflow side (without one the operator is singular): use cholmod");
+    std::vector<Eigen::MatrixXd> ops;
+    std::vector<Eigen::VectorXd> sizes;
+    auto add = [&](const PaddedAxis& a, bool periodic, bool lo, bool hi) {
+      auto [d, h] = axis_operator(a, periodic, lo, hi);
+      ops.push_back(std::move(d));
+      sizes.push_back(std::move(h));
+    };
+    add(ax, periodic_x, bc[x_min] == BoundaryKind::outflow, bc[x_max] == BoundaryKind::outflow);
+    add(ay, periodic_y, bc[y_min] == BoundaryKind::outflow, bc[y_max] == BoundaryKind::outflow);
+    if (three_d) add(az, periodic_z, false, false);
+    separable.factorize(std::move(ops), std::move(sizes), /*lines_along_x=*/!periodic_x);
+    return;
+  }
+  const PressureOperator op = pressure_operator(grid, {bc[0], bc[1], bc[2], bc[3], bc_z[0], bc_z[1]});
+  pressure.factorize(op.n, op.rows, op.cols, op.values);
 }
 
 void FlowSolver::State::solve_projection(double bdt, double rotational_nu) {

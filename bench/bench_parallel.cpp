@@ -1,0 +1,102 @@
+// bench_parallel: the pressure Poisson solve across MPI ranks (fullorder/parallel) on the 3D
+// coarse overtaking grid of the reference scenario (0.2 m cells near the cars; the axes as
+// coupled::overtaking_grid_3d builds them for data/scenarios/paper_overtaking_3d.yaml: the fine
+// zone x -35..5 m, y -1.425..4.275 m, z 0..1.95 m, growth 1.12 up to 1.5 m; outflow at x_min,
+// inflow at x_max, the side the wind enters, the ground). Not a Google Benchmark: run under
+// mpiexec, it prints one line per preconditioner from rank 0:
+//   mpiexec -n N bench_parallel [--solves K] [--preconditioner NAME]...   (default: all three, 5 solves)
+// cells, ranks (per axis), the largest rank's halo values per exchange, CG iterations per solve,
+// seconds per solve (the slowest rank's), cell updates per second (cells x solves / seconds), in
+// total and per rank. The right-hand side: a smooth field plus a hashed pseudo-random part, the
+// same on every decomposition.
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "overtake/parallel/distributed_poisson.hpp"
+
+using namespace overtake;
+
+namespace {
+
+cfd::Grid reference_coarse_grid() {
+  const double h = 0.2, ratio = 1.12, cap = 1.5, L = 5.0, H = 1.45;
+  const double x0 = -35.0, x1 = 5.0, y0 = -1.425, y1 = 4.275;
+  return cfd::make_grid_3d(cfd::Axis::stretched({x0 - 6.0 * L, x1 + 3.0 * L, x0, x1, h, ratio, cap}),
+                           cfd::Axis::stretched({y0 - 3.0 * L, y1 + 3.0 * L, y0, y1, h, ratio, cap}),
+                           cfd::Axis::stretched({0.0, 6.0 * H, 0.0, H + 0.5, h, ratio, cap}));
+}
+
+double hashed(std::uint64_t i) {
+  i ^= i >> 33;
+  i *= 0xff51afd7ed558ccdULL;
+  i ^= i >> 33;
+  i *= 0xc4ceb9fe1a85ec53ULL;
+  i ^= i >> 33;
+  return static_cast<double>(i % 1000003ULL) / 1000003.0 - 0.5;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  parallel::Session session(argc, argv);
+  int solves = 5;
+  std::vector<std::string> preconditioners;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--solves" && a + 1 < argc) solves = std::max(1, std::atoi(argv[++a]));
+    else if (arg == "--preconditioner" && a + 1 < argc) preconditioners.emplace_back(argv[++a]);
+  }
+  if (preconditioners.empty()) preconditioners = {"boomeramg", "gamg", "bjacobi"};
+  const cfd::Grid g = reference_coarse_grid();
+  using S = parallel::PoissonSide;
+  const parallel::PoissonSides sides{S::zero_value, S::zero_gradient, S::zero_gradient, S::zero_gradient, S::zero_gradient, S::zero_gradient};
+  for (const std::string& pc : preconditioners) {
+    parallel::PoissonOptions o;
+    o.preconditioner = pc;
+    o.relative_tolerance = 1e-8;
+    const double t_setup = MPI_Wtime();
+    parallel::DistributedPoisson solver(g, sides, o, MPI_COMM_WORLD);
+    double setup = MPI_Wtime() - t_setup;
+    const parallel::OwnedBlock& b = solver.owned();
+    std::vector<double> rhs;
+    rhs.reserve(b.cells());
+    for (int k = b.begin[2]; k < b.begin[2] + b.count[2]; ++k)
+      for (int j = b.begin[1]; j < b.begin[1] + b.count[1]; ++j)
+        for (int i = b.begin[0]; i < b.begin[0] + b.count[0]; ++i) {
+          const std::uint64_t c = (static_cast<std::uint64_t>(k) * g.ny() + static_cast<std::uint64_t>(j)) * g.nx() + static_cast<std::uint64_t>(i);
+          const double volume = g.x.size(static_cast<std::size_t>(i)) * g.y.size(static_cast<std::size_t>(j)) * g.z.size(static_cast<std::size_t>(k));
+          rhs.push_back(volume * (std::sin(0.2 * g.x.centre(static_cast<std::size_t>(i))) * std::cos(0.3 * g.y.centre(static_cast<std::size_t>(j))) + hashed(c)));
+        }
+    std::vector<double> phi;
+    int iterations = 0;
+    double seconds = 0.0;
+    bool converged = true;
+    for (int s = 0; s < solves; ++s) {
+      MPI_Barrier(MPI_COMM_WORLD);
+      const parallel::SolveReport r = solver.solve(rhs, phi);
+      iterations += r.iterations;
+      seconds += r.seconds;
+      converged = converged && r.converged;
+    }
+    double slowest = 0.0, slowest_setup = 0.0;
+    long halo = solver.halo_values(), largest_halo = 0;
+    MPI_Reduce(&seconds, &slowest, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+    MPI_Reduce(&setup, &slowest_setup, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+    MPI_Reduce(&halo, &largest_halo, 1, MPI_LONG, MPI_MAX, 0, MPI_COMM_WORLD);
+    if (session.rank() == 0) {
+      const auto p = solver.ranks_per_axis();
+      const double updates = static_cast<double>(g.cells()) * solves / slowest;
+      std::printf("%-9s cells %zu  ranks %d (%d x %d x %d)  halo %ld values (%ld bytes) per exchange on the largest rank  "
+                  "setup %.3f s  CG iterations per solve %.1f  %.4f s per solve  %.3g cell updates/s (%.3g per rank)%s\n",
+                  pc.c_str(), g.cells(), solver.ranks(), p[0], p[1], p[2], largest_halo, 8 * largest_halo, slowest_setup,
+                  static_cast<double>(iterations) / solves, slowest / solves, updates, updates / solver.ranks(), converged ? "" : "  NOT CONVERGED");
+    }
+  }
+  return 0;
+}
