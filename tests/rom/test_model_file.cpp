@@ -71,6 +71,18 @@ Model example_model() {
   return m;
 }
 
+// A car beside its partner, 0.3 L behind it, in a 22 m/s apparent wind from 0.4 rad.
+base::CarFeatures example_features() {
+  base::CarFeatures f;
+  f.has_partner = true;
+  f.x_over_L = -0.3;
+  f.lateral_gap = 1.0;
+  f.apparent_yaw = 0.4;
+  f.apparent_speed = 22.0;
+  f.own_lateral_velocity = 0.3;
+  return f;
+}
+
 TEST(ModelFile, RoundTripKeepsEverything) {
   const fs::path path = temp_dir() / "model.h5";
   const Model m = example_model();
@@ -95,13 +107,7 @@ TEST(ModelFile, RoundTripKeepsEverything) {
   EXPECT_EQ(r.sources[0].cross_validation_error, m.sources[0].cross_validation_error);
   EXPECT_EQ(base::to_hex(0x0123456789abcdefull), "0123456789abcdef");
 
-  base::CarFeatures f;
-  f.has_partner = true;
-  f.x_over_L = -0.3;
-  f.lateral_gap = 1.0;
-  f.apparent_yaw = 0.4;
-  f.apparent_speed = 22.0;
-  f.own_lateral_velocity = 0.3;
+  const base::CarFeatures f = example_features();
   RomState s1 = m.make_state(0), s2 = r.make_state(0);
   for (int k = 0; k < 5; ++k) {
     const auto a = m.step(0, f, s1), b = r.step(0, f, s2);
@@ -278,13 +284,7 @@ TEST(ModelFile, AWholeMultipleOfTheStepAdvancesTheRemainderKStepsAtOnce) {
   EXPECT_EQ(m.steps_per_exchange(0.015), 0);
   EXPECT_EQ(m.steps_per_exchange(0.005), 0);
   EXPECT_EQ(m.steps_per_exchange(0.0), 0);
-  base::CarFeatures f;
-  f.has_partner = true;
-  f.x_over_L = -0.3;
-  f.lateral_gap = 1.0;
-  f.apparent_yaw = 0.4;
-  f.apparent_speed = 22.0;
-  f.own_lateral_velocity = 0.3;
+  base::CarFeatures f = example_features();
   f.partner_lateral_velocity = -0.2;
   RomState one = m.make_state(0), four = m.make_state(0, 4);
   ASSERT_TRUE(four.dynamic_remainder);

@@ -50,9 +50,16 @@ def main():
         sys.exit(f"postprocess: no {force_file} or {moment_file}: did simpleFoam run (log.simpleFoam)?")
     f, m = rows(force_file), rows(moment_file)
     n = min(len(f), len(m))
+    log = a.case / "log.simpleFoam"
+    converged = log.exists() and "SIMPLE solution converged" in log.read_text()
+    window = a.average
     if n < 2 * a.average:
-        sys.exit(f"postprocess: {n} iterations in {force_file}, fewer than twice the {a.average} averaged")
-    f, m = f[n - a.average:n], m[n - a.average:n]
+        # A run that met its residual controls stopped early on a steady solution: its last
+        # iterations are as good a mean as any; one that did not is refused.
+        if not converged:
+            sys.exit(f"postprocess: {n} iterations in {force_file}, fewer than twice the {a.average} averaged, and not converged")
+        window = max(1, min(a.average, n // 2))
+    f, m = f[n - window:n], m[n - window:n]
     psi = math.radians(a.yaw)
     q = 0.5 * 1.225 * (20.0 / math.cos(psi)) ** 2
     qa, l = q * 2.334, 2.85
@@ -63,17 +70,19 @@ def main():
         "yaw_moment": [r[3] / (qa * l) for r in m],
     }
     cells = None
-    log = a.case / "log.checkMesh"
-    if log.exists():
-        found = re.search(r"^\s*cells:\s+(\d+)", log.read_text(), re.M)
+    mesh_log = a.case / "log.checkMesh"
+    if mesh_log.exists():
+        found = re.search(r"^\s*cells:\s+(\d+)", mesh_log.read_text(), re.M)
         cells = int(found.group(1)) if found else None
-    result = {"yaw_deg": a.yaw, "level": a.level, "cells": cells, "iterations": n, "averaged": a.average, "seconds": a.seconds}
+    result = {"yaw_deg": a.yaw, "level": a.level, "cells": cells, "iterations": n, "converged": converged, "averaged": window,
+              "seconds": a.seconds}
     for name, values in series.items():
         result[name], result[name + "_std"] = mean_std(values)
     (a.case / "result.json").write_text(json.dumps(result, indent=1) + "\n")
-    print(f"yaw {a.yaw:g} deg, {a.level} ({cells} cells, {n} iterations, {a.seconds:.0f} s): "
+    state = "converged in" if converged else "stopped after"
+    print(f"yaw {a.yaw:g} deg, {a.level} ({cells} cells, {state} {n} iterations, {a.seconds:.0f} s): "
           f"C_D {result['drag']:.4f} +- {result['drag_std']:.4f}  C_S {result['side']:.4f} +- {result['side_std']:.4f}  "
-          f"C_Mz {result['yaw_moment']:.4f} +- {result['yaw_moment_std']:.4f}  C_z {result['lift']:.4f} (last {a.average} iterations)")
+          f"C_Mz {result['yaw_moment']:.4f} +- {result['yaw_moment_std']:.4f}  C_z {result['lift']:.4f} (last {window} iterations)")
 
 
 if __name__ == "__main__":
