@@ -148,3 +148,16 @@ grids:
       - {yaw_deg: 20.0000, drag: 0.268905, side: 0.662217, yaw_moment: 0.193691}
       - {yaw_deg: 25.0001, drag: 0.244196, side: 0.795697, yaw_moment: 0.226629}
       - {yaw_deg: 30.0000, drag: 0.218774, side: 0.905558, yaw_moment: 0.247716}
+# curves_3d: the car alone in 3D over yaw per 3D grid preset, time-mean body-axis coefficients of
+# single-body runs (not fitted; C_Mz on moment_length): the quasi-steady baseline of 3D runs.
+curves_3d:
+  coarse:
+    moment_length: 5
+    curve:
+      - {yaw_deg: -30.0000, drag: 0.794046, side: -1.498094, yaw_moment: -0.066671, mirrored: true}
+      - {yaw_deg: -20.0000, drag: 0.814529, side: -0.911824, yaw_moment: -0.056484, mirrored: true}
+      - {yaw_deg: -10.0000, drag: 0.719268, side: -0.441244, yaw_moment: -0.028230}
+      - {yaw_deg: 0.0000, drag: 0.655541, side: 0.004258, yaw_moment: -0.000413}
+      - {yaw_deg: 10.0000, drag: 0.719195, side: 0.441319, yaw_moment: 0.028251}
+      - {yaw_deg: 20.0000, drag: 0.814529, side: 0.911824, yaw_moment: 0.056484}
+      - {yaw_deg: 30.0000, drag: 0.794046, side: 1.498094, yaw_moment: 0.066671}

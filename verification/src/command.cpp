@@ -503,10 +503,14 @@ void record_held_out(const fs::path& model_file, rom::HeldOutVerification record
 void print(const Outcome& oc) {
   const VerifyResult& r = oc.result;
   std::printf("%s: %s%s\n", r.scenario.c_str(), r.passed() ? "PASS" : "FAIL", r.inside_envelope ? "" : " (outside the training envelope)");
-  for (const CarScore& c : r.cars)
-    std::printf("  %-6s RMS error drag %5.1f %%  side %5.1f %%  yaw moment %5.1f %%  | quasi-steady %5.1f / %5.1f / %5.1f %%  | peak yaw %+5.1f %%  lateral %+5.1f %%\n",
-                c.name.c_str(), 100 * c.drag.rms, 100 * c.side.rms, 100 * c.yaw_moment.rms, 100 * c.qs_drag.rms, 100 * c.qs_side.rms,
-                100 * c.qs_yaw_moment.rms, 100 * c.peak_yaw_error, 100 * c.peak_lateral_error);
+  for (const CarScore& c : r.cars) {
+    // No baseline (no single-car curve of the run's fidelity on its grid): said, never a 0.0 %.
+    char qs[96] = "no quasi-steady baseline";
+    if (r.baseline_available)
+      std::snprintf(qs, sizeof qs, "quasi-steady %5.1f / %5.1f / %5.1f %%", 100 * c.qs_drag.rms, 100 * c.qs_side.rms, 100 * c.qs_yaw_moment.rms);
+    std::printf("  %-6s RMS error drag %5.1f %%  side %5.1f %%  yaw moment %5.1f %%  | %s  | peak yaw %+5.1f %%  lateral %+5.1f %%\n", c.name.c_str(),
+                100 * c.drag.rms, 100 * c.side.rms, 100 * c.yaw_moment.rms, qs, 100 * c.peak_yaw_error, 100 * c.peak_lateral_error);
+  }
   for (const CarScore& c : r.cars)
     std::printf("  %-6s lift %5.1f %%  roll moment %5.1f %%  pitch moment %5.1f %%%s\n", c.name.c_str(), 100 * c.lift.rms, 100 * c.roll_moment.rms,
                 100 * c.pitch_moment.rms, r.fidelity == "3d" ? "" : "  (the plan view's, from its calibration: not held)");
