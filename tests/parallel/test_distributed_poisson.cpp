@@ -129,14 +129,18 @@ TEST(DistributedPoisson, SolvesTheFlowSolversOwnOperator) {
   }
 }
 
-// The same problem on all ranks and on rank 0 alone: equal to 1e-8 of the field.
+// The same problem on all ranks and on rank 0 alone: equal to 1e-8 of the field. Each case on
+// PETSc's decomposition and split along y (the periodic axis of the last case: its wrap crosses
+// ranks).
 TEST(DistributedPoisson, TheRanksGiveTheOneRankAnswer) {
-  for (const Case& c : kCases) {
-    SCOPED_TRACE(c.name);
+  for (const Case& c : kCases)
+    for (const bool along_y : {false, true}) {
+    SCOPED_TRACE(c.name + std::string(along_y ? ", ranks along y" : ""));
     const cfd::Grid g = small_grid(c.three_d);
     const Eigen::VectorXd b = full_matrix(cfd::pressure_operator(g, c.bc)) * field(g);
     parallel::PoissonOptions o;
     o.relative_tolerance = 1e-12;
+    if (along_y) o.ranks = {1, size(), 1};
     parallel::DistributedPoisson many(g, to_sides(c.bc), o, MPI_COMM_WORLD);
     std::vector<double> phi;
     ASSERT_TRUE(many.solve(owned_part(b, g, many.owned()), phi).converged);
@@ -146,14 +150,16 @@ TEST(DistributedPoisson, TheRanksGiveTheOneRankAnswer) {
     }
     const std::vector<double> all = many.gather(phi);
     if (rank() != 0) continue;
-    parallel::DistributedPoisson one(g, to_sides(c.bc), o, MPI_COMM_SELF);
+    parallel::PoissonOptions alone_options = o;
+    alone_options.ranks = {0, 0, 0};
+    parallel::DistributedPoisson one(g, to_sides(c.bc), alone_options, MPI_COMM_SELF);
     std::vector<double> alone;
     ASSERT_TRUE(one.solve(owned_part(b, g, one.owned()), alone).converged);
     EXPECT_EQ(one.halo_values(), 0);
     ASSERT_EQ(alone.size(), all.size());
     const Eigen::Map<const Eigen::VectorXd> pa(all.data(), static_cast<Eigen::Index>(all.size())), pb(alone.data(), static_cast<Eigen::Index>(alone.size()));
     EXPECT_LT((pa - pb).norm(), 1e-8 * pb.norm());
-  }
+    }
 }
 
 // A decomposition that cannot be made is refused before any solve, naming why.
@@ -181,6 +187,26 @@ TEST(DistributedPoisson, ADecompositionThatDoesNotFitIsRefused) {
     FAIL() << "a periodic side without its opposite";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("axis y"), std::string::npos) << e.what();
+  }
+  // A periodic axis of two cells (its two neighbours one cell), an outflow z side.
+  const cfd::Grid short_y = cfd::make_grid_2d(cfd::Axis::uniform(0.0, 10.0, 40), cfd::Axis::uniform(0.0, 1.0, 2));
+  parallel::PoissonSides periodic_y = to_sides(bc);
+  periodic_y[2] = periodic_y[3] = parallel::PoissonSide::periodic;
+  try {
+    parallel::DistributedPoisson s(short_y, periodic_y, {}, MPI_COMM_WORLD);
+    FAIL() << "a periodic axis of 2 cells";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("at least 3 cells"), std::string::npos) << e.what();
+  }
+  parallel::PoissonSides z_outflow = to_sides(kCases[2].bc);
+  z_outflow[5] = parallel::PoissonSide::zero_value;
+  EXPECT_THROW(parallel::DistributedPoisson(small_grid(true), z_outflow, {}, MPI_COMM_WORLD), std::invalid_argument);
+  // A right-hand side of the wrong size on one rank: every rank throws, none hangs.
+  {
+    parallel::DistributedPoisson s(g, to_sides(bc), {}, MPI_COMM_WORLD);
+    std::vector<double> rhs(s.owned().cells(), 1.0), phi;
+    if (rank() == size() - 1) rhs.pop_back();
+    EXPECT_THROW(s.solve(rhs, phi), std::invalid_argument);
   }
   if (size() > 1) {
     // One cell across y and every rank asked along it.

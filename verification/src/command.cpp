@@ -480,9 +480,12 @@ rom::HeldOutVerification::Run held_out_run(const std::string& name, const Outcom
   r.ensemble_size = oc.result.ensemble_size;
   r.inside_envelope = oc.result.inside_envelope;
   r.passed = oc.result.passed();
+  // No baseline: NaN (shown as "-"), never a 0 that reads as a perfect one.
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  const bool qs = oc.result.baseline_available;
   for (const CarScore& c : oc.result.cars)
-    r.cars.push_back({c.drag.rms, c.side.rms, c.yaw_moment.rms, c.qs_drag.rms, c.qs_side.rms, c.qs_yaw_moment.rms, c.peak_yaw_error,
-                      c.peak_lateral_error});
+    r.cars.push_back({c.drag.rms, c.side.rms, c.yaw_moment.rms, qs ? c.qs_drag.rms : none, qs ? c.qs_side.rms : none,
+                      qs ? c.qs_yaw_moment.rms : none, c.peak_yaw_error, c.peak_lateral_error});
   return r;
 }
 
@@ -652,8 +655,10 @@ io::Command add_verify_command(CLI::App& parent, FullOrderRun run_full_order) {
                 if (*record_scores) record.runs.push_back(held_out_run(run.name, oc, model));
                 for (const CarScore& c : oc.result.cars)
                   table += "| " + run.name + " | " + std::to_string(oc.result.ensemble_size) + " | " + (oc.result.inside_envelope ? "inside" : "**outside**") + " | " + c.name + " | " + fmt("%.1f %%", 100 * c.drag.rms) +
-                           " | " + fmt("%.1f %%", 100 * c.side.rms) + " | " + fmt("%.1f %%", 100 * c.yaw_moment.rms) + " | " + fmt("%.1f %%", 100 * c.qs_side.rms) +
-                           " | " + fmt("%.1f %%", 100 * c.qs_yaw_moment.rms) + " | " +
+                           " | " + fmt("%.1f %%", 100 * c.side.rms) + " | " + fmt("%.1f %%", 100 * c.yaw_moment.rms) + " | " +
+                           (oc.result.baseline_available ? fmt("%.1f %%", 100 * c.qs_side.rms) + " | " + fmt("%.1f %%", 100 * c.qs_yaw_moment.rms)
+                                                         : std::string("- | -")) +
+                           " | " +
                            (oc.result.ensemble_size > 1 ? fmt("%.1f %%", 100 * c.member_side.rms) + " | " + fmt("%.1f %%", 100 * c.member_yaw_moment.rms)
                                                         : std::string("- | -")) +
                            " | " + fmt("%+.1f %%", 100 * c.peak_yaw_error) + " | " +

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 #include "overtake/base/error.hpp"
 #include "overtake/io/calibration_io.hpp"
@@ -388,10 +389,10 @@ io::Command add_calibrate_command(CLI::App& parent) {
                 std::printf("  3D %-8s yaw %7.2f deg  C_D  %.4f +- %.4f  C_S  %.4f +- %.4f  C_Mz  %.4f +- %.4f  (not fitted)\n", s.grid.c_str(),
                             s.yaw_deg, s.drag, s.drag_std, s.side, s.side_std, s.yaw_moment, s.yaw_moment_std);
             CalibrateOptions o = *options;
-            std::string outline;
+            std::optional<base::Calibration2D> kept;
             if (*update && std::filesystem::exists(*out)) {
               const base::Calibration2D before = io::load_calibration_2d(*out);
-              outline = before.outline;
+              kept = before;
               if (before.reference != std::filesystem::path(*reference).filename().string())
                 std::fprintf(stderr, "overtake calibrate: warning: %s was fitted to %s, these runs to %s\n", out->c_str(), before.reference.c_str(),
                              reference->c_str());
@@ -401,7 +402,14 @@ io::Command add_calibrate_command(CLI::App& parent) {
             o.plots = plots->empty() ? std::filesystem::path(*out).parent_path() : std::filesystem::path(*plots);
             if (o.plots.empty()) o.plots = ".";
             base::Calibration2D c = fit_calibration(samples, ref, o);
-            if (c.outline.empty()) c.outline = outline;  // 3D runs alone: the kept grids' outline
+            const bool fitted_2d = std::any_of(samples.begin(), samples.end(), [](const CarAloneSample& s) { return !s.three_d; });
+            if (kept && !fitted_2d) {
+              // 3D runs alone: the file's 2D part stays as it was, its fit settings and roll centre included.
+              c.outline = kept->outline;
+              c.reference = kept->reference;
+              c.fit_range_deg = kept->fit_range_deg;
+              c.roll_centre_height = kept->roll_centre_height;
+            }
             io::write_calibration_2d(c, *out);
             std::printf("%-8s %7s %12s %12s %12s  misfit (RMS, fraction of the table's max |C|)\n", "grid", "runs", "drag_h [m]", "side_h [m]", "yaw_h [m]");
             for (const auto& [grid, g] : c.grids)

@@ -44,11 +44,15 @@ struct Padded {
 Session::Session(int& argc, char**& argv) {
   PetscBool up = PETSC_FALSE;
   PetscInitialized(&up);
-  if (!up) OVERTAKE_PETSC(PetscInitialize(&argc, &argv, nullptr, nullptr));
+  owner_ = !up;
+  if (owner_) OVERTAKE_PETSC(PetscInitialize(&argc, &argv, nullptr, nullptr));
   PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
 }
 
-Session::~Session() { PetscFinalize(); }
+Session::~Session() {
+  PetscPopErrorHandler();
+  if (owner_) PetscFinalize();  // only what this session started
+}
 
 int Session::rank() const {
   int r = 0;
@@ -90,7 +94,12 @@ DistributedPoisson::DistributedPoisson(const cfd::Grid& grid, const PoissonSides
     const bool lo = sides[2 * d] == PoissonSide::periodic, hi = sides[2 * d + 1] == PoissonSide::periodic;
     if (lo != hi) throw std::invalid_argument(std::string("a periodic side needs its opposite periodic too (axis ") + axis_name[d] + ")");
     periodic[static_cast<std::size_t>(d)] = lo;
+    if (lo && n[static_cast<std::size_t>(d)] < 3)
+      throw std::invalid_argument(std::string("a periodic axis needs at least 3 cells (axis ") + axis_name[d] + " has " +
+                                  std::to_string(n[static_cast<std::size_t>(d)]) + ")");
   }
+  if (three_d && (sides[4] == PoissonSide::zero_value || sides[5] == PoissonSide::zero_value))
+    throw std::invalid_argument("the z sides take zero gradient or periodic, as the flow solver's (slip, wall or periodic)");
   // The decomposition: asked for, or PETSc's; every rank at least one cell along every axis.
   std::array<int, 3> m = options.ranks;
   if (!three_d) m[2] = 1;
@@ -213,7 +222,9 @@ DistributedPoisson::DistributedPoisson(const cfd::Grid& grid, const PoissonSides
     OVERTAKE_PETSC(PCSetType(pc, PCGAMG));
   } else if (options.preconditioner == "bjacobi") {
     OVERTAKE_PETSC(PCSetType(pc, PCBJACOBI));
-    OVERTAKE_PETSC(PetscOptionsSetValue(nullptr, "-overtake_pressure_sub_pc_type", "icc"));
+    PetscBool given = PETSC_FALSE;
+    OVERTAKE_PETSC(PetscOptionsHasName(nullptr, nullptr, "-overtake_pressure_sub_pc_type", &given));
+    if (!given) OVERTAKE_PETSC(PetscOptionsSetValue(nullptr, "-overtake_pressure_sub_pc_type", "icc"));
   } else {
     throw std::invalid_argument("preconditioner '" + options.preconditioner + "': expected boomeramg, gamg or bjacobi");
   }
@@ -223,9 +234,19 @@ DistributedPoisson::DistributedPoisson(const cfd::Grid& grid, const PoissonSides
 
 DistributedPoisson::~DistributedPoisson() = default;
 
+namespace {
+// A check every rank agrees on before a collective call: one rank's bad input stops them all with
+// the message, none is left waiting in the collective.
+void check_everywhere(MPI_Comm comm, bool ok, const std::string& message) {
+  int bad = ok ? 0 : 1, any = 0;
+  MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, comm);
+  if (any) throw std::invalid_argument(ok ? "another rank: " + message : message);
+}
+}  // namespace
+
 SolveReport DistributedPoisson::solve(const std::vector<double>& rhs, std::vector<double>& phi) {
-  if (rhs.size() != owned_.cells()) throw std::invalid_argument("the right-hand side has " + std::to_string(rhs.size()) + " values, the rank owns " +
-                                                                std::to_string(owned_.cells()) + " cells");
+  check_everywhere(impl_->comm, rhs.size() == owned_.cells(),
+                   "the right-hand side has " + std::to_string(rhs.size()) + " values, the rank owns " + std::to_string(owned_.cells()) + " cells");
   const auto t0 = std::chrono::steady_clock::now();
   PetscScalar* p = nullptr;
   OVERTAKE_PETSC(VecGetArray(impl_->b, &p));
@@ -255,9 +276,20 @@ SolveReport DistributedPoisson::solve(const std::vector<double>& rhs, std::vecto
 }
 
 std::vector<double> DistributedPoisson::gather(const std::vector<double>& owned) const {
-  if (owned.size() != owned_.cells()) throw std::invalid_argument("gather: the values are not the owned block's");
-  Vec global = nullptr, natural = nullptr, all = nullptr;
-  VecScatter scatter = nullptr;
+  check_everywhere(impl_->comm, owned.size() == owned_.cells(), "gather: the values are not the owned block's");
+  // Destroyed however the function leaves.
+  struct Objects {
+    Vec global = nullptr, natural = nullptr, all = nullptr;
+    VecScatter scatter = nullptr;
+    ~Objects() {
+      if (scatter) VecScatterDestroy(&scatter);
+      if (all) VecDestroy(&all);
+      if (natural) VecDestroy(&natural);
+      if (global) VecDestroy(&global);
+    }
+  } objects;
+  Vec &global = objects.global, &natural = objects.natural, &all = objects.all;
+  VecScatter& scatter = objects.scatter;
   OVERTAKE_PETSC(DMCreateGlobalVector(impl_->da, &global));
   PetscScalar* p = nullptr;
   OVERTAKE_PETSC(VecGetArray(global, &p));
@@ -280,10 +312,6 @@ std::vector<double> DistributedPoisson::gather(const std::vector<double>& owned)
     out.assign(q, q + size);
     OVERTAKE_PETSC(VecRestoreArrayRead(all, &q));
   }
-  VecScatterDestroy(&scatter);
-  VecDestroy(&all);
-  VecDestroy(&natural);
-  VecDestroy(&global);
   return out;
 }
 

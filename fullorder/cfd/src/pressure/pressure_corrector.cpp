@@ -52,6 +52,8 @@ std::pair<Eigen::MatrixXd, Eigen::VectorXd> axis_operator(const PaddedAxis& a, b
 }  // namespace
 
 PressureOperator pressure_operator(const Grid& grid, const std::array<BoundaryKind, 6>& bc) {
+  if (bc[4] == BoundaryKind::outflow || bc[5] == BoundaryKind::outflow)
+    throw std::invalid_argument("the pressure operator's z sides take slip, wall or periodic, not outflow");
   const bool periodic_x = bc[x_min] == BoundaryKind::periodic, periodic_y = bc[y_min] == BoundaryKind::periodic,
              periodic_z = bc[4] == BoundaryKind::periodic;
   PaddedAxis ax, ay, az;

@@ -93,7 +93,8 @@ class DistributedPoisson {
   std::array<int, 3> per_axis_{1, 1, 1};
 };
 
-/// The MPI and PETSc lifetime of a process: initializes both (once), finalizes them at the end.
+/// The MPI and PETSc lifetime of a process: initializes both unless they are up already, and then
+/// finalizes them at the end; PETSc's errors come back as codes (turned into exceptions), never an abort.
 class Session {
  public:
   Session(int& argc, char**& argv);
@@ -102,6 +103,9 @@ class Session {
   Session& operator=(const Session&) = delete;
   int rank() const;
   int size() const;
+
+ private:
+  bool owner_ = false;  ///< this session initialized PETSc (and finalizes it)
 };
 
 }  // namespace overtake::parallel
