@@ -148,12 +148,7 @@ TEST(ModelFile, AFidelityCorrectionRoundTripsAndIsApplied) {
     EXPECT_EQ(r.cars[c].correction.envelope.min[4], -0.5);
     EXPECT_EQ(r.cars[c].correction.envelope.max[4], 0.5);
   }
-  base::CarFeatures f;
-  f.has_partner = true;
-  f.x_over_L = -0.3;
-  f.lateral_gap = 1.0;
-  f.apparent_yaw = 0.4;
-  f.apparent_speed = 22.0;
+  const base::CarFeatures f = example_features();
   RomState on = r.make_state(0), off = r.make_state(0);
   off.correction = false;
   const base::AeroCoefficients a = r.step(0, f, on), b = r.step(0, f, off);
