@@ -50,9 +50,10 @@ std::vector<double> in_view(const std::vector<double>& xl, std::vector<double> y
 }
 
 // `labels`: each car as the legends name it, with its role ("car2 (overtaking)").
+// `fom_name`, `rom_name`: the legends' names of the two (with their fidelities when they differ).
 void plots(const History& fom, const History& rom, const std::optional<History>& qs, const fs::path& dir, const std::string& name,
            double dt, const VerifyOptions& o, const std::optional<History>& replica, const std::vector<History>& members,
-           const std::vector<std::string>& labels) {
+           const std::vector<std::string>& labels, const std::string& fom_name, const std::string& rom_name) {
   for (std::size_t i = 0; i < fom.cars.size(); ++i) {
     const base::CarSeries &f = fom.cars[i], &m = rom.cars[i];
     io::Figure fig;
@@ -65,9 +66,9 @@ void plots(const History& fom, const History& rom, const std::optional<History>&
                              Channel{"yaw moment Mz [N m]", &base::CarSeries::yaw_moment}}) {
       io::Panel& p = fig.add_panel("X/L [-]", ch.label);
       p.x_range = std::make_pair(o.window_min - 1.0, o.window_max + 0.5);
-      p.add_line(members.size() > 1 ? "full order (mean of " + std::to_string(members.size()) + " runs)" : std::string("full order"), f.xl,
+      p.add_line(members.size() > 1 ? fom_name + " (mean of " + std::to_string(members.size()) + " runs)" : fom_name, f.xl,
                  in_view(f.xl, base::lowpass(f.*ch.member, dt, o.lowpass_hz), o));
-      p.add_line("ROM", m.xl, in_view(m.xl, base::lowpass(m.*ch.member, dt, o.lowpass_hz), o));
+      p.add_line(rom_name, m.xl, in_view(m.xl, base::lowpass(m.*ch.member, dt, o.lowpass_hz), o));
       if (qs) p.add_line("quasi-steady", qs->cars[i].xl, in_view(qs->cars[i].xl, base::lowpass(qs->cars[i].*ch.member, dt, o.lowpass_hz), o), true);
       if (replica)
         p.add_line("full-order replica", replica->cars[i].xl,
@@ -455,7 +456,12 @@ Outcome verify_one(const base::Scenario& sc, const rom::Model& model, const std:
   }
   std::vector<std::string> car_labels;
   for (std::size_t i = 0; i < sc.overtaking.cars.size(); ++i) car_labels.push_back(base::car_label(sc.overtaking, i));
-  plots(fh, rh, qs, out, sc.name, sc.time.step, o, qh, fo.members, car_labels);
+  // Across fidelities (a 2D-only model against a 3D run) the legends say which is which.
+  const bool across = model.fidelity != oc.result.fidelity;
+  auto fidelity_words = [](const std::string& f) { return f == "3d" ? std::string("3D") : f == "plan-view-2d" ? std::string("2D plan view") : f; };
+  plots(fh, rh, qs, out, sc.name, sc.time.step, o, qh, fo.members, car_labels,
+        across ? "full order (" + fidelity_words(oc.result.fidelity) + ")" : std::string("full order"),
+        across ? "ROM (" + fidelity_words(model.fidelity) + " model)" : std::string("ROM"));
   write_reports(oc.result, out, o);
   oc.report = out / "verify_report.md";
   return oc;
