@@ -13,6 +13,7 @@ overtake_module(cfd
     src/momentum/momentum_predictor.cpp
     src/pressure/pressure_corrector.cpp
     src/pressure/pressure_solver.cpp
+    src/pressure/row_product.cpp
     src/pressure/separable_solver.cpp
     src/turbulence/rng_k_epsilon.cpp
   DEPENDS base
@@ -23,5 +24,7 @@ overtake_module(cfd
 # solver parallelizes over fixed blocks itself (separable_solver.cpp), so results stay bitwise
 # the same with 1 and 2 threads.
 target_compile_definitions(overtake_cfd PRIVATE EIGEN_DONT_PARALLELIZE)
+# A fused multiply-add rounds once where the transforms' fixed order rounds twice (row_product.hpp).
+set_source_files_properties(src/pressure/row_product.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # The private headers (flow_state.hpp, line_solver.hpp) for the phase files in the concept folders.
 target_include_directories(overtake_cfd PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -7,6 +7,7 @@ overtake_test(cfd
     test_taylor_green.cpp
     test_three_d.cpp
     test_immersed_body.cpp
+    test_row_product.cpp
     test_surface.cpp
     test_turbulence.cpp
   LIBRARIES overtake_cfd)

@@ -233,6 +233,7 @@ class SeparableSolver {
   void solve_lines();                              // work_ in place: every mode's tridiagonal system along x
   std::vector<int> n_;
   std::vector<Eigen::MatrixXd> s_;   // S_a (axis 0's left empty with lines_along_x)
+  std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> s_rows_;  // S_a row-major
   std::vector<double> inverse_;      // 1 / (sum of eigenvalues), per cell (full diagonalization)
   bool lines_ = false;
   std::vector<double> upper_;        // lines: D_x(i, i + 1), shared by every mode

@@ -17,6 +17,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "flow_state.hpp"
+#include "overtake/cfd/row_product.hpp"
 #include "overtake/base/error.hpp"
 
 namespace overtake::cfd {
@@ -24,6 +25,21 @@ namespace overtake::cfd {
 namespace {
 // Lines per block of a transform: blocks, not threads, fix the order of every sum.
 constexpr int kBlock = 64;
+
+// How many of a block's `count` rows (times an n x n matrix) multiply_rows takes; Eigen's product
+// takes the rest. Eigen's kernel (3.4, SSE2 packets) sums most rows in multiply_rows' order but
+// two rows of a block whose row count leaves 2 or 3 over four, blocks of fewer than four rows,
+// depths it cuts into panels and tiny matrices in others; leaving exactly those to Eigen keeps
+// every dataset bit for bit what earlier builds wrote. A build for wider packets (-march=native)
+// has no such earlier bits and takes every row.
+int rows_in_fixed_order(int count, int n) {
+  if constexpr (Eigen::internal::packet_traits<double>::size != 2) return count;
+  if (count < 4 || n <= 8) return 0;
+  Eigen::Index kc = n, mc = count, nc = n;
+  Eigen::internal::computeProductBlockingSizes<double, double, Eigen::Index>(kc, mc, nc, 1);
+  if (kc < n) return 0;
+  return count % 4 == 1 ? count : count & ~3;
+}
 }  // namespace
 
 void SeparableSolver::factorize(std::vector<Eigen::MatrixXd> operators, std::vector<Eigen::VectorXd> sizes, bool lines_along_x) {
@@ -32,6 +48,7 @@ void SeparableSolver::factorize(std::vector<Eigen::MatrixXd> operators, std::vec
                  "a separable operator has two or three axes");
   n_.clear();
   s_.clear();
+  s_rows_.clear();
   lines_ = lines_along_x;
   std::vector<Eigen::VectorXd> lambda;
   for (std::size_t a = 0; a < operators.size(); ++a) {
@@ -39,6 +56,7 @@ void SeparableSolver::factorize(std::vector<Eigen::MatrixXd> operators, std::vec
     n_.push_back(static_cast<int>(d.rows()));
     if (a == 0 && lines_) {  // solved along its lines, not transformed
       s_.emplace_back();
+      s_rows_.emplace_back();
       lambda.emplace_back();
       continue;
     }
@@ -48,6 +66,7 @@ void SeparableSolver::factorize(std::vector<Eigen::MatrixXd> operators, std::vec
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (sym + sym.transpose()));
     OVERTAKE_CHECK(eig.info() == Eigen::Success, "the pressure operator's 1D eigenproblem failed");
     s_.push_back(root.asDiagonal() * eig.eigenvectors());
+    s_rows_.emplace_back(s_.back());
     lambda.push_back(eig.eigenvalues());
   }
   const int nx = n_[0], ny = n_[1], nz = n_.size() == 3 ? n_[2] : 1;
@@ -114,26 +133,24 @@ void SeparableSolver::transform(std::size_t axis, bool forward) {
       if (forward) out.noalias() = s.transpose() * in;
       else out.noalias() = s * in;
     }
-  } else if (axis == 1) {
-    // Each z plane is an (nx, ny) array, taken in blocks of rows: out = in S (forward) or in S^T.
-    const int row_blocks = (nx + kBlock - 1) / kBlock, blocks = nz * row_blocks;
-#pragma omp parallel for schedule(static)
-    for (int b = 0; b < blocks; ++b) {
-      const int k = b / row_blocks, first = (b % row_blocks) * kBlock, count = std::min(kBlock, nx - first);
-      const std::size_t offset = static_cast<std::size_t>(k) * nx * ny + static_cast<std::size_t>(first);
-      Eigen::Map<const Matrix, 0, Stride> in(work_.data() + offset, count, ny, Stride(nx));
-      Eigen::Map<Matrix, 0, Stride> out(swap_.data() + offset, count, ny, Stride(nx));
-      if (forward) out.noalias() = in * s;
-      else out.noalias() = in * s.transpose();
-    }
   } else {
-    // The (nx ny, nz) array in blocks of rows: out = in S (forward) or in S^T.
-    const int lines = nx * ny, blocks = (lines + kBlock - 1) / kBlock;
+    // Axis 1: each z plane an (nx, ny) array, taken in blocks of rows. Axis 2: the (nx ny, nz)
+    // array in blocks of rows. out = in S (forward) or in S^T.
+    const int n = n_[axis];
+    const int rows = axis == 1 ? nx : nx * ny, planes = axis == 1 ? nz : 1;
+    const std::ptrdiff_t ld = rows;
+    const double* b = forward ? s_rows_[axis].data() : s.data();  // (S or S^T), row-major
+    const int row_blocks = (rows + kBlock - 1) / kBlock, blocks = planes * row_blocks;
 #pragma omp parallel for schedule(static)
-    for (int b = 0; b < blocks; ++b) {
-      const int first = b * kBlock, count = std::min(kBlock, lines - first);
-      Eigen::Map<const Matrix, 0, Stride> in(work_.data() + first, count, nz, Stride(lines));
-      Eigen::Map<Matrix, 0, Stride> out(swap_.data() + first, count, nz, Stride(lines));
+    for (int bl = 0; bl < blocks; ++bl) {
+      const int k = bl / row_blocks, first = (bl % row_blocks) * kBlock, count = std::min(kBlock, rows - first);
+      const std::size_t offset = static_cast<std::size_t>(k) * static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) +
+                                 static_cast<std::size_t>(first);
+      const int own = rows_in_fixed_order(count, n);
+      multiply_rows(work_.data() + offset, ld, own, n, b, n, swap_.data() + offset, ld);
+      if (own == count) continue;
+      Eigen::Map<const Matrix, 0, Stride> in(work_.data() + offset + own, count - own, n, Stride(ld));
+      Eigen::Map<Matrix, 0, Stride> out(swap_.data() + offset + own, count - own, n, Stride(ld));
       if (forward) out.noalias() = in * s;
       else out.noalias() = in * s.transpose();
     }
