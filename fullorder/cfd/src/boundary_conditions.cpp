@@ -66,10 +66,6 @@ void FlowSolver::State::build_boundaries() {
   if (periodic_z != (bc_z[1] == BoundaryKind::periodic)) throw std::invalid_argument("periodic boundaries must come in pairs (z-min with z-max)");
 }
 
-bool FlowSolver::State::u_unknown(int i) const { return periodic_x ? (i >= 0 && i < nx) : (i >= 1 && i < nx); }
-bool FlowSolver::State::v_unknown(int j) const { return periodic_y ? (j >= 0 && j < ny) : (j >= 1 && j < ny); }
-bool FlowSolver::State::w_unknown(int k) const { return periodic_z ? (k >= 0 && k < nz) : (k >= 1 && k < nz); }
-
 void FlowSolver::State::fill_ghosts(PaddedField& uu, PaddedField& vv) const {
   constexpr int G = PaddedField::kGhost;
   for (int kz = 0; kz < nz; ++kz) {

@@ -331,10 +331,18 @@ struct FlowSolver::State {
   void update_wall_cells();
   void fill_scalar_ghosts(PaddedField& f, double inflow_value) const;
   void scalar_adi(PaddedField& delta, const PaddedField& diffusivity, const PaddedField& scale, double dt_, bool dirichlet_inflow);
-  double viscosity_at_corner(int i, int j) const;  ///< x-y edge (face_x i, face_y j) of plane 0
-  double viscosity_xy(int i, int j, int k) const;  ///< x-y edge (face_x i, face_y j) in plane k
-  double viscosity_xz(int i, int j, int k) const;  ///< x-z edge (face_x i, face_z k) in row j
-  double viscosity_yz(int i, int j, int k) const;  ///< y-z edge (face_y j, face_z k) in column i
+  // The viscosity on cell edges: the mean of the four cells around each (inline: the line sweeps
+  // and the explicit terms ask for it at every row).
+  double viscosity_at_corner(int i, int j) const { return viscosity_xy(i, j, 0); }  ///< x-y edge (face_x i, face_y j) of plane 0
+  double viscosity_xy(int i, int j, int k) const {  ///< x-y edge (face_x i, face_y j) in plane k
+    return 0.25 * (nu_eff(i - 1, j - 1, k) + nu_eff(i, j - 1, k) + nu_eff(i - 1, j, k) + nu_eff(i, j, k));
+  }
+  double viscosity_xz(int i, int j, int k) const {  ///< x-z edge (face_x i, face_z k) in row j
+    return 0.25 * (nu_eff(i - 1, j, k - 1) + nu_eff(i, j, k - 1) + nu_eff(i - 1, j, k) + nu_eff(i, j, k));
+  }
+  double viscosity_yz(int i, int j, int k) const {  ///< y-z edge (face_y j, face_z k) in column i
+    return 0.25 * (nu_eff(i, j - 1, k - 1) + nu_eff(i, j, k - 1) + nu_eff(i, j - 1, k) + nu_eff(i, j, k));
+  }
   void momentum_predictor(double beta, bool bdf2, bool corrector);
   void direct_forcing(double beta, bool record_loads);
   void assemble_pressure_operator();
@@ -348,9 +356,10 @@ struct FlowSolver::State {
   StepReport check_step() const;
 
   // Helpers.
-  bool u_unknown(int i) const;  ///< is x-face i solved for (not a Dirichlet boundary face)?
-  bool v_unknown(int j) const;
-  bool w_unknown(int k) const;
+  /// Is x-face i solved for (not a Dirichlet boundary face)? Likewise y-face j and z-face k.
+  bool u_unknown(int i) const { return periodic_x ? (i >= 0 && i < nx) : (i >= 1 && i < nx); }
+  bool v_unknown(int j) const { return periodic_y ? (j >= 0 && j < ny) : (j >= 1 && j < ny); }
+  bool w_unknown(int k) const { return periodic_z ? (k >= 0 && k < nz) : (k >= 1 && k < nz); }
   /// Flat index of cell (i, j, k) in the pressure unknowns.
   int cell(int i, int j, int k) const { return (k * ny + j) * nx + i; }
   // The ambient flow the inflow sides take (FlowOptions::ambient_wind), along x at the x-faces

@@ -60,21 +60,6 @@ void FlowSolver::State::prepare_scratch() {
   batch_scratch.assign(static_cast<std::size_t>(threads) * 4 * kLineBatch * static_cast<std::size_t>(m), 0.0);
 }
 
-double FlowSolver::State::viscosity_xy(int i, int j, int k) const {
-  // Edge (face_x i, face_y j) in plane k: the mean of the four cells around it.
-  return 0.25 * (nu_eff(i - 1, j - 1, k) + nu_eff(i, j - 1, k) + nu_eff(i - 1, j, k) + nu_eff(i, j, k));
-}
-
-double FlowSolver::State::viscosity_at_corner(int i, int j) const { return viscosity_xy(i, j, 0); }
-
-double FlowSolver::State::viscosity_xz(int i, int j, int k) const {
-  return 0.25 * (nu_eff(i - 1, j, k - 1) + nu_eff(i, j, k - 1) + nu_eff(i - 1, j, k) + nu_eff(i, j, k));
-}
-
-double FlowSolver::State::viscosity_yz(int i, int j, int k) const {
-  return 0.25 * (nu_eff(i, j - 1, k - 1) + nu_eff(i, j, k - 1) + nu_eff(i, j - 1, k) + nu_eff(i, j, k));
-}
-
 void FlowSolver::State::diffusion_terms(PaddedField& uu, PaddedField& vv, PaddedField& ww) {
   // D u^n on the u, v (and w) lattices, into du / dv / dw (ghosts of the fields and nu_eff are filled).
   const PaddedAxis& Z = az;
