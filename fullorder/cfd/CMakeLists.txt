@@ -9,6 +9,7 @@ overtake_module(cfd
     src/grid/surface.cpp
     src/immersed_boundary/immersed_boundary.cpp
     src/immersed_boundary/immersed_surface.cpp
+    src/line_solver.cpp
     src/momentum/implicit_diffusion.cpp
     src/momentum/momentum_predictor.cpp
     src/pressure/pressure_corrector.cpp
@@ -24,7 +25,8 @@ overtake_module(cfd
 # solver parallelizes over fixed blocks itself (separable_solver.cpp), so results stay bitwise
 # the same with 1 and 2 threads.
 target_compile_definitions(overtake_cfd PRIVATE EIGEN_DONT_PARALLELIZE)
-# A fused multiply-add rounds once where the transforms' fixed order rounds twice (row_product.hpp).
-set_source_files_properties(src/pressure/row_product.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# A fused multiply-add rounds once where a * b + c rounds twice: the kernels compiled for wider
+# instruction sets than the baseline (row_product.cpp, line_solver.hpp) must round as it does.
+target_compile_options(overtake_cfd PRIVATE -ffp-contract=off -fno-math-errno)
 # The private headers (flow_state.hpp, line_solver.hpp) for the phase files in the concept folders.
 target_include_directories(overtake_cfd PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cholmod.h>
+#include <omp.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -10,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "overtake/cfd/flow_solver.hpp"
@@ -297,7 +299,14 @@ struct FlowSolver::State {
   std::vector<double> wall_velocity_z;         ///< 3D: the z component of wall_velocity (0 on the ground)
   std::vector<double> scratch;         ///< per-thread line-solver work space
   std::vector<double> batch_scratch;   ///< per-thread work space of kLineBatch lines solved together (line_solver.hpp)
+  std::vector<double> row_scratch;     ///< per-thread rows of face fluxes (kRowScratch rows of line_length)
+  static constexpr int kRowScratch = 4;
   int line_length = 0;
+  /// Row r (< kRowScratch) of the calling thread's face fluxes (line_length values).
+  double* row_buffer(int r) {
+    return row_scratch.data() + (static_cast<std::size_t>(omp_get_thread_num()) * kRowScratch + static_cast<std::size_t>(r)) *
+                                    static_cast<std::size_t>(line_length);
+  }
   std::vector<double> rhs;             ///< pressure right-hand side / solution, one per cell
   std::vector<double> flat_u, flat_v, flat_w;  ///< unpadded copies for face_u()/face_v()/face_w()
   CholeskySolver pressure;
@@ -389,31 +398,61 @@ struct FlowSolver::State {
 
 /// Face interpolation of the advected quantity for the convection schemes (nonuniform grids):
 /// phi_f = phi_C + psi(r) (phi_D - phi_C) (x_f - x_C) / (x_D - x_C), with r the ratio of the
-/// upwind to the downwind gradient.
-/// Inline: it is called four times per face per transported quantity (15 % of a coupled run
-/// when it was out of line).
-inline double interpolate_face(ConvectionScheme scheme, double phi_u, double phi_c, double phi_d, double x_u, double x_c,
-                               double x_d, double x_f) {
+/// upwind to the downwind gradient. Without branches (a limiter that would divide by a zero
+/// gradient is computed and not taken), so that loops over faces become vector operations.
+template <ConvectionScheme S>
+[[gnu::always_inline]] inline double interpolate_face(double phi_u, double phi_c, double phi_d, double x_u, double x_c, double x_d, double x_f) {
   const double w = (x_f - x_c) / (x_d - x_c);
   double psi = 1.0;
-  switch (scheme) {
-    case ConvectionScheme::central: psi = 1.0; break;
-    case ConvectionScheme::upwind: psi = 0.0; break;
-    case ConvectionScheme::limited_linear:
-    case ConvectionScheme::van_leer: {
-      const double downwind = (phi_d - phi_c) / (x_d - x_c);
-      const double upwind = (phi_c - phi_u) / (x_c - x_u);
-      if (std::fabs(downwind) < 1e-300) {
-        psi = 0.0;
-        break;
-      }
-      const double r = upwind / downwind;
-      psi = scheme == ConvectionScheme::limited_linear ? std::max(0.0, std::min(2.0 * r, 1.0))
-                                                       : (r + std::fabs(r)) / (1.0 + std::fabs(r));
-      break;
-    }
+  if constexpr (S == ConvectionScheme::upwind) {
+    psi = 0.0;
+  } else if constexpr (S == ConvectionScheme::limited_linear || S == ConvectionScheme::van_leer) {
+    const double downwind = (phi_d - phi_c) / (x_d - x_c);
+    const double upwind = (phi_c - phi_u) / (x_c - x_u);
+    const double r = upwind / downwind;
+    // max(0, min(2 r, 1)) as std::max and std::min compare (written out: no references, so no branches).
+    const double two_r = 2.0 * r;
+    const double capped = 1.0 < two_r ? 1.0 : two_r;
+    const double limited = S == ConvectionScheme::limited_linear ? (0.0 < capped ? capped : 0.0) : (r + std::fabs(r)) / (1.0 + std::fabs(r));
+    psi = std::fabs(downwind) < 1e-300 ? 0.0 : limited;
   }
   return phi_c + psi * w * (phi_d - phi_c);
+}
+
+/// The same with the scheme chosen at run time.
+inline double interpolate_face(ConvectionScheme scheme, double phi_u, double phi_c, double phi_d, double x_u, double x_c,
+                               double x_d, double x_f) {
+  switch (scheme) {
+    case ConvectionScheme::central: return interpolate_face<ConvectionScheme::central>(phi_u, phi_c, phi_d, x_u, x_c, x_d, x_f);
+    case ConvectionScheme::upwind: return interpolate_face<ConvectionScheme::upwind>(phi_u, phi_c, phi_d, x_u, x_c, x_d, x_f);
+    case ConvectionScheme::limited_linear:
+      return interpolate_face<ConvectionScheme::limited_linear>(phi_u, phi_c, phi_d, x_u, x_c, x_d, x_f);
+    case ConvectionScheme::van_leer: return interpolate_face<ConvectionScheme::van_leer>(phi_u, phi_c, phi_d, x_u, x_c, x_d, x_f);
+  }
+  return phi_c;
+}
+
+/// The advected value at a face from its upwind side: the face lies between b and c of four
+/// values a, b, c, d in a line (at xa .. xd), and the interpolation takes (a, b, c) when the face
+/// velocity is >= 0, else (d, c, b). The side is chosen by selecting the operands, so every lane
+/// of a vector runs the same operations (those of interpolate_face on the chosen side).
+template <ConvectionScheme S>
+[[gnu::always_inline]] inline double upwind_face(double velocity, double a, double b, double c, double d, double xa, double xb, double xc, double xd,
+                                                 double x_f) {
+  const bool forward = velocity >= 0.0;
+  return interpolate_face<S>(forward ? a : d, forward ? b : c, forward ? c : b, forward ? xa : xd, forward ? xb : xc, forward ? xc : xb, x_f);
+}
+
+/// Calls body(std::integral_constant<ConvectionScheme, scheme>{}): the scheme as a template
+/// argument of the loops inside body.
+template <class Body>
+[[gnu::always_inline]] inline void with_scheme(ConvectionScheme scheme, Body&& body) {
+  switch (scheme) {
+    case ConvectionScheme::central: body(std::integral_constant<ConvectionScheme, ConvectionScheme::central>{}); return;
+    case ConvectionScheme::upwind: body(std::integral_constant<ConvectionScheme, ConvectionScheme::upwind>{}); return;
+    case ConvectionScheme::limited_linear: body(std::integral_constant<ConvectionScheme, ConvectionScheme::limited_linear>{}); return;
+    case ConvectionScheme::van_leer: body(std::integral_constant<ConvectionScheme, ConvectionScheme::van_leer>{}); return;
+  }
 }
 
 }  // namespace overtake::cfd

@@ -28,29 +28,10 @@ inline constexpr int kLineBatch = 8;
 
 /// kLineBatch systems at once, interleaved: row k of line l at [k * kLineBatch + l]. Each line
 /// goes through exactly the operations of thomas() in the same order, so the results are the
-/// same to the bit; a line that is not wanted can be an identity row set (a = c = 0, b = 1).
-inline void thomas_batch(int m, const double* a, double* b, double* c, double* d) {
-  constexpr int W = kLineBatch;
-  for (int l = 0; l < W; ++l) {
-    c[l] /= b[l];
-    d[l] /= b[l];
-  }
-  for (int k = 1; k < m; ++k) {
-    const double* ak = a + k * W;
-    const double* bk = b + k * W;
-    double* ck = c + k * W;
-    double* dk = d + k * W;
-    const double* cp = c + (k - 1) * W;
-    const double* dp = d + (k - 1) * W;
-    for (int l = 0; l < W; ++l) {
-      const double denom = bk[l] - ak[l] * cp[l];
-      ck[l] /= denom;
-      dk[l] = (dk[l] - ak[l] * dp[l]) / denom;
-    }
-  }
-  for (int k = m - 2; k >= 0; --k)
-    for (int l = 0; l < W; ++l) d[k * W + l] -= c[k * W + l] * d[(k + 1) * W + l];
-}
+/// same to the bit; a line that is not wanted can be an identity row set (a = c = 0, b = 1). The
+/// lanes advance together in the widest vectors the processor has (line_solver.cpp); a, b, c and
+/// d must not overlap.
+void thomas_batch(int m, const double* a, double* b, double* c, double* d);
 
 /// The four interleaved arrays of one thread's batch (State::batch_scratch, rows of length m).
 struct LineBatch {
@@ -65,18 +46,38 @@ struct LineBatch {
   }
 };
 
+/// The instruction sets a line sweep is compiled for (on its definition, with its row and store
+/// functions inlined): the loader picks the widest the processor runs. The cfd module is compiled
+/// with -ffp-contract=off, so that every clone rounds as the baseline does.
+#define OVERTAKE_CFD_LINE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+
 /// Solves up to kLineBatch lines of n rows together: `row(q, l, a, b, c, d)` sets row q of lane l
 /// (for the lanes `lane` marks; the others are identity rows), `ends(L)` adjusts the end rows
 /// (ghosts, a periodic wrap) of the assembled batch, and `store(q, l, x)` takes each marked
-/// lane's solution. The arithmetic of each line is thomas()'s.
+/// lane's solution. The arithmetic of each line is thomas()'s. With every lane marked, each row's
+/// lanes are assembled and stored in one pass over l, which the compiler turns into vector
+/// operations (row and store must then have no side effects between lanes).
 template <class Row, class Ends, class Store>
-inline void solve_line_batch(LineBatch& L, int n, const bool* lane, Row&& row, Ends&& ends, Store&& store) {
+[[gnu::always_inline]] inline void solve_line_batch(LineBatch& L, int n, const bool* lane, Row&& row, Ends&& ends, Store&& store) {
   constexpr int W = kLineBatch;
+  bool full = true;
+  for (int l = 0; l < W; ++l) full = full && lane[l];
   for (int q = 0; q < n; ++q) {
     double* a = L.a + q * W;
     double* b = L.b + q * W;
     double* c = L.c + q * W;
     double* d = L.d + q * W;
+    if (full) {
+      double ra[W], rb[W], rc[W], rd[W];  // locals: no aliasing with the fields the row reads
+      for (int l = 0; l < W; ++l) row(q, l, ra[l], rb[l], rc[l], rd[l]);
+      for (int l = 0; l < W; ++l) {
+        a[l] = ra[l];
+        b[l] = rb[l];
+        c[l] = rc[l];
+        d[l] = rd[l];
+      }
+      continue;
+    }
     for (int l = 0; l < W; ++l) {
       if (!lane[l]) {
         a[l] = c[l] = d[l] = 0.0;
@@ -88,6 +89,11 @@ inline void solve_line_batch(LineBatch& L, int n, const bool* lane, Row&& row, E
   }
   ends(L);
   thomas_batch(n, L.a, L.b, L.c, L.d);
+  if (full) {
+    for (int q = 0; q < n; ++q)
+      for (int l = 0; l < W; ++l) store(q, l, L.d[q * W + l]);
+    return;
+  }
   for (int l = 0; l < W; ++l)
     if (lane[l])
       for (int q = 0; q < n; ++q) store(q, l, L.d[q * W + l]);
@@ -95,7 +101,7 @@ inline void solve_line_batch(LineBatch& L, int n, const bool* lane, Row&& row, E
 
 /// The end-row ghost rule of non-periodic lines for the marked lanes: b_0 += lo a_0 and
 /// b_(n-1) += hi c_(n-1) (lo, hi: -1 mirrors a Dirichlet value, +1 copies, 0 leaves it out).
-inline void line_batch_ghosts(LineBatch& L, int n, const bool* lane, double lo, double hi) {
+[[gnu::always_inline]] inline void line_batch_ghosts(LineBatch& L, int n, const bool* lane, double lo, double hi) {
   for (int l = 0; l < kLineBatch; ++l) {
     if (!lane[l]) continue;
     L.b[l] += lo * L.a[l];

@@ -58,6 +58,7 @@ void FlowSolver::State::prepare_scratch() {
   line_length = m;
   scratch.assign(static_cast<std::size_t>(threads) * 7 * static_cast<std::size_t>(m), 0.0);
   batch_scratch.assign(static_cast<std::size_t>(threads) * 4 * kLineBatch * static_cast<std::size_t>(m), 0.0);
+  row_scratch.assign(static_cast<std::size_t>(threads) * kRowScratch * static_cast<std::size_t>(m), 0.0);
 }
 
 void FlowSolver::State::diffusion_terms(PaddedField& uu, PaddedField& vv, PaddedField& ww) {
@@ -163,7 +164,7 @@ namespace {
 // (line_solver.hpp), with the end rows' ghost rule lo, hi (-1 mirror, +1 copy, 0 none): the same
 // operations per line either way.
 template <class Wanted, class Row, class Store>
-void sweep_lines(std::vector<double>& scratch, std::vector<double>& batch_scratch, int m, int planes, int lines, int n, int first, bool periodic,
+OVERTAKE_CFD_LINE_CLONES void sweep_lines(std::vector<double>& scratch, std::vector<double>& batch_scratch, int m, int planes, int lines, int n, int first, bool periodic,
                  double lo, double hi, Wanted wanted, Row row, Store store) {
   if (periodic) {
 #pragma omp parallel for collapse(2) schedule(static)

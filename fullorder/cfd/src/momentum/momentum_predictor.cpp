@@ -22,11 +22,117 @@
 #include <cmath>
 
 #include "flow_state.hpp"
+#include "line_solver.hpp"
 
 namespace overtake::cfd {
 
 
-void FlowSolver::State::explicit_terms(PaddedField& uu, PaddedField& vv, PaddedField& ww, PaddedField& e_u, PaddedField& e_v,
+namespace {
+
+// What the convection rows read: the axes and the advecting and advected velocities.
+struct ConvectionRow {
+  const PaddedAxis &X, &Y, &Z;
+  const PaddedField &uu, &vv, &ww;
+  bool three_d;
+};
+
+// u-momentum convection of row j in plane k, on the solved x-faces [lo, hi), into e_u: first the
+// fluxes through the east faces of the row's u volumes (at the x centres c; the east face of face
+// c - 1's volume is the west face of face c's), then each volume's sum, with no value carried from
+// one face to the next, so both loops are vector operations. In 3D the z fluxes are added after,
+// in the order a single pass would add them. `flux` holds hi - lo + 1 values.
+template <ConvectionScheme S>
+[[gnu::always_inline]] inline void u_row(const ConvectionRow& r, PaddedField& e_u, int j, int k, int lo, int hi, double* flux_row) {
+  const PaddedAxis &X = r.X, &Y = r.Y, &Z = r.Z;
+  const PaddedField &uu = r.uu, &vv = r.vv, &ww = r.ww;
+  const bool three_d = r.three_d;
+  const double sign = three_d ? 1.0 : -1.0;  // 3D: the sum is finished (and negated) with the z fluxes
+  const double dy = Y.size(j);
+  const double yn = Y.face(j + 1), ys = Y.face(j);
+  // The row's y centres j - 2 .. j + 2 (and z below) in locals: loads the loops would repeat.
+  const double y[5] = {Y.centre(j - 2), Y.centre(j - 1), Y.centre(j), Y.centre(j + 1), Y.centre(j + 2)};
+  double* flux = flux_row - (lo - 1);  // flux[c], c in [lo - 1, hi)
+#pragma omp simd
+  for (int c = lo - 1; c < hi; ++c) {
+    const double ua = 0.5 * (uu(c, j, k) + uu(c + 1, j, k));
+    flux[c] = ua * upwind_face<S>(ua, uu(c - 1, j, k), uu(c, j, k), uu(c + 1, j, k), uu(c + 2, j, k), X.face(c - 1), X.face(c), X.face(c + 1),
+                                  X.face(c + 2), X.centre(c));
+  }
+#pragma omp simd
+  for (int i = lo; i < hi; ++i) {
+    const double dxu = X.centre(i) - X.centre(i - 1);
+    // North and south faces: v interpolated to (x_face(i), y_face).
+    const double wx = (X.face(i) - X.centre(i - 1)) / (X.centre(i) - X.centre(i - 1));
+    const double va_n = (1.0 - wx) * vv(i - 1, j + 1, k) + wx * vv(i, j + 1, k);
+    const double va_s = (1.0 - wx) * vv(i - 1, j, k) + wx * vv(i, j, k);
+    const double phi_n = upwind_face<S>(va_n, uu(i, j - 1, k), uu(i, j, k), uu(i, j + 1, k), uu(i, j + 2, k), y[1], y[2], y[3], y[4], yn);
+    const double phi_s = upwind_face<S>(va_s, uu(i, j - 2, k), uu(i, j - 1, k), uu(i, j, k), uu(i, j + 1, k), y[0], y[1], y[2], y[3], ys);
+    const double conv = (flux[i] - flux[i - 1]) / dxu + (va_n * phi_n - va_s * phi_s) / dy;
+    e_u(i, j, k) = sign * conv;  // exact either way
+  }
+  if (!three_d) return;
+  // Top and bottom faces: w interpolated to (x_face(i), z_face).
+  const double zt = Z.face(k + 1), zb = Z.face(k), dz = Z.size(k);
+  const double z[5] = {Z.centre(k - 2), Z.centre(k - 1), Z.centre(k), Z.centre(k + 1), Z.centre(k + 2)};
+#pragma omp simd
+  for (int i = lo; i < hi; ++i) {
+    const double wx = (X.face(i) - X.centre(i - 1)) / (X.centre(i) - X.centre(i - 1));
+    const double wa_t = (1.0 - wx) * ww(i - 1, j, k + 1) + wx * ww(i, j, k + 1);
+    const double wa_b = (1.0 - wx) * ww(i - 1, j, k) + wx * ww(i, j, k);
+    const double phi_t = upwind_face<S>(wa_t, uu(i, j, k - 1), uu(i, j, k), uu(i, j, k + 1), uu(i, j, k + 2), z[1], z[2], z[3], z[4], zt);
+    const double phi_b = upwind_face<S>(wa_b, uu(i, j, k - 2), uu(i, j, k - 1), uu(i, j, k), uu(i, j, k + 1), z[0], z[1], z[2], z[3], zb);
+    const double conv = e_u(i, j, k) + (wa_t * phi_t - wa_b * phi_b) / dz;
+    e_u(i, j, k) = -conv;
+  }
+}
+
+// v-momentum convection of the solved y-face row j in plane k, cells i in [0, nx), into e_v: the
+// fluxes through the x faces f of the row's v volumes first (the east face of cell i is the west
+// face of cell i + 1), then the volumes. `flux` holds nx + 1 values.
+template <ConvectionScheme S>
+[[gnu::always_inline]] inline void v_row(const ConvectionRow& r, PaddedField& e_v, int j, int k, int nx, double* flux) {
+  const PaddedAxis &X = r.X, &Y = r.Y, &Z = r.Z;
+  const PaddedField &uu = r.uu, &vv = r.vv, &ww = r.ww;
+  const bool three_d = r.three_d;
+  const double sign = three_d ? 1.0 : -1.0;  // 3D: the sum is finished (and negated) with the z fluxes
+  const double ys = Y.centre(j - 1), yn = Y.centre(j);
+  const double dyv = yn - ys;
+  const double wy = (Y.face(j) - Y.centre(j - 1)) / (Y.centre(j) - Y.centre(j - 1));
+  // The row's y faces j - 2 .. j + 2 (and z centres below) in locals: loads the loops would repeat.
+  const double y[5] = {Y.face(j - 2), Y.face(j - 1), Y.face(j), Y.face(j + 1), Y.face(j + 2)};
+#pragma omp simd
+  for (int f = 0; f <= nx; ++f) {
+    const double ua = (1.0 - wy) * uu(f, j - 1, k) + wy * uu(f, j, k);
+    flux[f] = ua * upwind_face<S>(ua, vv(f - 2, j, k), vv(f - 1, j, k), vv(f, j, k), vv(f + 1, j, k), X.centre(f - 2), X.centre(f - 1),
+                                  X.centre(f), X.centre(f + 1), X.face(f));
+  }
+#pragma omp simd
+  for (int i = 0; i < nx; ++i) {
+    const double dx = X.size(i);
+    const double va_n = 0.5 * (vv(i, j, k) + vv(i, j + 1, k));
+    const double va_s = 0.5 * (vv(i, j - 1, k) + vv(i, j, k));
+    const double phi_n = upwind_face<S>(va_n, vv(i, j - 1, k), vv(i, j, k), vv(i, j + 1, k), vv(i, j + 2, k), y[1], y[2], y[3], y[4], yn);
+    const double phi_s = upwind_face<S>(va_s, vv(i, j - 2, k), vv(i, j - 1, k), vv(i, j, k), vv(i, j + 1, k), y[0], y[1], y[2], y[3], ys);
+    const double conv = (va_n * phi_n - va_s * phi_s) / dyv + (flux[i + 1] - flux[i]) / dx;
+    e_v(i, j, k) = sign * conv;  // exact either way
+  }
+  if (!three_d) return;
+  const double zt = Z.face(k + 1), zb = Z.face(k), dz = Z.size(k);
+  const double z[5] = {Z.centre(k - 2), Z.centre(k - 1), Z.centre(k), Z.centre(k + 1), Z.centre(k + 2)};
+#pragma omp simd
+  for (int i = 0; i < nx; ++i) {
+    const double wa_t = (1.0 - wy) * ww(i, j - 1, k + 1) + wy * ww(i, j, k + 1);
+    const double wa_b = (1.0 - wy) * ww(i, j - 1, k) + wy * ww(i, j, k);
+    const double phi_t = upwind_face<S>(wa_t, vv(i, j, k - 1), vv(i, j, k), vv(i, j, k + 1), vv(i, j, k + 2), z[1], z[2], z[3], z[4], zt);
+    const double phi_b = upwind_face<S>(wa_b, vv(i, j, k - 2), vv(i, j, k - 1), vv(i, j, k), vv(i, j, k + 1), z[0], z[1], z[2], z[3], zb);
+    const double conv = e_v(i, j, k) + (wa_t * phi_t - wa_b * phi_b) / dz;
+    e_v(i, j, k) = -conv;
+  }
+}
+
+}  // namespace
+
+OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::explicit_terms(PaddedField& uu, PaddedField& vv, PaddedField& ww, PaddedField& e_u, PaddedField& e_v,
                                        PaddedField& e_w) {
   // u^n's ghosts and relaxation target are the ambient flow at the old level.
   struct Level {
@@ -40,125 +146,30 @@ void FlowSolver::State::explicit_terms(PaddedField& uu, PaddedField& vv, PaddedF
   const PaddedAxis& X = ax;
   const PaddedAxis& Y = ay;
   const PaddedAxis& Z = az;
-  // u-momentum on x-faces.
+  // u-momentum on x-faces and v-momentum on y-faces, a row at a time (u_row, v_row above).
+  const ConvectionRow row{X, Y, Z, uu, vv, ww, three_d};
+  const int u_lo = periodic_x ? 0 : 1, u_hi = nx;  // the solved x-faces (u_unknown)
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j) {
-      const double dy = Y.size(j);
-      const double yn = Y.face(j + 1), ys = Y.face(j);
-      // The east face of the u control volume of face i is the west face of face i + 1's: its
-      // flux is carried along the row (the same value, computed once).
-      double carried_flux = 0.0;
-      int carried_to = -1;
-      for (int i = 0; i <= nx; ++i) {
-        if (!u_unknown(i)) continue;
-        const double xw = X.centre(i - 1), xe = X.centre(i);
-        const double dxu = xe - xw;
-        // East and west faces of the u control volume.
-        const double ua_e = 0.5 * (uu(i, j, k) + uu(i + 1, j, k));
-        const double phi_e = ua_e >= 0.0 ? interpolate_face(scheme, uu(i - 1, j, k), uu(i, j, k), uu(i + 1, j, k), X.face(i - 1), X.face(i),
-                                                            X.face(i + 1), xe)
-                                         : interpolate_face(scheme, uu(i + 2, j, k), uu(i + 1, j, k), uu(i, j, k), X.face(i + 2),
-                                                            X.face(i + 1), X.face(i), xe);
-        double flux_w = carried_flux;
-        if (carried_to != i) {
-          const double ua_w = 0.5 * (uu(i - 1, j, k) + uu(i, j, k));
-          const double phi_w = ua_w >= 0.0 ? interpolate_face(scheme, uu(i - 2, j, k), uu(i - 1, j, k), uu(i, j, k), X.face(i - 2),
-                                                              X.face(i - 1), X.face(i), xw)
-                                           : interpolate_face(scheme, uu(i + 1, j, k), uu(i, j, k), uu(i - 1, j, k), X.face(i + 1), X.face(i),
-                                                              X.face(i - 1), xw);
-          flux_w = ua_w * phi_w;
-        }
-        const double flux_e = ua_e * phi_e;
-        carried_flux = flux_e;
-        carried_to = i + 1;
-        // North and south faces: v interpolated to (x_face(i), y_face).
-        const double wx = (X.face(i) - X.centre(i - 1)) / (X.centre(i) - X.centre(i - 1));
-        const double va_n = (1.0 - wx) * vv(i - 1, j + 1, k) + wx * vv(i, j + 1, k);
-        const double va_s = (1.0 - wx) * vv(i - 1, j, k) + wx * vv(i, j, k);
-        const double phi_n = va_n >= 0.0 ? interpolate_face(scheme, uu(i, j - 1, k), uu(i, j, k), uu(i, j + 1, k), Y.centre(j - 1),
-                                                            Y.centre(j), Y.centre(j + 1), yn)
-                                         : interpolate_face(scheme, uu(i, j + 2, k), uu(i, j + 1, k), uu(i, j, k), Y.centre(j + 2),
-                                                            Y.centre(j + 1), Y.centre(j), yn);
-        const double phi_s = va_s >= 0.0 ? interpolate_face(scheme, uu(i, j - 2, k), uu(i, j - 1, k), uu(i, j, k), Y.centre(j - 2),
-                                                            Y.centre(j - 1), Y.centre(j), ys)
-                                         : interpolate_face(scheme, uu(i, j + 1, k), uu(i, j, k), uu(i, j - 1, k), Y.centre(j + 1),
-                                                            Y.centre(j), Y.centre(j - 1), ys);
-        double conv = (flux_e - flux_w) / dxu + (va_n * phi_n - va_s * phi_s) / dy;
-        if (three_d) {
-          // Top and bottom faces: w interpolated to (x_face(i), z_face).
-          const double zt = Z.face(k + 1), zb = Z.face(k);
-          const double wa_t = (1.0 - wx) * ww(i - 1, j, k + 1) + wx * ww(i, j, k + 1);
-          const double wa_b = (1.0 - wx) * ww(i - 1, j, k) + wx * ww(i, j, k);
-          const double phi_t = wa_t >= 0.0 ? interpolate_face(scheme, uu(i, j, k - 1), uu(i, j, k), uu(i, j, k + 1), Z.centre(k - 1),
-                                                              Z.centre(k), Z.centre(k + 1), zt)
-                                           : interpolate_face(scheme, uu(i, j, k + 2), uu(i, j, k + 1), uu(i, j, k), Z.centre(k + 2),
-                                                              Z.centre(k + 1), Z.centre(k), zt);
-          const double phi_b = wa_b >= 0.0 ? interpolate_face(scheme, uu(i, j, k - 2), uu(i, j, k - 1), uu(i, j, k), Z.centre(k - 2),
-                                                              Z.centre(k - 1), Z.centre(k), zb)
-                                           : interpolate_face(scheme, uu(i, j, k + 1), uu(i, j, k), uu(i, j, k - 1), Z.centre(k + 1),
-                                                              Z.centre(k), Z.centre(k - 1), zb);
-          conv += (wa_t * phi_t - wa_b * phi_b) / Z.size(k);
-        }
-        e_u(i, j, k) = -conv;
+      double* flux = row_buffer(0);
+      switch (scheme) {
+        case ConvectionScheme::central: u_row<ConvectionScheme::central>(row, e_u, j, k, u_lo, u_hi, flux); break;
+        case ConvectionScheme::upwind: u_row<ConvectionScheme::upwind>(row, e_u, j, k, u_lo, u_hi, flux); break;
+        case ConvectionScheme::limited_linear: u_row<ConvectionScheme::limited_linear>(row, e_u, j, k, u_lo, u_hi, flux); break;
+        case ConvectionScheme::van_leer: u_row<ConvectionScheme::van_leer>(row, e_u, j, k, u_lo, u_hi, flux); break;
       }
     }
-
-  // v-momentum on y-faces.
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j <= ny; ++j) {
       if (!v_unknown(j)) continue;
-      const double ys = Y.centre(j - 1), yn = Y.centre(j);
-      const double dyv = yn - ys;
-      const double wy = (Y.face(j) - Y.centre(j - 1)) / (Y.centre(j) - Y.centre(j - 1));
-      // The east face of cell i is the west face of cell i + 1: its flux is carried along the row.
-      double carried_flux = 0.0;
-      for (int i = 0; i < nx; ++i) {
-        const double dx = X.size(i);
-        const double xe = X.face(i + 1), xw = X.face(i);
-        const double va_n = 0.5 * (vv(i, j, k) + vv(i, j + 1, k));
-        const double va_s = 0.5 * (vv(i, j - 1, k) + vv(i, j, k));
-        const double phi_n = va_n >= 0.0 ? interpolate_face(scheme, vv(i, j - 1, k), vv(i, j, k), vv(i, j + 1, k), Y.face(j - 1), Y.face(j),
-                                                            Y.face(j + 1), yn)
-                                         : interpolate_face(scheme, vv(i, j + 2, k), vv(i, j + 1, k), vv(i, j, k), Y.face(j + 2),
-                                                            Y.face(j + 1), Y.face(j), yn);
-        const double phi_s = va_s >= 0.0 ? interpolate_face(scheme, vv(i, j - 2, k), vv(i, j - 1, k), vv(i, j, k), Y.face(j - 2),
-                                                            Y.face(j - 1), Y.face(j), ys)
-                                         : interpolate_face(scheme, vv(i, j + 1, k), vv(i, j, k), vv(i, j - 1, k), Y.face(j + 1), Y.face(j),
-                                                            Y.face(j - 1), ys);
-        const double ua_e = (1.0 - wy) * uu(i + 1, j - 1, k) + wy * uu(i + 1, j, k);
-        const double phi_e = ua_e >= 0.0 ? interpolate_face(scheme, vv(i - 1, j, k), vv(i, j, k), vv(i + 1, j, k), X.centre(i - 1),
-                                                            X.centre(i), X.centre(i + 1), xe)
-                                         : interpolate_face(scheme, vv(i + 2, j, k), vv(i + 1, j, k), vv(i, j, k), X.centre(i + 2),
-                                                            X.centre(i + 1), X.centre(i), xe);
-        double flux_w = carried_flux;
-        if (i == 0) {
-          const double ua_w = (1.0 - wy) * uu(i, j - 1, k) + wy * uu(i, j, k);
-          const double phi_w = ua_w >= 0.0 ? interpolate_face(scheme, vv(i - 2, j, k), vv(i - 1, j, k), vv(i, j, k), X.centre(i - 2),
-                                                              X.centre(i - 1), X.centre(i), xw)
-                                           : interpolate_face(scheme, vv(i + 1, j, k), vv(i, j, k), vv(i - 1, j, k), X.centre(i + 1),
-                                                              X.centre(i), X.centre(i - 1), xw);
-          flux_w = ua_w * phi_w;
-        }
-        const double flux_e = ua_e * phi_e;
-        carried_flux = flux_e;
-        double conv = (va_n * phi_n - va_s * phi_s) / dyv + (flux_e - flux_w) / dx;
-        if (three_d) {
-          const double zt = Z.face(k + 1), zb = Z.face(k);
-          const double wa_t = (1.0 - wy) * ww(i, j - 1, k + 1) + wy * ww(i, j, k + 1);
-          const double wa_b = (1.0 - wy) * ww(i, j - 1, k) + wy * ww(i, j, k);
-          const double phi_t = wa_t >= 0.0 ? interpolate_face(scheme, vv(i, j, k - 1), vv(i, j, k), vv(i, j, k + 1), Z.centre(k - 1),
-                                                              Z.centre(k), Z.centre(k + 1), zt)
-                                           : interpolate_face(scheme, vv(i, j, k + 2), vv(i, j, k + 1), vv(i, j, k), Z.centre(k + 2),
-                                                              Z.centre(k + 1), Z.centre(k), zt);
-          const double phi_b = wa_b >= 0.0 ? interpolate_face(scheme, vv(i, j, k - 2), vv(i, j, k - 1), vv(i, j, k), Z.centre(k - 2),
-                                                              Z.centre(k - 1), Z.centre(k), zb)
-                                           : interpolate_face(scheme, vv(i, j, k + 1), vv(i, j, k), vv(i, j, k - 1), Z.centre(k + 1),
-                                                              Z.centre(k), Z.centre(k - 1), zb);
-          conv += (wa_t * phi_t - wa_b * phi_b) / Z.size(k);
-        }
-        e_v(i, j, k) = -conv;
+      double* flux = row_buffer(0);
+      switch (scheme) {
+        case ConvectionScheme::central: v_row<ConvectionScheme::central>(row, e_v, j, k, nx, flux); break;
+        case ConvectionScheme::upwind: v_row<ConvectionScheme::upwind>(row, e_v, j, k, nx, flux); break;
+        case ConvectionScheme::limited_linear: v_row<ConvectionScheme::limited_linear>(row, e_v, j, k, nx, flux); break;
+        case ConvectionScheme::van_leer: v_row<ConvectionScheme::van_leer>(row, e_v, j, k, nx, flux); break;
       }
     }
   if (options.plan_view_relaxation > 0.0) plan_view_relaxation(uu, vv, e_u, e_v);

@@ -130,7 +130,7 @@ void FlowSolver::State::update_wall_cells() {
   }
 }
 
-void FlowSolver::State::scalar_adi(PaddedField& delta, const PaddedField& gamma, const PaddedField& scale, double dt_, bool dirichlet_inflow) {
+OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::scalar_adi(PaddedField& delta, const PaddedField& gamma, const PaddedField& scale, double dt_, bool dirichlet_inflow) {
   const int m = line_length;
   // [I - dt Dx / scale] w = rhs / scale, then [I - dt Dy / scale] delta = w (3D: and a z sweep).
   // x lines, then y lines, kLineBatch neighbours at a time (line_solver.hpp); lanes beyond the

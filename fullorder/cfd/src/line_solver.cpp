@@ -1,0 +1,39 @@
+// thomas_batch (line_solver.hpp): the kLineBatch lanes of each row are independent, so they are
+// one vector operation each; the function is compiled for AVX-512, AVX2 and the baseline, and
+// the loader picks the widest the processor runs. Compiled with -ffp-contract=off
+// (CMakeLists.txt): every lane rounds exactly as thomas() does.
+#include "line_solver.hpp"
+
+namespace overtake::cfd {
+
+namespace {
+// One row of the batch's lanes (kLineBatch doubles), loaded and stored unaligned. It never crosses
+// a call, so -Wpsabi's notes on passing such vectors do not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+typedef double Lanes __attribute__((vector_size(kLineBatch * sizeof(double)), aligned(sizeof(double)), may_alias));
+inline Lanes load(const double* p) { return *reinterpret_cast<const Lanes*>(p); }
+inline void store(double* p, Lanes v) { *reinterpret_cast<Lanes*>(p) = v; }
+}  // namespace
+
+__attribute__((target_clones("avx512f", "avx2", "default")))
+void thomas_batch(int m, const double* a, double* b, double* c, double* d) {
+  constexpr int W = kLineBatch;
+  Lanes cp = load(c) / load(b), dp = load(d) / load(b);
+  store(c, cp);
+  store(d, dp);
+  for (int k = 1; k < m; ++k) {
+    const Lanes ak = load(a + k * W);
+    const Lanes denom = load(b + k * W) - ak * cp;
+    cp = load(c + k * W) / denom;
+    dp = (load(d + k * W) - ak * dp) / denom;
+    store(c + k * W, cp);
+    store(d + k * W, dp);
+  }
+  Lanes next = dp;  // row m - 1's solution
+  for (int k = m - 2; k >= 0; --k) {
+    next = load(d + k * W) - load(c + k * W) * next;
+    store(d + k * W, next);
+  }
+}
+
+}  // namespace overtake::cfd
