@@ -302,7 +302,158 @@ void RngKEpsilon::set_uniform(double k_value, double eps_value) {
 
 void FlowSolver::State::turbulence_step() { turbulence.correct(*this); }
 
-void RngKEpsilon::correct(FlowSolver::State& s) {
+namespace {
+
+// What a row of the k-epsilon update reads and writes (RngKEpsilon::correct, step 3).
+struct KEpsilonRow {
+  const RngKEpsilonCoefficients& co;
+  const FlowSolver::State& s;
+  const PaddedAxis &ax, &ay, &Z;
+  const PaddedField &u, &v, &w, &tke, &dissipation, &gamma_k, &gamma_e;
+  PaddedField &k_new, &eps_new, &scale_k, &scale_e;
+  std::vector<double>&strain, &wall_nu;
+  double k_floor, eps_floor, nu, dt;
+};
+
+// Step 3 in cell (i, j, kz) of a row whose x-face fluxes are in x_faces (convective k, eps and
+// diffusive k, eps, each nx + 1 values from face 0): production, convection, explicit diffusion,
+// the delta-form right-hand sides and their implicit sink scalings. WallCell: the cell is a wall
+// cell (0 < d < its layer), so the scalable wall function sets P and the wall viscosity; the row
+// pass computes every cell as if it were not, and the wall cells again after it.
+template <ConvectionScheme S, bool ThreeD, bool WallCell>
+[[gnu::always_inline]] inline void k_epsilon_cell(const KEpsilonRow& r, const double* x_faces, int i, int j, int kz) {
+  const RngKEpsilonCoefficients& co = r.co;
+  const FlowSolver::State& s = r.s;
+  const PaddedAxis &ax = r.ax, &ay = r.ay, &Z = r.Z;
+  const PaddedField &u = r.u, &v = r.v, &w = r.w, &tke = r.tke, &dissipation = r.dissipation;
+  const int nx = s.nx;
+  const double* conv_k = x_faces;
+  const double* conv_e = x_faces + (nx + 1);
+  const double* diff_k = x_faces + 2 * (nx + 1);
+  const double* diff_e = x_faces + 3 * (nx + 1);
+  const auto idx = static_cast<std::size_t>(s.cell(i, j, kz));
+  const double dx = ax.size(i), dy = ay.size(j), dz = Z.size(kz);
+  const double kk = std::max(tke(i, j, kz), r.k_floor), ee = std::max(dissipation(i, j, kz), r.eps_floor);
+  // Velocity gradients at the cell centre.
+  auto uc = [&](int a, int b, int c) __attribute__((always_inline)) { return 0.5 * (u(a, b, c) + u(a + 1, b, c)); };
+  auto vc = [&](int a, int b, int c) __attribute__((always_inline)) { return 0.5 * (v(a, b, c) + v(a, b + 1, c)); };
+  auto wc = [&](int a, int b, int c) __attribute__((always_inline)) { return 0.5 * (w(a, b, c) + w(a, b, c + 1)); };
+  const double dudx = (u(i + 1, j, kz) - u(i, j, kz)) / dx, dvdy = (v(i, j + 1, kz) - v(i, j, kz)) / dy;
+  const double dudy = (uc(i, j + 1, kz) - uc(i, j - 1, kz)) / (ay.centre(j + 1) - ay.centre(j - 1));
+  const double dvdx = (vc(i + 1, j, kz) - vc(i - 1, j, kz)) / (ax.centre(i + 1) - ax.centre(i - 1));
+  double S2 = 2.0 * (dudx * dudx + dvdy * dvdy) + (dudy + dvdx) * (dudy + dvdx);
+  if constexpr (ThreeD) {
+    const double dwdz = (w(i, j, kz + 1) - w(i, j, kz)) / dz;
+    const double dudz = (uc(i, j, kz + 1) - uc(i, j, kz - 1)) / (Z.centre(kz + 1) - Z.centre(kz - 1));
+    const double dvdz = (vc(i, j, kz + 1) - vc(i, j, kz - 1)) / (Z.centre(kz + 1) - Z.centre(kz - 1));
+    const double dwdx = (wc(i + 1, j, kz) - wc(i - 1, j, kz)) / (ax.centre(i + 1) - ax.centre(i - 1));
+    const double dwdy = (wc(i, j + 1, kz) - wc(i, j - 1, kz)) / (ay.centre(j + 1) - ay.centre(j - 1));
+    S2 += 2.0 * dwdz * dwdz + (dudz + dwdx) * (dudz + dwdx) + (dvdz + dwdy) * (dvdz + dwdy);
+  }
+  r.strain[idx] = std::sqrt(S2);
+  const RngCellSources src = rng_cell_sources(co, kk, ee, S2);
+  double P = src.production;
+  const double c2 = src.c2_star;
+  bool wall = false;
+  if constexpr (WallCell) {
+    // Scalable wall function.
+    const double d = s.wall_distance[idx];
+    double ut = 0.0;
+    if constexpr (ThreeD) {
+      const Eigen::Vector3d rel(uc(i, j, kz) - s.wall_velocity[idx].x(), vc(i, j, kz) - s.wall_velocity[idx].y(), wc(i, j, kz) - s.wall_velocity_z[idx]);
+      const Eigen::Vector3d n(s.wall_normal[idx].x(), s.wall_normal[idx].y(), s.wall_normal_z[idx]);
+      ut = (rel - rel.dot(n) * n).norm();
+    } else {
+      const Eigen::Vector2d rel = Eigen::Vector2d(uc(i, j, kz), vc(i, j, kz)) - s.wall_velocity[idx];
+      const Eigen::Vector2d n = s.wall_normal[idx];
+      ut = (rel - rel.dot(n) * n).norm();
+    }
+    const WallFunction wf = scalable_wall_function(co, kk, d, r.nu, ut);
+    P = wf.production;
+    if (ut > 1e-12) r.wall_nu[idx] = wf.viscosity;
+    wall = true;
+  }
+  // Convection with the new face velocities (TVD from the upwind side).
+  auto flux_y = [&](const PaddedField& f, int face) __attribute__((always_inline)) {
+    const double vf = v(i, face, kz);
+    return vf * upwind_face<S>(vf, f(i, face - 2, kz), f(i, face - 1, kz), f(i, face, kz), f(i, face + 1, kz), ay.centre(face - 2),
+                               ay.centre(face - 1), ay.centre(face), ay.centre(face + 1), ay.face(face));
+  };
+  auto flux_z = [&](const PaddedField& f, int face) __attribute__((always_inline)) {
+    const double wf = w(i, j, face);
+    return wf * upwind_face<S>(wf, f(i, j, face - 2), f(i, j, face - 1), f(i, j, face), f(i, j, face + 1), Z.centre(face - 2),
+                               Z.centre(face - 1), Z.centre(face), Z.centre(face + 1), Z.face(face));
+  };
+  auto diffusion = [&](const PaddedField& f, const PaddedField& g, double fe, double fw) __attribute__((always_inline)) {
+    const double fn = 0.5 * (g(i, j, kz) + g(i, j + 1, kz)) * (f(i, j + 1, kz) - f(i, j, kz)) / (ay.centre(j + 1) - ay.centre(j));
+    const double fs = 0.5 * (g(i, j - 1, kz) + g(i, j, kz)) * (f(i, j, kz) - f(i, j - 1, kz)) / (ay.centre(j) - ay.centre(j - 1));
+    double sum = (fe - fw) / dx + (fn - fs) / dy;
+    if constexpr (ThreeD) {
+      const double ft = 0.5 * (g(i, j, kz) + g(i, j, kz + 1)) * (f(i, j, kz + 1) - f(i, j, kz)) / (Z.centre(kz + 1) - Z.centre(kz));
+      const double fb = 0.5 * (g(i, j, kz - 1) + g(i, j, kz)) * (f(i, j, kz) - f(i, j, kz - 1)) / (Z.centre(kz) - Z.centre(kz - 1));
+      sum += (ft - fb) / dz;
+    }
+    return sum;
+  };
+  double ck = (conv_k[i + 1] - conv_k[i]) / dx + (flux_y(tke, j + 1) - flux_y(tke, j)) / dy;
+  double ce = (conv_e[i + 1] - conv_e[i]) / dx + (flux_y(dissipation, j + 1) - flux_y(dissipation, j)) / dy;
+  const double diffusion_k = diffusion(tke, r.gamma_k, diff_k[i + 1], diff_k[i]);
+  const double diffusion_e = diffusion(dissipation, r.gamma_e, diff_e[i + 1], diff_e[i]);
+  if constexpr (ThreeD) {
+    ck += (flux_z(tke, kz + 1) - flux_z(tke, kz)) / dz;
+    ce += (flux_z(dissipation, kz + 1) - flux_z(dissipation, kz)) / dz;
+  }
+  const double sk = ee / kk;                     // k sink rate [1/s]
+  const double se = std::max(c2, 0.0) * ee / kk;  // eps sink rate; a negative C2* acts as a source
+  const double extra_e = c2 < 0.0 ? -c2 * ee * ee / kk : 0.0;
+  // Delta-form right-hand sides: dt (RHS at n) with the implicit sinks.
+  const double dt = r.dt;
+  r.k_new(i, j, kz) = dt * (-ck + diffusion_k + P - sk * kk);
+  r.eps_new(i, j, kz) = wall ? 0.0 : dt * (-ce + diffusion_e + co.C_1eps * sk * P - se * ee + extra_e);
+  r.scale_k(i, j, kz) = 1.0 + dt * sk;
+  r.scale_e(i, j, kz) = 1.0 + dt * se;
+}
+
+// Step 3 for row j of plane kz: the x-face fluxes of k and eps first (the east face of cell i is
+// the west face of cell i + 1), then every cell as a vector loop, then the wall cells again with
+// the wall function. x_faces: 4 (nx + 1) values of the thread's scratch.
+template <ConvectionScheme S, bool ThreeD>
+[[gnu::always_inline]] inline void k_epsilon_row(const KEpsilonRow& r, double* x_faces, int j, int kz) {
+  const FlowSolver::State& s = r.s;
+  const PaddedAxis& ax = r.ax;
+  const PaddedField &u = r.u, &tke = r.tke, &dissipation = r.dissipation, &gamma_k = r.gamma_k, &gamma_e = r.gamma_e;
+  const int nx = s.nx;
+  double* conv_k = x_faces;
+  double* conv_e = x_faces + (nx + 1);
+  double* diff_k = x_faces + 2 * (nx + 1);
+  double* diff_e = x_faces + 3 * (nx + 1);
+#pragma omp simd
+  for (int face = 0; face <= nx; ++face) {  // the face between cells face - 1 and face
+    const double uf = u(face, j, kz);
+    auto convective = [&](const PaddedField& f) __attribute__((always_inline)) {
+      return uf * upwind_face<S>(uf, f(face - 2, j, kz), f(face - 1, j, kz), f(face, j, kz), f(face + 1, j, kz), ax.centre(face - 2),
+                                 ax.centre(face - 1), ax.centre(face), ax.centre(face + 1), ax.face(face));
+    };
+    auto diffusive = [&](const PaddedField& f, const PaddedField& g) __attribute__((always_inline)) {
+      return 0.5 * (g(face - 1, j, kz) + g(face, j, kz)) * (f(face, j, kz) - f(face - 1, j, kz)) / (ax.centre(face) - ax.centre(face - 1));
+    };
+    conv_k[face] = convective(tke);
+    conv_e[face] = convective(dissipation);
+    diff_k[face] = diffusive(tke, gamma_k);
+    diff_e[face] = diffusive(dissipation, gamma_e);
+  }
+#pragma omp simd
+  for (int i = 0; i < nx; ++i) k_epsilon_cell<S, ThreeD, false>(r, x_faces, i, j, kz);
+  for (int i = 0; i < nx; ++i) {
+    const double d = s.wall_distance[static_cast<std::size_t>(s.cell(i, j, kz))];
+    const double layer = ThreeD ? std::cbrt(ax.size(i) * r.ay.size(j) * r.Z.size(kz)) : std::sqrt(ax.size(i) * r.ay.size(j));
+    if (d > 0.0 && d < layer) k_epsilon_cell<S, ThreeD, true>(r, x_faces, i, j, kz);
+  }
+}
+
+}  // namespace
+
+OVERTAKE_CFD_LINE_CLONES void RngKEpsilon::correct(FlowSolver::State& s) {
   const RngKEpsilonCoefficients& co = coefficients;
   const FlowOptions& options = s.options;
   const int nx = s.nx, ny = s.ny, nz = s.nz;
@@ -345,123 +496,23 @@ void RngKEpsilon::correct(FlowSolver::State& s) {
         gamma_k(i, j, kz) = nu + nt / co.sigma_k;
         gamma_e(i, j, kz) = nu + nt / co.sigma_eps;
       }
-  const PaddedAxis& Z = az;
+  const KEpsilonRow row{co, s, ax, ay, az, u, v, w, tke, dissipation, gamma_k, gamma_e, k_new, eps_new, scale_k, scale_e,
+                        strain, wall_nu, k_floor, eps_floor, nu, dt};
 #pragma omp parallel for collapse(2) schedule(static)
   for (int kz = 0; kz < nz; ++kz)
     for (int j = 0; j < ny; ++j) {
-      struct WestFace {
-        double conv_k, conv_e, diff_k, diff_e;  // convective and diffusive fluxes of k and eps
-      } row{0.0, 0.0, 0.0, 0.0};
-      for (int i = 0; i < nx; ++i) {
-        const auto idx = static_cast<std::size_t>(s.cell(i, j, kz));
-        const double dx = ax.size(i), dy = ay.size(j), dz = Z.size(kz);
-        const double kk = std::max(tke(i, j, kz), k_floor), ee = std::max(dissipation(i, j, kz), eps_floor);
-        // Velocity gradients at the cell centre.
-        auto uc = [&](int a, int b, int c) { return 0.5 * (u(a, b, c) + u(a + 1, b, c)); };
-        auto vc = [&](int a, int b, int c) { return 0.5 * (v(a, b, c) + v(a, b + 1, c)); };
-        auto wc = [&](int a, int b, int c) { return 0.5 * (w(a, b, c) + w(a, b, c + 1)); };
-        const double dudx = (u(i + 1, j, kz) - u(i, j, kz)) / dx, dvdy = (v(i, j + 1, kz) - v(i, j, kz)) / dy;
-        const double dudy = (uc(i, j + 1, kz) - uc(i, j - 1, kz)) / (ay.centre(j + 1) - ay.centre(j - 1));
-        const double dvdx = (vc(i + 1, j, kz) - vc(i - 1, j, kz)) / (ax.centre(i + 1) - ax.centre(i - 1));
-        double S2 = 2.0 * (dudx * dudx + dvdy * dvdy) + (dudy + dvdx) * (dudy + dvdx);
-        if (three_d) {
-          const double dwdz = (w(i, j, kz + 1) - w(i, j, kz)) / dz;
-          const double dudz = (uc(i, j, kz + 1) - uc(i, j, kz - 1)) / (Z.centre(kz + 1) - Z.centre(kz - 1));
-          const double dvdz = (vc(i, j, kz + 1) - vc(i, j, kz - 1)) / (Z.centre(kz + 1) - Z.centre(kz - 1));
-          const double dwdx = (wc(i + 1, j, kz) - wc(i - 1, j, kz)) / (ax.centre(i + 1) - ax.centre(i - 1));
-          const double dwdy = (wc(i, j + 1, kz) - wc(i, j - 1, kz)) / (ay.centre(j + 1) - ay.centre(j - 1));
-          S2 += 2.0 * dwdz * dwdz + (dudz + dwdx) * (dudz + dwdx) + (dvdz + dwdy) * (dvdz + dwdy);
+      if (three_d) {
+        switch (scheme) {
+          case ConvectionScheme::upwind: k_epsilon_row<ConvectionScheme::upwind, true>(row, s.row_buffer(0), j, kz); break;
+          case ConvectionScheme::van_leer: k_epsilon_row<ConvectionScheme::van_leer, true>(row, s.row_buffer(0), j, kz); break;
+          default: k_epsilon_row<ConvectionScheme::limited_linear, true>(row, s.row_buffer(0), j, kz); break;
         }
-        strain[idx] = std::sqrt(S2);
-        const RngCellSources src = rng_cell_sources(co, kk, ee, S2);
-        double P = src.production;
-        const double c2 = src.c2_star;
-        const double d = s.wall_distance[idx];
-        const double layer = three_d ? std::cbrt(dx * dy * dz) : std::sqrt(dx * dy);
-        bool wall = false;
-        if (d > 0.0 && d < layer) {
-          // Scalable wall function.
-          double ut = 0.0;
-          if (three_d) {
-            const Eigen::Vector3d rel(uc(i, j, kz) - s.wall_velocity[idx].x(), vc(i, j, kz) - s.wall_velocity[idx].y(),
-                                      wc(i, j, kz) - s.wall_velocity_z[idx]);
-            const Eigen::Vector3d n(s.wall_normal[idx].x(), s.wall_normal[idx].y(), s.wall_normal_z[idx]);
-            ut = (rel - rel.dot(n) * n).norm();
-          } else {
-            const Eigen::Vector2d rel = Eigen::Vector2d(uc(i, j, kz), vc(i, j, kz)) - s.wall_velocity[idx];
-            const Eigen::Vector2d n = s.wall_normal[idx];
-            ut = (rel - rel.dot(n) * n).norm();
-          }
-          const WallFunction wf = scalable_wall_function(co, kk, d, nu, ut);
-          P = wf.production;
-          if (ut > 1e-12) wall_nu[idx] = wf.viscosity;
-          wall = true;
+      } else {
+        switch (scheme) {
+          case ConvectionScheme::upwind: k_epsilon_row<ConvectionScheme::upwind, false>(row, s.row_buffer(0), j, kz); break;
+          case ConvectionScheme::van_leer: k_epsilon_row<ConvectionScheme::van_leer, false>(row, s.row_buffer(0), j, kz); break;
+          default: k_epsilon_row<ConvectionScheme::limited_linear, false>(row, s.row_buffer(0), j, kz); break;
         }
-        // Convection with the new face velocities (TVD from the upwind side).
-        auto flux_x = [&](const PaddedField& f, int face) {  // face between cells face-1 and face
-          const double uf = u(face, j, kz);
-          const double xf = ax.face(face);
-          return uf * (uf >= 0.0 ? interpolate_face(scheme, f(face - 2, j, kz), f(face - 1, j, kz), f(face, j, kz), ax.centre(face - 2),
-                                                    ax.centre(face - 1), ax.centre(face), xf)
-                                 : interpolate_face(scheme, f(face + 1, j, kz), f(face, j, kz), f(face - 1, j, kz), ax.centre(face + 1),
-                                                    ax.centre(face), ax.centre(face - 1), xf));
-        };
-        auto flux_y = [&](const PaddedField& f, int face) {
-          const double vf = v(i, face, kz);
-          const double yf = ay.face(face);
-          return vf * (vf >= 0.0 ? interpolate_face(scheme, f(i, face - 2, kz), f(i, face - 1, kz), f(i, face, kz), ay.centre(face - 2),
-                                                    ay.centre(face - 1), ay.centre(face), yf)
-                                 : interpolate_face(scheme, f(i, face + 1, kz), f(i, face, kz), f(i, face - 1, kz), ay.centre(face + 1),
-                                                    ay.centre(face), ay.centre(face - 1), yf));
-        };
-        auto flux_z = [&](const PaddedField& f, int face) {
-          const double wf = w(i, j, face);
-          const double zf = Z.face(face);
-          return wf * (wf >= 0.0 ? interpolate_face(scheme, f(i, j, face - 2), f(i, j, face - 1), f(i, j, face), Z.centre(face - 2),
-                                                    Z.centre(face - 1), Z.centre(face), zf)
-                                 : interpolate_face(scheme, f(i, j, face + 1), f(i, j, face), f(i, j, face - 1), Z.centre(face + 1),
-                                                    Z.centre(face), Z.centre(face - 1), zf));
-        };
-        // The x-face fluxes: the east face's of cell i is the west face's of cell i + 1, carried along the row.
-        auto diffusive_x = [&](const PaddedField& f, const PaddedField& g, int face) {  // face between cells face-1 and face
-          return 0.5 * (g(face - 1, j, kz) + g(face, j, kz)) * (f(face, j, kz) - f(face - 1, j, kz)) / (ax.centre(face) - ax.centre(face - 1));
-        };
-        auto diffusion = [&](const PaddedField& f, const PaddedField& g, double fe, double fw) {
-          const double fn = 0.5 * (g(i, j, kz) + g(i, j + 1, kz)) * (f(i, j + 1, kz) - f(i, j, kz)) / (ay.centre(j + 1) - ay.centre(j));
-          const double fs = 0.5 * (g(i, j - 1, kz) + g(i, j, kz)) * (f(i, j, kz) - f(i, j - 1, kz)) / (ay.centre(j) - ay.centre(j - 1));
-          double sum = (fe - fw) / dx + (fn - fs) / dy;
-          if (three_d) {
-            const double ft = 0.5 * (g(i, j, kz) + g(i, j, kz + 1)) * (f(i, j, kz + 1) - f(i, j, kz)) / (Z.centre(kz + 1) - Z.centre(kz));
-            const double fb = 0.5 * (g(i, j, kz - 1) + g(i, j, kz)) * (f(i, j, kz) - f(i, j, kz - 1)) / (Z.centre(kz) - Z.centre(kz - 1));
-            sum += (ft - fb) / dz;
-          }
-          return sum;
-        };
-        if (i == 0) {
-          row.conv_k = flux_x(tke, 0);
-          row.conv_e = flux_x(dissipation, 0);
-          row.diff_k = diffusive_x(tke, gamma_k, 0);
-          row.diff_e = diffusive_x(dissipation, gamma_e, 0);
-        }
-        const double conv_k_e = flux_x(tke, i + 1), conv_e_e = flux_x(dissipation, i + 1);
-        const double diff_k_e = diffusive_x(tke, gamma_k, i + 1), diff_e_e = diffusive_x(dissipation, gamma_e, i + 1);
-        double ck = (conv_k_e - row.conv_k) / dx + (flux_y(tke, j + 1) - flux_y(tke, j)) / dy;
-        double ce = (conv_e_e - row.conv_e) / dx + (flux_y(dissipation, j + 1) - flux_y(dissipation, j)) / dy;
-        const double diffusion_k = diffusion(tke, gamma_k, diff_k_e, row.diff_k);
-        const double diffusion_e = diffusion(dissipation, gamma_e, diff_e_e, row.diff_e);
-        row = {conv_k_e, conv_e_e, diff_k_e, diff_e_e};
-        if (three_d) {
-          ck += (flux_z(tke, kz + 1) - flux_z(tke, kz)) / dz;
-          ce += (flux_z(dissipation, kz + 1) - flux_z(dissipation, kz)) / dz;
-        }
-        const double sk = ee / kk;                        // k sink rate [1/s]
-        const double se = std::max(c2, 0.0) * ee / kk;     // eps sink rate; a negative C2* acts as a source
-        const double extra_e = c2 < 0.0 ? -c2 * ee * ee / kk : 0.0;
-        // Delta-form right-hand sides: dt (RHS at n) with the implicit sinks.
-        k_new(i, j, kz) = dt * (-ck + diffusion_k + P - sk * kk);
-        eps_new(i, j, kz) = wall ? 0.0 : dt * (-ce + diffusion_e + co.C_1eps * sk * P - se * ee + extra_e);
-        scale_k(i, j, kz) = 1.0 + dt * sk;
-        scale_e(i, j, kz) = 1.0 + dt * se;
       }
     }
   s.fill_scalar_ghosts(scale_k, 1.0);
