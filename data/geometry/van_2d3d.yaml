@@ -28,3 +28,16 @@ grids:
       - {yaw_deg: 20.0000, drag: 0.306281, side: 0.937843, yaw_moment: 0.142501}
       - {yaw_deg: 25.0001, drag: 0.279561, side: 1.100017, yaw_moment: 0.150499}
       - {yaw_deg: 30.0000, drag: 0.262910, side: 1.206749, yaw_moment: 0.149531}
+# curves_3d: the car alone in 3D over yaw per 3D grid preset, time-mean body-axis coefficients of
+# single-body runs (not fitted; C_Mz on moment_length): the quasi-steady baseline of 3D runs.
+curves_3d:
+  coarse:
+    moment_length: 4.97
+    curve:
+      - {yaw_deg: -30.0000, drag: 0.967608, side: -1.737535, yaw_moment: -0.058459, mirrored: true}
+      - {yaw_deg: -20.0000, drag: 1.024201, side: -1.112051, yaw_moment: -0.019885, mirrored: true}
+      - {yaw_deg: -10.0000, drag: 0.909020, side: -0.500690, yaw_moment: 0.008228, mirrored: true}
+      - {yaw_deg: 0.0000, drag: 0.787665, side: -0.002250, yaw_moment: -0.000640}
+      - {yaw_deg: 10.0000, drag: 0.909020, side: 0.500690, yaw_moment: -0.008228}
+      - {yaw_deg: 20.0000, drag: 1.024201, side: 1.112051, yaw_moment: 0.019885}
+      - {yaw_deg: 30.0000, drag: 0.967608, side: 1.737535, yaw_moment: 0.058459}
