@@ -228,25 +228,20 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
         right = delta_u(i, j, k);
       },
       [&](int k, int i, int j, double x) { delta_u(i, j, k) = x; });
-  if (three_d) {
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i <= nx; ++i) {
-        if (!u_unknown(i)) continue;
-        Line L(scratch, m);
-        for (int k = 0; k < nz; ++k) {
+  // z lines (3D): in each row j, the x-faces i side by side.
+  if (three_d)
+    sweep_lines(
+        scratch, batch_scratch, m, ny, nx + 1, nz, 0, periodic_z, tangential(bc_z[0]), tangential(bc_z[1]), [&](int, int i) { return u_unknown(i); },
+        [&](int j, int i, int k, double& lower, double& diagonal, double& upper, double& right) {
           const double dz = Z.size(k);
           const double at = b * viscosity_xz(i, j, k + 1) / ((Z.centre(k + 1) - Z.centre(k)) * dz);
           const double ab = b * viscosity_xz(i, j, k) / ((Z.centre(k) - Z.centre(k - 1)) * dz);
-          L.a[k] = -ab;
-          L.c[k] = -at;
-          L.b[k] = 1.0 + ab + at;
-          L.d[k] = delta_u(i, j, k);
-        }
-        L.solve(nz, periodic_z, tangential(bc_z[0]), tangential(bc_z[1]));
-        for (int k = 0; k < nz; ++k) delta_u(i, j, k) = L.d[k];
-      }
-  }
+          lower = -ab;
+          upper = -at;
+          diagonal = 1.0 + ab + at;
+          right = delta_u(i, j, k);
+        },
+        [&](int j, int i, int k, double x) { delta_u(i, j, k) = x; });
   // ---- v lattice: x lines (cells i), then y lines (faces j), then z lines (cells k).
   sweep_lines(
       scratch, batch_scratch, m, nz, ny + 1, nx, 0, periodic_x, tangential(bc[x_min]), tangential(bc[x_max]), [&](int, int j) { return v_unknown(j); },
@@ -274,77 +269,57 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
       },
       [&](int k, int i, int j, double x) { delta_v(i, j, k) = x; });
   if (!three_d) return;
-#pragma omp parallel for collapse(2) schedule(static)
-  for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      if (!v_unknown(j)) continue;
-      Line L(scratch, m);
-      for (int k = 0; k < nz; ++k) {
+  // z lines: in each y-face row j, the cells i side by side.
+  sweep_lines(
+      scratch, batch_scratch, m, ny + 1, nx, nz, 0, periodic_z, tangential(bc_z[0]), tangential(bc_z[1]), [&](int j, int) { return v_unknown(j); },
+      [&](int j, int i, int k, double& lower, double& diagonal, double& upper, double& right) {
         const double dz = Z.size(k);
         const double at = b * viscosity_yz(i, j, k + 1) / ((Z.centre(k + 1) - Z.centre(k)) * dz);
         const double ab = b * viscosity_yz(i, j, k) / ((Z.centre(k) - Z.centre(k - 1)) * dz);
-        L.a[k] = -ab;
-        L.c[k] = -at;
-        L.b[k] = 1.0 + ab + at;
-        L.d[k] = delta_v(i, j, k);
-      }
-      L.solve(nz, periodic_z, tangential(bc_z[0]), tangential(bc_z[1]));
-      for (int k = 0; k < nz; ++k) delta_v(i, j, k) = L.d[k];
-    }
+        lower = -ab;
+        upper = -at;
+        diagonal = 1.0 + ab + at;
+        right = delta_v(i, j, k);
+      },
+      [&](int j, int i, int k, double x) { delta_v(i, j, k) = x; });
   // ---- w lattice (3D): x lines (cells i), y lines (cells j), z lines (faces k).
-#pragma omp parallel for collapse(2) schedule(static)
-  for (int k = 0; k <= nz; ++k)
-    for (int j = 0; j < ny; ++j) {
-      if (!w_unknown(k)) continue;
-      Line L(scratch, m);
-      for (int i = 0; i < nx; ++i) {
+  sweep_lines(
+      scratch, batch_scratch, m, nz + 1, ny, nx, 0, periodic_x, tangential(bc[x_min]), tangential(bc[x_max]), [&](int k, int) { return w_unknown(k); },
+      [&](int k, int j, int i, double& lower, double& diagonal, double& upper, double& right) {
         const double dx = ax.size(i);
         const double ae = b * viscosity_xz(i + 1, j, k) / ((ax.centre(i + 1) - ax.centre(i)) * dx);
         const double aw = b * viscosity_xz(i, j, k) / ((ax.centre(i) - ax.centre(i - 1)) * dx);
-        L.a[i] = -aw;
-        L.c[i] = -ae;
-        L.b[i] = 1.0 + aw + ae;
-        L.d[i] = delta_w(i, j, k);
-      }
-      L.solve(nx, periodic_x, tangential(bc[x_min]), tangential(bc[x_max]));
-      for (int i = 0; i < nx; ++i) delta_w(i, j, k) = L.d[i];
-    }
-#pragma omp parallel for collapse(2) schedule(static)
-  for (int k = 0; k <= nz; ++k)
-    for (int i = 0; i < nx; ++i) {
-      if (!w_unknown(k)) continue;
-      Line L(scratch, m);
-      for (int j = 0; j < ny; ++j) {
+        lower = -aw;
+        upper = -ae;
+        diagonal = 1.0 + aw + ae;
+        right = delta_w(i, j, k);
+      },
+      [&](int k, int j, int i, double x) { delta_w(i, j, k) = x; });
+  sweep_lines(
+      scratch, batch_scratch, m, nz + 1, nx, ny, 0, periodic_y, tangential(bc[y_min]), tangential(bc[y_max]), [&](int k, int) { return w_unknown(k); },
+      [&](int k, int i, int j, double& lower, double& diagonal, double& upper, double& right) {
         const double dy = ay.size(j);
         const double an = b * viscosity_yz(i, j + 1, k) / ((ay.centre(j + 1) - ay.centre(j)) * dy);
         const double as = b * viscosity_yz(i, j, k) / ((ay.centre(j) - ay.centre(j - 1)) * dy);
-        L.a[j] = -as;
-        L.c[j] = -an;
-        L.b[j] = 1.0 + as + an;
-        L.d[j] = delta_w(i, j, k);
-      }
-      L.solve(ny, periodic_y, tangential(bc[y_min]), tangential(bc[y_max]));
-      for (int j = 0; j < ny; ++j) delta_w(i, j, k) = L.d[j];
-    }
-#pragma omp parallel for collapse(2) schedule(static)
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      Line L(scratch, m);
-      const int k0 = periodic_z ? 0 : 1, k1 = nz - 1;
-      const int n = k1 - k0 + 1;
-      for (int q = 0; q < n; ++q) {
-        const int k = k0 + q;
+        lower = -as;
+        upper = -an;
+        diagonal = 1.0 + as + an;
+        right = delta_w(i, j, k);
+      },
+      [&](int k, int i, int j, double x) { delta_w(i, j, k) = x; });
+  // z lines: non-periodic ends are the boundary faces, whose delta is 0 (rows 1 .. nz - 1).
+  sweep_lines(
+      scratch, batch_scratch, m, ny, nx, periodic_z ? nz : nz - 1, periodic_z ? 0 : 1, periodic_z, 0.0, 0.0, [](int, int) { return true; },
+      [&](int j, int i, int k, double& lower, double& diagonal, double& upper, double& right) {
         const double dzw = Z.centre(k) - Z.centre(k - 1);
         const double at = b * nu_eff(i, j, k) / ((Z.face(k + 1) - Z.face(k)) * dzw);
         const double ab = b * nu_eff(i, j, k - 1) / ((Z.face(k) - Z.face(k - 1)) * dzw);
-        L.a[q] = -ab;
-        L.c[q] = -at;
-        L.b[q] = 1.0 + ab + at;
-        L.d[q] = delta_w(i, j, k);
-      }
-      L.solve(n, periodic_z, 0, 0);
-      for (int q = 0; q < n; ++q) delta_w(i, j, k0 + q) = L.d[q];
-    }
+        lower = -ab;
+        upper = -at;
+        diagonal = 1.0 + ab + at;
+        right = delta_w(i, j, k);
+      },
+      [&](int j, int i, int k, double x) { delta_w(i, j, k) = x; });
 }
 
 }  // namespace overtake::cfd

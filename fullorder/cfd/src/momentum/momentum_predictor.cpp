@@ -130,6 +130,43 @@ template <ConvectionScheme S>
   }
 }
 
+// w-momentum convection (3D) of the solved z-face row j in plane k, cells i in [0, nx), into e_w;
+// each volume's x fluxes computed on both of its faces, as before, in one vector pass.
+template <ConvectionScheme S>
+[[gnu::always_inline]] inline void w_row(const ConvectionRow& r, PaddedField& e_w, int j, int k, int nx) {
+  const PaddedAxis &X = r.X, &Y = r.Y, &Z = r.Z;
+  const PaddedField &uu = r.uu, &vv = r.vv, &ww = r.ww;
+  const double zb = Z.centre(k - 1), zt = Z.centre(k);
+  const double dzw = zt - zb;
+  const double wz = (Z.face(k) - Z.centre(k - 1)) / (Z.centre(k) - Z.centre(k - 1));
+  const double dy = Y.size(j);
+  const double yn = Y.face(j + 1), ys = Y.face(j);
+  // The row's z faces k - 2 .. k + 2 and y centres j - 2 .. j + 2 in locals: loads the loop would repeat.
+  const double z[5] = {Z.face(k - 2), Z.face(k - 1), Z.face(k), Z.face(k + 1), Z.face(k + 2)};
+  const double y[5] = {Y.centre(j - 2), Y.centre(j - 1), Y.centre(j), Y.centre(j + 1), Y.centre(j + 2)};
+#pragma omp simd
+  for (int i = 0; i < nx; ++i) {
+    const double dx = X.size(i);
+    const double xe = X.face(i + 1), xw = X.face(i);
+    const double wa_t = 0.5 * (ww(i, j, k) + ww(i, j, k + 1));
+    const double wa_b = 0.5 * (ww(i, j, k - 1) + ww(i, j, k));
+    const double phi_t = upwind_face<S>(wa_t, ww(i, j, k - 1), ww(i, j, k), ww(i, j, k + 1), ww(i, j, k + 2), z[1], z[2], z[3], z[4], zt);
+    const double phi_b = upwind_face<S>(wa_b, ww(i, j, k - 2), ww(i, j, k - 1), ww(i, j, k), ww(i, j, k + 1), z[0], z[1], z[2], z[3], zb);
+    const double ua_e = (1.0 - wz) * uu(i + 1, j, k - 1) + wz * uu(i + 1, j, k);
+    const double ua_w = (1.0 - wz) * uu(i, j, k - 1) + wz * uu(i, j, k);
+    const double phi_e = upwind_face<S>(ua_e, ww(i - 1, j, k), ww(i, j, k), ww(i + 1, j, k), ww(i + 2, j, k), X.centre(i - 1), X.centre(i),
+                                        X.centre(i + 1), X.centre(i + 2), xe);
+    const double phi_w = upwind_face<S>(ua_w, ww(i - 2, j, k), ww(i - 1, j, k), ww(i, j, k), ww(i + 1, j, k), X.centre(i - 2), X.centre(i - 1),
+                                        X.centre(i), X.centre(i + 1), xw);
+    const double va_n = (1.0 - wz) * vv(i, j + 1, k - 1) + wz * vv(i, j + 1, k);
+    const double va_s = (1.0 - wz) * vv(i, j, k - 1) + wz * vv(i, j, k);
+    const double phi_n = upwind_face<S>(va_n, ww(i, j - 1, k), ww(i, j, k), ww(i, j + 1, k), ww(i, j + 2, k), y[1], y[2], y[3], y[4], yn);
+    const double phi_s = upwind_face<S>(va_s, ww(i, j - 2, k), ww(i, j - 1, k), ww(i, j, k), ww(i, j + 1, k), y[0], y[1], y[2], y[3], ys);
+    const double conv = (wa_t * phi_t - wa_b * phi_b) / dzw + (ua_e * phi_e - ua_w * phi_w) / dx + (va_n * phi_n - va_s * phi_s) / dy;
+    e_w(i, j, k) = -conv;
+  }
+}
+
 }  // namespace
 
 OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::explicit_terms(PaddedField& uu, PaddedField& vv, PaddedField& ww, PaddedField& e_u, PaddedField& e_v,
@@ -175,51 +212,16 @@ OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::explicit_terms(PaddedField& uu,
   if (options.plan_view_relaxation > 0.0) plan_view_relaxation(uu, vv, e_u, e_v);
   if (!three_d) return;
 
-  // w-momentum on z-faces (3D).
+  // w-momentum on z-faces (3D), a row at a time (w_row above).
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k <= nz; ++k)
     for (int j = 0; j < ny; ++j) {
       if (!w_unknown(k)) continue;
-      const double zb = Z.centre(k - 1), zt = Z.centre(k);
-      const double dzw = zt - zb;
-      const double wz = (Z.face(k) - Z.centre(k - 1)) / (Z.centre(k) - Z.centre(k - 1));
-      const double dy = Y.size(j);
-      const double yn = Y.face(j + 1), ys = Y.face(j);
-      for (int i = 0; i < nx; ++i) {
-        const double dx = X.size(i);
-        const double xe = X.face(i + 1), xw = X.face(i);
-        const double wa_t = 0.5 * (ww(i, j, k) + ww(i, j, k + 1));
-        const double wa_b = 0.5 * (ww(i, j, k - 1) + ww(i, j, k));
-        const double phi_t = wa_t >= 0.0 ? interpolate_face(scheme, ww(i, j, k - 1), ww(i, j, k), ww(i, j, k + 1), Z.face(k - 1), Z.face(k),
-                                                            Z.face(k + 1), zt)
-                                         : interpolate_face(scheme, ww(i, j, k + 2), ww(i, j, k + 1), ww(i, j, k), Z.face(k + 2),
-                                                            Z.face(k + 1), Z.face(k), zt);
-        const double phi_b = wa_b >= 0.0 ? interpolate_face(scheme, ww(i, j, k - 2), ww(i, j, k - 1), ww(i, j, k), Z.face(k - 2),
-                                                            Z.face(k - 1), Z.face(k), zb)
-                                         : interpolate_face(scheme, ww(i, j, k + 1), ww(i, j, k), ww(i, j, k - 1), Z.face(k + 1), Z.face(k),
-                                                            Z.face(k - 1), zb);
-        const double ua_e = (1.0 - wz) * uu(i + 1, j, k - 1) + wz * uu(i + 1, j, k);
-        const double ua_w = (1.0 - wz) * uu(i, j, k - 1) + wz * uu(i, j, k);
-        const double phi_e = ua_e >= 0.0 ? interpolate_face(scheme, ww(i - 1, j, k), ww(i, j, k), ww(i + 1, j, k), X.centre(i - 1),
-                                                            X.centre(i), X.centre(i + 1), xe)
-                                         : interpolate_face(scheme, ww(i + 2, j, k), ww(i + 1, j, k), ww(i, j, k), X.centre(i + 2),
-                                                            X.centre(i + 1), X.centre(i), xe);
-        const double phi_w = ua_w >= 0.0 ? interpolate_face(scheme, ww(i - 2, j, k), ww(i - 1, j, k), ww(i, j, k), X.centre(i - 2),
-                                                            X.centre(i - 1), X.centre(i), xw)
-                                         : interpolate_face(scheme, ww(i + 1, j, k), ww(i, j, k), ww(i - 1, j, k), X.centre(i + 1),
-                                                            X.centre(i), X.centre(i - 1), xw);
-        const double va_n = (1.0 - wz) * vv(i, j + 1, k - 1) + wz * vv(i, j + 1, k);
-        const double va_s = (1.0 - wz) * vv(i, j, k - 1) + wz * vv(i, j, k);
-        const double phi_n = va_n >= 0.0 ? interpolate_face(scheme, ww(i, j - 1, k), ww(i, j, k), ww(i, j + 1, k), Y.centre(j - 1),
-                                                            Y.centre(j), Y.centre(j + 1), yn)
-                                         : interpolate_face(scheme, ww(i, j + 2, k), ww(i, j + 1, k), ww(i, j, k), Y.centre(j + 2),
-                                                            Y.centre(j + 1), Y.centre(j), yn);
-        const double phi_s = va_s >= 0.0 ? interpolate_face(scheme, ww(i, j - 2, k), ww(i, j - 1, k), ww(i, j, k), Y.centre(j - 2),
-                                                            Y.centre(j - 1), Y.centre(j), ys)
-                                         : interpolate_face(scheme, ww(i, j + 1, k), ww(i, j, k), ww(i, j - 1, k), Y.centre(j + 1),
-                                                            Y.centre(j), Y.centre(j - 1), ys);
-        const double conv = (wa_t * phi_t - wa_b * phi_b) / dzw + (ua_e * phi_e - ua_w * phi_w) / dx + (va_n * phi_n - va_s * phi_s) / dy;
-        e_w(i, j, k) = -conv;
+      switch (scheme) {
+        case ConvectionScheme::central: w_row<ConvectionScheme::central>(row, e_w, j, k, nx); break;
+        case ConvectionScheme::upwind: w_row<ConvectionScheme::upwind>(row, e_w, j, k, nx); break;
+        case ConvectionScheme::limited_linear: w_row<ConvectionScheme::limited_linear>(row, e_w, j, k, nx); break;
+        case ConvectionScheme::van_leer: w_row<ConvectionScheme::van_leer>(row, e_w, j, k, nx); break;
       }
     }
 }
