@@ -215,30 +215,41 @@ OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::scalar_adi(PaddedField& delta, 
   if (!three_d) return;
   // z lines: zero-gradient ghosts on slip and wall sides (the wall cells' values are set by the
   // wall function), the periodic wrap from the right-hand side as in x.
+  // z lines: in each row j, the cells i side by side; the z sides copy (slip, wall) or wrap.
+  const int blocks = (nx + kLineBatch - 1) / kLineBatch;
 #pragma omp parallel for collapse(2) schedule(static)
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      double* s = scratch.data() + static_cast<std::size_t>(omp_get_thread_num()) * 7 * static_cast<std::size_t>(m);
-      double *a = s, *bd = s + m, *c = s + 2 * m, *d = s + 3 * m;
-      for (int kz = 0; kz < nz; ++kz) {
-        const double dz = az.size(kz);
-        const double gt = 0.5 * (gamma(i, j, kz) + gamma(i, j, kz + 1)), gb = 0.5 * (gamma(i, j, kz - 1) + gamma(i, j, kz));
-        const double at = dt_ * gt / ((az.centre(kz + 1) - az.centre(kz)) * dz) / scale(i, j, kz);
-        const double ab = dt_ * gb / ((az.centre(kz) - az.centre(kz - 1)) * dz) / scale(i, j, kz);
-        a[kz] = -ab;
-        c[kz] = -at;
-        bd[kz] = 1.0 + ab + at;
-        d[kz] = delta(i, j, kz);
-      }
-      if (!periodic_z) {
-        bd[0] += a[0];
-        bd[nz - 1] += c[nz - 1];
-      } else {
-        d[0] -= a[0] * delta(i, j, nz - 1);
-        d[nz - 1] -= c[nz - 1] * delta(i, j, 0);
-      }
-      thomas(nz, a, bd, c, d);
-      for (int kz = 0; kz < nz; ++kz) delta(i, j, kz) = d[kz];
+    for (int blk = 0; blk < blocks; ++blk) {
+      LineBatch L(batch_scratch, omp_get_thread_num(), m);
+      const int i0 = blk * kLineBatch;
+      bool lane[kLineBatch];
+      for (int l = 0; l < kLineBatch; ++l) lane[l] = i0 + l < nx;
+      solve_line_batch(
+          L, nz, lane,
+          [&](int kz, int l, double& lower, double& diagonal, double& upper, double& right) {
+            const int i = i0 + l;
+            const double dz = az.size(kz);
+            const double gt = 0.5 * (gamma(i, j, kz) + gamma(i, j, kz + 1)), gb = 0.5 * (gamma(i, j, kz - 1) + gamma(i, j, kz));
+            const double at = dt_ * gt / ((az.centre(kz + 1) - az.centre(kz)) * dz) / scale(i, j, kz);
+            const double ab = dt_ * gb / ((az.centre(kz) - az.centre(kz - 1)) * dz) / scale(i, j, kz);
+            lower = -ab;
+            upper = -at;
+            diagonal = 1.0 + ab + at;
+            right = delta(i, j, kz);
+          },
+          [&](LineBatch& batch) {
+            if (!periodic_z) {
+              line_batch_ghosts(batch, nz, lane, 1.0, 1.0);
+              return;
+            }
+            for (int l = 0; l < kLineBatch; ++l) {
+              if (!lane[l]) continue;
+              const int i = i0 + l;
+              batch.d[l] -= batch.a[l] * delta(i, j, nz - 1);
+              batch.d[(nz - 1) * kLineBatch + l] -= batch.c[(nz - 1) * kLineBatch + l] * delta(i, j, 0);
+            }
+          },
+          [&](int kz, int l, double x) { delta(i0 + l, j, kz) = x; });
     }
 }
 
