@@ -343,13 +343,13 @@ struct FlowSolver::State {
   // The viscosity on cell edges: the mean of the four cells around each (inline: the line sweeps
   // and the explicit terms ask for it at every row).
   double viscosity_at_corner(int i, int j) const { return viscosity_xy(i, j, 0); }  ///< x-y edge (face_x i, face_y j) of plane 0
-  double viscosity_xy(int i, int j, int k) const {  ///< x-y edge (face_x i, face_y j) in plane k
+  [[gnu::always_inline]] double viscosity_xy(int i, int j, int k) const {  ///< x-y edge (face_x i, face_y j) in plane k
     return 0.25 * (nu_eff(i - 1, j - 1, k) + nu_eff(i, j - 1, k) + nu_eff(i - 1, j, k) + nu_eff(i, j, k));
   }
-  double viscosity_xz(int i, int j, int k) const {  ///< x-z edge (face_x i, face_z k) in row j
+  [[gnu::always_inline]] double viscosity_xz(int i, int j, int k) const {  ///< x-z edge (face_x i, face_z k) in row j
     return 0.25 * (nu_eff(i - 1, j, k - 1) + nu_eff(i, j, k - 1) + nu_eff(i - 1, j, k) + nu_eff(i, j, k));
   }
-  double viscosity_yz(int i, int j, int k) const {  ///< y-z edge (face_y j, face_z k) in column i
+  [[gnu::always_inline]] double viscosity_yz(int i, int j, int k) const {  ///< y-z edge (face_y j, face_z k) in column i
     return 0.25 * (nu_eff(i, j - 1, k - 1) + nu_eff(i, j, k - 1) + nu_eff(i, j - 1, k) + nu_eff(i, j, k));
   }
   void momentum_predictor(double beta, bool bdf2, bool corrector);

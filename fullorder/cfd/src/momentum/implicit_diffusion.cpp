@@ -188,9 +188,9 @@ OVERTAKE_CFD_LINE_CLONES void sweep_lines(std::vector<double>& scratch, std::vec
       for (int l = 0; l < kLineBatch; ++l) lane[l] = p0 + l < lines && wanted(k, p0 + l);
       solve_line_batch(
           L, n, lane,
-          [&](int q, int l, double& lower, double& diagonal, double& upper, double& right) { row(k, p0 + l, first + q, lower, diagonal, upper, right); },
+          [&](int q, int l, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) { row(k, p0 + l, first + q, lower, diagonal, upper, right); },
           [&](LineBatch& batch) { line_batch_ghosts(batch, n, lane, lo, hi); },
-          [&](int q, int l, double x) { store(k, p0 + l, first + q, x); });
+          [&](int q, int l, double x) __attribute__((always_inline)) { store(k, p0 + l, first + q, x); });
     }
 }
 
@@ -205,7 +205,7 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
   // x lines: non-periodic ends are the boundary faces, whose delta is 0 (rows 1 .. nx - 1).
   sweep_lines(
       scratch, batch_scratch, m, nz, ny, periodic_x ? nx : nx - 1, periodic_x ? 0 : 1, periodic_x, 0.0, 0.0, [](int, int) { return true; },
-      [&](int k, int j, int i, double& lower, double& diagonal, double& upper, double& right) {
+      [&](int k, int j, int i, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
         const double dxu = ax.centre(i) - ax.centre(i - 1);
         const double ae = b * nu_eff(i, j, k) / ((ax.face(i + 1) - ax.face(i)) * dxu);
         const double aw = b * nu_eff(i - 1, j, k) / ((ax.face(i) - ax.face(i - 1)) * dxu);
@@ -214,11 +214,11 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
         diagonal = 1.0 + aw + ae;  // non-periodic ends: the boundary face's delta is 0
         right = delta_u(i, j, k);
       },
-      [&](int k, int j, int i, double x) { delta_u(i, j, k) = x; });
+      [&](int k, int j, int i, double x) __attribute__((always_inline)) { delta_u(i, j, k) = x; });
   // y lines: ghost rows, inflow mirrors delta (Dirichlet tangential value), the others copy it.
   sweep_lines(
       scratch, batch_scratch, m, nz, nx + 1, ny, 0, periodic_y, tangential(bc[y_min]), tangential(bc[y_max]), [&](int, int i) { return u_unknown(i); },
-      [&](int k, int i, int j, double& lower, double& diagonal, double& upper, double& right) {
+      [&](int k, int i, int j, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
         const double dy = ay.size(j);
         const double an = b * viscosity_xy(i, j + 1, k) / ((ay.centre(j + 1) - ay.centre(j)) * dy);
         const double as = b * viscosity_xy(i, j, k) / ((ay.centre(j) - ay.centre(j - 1)) * dy);
@@ -227,12 +227,12 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
         diagonal = 1.0 + as + an;
         right = delta_u(i, j, k);
       },
-      [&](int k, int i, int j, double x) { delta_u(i, j, k) = x; });
+      [&](int k, int i, int j, double x) __attribute__((always_inline)) { delta_u(i, j, k) = x; });
   // z lines (3D): in each row j, the x-faces i side by side.
   if (three_d)
     sweep_lines(
         scratch, batch_scratch, m, ny, nx + 1, nz, 0, periodic_z, tangential(bc_z[0]), tangential(bc_z[1]), [&](int, int i) { return u_unknown(i); },
-        [&](int j, int i, int k, double& lower, double& diagonal, double& upper, double& right) {
+        [&](int j, int i, int k, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
           const double dz = Z.size(k);
           const double at = b * viscosity_xz(i, j, k + 1) / ((Z.centre(k + 1) - Z.centre(k)) * dz);
           const double ab = b * viscosity_xz(i, j, k) / ((Z.centre(k) - Z.centre(k - 1)) * dz);
@@ -241,11 +241,11 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
           diagonal = 1.0 + ab + at;
           right = delta_u(i, j, k);
         },
-        [&](int j, int i, int k, double x) { delta_u(i, j, k) = x; });
+        [&](int j, int i, int k, double x) __attribute__((always_inline)) { delta_u(i, j, k) = x; });
   // ---- v lattice: x lines (cells i), then y lines (faces j), then z lines (cells k).
   sweep_lines(
       scratch, batch_scratch, m, nz, ny + 1, nx, 0, periodic_x, tangential(bc[x_min]), tangential(bc[x_max]), [&](int, int j) { return v_unknown(j); },
-      [&](int k, int j, int i, double& lower, double& diagonal, double& upper, double& right) {
+      [&](int k, int j, int i, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
         const double dx = ax.size(i);
         const double ae = b * viscosity_xy(i + 1, j, k) / ((ax.centre(i + 1) - ax.centre(i)) * dx);
         const double aw = b * viscosity_xy(i, j, k) / ((ax.centre(i) - ax.centre(i - 1)) * dx);
@@ -254,11 +254,11 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
         diagonal = 1.0 + aw + ae;
         right = delta_v(i, j, k);
       },
-      [&](int k, int j, int i, double x) { delta_v(i, j, k) = x; });
+      [&](int k, int j, int i, double x) __attribute__((always_inline)) { delta_v(i, j, k) = x; });
   // y lines: non-periodic ends are the boundary faces, whose delta is 0 (rows 1 .. ny - 1).
   sweep_lines(
       scratch, batch_scratch, m, nz, nx, periodic_y ? ny : ny - 1, periodic_y ? 0 : 1, periodic_y, 0.0, 0.0, [](int, int) { return true; },
-      [&](int k, int i, int j, double& lower, double& diagonal, double& upper, double& right) {
+      [&](int k, int i, int j, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
         const double dyv = ay.centre(j) - ay.centre(j - 1);
         const double an = b * nu_eff(i, j, k) / ((ay.face(j + 1) - ay.face(j)) * dyv);
         const double as = b * nu_eff(i, j - 1, k) / ((ay.face(j) - ay.face(j - 1)) * dyv);
@@ -267,12 +267,12 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
         diagonal = 1.0 + as + an;
         right = delta_v(i, j, k);
       },
-      [&](int k, int i, int j, double x) { delta_v(i, j, k) = x; });
+      [&](int k, int i, int j, double x) __attribute__((always_inline)) { delta_v(i, j, k) = x; });
   if (!three_d) return;
   // z lines: in each y-face row j, the cells i side by side.
   sweep_lines(
       scratch, batch_scratch, m, ny + 1, nx, nz, 0, periodic_z, tangential(bc_z[0]), tangential(bc_z[1]), [&](int j, int) { return v_unknown(j); },
-      [&](int j, int i, int k, double& lower, double& diagonal, double& upper, double& right) {
+      [&](int j, int i, int k, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
         const double dz = Z.size(k);
         const double at = b * viscosity_yz(i, j, k + 1) / ((Z.centre(k + 1) - Z.centre(k)) * dz);
         const double ab = b * viscosity_yz(i, j, k) / ((Z.centre(k) - Z.centre(k - 1)) * dz);
@@ -281,11 +281,11 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
         diagonal = 1.0 + ab + at;
         right = delta_v(i, j, k);
       },
-      [&](int j, int i, int k, double x) { delta_v(i, j, k) = x; });
+      [&](int j, int i, int k, double x) __attribute__((always_inline)) { delta_v(i, j, k) = x; });
   // ---- w lattice (3D): x lines (cells i), y lines (cells j), z lines (faces k).
   sweep_lines(
       scratch, batch_scratch, m, nz + 1, ny, nx, 0, periodic_x, tangential(bc[x_min]), tangential(bc[x_max]), [&](int k, int) { return w_unknown(k); },
-      [&](int k, int j, int i, double& lower, double& diagonal, double& upper, double& right) {
+      [&](int k, int j, int i, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
         const double dx = ax.size(i);
         const double ae = b * viscosity_xz(i + 1, j, k) / ((ax.centre(i + 1) - ax.centre(i)) * dx);
         const double aw = b * viscosity_xz(i, j, k) / ((ax.centre(i) - ax.centre(i - 1)) * dx);
@@ -294,10 +294,10 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
         diagonal = 1.0 + aw + ae;
         right = delta_w(i, j, k);
       },
-      [&](int k, int j, int i, double x) { delta_w(i, j, k) = x; });
+      [&](int k, int j, int i, double x) __attribute__((always_inline)) { delta_w(i, j, k) = x; });
   sweep_lines(
       scratch, batch_scratch, m, nz + 1, nx, ny, 0, periodic_y, tangential(bc[y_min]), tangential(bc[y_max]), [&](int k, int) { return w_unknown(k); },
-      [&](int k, int i, int j, double& lower, double& diagonal, double& upper, double& right) {
+      [&](int k, int i, int j, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
         const double dy = ay.size(j);
         const double an = b * viscosity_yz(i, j + 1, k) / ((ay.centre(j + 1) - ay.centre(j)) * dy);
         const double as = b * viscosity_yz(i, j, k) / ((ay.centre(j) - ay.centre(j - 1)) * dy);
@@ -306,11 +306,11 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
         diagonal = 1.0 + as + an;
         right = delta_w(i, j, k);
       },
-      [&](int k, int i, int j, double x) { delta_w(i, j, k) = x; });
+      [&](int k, int i, int j, double x) __attribute__((always_inline)) { delta_w(i, j, k) = x; });
   // z lines: non-periodic ends are the boundary faces, whose delta is 0 (rows 1 .. nz - 1).
   sweep_lines(
       scratch, batch_scratch, m, ny, nx, periodic_z ? nz : nz - 1, periodic_z ? 0 : 1, periodic_z, 0.0, 0.0, [](int, int) { return true; },
-      [&](int j, int i, int k, double& lower, double& diagonal, double& upper, double& right) {
+      [&](int j, int i, int k, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
         const double dzw = Z.centre(k) - Z.centre(k - 1);
         const double at = b * nu_eff(i, j, k) / ((Z.face(k + 1) - Z.face(k)) * dzw);
         const double ab = b * nu_eff(i, j, k - 1) / ((Z.face(k) - Z.face(k - 1)) * dzw);
@@ -319,7 +319,7 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
         diagonal = 1.0 + ab + at;
         right = delta_w(i, j, k);
       },
-      [&](int j, int i, int k, double x) { delta_w(i, j, k) = x; });
+      [&](int j, int i, int k, double x) __attribute__((always_inline)) { delta_w(i, j, k) = x; });
 }
 
 }  // namespace overtake::cfd

@@ -149,7 +149,7 @@ OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::scalar_adi(PaddedField& delta, 
         for (int l = 0; l < kLineBatch; ++l) lane[l] = j0 + l < ny;
         solve_line_batch(
             L, nx, lane,
-            [&](int i, int l, double& lower, double& diagonal, double& upper, double& right) {
+            [&](int i, int l, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
               const int j = j0 + l;
               const double dx = ax.size(i);
               const double ge = 0.5 * (gamma(i, j, kz) + gamma(i + 1, j, kz)), gw = 0.5 * (gamma(i - 1, j, kz) + gamma(i, j, kz));
@@ -172,7 +172,7 @@ OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::scalar_adi(PaddedField& delta, 
                 batch.d[(nx - 1) * kLineBatch + l] -= batch.c[(nx - 1) * kLineBatch + l] * delta(0, j, kz) / scale(0, j, kz);
               }
             },
-            [&](int i, int l, double x) { delta(i, j0 + l, kz) = x; });
+            [&](int i, int l, double x) __attribute__((always_inline)) { delta(i, j0 + l, kz) = x; });
       }
   }
   {
@@ -186,7 +186,7 @@ OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::scalar_adi(PaddedField& delta, 
         for (int l = 0; l < kLineBatch; ++l) lane[l] = i0 + l < nx;
         solve_line_batch(
             L, ny, lane,
-            [&](int j, int l, double& lower, double& diagonal, double& upper, double& right) {
+            [&](int j, int l, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
               const int i = i0 + l;
               const double dy = ay.size(j);
               const double gn = 0.5 * (gamma(i, j, kz) + gamma(i, j + 1, kz)), gs = 0.5 * (gamma(i, j - 1, kz) + gamma(i, j, kz));
@@ -209,7 +209,7 @@ OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::scalar_adi(PaddedField& delta, 
                 batch.d[(ny - 1) * kLineBatch + l] -= batch.c[(ny - 1) * kLineBatch + l] * delta(i, 0, kz);
               }
             },
-            [&](int j, int l, double x) { delta(i0 + l, j, kz) = x; });
+            [&](int j, int l, double x) __attribute__((always_inline)) { delta(i0 + l, j, kz) = x; });
       }
   }
   if (!three_d) return;
@@ -226,7 +226,7 @@ OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::scalar_adi(PaddedField& delta, 
       for (int l = 0; l < kLineBatch; ++l) lane[l] = i0 + l < nx;
       solve_line_batch(
           L, nz, lane,
-          [&](int kz, int l, double& lower, double& diagonal, double& upper, double& right) {
+          [&](int kz, int l, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
             const int i = i0 + l;
             const double dz = az.size(kz);
             const double gt = 0.5 * (gamma(i, j, kz) + gamma(i, j, kz + 1)), gb = 0.5 * (gamma(i, j, kz - 1) + gamma(i, j, kz));
@@ -249,7 +249,7 @@ OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::scalar_adi(PaddedField& delta, 
               batch.d[(nz - 1) * kLineBatch + l] -= batch.c[(nz - 1) * kLineBatch + l] * delta(i, j, 0);
             }
           },
-          [&](int kz, int l, double x) { delta(i0 + l, j, kz) = x; });
+          [&](int kz, int l, double x) __attribute__((always_inline)) { delta(i0 + l, j, kz) = x; });
     }
 }
 
