@@ -61,67 +61,100 @@ void FlowSolver::State::prepare_scratch() {
   row_scratch.assign(static_cast<std::size_t>(threads) * kRowScratch * static_cast<std::size_t>(m), 0.0);
 }
 
-void FlowSolver::State::diffusion_terms(PaddedField& uu, PaddedField& vv, PaddedField& ww) {
+namespace {
+
+// D u^n on row j of plane k of the u lattice (the solved x-faces [lo, hi)) into du, one vector pass
+// (the row's y and z spacings, which every face of the row shares, in locals).
+template <bool ThreeD>
+[[gnu::always_inline]] inline void u_diffusion_row(const FlowSolver::State& s, const PaddedField& uu, PaddedField& du, int j, int k, int lo, int hi) {
+  const PaddedAxis &ax = s.ax, &ay = s.ay, &Z = s.az;
+  const double dy = ay.size(j);
+  const double dn = ay.centre(j + 1) - ay.centre(j), ds = ay.centre(j) - ay.centre(j - 1);
+  const double dt = ThreeD ? Z.centre(k + 1) - Z.centre(k) : 0.0, db = ThreeD ? Z.centre(k) - Z.centre(k - 1) : 0.0, dz = Z.size(k);
+#pragma omp simd
+  for (int i = lo; i < hi; ++i) {
+    const double dxu = ax.centre(i) - ax.centre(i - 1);
+    const double fe = s.nu_eff(i, j, k) * (uu(i + 1, j, k) - uu(i, j, k)) / (ax.face(i + 1) - ax.face(i));
+    const double fw = s.nu_eff(i - 1, j, k) * (uu(i, j, k) - uu(i - 1, j, k)) / (ax.face(i) - ax.face(i - 1));
+    const double fn = s.viscosity_xy(i, j + 1, k) * (uu(i, j + 1, k) - uu(i, j, k)) / dn;
+    const double fs = s.viscosity_xy(i, j, k) * (uu(i, j, k) - uu(i, j - 1, k)) / ds;
+    double d = (fe - fw) / dxu + (fn - fs) / dy;
+    if constexpr (ThreeD) {
+      const double ft = s.viscosity_xz(i, j, k + 1) * (uu(i, j, k + 1) - uu(i, j, k)) / dt;
+      const double fb = s.viscosity_xz(i, j, k) * (uu(i, j, k) - uu(i, j, k - 1)) / db;
+      d += (ft - fb) / dz;
+    }
+    du(i, j, k) = d;
+  }
+}
+
+// D v^n on the solved y-face row j of plane k (cells i in [0, nx)) into dv.
+template <bool ThreeD>
+[[gnu::always_inline]] inline void v_diffusion_row(const FlowSolver::State& s, const PaddedField& vv, PaddedField& dv, int j, int k, int nx) {
+  const PaddedAxis &ax = s.ax, &ay = s.ay, &Z = s.az;
+  const double dyv = ay.centre(j) - ay.centre(j - 1);
+  const double dn = ay.face(j + 1) - ay.face(j), ds = ay.face(j) - ay.face(j - 1);
+  const double dt = ThreeD ? Z.centre(k + 1) - Z.centre(k) : 0.0, db = ThreeD ? Z.centre(k) - Z.centre(k - 1) : 0.0, dz = Z.size(k);
+#pragma omp simd
+  for (int i = 0; i < nx; ++i) {
+    const double dx = ax.size(i);
+    const double fn = s.nu_eff(i, j, k) * (vv(i, j + 1, k) - vv(i, j, k)) / dn;
+    const double fs = s.nu_eff(i, j - 1, k) * (vv(i, j, k) - vv(i, j - 1, k)) / ds;
+    const double fe = s.viscosity_xy(i + 1, j, k) * (vv(i + 1, j, k) - vv(i, j, k)) / (ax.centre(i + 1) - ax.centre(i));
+    const double fw = s.viscosity_xy(i, j, k) * (vv(i, j, k) - vv(i - 1, j, k)) / (ax.centre(i) - ax.centre(i - 1));
+    double d = (fn - fs) / dyv + (fe - fw) / dx;
+    if constexpr (ThreeD) {
+      const double ft = s.viscosity_yz(i, j, k + 1) * (vv(i, j, k + 1) - vv(i, j, k)) / dt;
+      const double fb = s.viscosity_yz(i, j, k) * (vv(i, j, k) - vv(i, j, k - 1)) / db;
+      d += (ft - fb) / dz;
+    }
+    dv(i, j, k) = d;
+  }
+}
+
+// D w^n on the solved z-face row j of plane k (cells i in [0, nx)) into dw (3D).
+[[gnu::always_inline]] inline void w_diffusion_row(const FlowSolver::State& s, const PaddedField& ww, PaddedField& dw, int j, int k, int nx) {
+  const PaddedAxis &ax = s.ax, &ay = s.ay, &Z = s.az;
+  const double dzw = Z.centre(k) - Z.centre(k - 1);
+  const double dy = ay.size(j);
+  const double dt = Z.face(k + 1) - Z.face(k), db = Z.face(k) - Z.face(k - 1);
+  const double dn = ay.centre(j + 1) - ay.centre(j), ds = ay.centre(j) - ay.centre(j - 1);
+#pragma omp simd
+  for (int i = 0; i < nx; ++i) {
+    const double dx = ax.size(i);
+    const double ft = s.nu_eff(i, j, k) * (ww(i, j, k + 1) - ww(i, j, k)) / dt;
+    const double fb = s.nu_eff(i, j, k - 1) * (ww(i, j, k) - ww(i, j, k - 1)) / db;
+    const double fe = s.viscosity_xz(i + 1, j, k) * (ww(i + 1, j, k) - ww(i, j, k)) / (ax.centre(i + 1) - ax.centre(i));
+    const double fw = s.viscosity_xz(i, j, k) * (ww(i, j, k) - ww(i - 1, j, k)) / (ax.centre(i) - ax.centre(i - 1));
+    const double fn = s.viscosity_yz(i, j + 1, k) * (ww(i, j + 1, k) - ww(i, j, k)) / dn;
+    const double fs = s.viscosity_yz(i, j, k) * (ww(i, j, k) - ww(i, j - 1, k)) / ds;
+    dw(i, j, k) = (ft - fb) / dzw + (fe - fw) / dx + (fn - fs) / dy;
+  }
+}
+
+}  // namespace
+
+OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::diffusion_terms(PaddedField& uu, PaddedField& vv, PaddedField& ww) {
   // D u^n on the u, v (and w) lattices, into du / dv / dw (ghosts of the fields and nu_eff are filled).
-  const PaddedAxis& Z = az;
+  const int u_lo = periodic_x ? 0 : 1, u_hi = nx;  // the solved x-faces (u_unknown)
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j) {
-      const double dy = ay.size(j);
-      for (int i = 0; i <= nx; ++i) {
-        if (!u_unknown(i)) continue;
-        const double dxu = ax.centre(i) - ax.centre(i - 1);
-        const double fe = nu_eff(i, j, k) * (uu(i + 1, j, k) - uu(i, j, k)) / (ax.face(i + 1) - ax.face(i));
-        const double fw = nu_eff(i - 1, j, k) * (uu(i, j, k) - uu(i - 1, j, k)) / (ax.face(i) - ax.face(i - 1));
-        const double fn = viscosity_xy(i, j + 1, k) * (uu(i, j + 1, k) - uu(i, j, k)) / (ay.centre(j + 1) - ay.centre(j));
-        const double fs = viscosity_xy(i, j, k) * (uu(i, j, k) - uu(i, j - 1, k)) / (ay.centre(j) - ay.centre(j - 1));
-        double d = (fe - fw) / dxu + (fn - fs) / dy;
-        if (three_d) {
-          const double ft = viscosity_xz(i, j, k + 1) * (uu(i, j, k + 1) - uu(i, j, k)) / (Z.centre(k + 1) - Z.centre(k));
-          const double fb = viscosity_xz(i, j, k) * (uu(i, j, k) - uu(i, j, k - 1)) / (Z.centre(k) - Z.centre(k - 1));
-          d += (ft - fb) / Z.size(k);
-        }
-        du(i, j, k) = d;
-      }
+      if (three_d) u_diffusion_row<true>(*this, uu, du, j, k, u_lo, u_hi);
+      else u_diffusion_row<false>(*this, uu, du, j, k, u_lo, u_hi);
     }
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j <= ny; ++j) {
       if (!v_unknown(j)) continue;
-      const double dyv = ay.centre(j) - ay.centre(j - 1);
-      for (int i = 0; i < nx; ++i) {
-        const double dx = ax.size(i);
-        const double fn = nu_eff(i, j, k) * (vv(i, j + 1, k) - vv(i, j, k)) / (ay.face(j + 1) - ay.face(j));
-        const double fs = nu_eff(i, j - 1, k) * (vv(i, j, k) - vv(i, j - 1, k)) / (ay.face(j) - ay.face(j - 1));
-        const double fe = viscosity_xy(i + 1, j, k) * (vv(i + 1, j, k) - vv(i, j, k)) / (ax.centre(i + 1) - ax.centre(i));
-        const double fw = viscosity_xy(i, j, k) * (vv(i, j, k) - vv(i - 1, j, k)) / (ax.centre(i) - ax.centre(i - 1));
-        double d = (fn - fs) / dyv + (fe - fw) / dx;
-        if (three_d) {
-          const double ft = viscosity_yz(i, j, k + 1) * (vv(i, j, k + 1) - vv(i, j, k)) / (Z.centre(k + 1) - Z.centre(k));
-          const double fb = viscosity_yz(i, j, k) * (vv(i, j, k) - vv(i, j, k - 1)) / (Z.centre(k) - Z.centre(k - 1));
-          d += (ft - fb) / Z.size(k);
-        }
-        dv(i, j, k) = d;
-      }
+      if (three_d) v_diffusion_row<true>(*this, vv, dv, j, k, nx);
+      else v_diffusion_row<false>(*this, vv, dv, j, k, nx);
     }
   if (!three_d) return;
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k <= nz; ++k)
-    for (int j = 0; j < ny; ++j) {
-      if (!w_unknown(k)) continue;
-      const double dzw = Z.centre(k) - Z.centre(k - 1);
-      const double dy = ay.size(j);
-      for (int i = 0; i < nx; ++i) {
-        const double dx = ax.size(i);
-        const double ft = nu_eff(i, j, k) * (ww(i, j, k + 1) - ww(i, j, k)) / (Z.face(k + 1) - Z.face(k));
-        const double fb = nu_eff(i, j, k - 1) * (ww(i, j, k) - ww(i, j, k - 1)) / (Z.face(k) - Z.face(k - 1));
-        const double fe = viscosity_xz(i + 1, j, k) * (ww(i + 1, j, k) - ww(i, j, k)) / (ax.centre(i + 1) - ax.centre(i));
-        const double fw = viscosity_xz(i, j, k) * (ww(i, j, k) - ww(i - 1, j, k)) / (ax.centre(i) - ax.centre(i - 1));
-        const double fn = viscosity_yz(i, j + 1, k) * (ww(i, j + 1, k) - ww(i, j, k)) / (ay.centre(j + 1) - ay.centre(j));
-        const double fs = viscosity_yz(i, j, k) * (ww(i, j, k) - ww(i, j - 1, k)) / (ay.centre(j) - ay.centre(j - 1));
-        dw(i, j, k) = (ft - fb) / dzw + (fe - fw) / dx + (fn - fs) / dy;
-      }
-    }
+    for (int j = 0; j < ny; ++j)
+      if (w_unknown(k)) w_diffusion_row(*this, ww, dw, j, k, nx);
 }
 
 namespace {
