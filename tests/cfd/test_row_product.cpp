@@ -61,7 +61,7 @@ TEST(RowProduct, EveryInstructionSetSumsInTheSameOrderToTheBit) {
 
 TEST(RowProduct, TheAutomaticChoiceIsOneThisProcessorRuns) {
   const std::vector<RowProductIsa> isas = supported_row_product_isas();
-  EXPECT_EQ(isas.front(), RowProductIsa::sse2);
+  EXPECT_EQ(isas.front(), RowProductIsa::baseline);
   EXPECT_EQ(row_product_isa(), isas.back());
 }
 

@@ -183,6 +183,8 @@ StepReport FlowSolver::State::check_step() const {
   double courant = 0.0, divergence = 0.0;
   bool finite = true;
   const double dt = options.dt;
+  // Maxima in any order are the same number: the threads share the rows.
+#pragma omp parallel for collapse(2) schedule(static) reduction(max : courant, divergence) reduction(&& : finite)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {

@@ -15,8 +15,7 @@ inline Lanes load(const double* p) { return *reinterpret_cast<const Lanes*>(p); 
 inline void store(double* p, Lanes v) { *reinterpret_cast<Lanes*>(p) = v; }
 }  // namespace
 
-__attribute__((target_clones("avx512f", "avx2", "default")))
-void thomas_batch(int m, const double* a, double* b, double* c, double* d) {
+OVERTAKE_CFD_LINE_CLONES void thomas_batch(int m, const double* a, double* b, double* c, double* d) {
   constexpr int W = kLineBatch;
   Lanes cp = load(c) / load(b), dp = load(d) / load(b);
   store(c, cp);

@@ -49,7 +49,12 @@ struct LineBatch {
 /// The instruction sets a line sweep is compiled for (on its definition, with its row and store
 /// functions inlined): the loader picks the widest the processor runs. The cfd module is compiled
 /// with -ffp-contract=off, so that every clone rounds as the baseline does.
+/// Elsewhere than x86-64 the baseline build alone.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define OVERTAKE_CFD_LINE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define OVERTAKE_CFD_LINE_CLONES
+#endif
 
 /// Solves up to kLineBatch lines of n rows together: `row(q, l, a, b, c, d)` sets row q of lane l
 /// (for the lanes `lane` marks; the others are identity rows), `ends(L)` adjusts the end rows

@@ -100,16 +100,27 @@ template <int W, int P, int J>
   row_tiles<1, 1, J>(o, r);
 }
 
-void product_sse2(const Operands& o) { product<2, 2, 4>(o); }
+// The baseline: SSE2 on x86-64, the compiler's own vectors elsewhere.
+void product_baseline(const Operands& o) { product<2, 2, 4>(o); }
+#if defined(__x86_64__)
 __attribute__((target("avx2"))) void product_avx2(const Operands& o) { product<4, 2, 4>(o); }
 __attribute__((target("avx512f"))) void product_avx512(const Operands& o) { product<8, 2, 8>(o); }
+#else
+void product_avx2(const Operands& o) { product_baseline(o); }
+void product_avx512(const Operands& o) { product_baseline(o); }
+#endif
 
 bool supported(RowProductIsa isa) {
   switch (isa) {
     case RowProductIsa::automatic:
-    case RowProductIsa::sse2: return true;
+    case RowProductIsa::baseline: return true;
+#if defined(__x86_64__)
     case RowProductIsa::avx2: return __builtin_cpu_supports("avx2");
     case RowProductIsa::avx512: return __builtin_cpu_supports("avx512f");
+#else
+    case RowProductIsa::avx2:
+    case RowProductIsa::avx512: return false;
+#endif
   }
   return false;
 }
@@ -119,14 +130,14 @@ bool supported(RowProductIsa isa) {
 RowProductIsa row_product_isa() {
   static const RowProductIsa widest = supported(RowProductIsa::avx512) ? RowProductIsa::avx512
                                       : supported(RowProductIsa::avx2) ? RowProductIsa::avx2
-                                                                        : RowProductIsa::sse2;
+                                                                        : RowProductIsa::baseline;
   return widest;
 }
 
 std::string_view to_string(RowProductIsa isa) {
   switch (isa) {
     case RowProductIsa::automatic: return "automatic";
-    case RowProductIsa::sse2: return "sse2";
+    case RowProductIsa::baseline: return "baseline";
     case RowProductIsa::avx2: return "avx2";
     case RowProductIsa::avx512: return "avx512";
   }
@@ -135,7 +146,7 @@ std::string_view to_string(RowProductIsa isa) {
 
 std::vector<RowProductIsa> supported_row_product_isas() {
   std::vector<RowProductIsa> out;
-  for (RowProductIsa isa : {RowProductIsa::sse2, RowProductIsa::avx2, RowProductIsa::avx512})
+  for (RowProductIsa isa : {RowProductIsa::baseline, RowProductIsa::avx2, RowProductIsa::avx512})
     if (supported(isa)) out.push_back(isa);
   return out;
 }
@@ -151,7 +162,7 @@ void multiply_rows(const double* a, std::ptrdiff_t lda, int rows, int depth, con
   switch (isa) {
     case RowProductIsa::avx512: product_avx512(o); break;
     case RowProductIsa::avx2: product_avx2(o); break;
-    default: product_sse2(o); break;
+    default: product_baseline(o); break;
   }
 }
 

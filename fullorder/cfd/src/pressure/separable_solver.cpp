@@ -27,11 +27,12 @@ namespace {
 constexpr int kBlock = 64;
 
 // How many of a block's `count` rows (times an n x n matrix) multiply_rows takes; Eigen's product
-// takes the rest. Eigen's kernel (3.4, SSE2 packets) sums most rows in multiply_rows' order but
-// two rows of a block whose row count leaves 2 or 3 over four, blocks of fewer than four rows,
-// depths it cuts into panels and tiny matrices in others; leaving exactly those to Eigen keeps
-// every dataset bit for bit what earlier builds wrote. A build for wider packets (-march=native)
-// has no such earlier bits and takes every row.
+// takes the rest. Eigen 3.4's SSE2 kernel sums each element in multiply_rows' order except for
+// the pair of rows its one-packet path takes when count % 4 is 2 or 3, blocks of fewer than four
+// rows (a matrix-vector product), depths it splits into panels, and tiny matrices (n <= 8).
+// Leaving exactly those rows to Eigen keeps every dataset bit for bit what the builds before
+// multiply_rows wrote. With wider packets (a -march=native build) there are no such earlier bits
+// to keep, and multiply_rows takes every row.
 int rows_in_fixed_order(int count, int n) {
   if constexpr (Eigen::internal::packet_traits<double>::size != 2) return count;
   if (count < 4 || n <= 8) return 0;

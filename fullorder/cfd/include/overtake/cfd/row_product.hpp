@@ -11,12 +11,12 @@ namespace overtake::cfd {
 
 /// The instruction sets the product is compiled for. `automatic` takes the widest the processor
 /// supports (and the operating system enables).
-enum class RowProductIsa { automatic, sse2, avx2, avx512 };
+enum class RowProductIsa { automatic, baseline, avx2, avx512 };
 
 /// The instruction set `automatic` resolves to on this machine.
 RowProductIsa row_product_isa();
 std::string_view to_string(RowProductIsa isa);
-/// The instruction sets this processor can run (sse2 always).
+/// The instruction sets this processor can run (the baseline always: SSE2 on x86-64).
 std::vector<RowProductIsa> supported_row_product_isas();
 
 /// C (rows x cols) = A (rows x depth) B (depth x cols). A column-major with leading dimension
