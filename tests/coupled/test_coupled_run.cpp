@@ -68,6 +68,21 @@ TEST(Coupled, TwoWayRunWritesAValidDatasetAndIsRepeatable) {
   EXPECT_TRUE(differs);
 }
 
+TEST(Coupled, TheGridCheckNamesTheLoadsBeyondItsBound) {
+  // Two cars' differences (fractions of the peak-to-peak, kCompareLoads order); the plan view's
+  // three loads, then all six.
+  std::vector<coupled::CarDifference> d(2);
+  d[0].car = "car1";
+  d[0].rms = {0.05, 0.25, 0.9, 0.1, 0.3, 0.2};
+  d[1].car = "car2";
+  d[1].rms = {0.21, 0.01, 0.0, 0.0, 0.0, 0.19};
+  const std::vector<std::size_t> plan(coupled::kPlanViewLoads.begin(), coupled::kPlanViewLoads.end());
+  EXPECT_EQ(coupled::grid_sensitive_loads(d, plan), (std::vector<std::string>{"car1: side force", "car2: drag"}));
+  EXPECT_EQ(coupled::grid_sensitive_loads(d, {0, 1, 2, 3, 4, 5}),
+            (std::vector<std::string>{"car1: side force", "car1: lift", "car1: pitch moment", "car2: drag"}));
+  EXPECT_TRUE(coupled::grid_sensitive_loads(d, plan, 0.3).empty());
+}
+
 TEST(Coupled, UncoupledCarsFollowTheirStraightPaths) {
   const base::Scenario sc = coarse("uncoupled", "uncoupled", 0.1);
   const coupled::CoupledSummary r = coupled::run_coupled(sc, {io::ProgressStyle::none, 1});

@@ -32,8 +32,28 @@ void print_comparison(const std::filesystem::path& dataset, const std::filesyste
   }
   std::printf("against %s (%.0f Hz low-pass, %.2g <= X/L <= %.2g; RMS difference / this run's peak-to-peak):\n", other.c_str(), co.lowpass_hz,
               co.window_min, co.window_max);
-  for (const CarDifference& d : compare_runs(dataset, other, co))
-    std::printf("  %-8s drag %6.2f %%  side force %6.2f %%  yaw moment %6.2f %%\n", d.car.c_str(), 100 * d.rms[0], 100 * d.rms[1], 100 * d.rms[2]);
+  // Both runs 3D: all six loads are the flow's; otherwise the three the plan view computes.
+  const io::SnapshotRunInfo mine = io::SnapshotReader(dataset).run(), theirs = io::SnapshotReader(other).run();
+  std::vector<std::size_t> loads(kPlanViewLoads.begin(), kPlanViewLoads.end());
+  if (mine.fidelity == "3d" && theirs.fidelity == "3d") loads = {0, 1, 2, 3, 4, 5};
+  const std::vector<CarDifference> differences = compare_runs(dataset, other, co);
+  for (const CarDifference& d : differences) {
+    std::printf("  %-8s", d.car.c_str());
+    for (std::size_t c : loads) std::printf("  %s %6.2f %%", kCompareLoads[c], 100 * d.rms[c]);
+    std::printf("\n");
+  }
+  // The same scenario on another grid of the same fidelity: the grid check.
+  if (mine.fidelity == theirs.fidelity && mine.grid != theirs.grid) {
+    const std::vector<std::string> sensitive = grid_sensitive_loads(differences, loads);
+    std::printf("grid check (%s grid against %s): ", mine.grid.c_str(), theirs.grid.c_str());
+    if (sensitive.empty()) {
+      std::printf("no load differs by more than %.0f %% of its peak-to-peak\n", 100 * kGridSensitiveFraction);
+    } else {
+      std::printf("grid-sensitive (more than %.0f %% of the peak-to-peak):", 100 * kGridSensitiveFraction);
+      for (std::size_t i = 0; i < sensitive.size(); ++i) std::printf("%s %s", i ? "," : "", sensitive[i].c_str());
+      std::printf("\n");
+    }
+  }
 }
 
 // Whether `forces` is a single-body run's committed forces file with status complete.

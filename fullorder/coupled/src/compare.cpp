@@ -56,9 +56,9 @@ std::vector<CarDifference> compare_runs(const std::filesystem::path& a, const st
     if (ca.xl.size() < 3 || it->xl.size() < 3) throw base::InputError(b.string(), "/time", "too few steps to compare");
     CarDifference d;
     d.car = ca.car;
-    const std::array<const std::vector<double>*, 3> va = {&ca.drag, &ca.side, &ca.yaw_moment};
-    const std::array<const std::vector<double>*, 3> vb = {&it->drag, &it->side, &it->yaw_moment};
-    for (std::size_t c = 0; c < 3; ++c) {
+    const std::array<const std::vector<double>*, 6> va = {&ca.drag, &ca.side, &ca.lift, &ca.roll_moment, &ca.pitch_moment, &ca.yaw_moment};
+    const std::array<const std::vector<double>*, 6> vb = {&it->drag, &it->side, &it->lift, &it->roll_moment, &it->pitch_moment, &it->yaw_moment};
+    for (std::size_t c = 0; c < va.size(); ++c) {
       const std::vector<double> fa = base::lowpass(*va[c], dta, o.lowpass_hz), fb = base::lowpass(*vb[c], dtb, o.lowpass_hz);
       double lo = 1e300, hi = -1e300, sq = 0.0;
       std::size_t n = 0;
@@ -77,6 +77,14 @@ std::vector<CarDifference> compare_runs(const std::filesystem::path& a, const st
     }
     out.push_back(d);
   }
+  return out;
+}
+
+std::vector<std::string> grid_sensitive_loads(const std::vector<CarDifference>& differences, const std::vector<std::size_t>& loads, double fraction) {
+  std::vector<std::string> out;
+  for (const CarDifference& d : differences)
+    for (std::size_t c : loads)
+      if (d.rms.at(c) > fraction) out.push_back(d.car + ": " + kCompareLoads.at(c));
   return out;
 }
 
