@@ -213,9 +213,9 @@ OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::scalar_adi(PaddedField& delta, 
       }
   }
   if (!three_d) return;
-  // z lines: zero-gradient ghosts on slip and wall sides (the wall cells' values are set by the
-  // wall function), the periodic wrap from the right-hand side as in x.
-  // z lines: in each row j, the cells i side by side; the z sides copy (slip, wall) or wrap.
+  // z lines, in each row j the cells i side by side: zero-gradient ghosts on slip and wall sides
+  // (the wall cells' values are set by the wall function), the periodic wrap from the right-hand
+  // side as in x.
   const int blocks = (nx + kLineBatch - 1) / kLineBatch;
 #pragma omp parallel for collapse(2) schedule(static)
   for (int j = 0; j < ny; ++j)
