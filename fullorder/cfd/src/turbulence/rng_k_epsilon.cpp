@@ -130,127 +130,107 @@ void FlowSolver::State::update_wall_cells() {
   }
 }
 
-OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::scalar_adi(PaddedField& delta, const PaddedField& gamma, const PaddedField& scale, double dt_, bool dirichlet_inflow) {
-  const int m = line_length;
-  // [I - dt Dx / scale] w = rhs / scale, then [I - dt Dy / scale] delta = w (3D: and a z sweep).
-  // x lines, then y lines, kLineBatch neighbours at a time (line_solver.hpp); lanes beyond the
-  // plane are identity rows. Periodic scalar lines (tests of homogeneous turbulence only) are
-  // approximate: the wrap coupling is taken from the right-hand side, which is exact for
-  // homogeneous fields. Ghosts: a Dirichlet inflow mirrors, the other sides copy.
-  const auto ghost = [&](Side side) { return dirichlet_inflow && bc[side] == BoundaryKind::inflow ? -1.0 : 1.0; };
-  {
-    const int blocks = (ny + kLineBatch - 1) / kLineBatch;
+namespace {
+
+// One sweep of scalar_adi: in each of `planes` planes, `lines` lines of n rows, kLineBatch
+// neighbouring lines at a time (line_solver.hpp); lanes beyond the plane are identity rows.
+// row(plane, line, q, lower, diagonal, upper, right) sets row q, store(plane, line, q, x) takes
+// the solution. The end rows: the ghost rule lo, hi (-1 mirror, +1 copy) or, periodic,
+// wrap(plane, line, d_0, a_0, d_last, c_last), which moves the wrap coupling to the right-hand side.
+template <class Row, class Wrap, class Store>
+OVERTAKE_CFD_LINE_CLONES void sweep_scalar_lines(std::vector<double>& batch_scratch, int m, int planes, int lines, int n, bool periodic, double lo,
+                                                 double hi, Row row, Wrap wrap, Store store) {
+  constexpr int W = kLineBatch;
+  const int blocks = (lines + W - 1) / W;
 #pragma omp parallel for collapse(2) schedule(static)
-    for (int kz = 0; kz < nz; ++kz)
-      for (int blk = 0; blk < blocks; ++blk) {
-        LineBatch L(batch_scratch, omp_get_thread_num(), m);
-        const int j0 = blk * kLineBatch;
-        bool lane[kLineBatch];
-        for (int l = 0; l < kLineBatch; ++l) lane[l] = j0 + l < ny;
-        solve_line_batch(
-            L, nx, lane,
-            [&](int i, int l, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
-              const int j = j0 + l;
-              const double dx = ax.size(i);
-              const double ge = 0.5 * (gamma(i, j, kz) + gamma(i + 1, j, kz)), gw = 0.5 * (gamma(i - 1, j, kz) + gamma(i, j, kz));
-              const double ae = dt_ * ge / ((ax.centre(i + 1) - ax.centre(i)) * dx) / scale(i, j, kz);
-              const double aw = dt_ * gw / ((ax.centre(i) - ax.centre(i - 1)) * dx) / scale(i, j, kz);
-              lower = -aw;
-              upper = -ae;
-              diagonal = 1.0 + aw + ae;
-              right = delta(i, j, kz) / scale(i, j, kz);
-            },
-            [&](LineBatch& batch) {
-              if (!periodic_x) {
-                line_batch_ghosts(batch, nx, lane, ghost(x_min), ghost(x_max));
-                return;
-              }
-              for (int l = 0; l < kLineBatch; ++l) {
-                if (!lane[l]) continue;
-                const int j = j0 + l;
-                batch.d[l] -= batch.a[l] * delta(nx - 1, j, kz) / scale(nx - 1, j, kz);
-                batch.d[(nx - 1) * kLineBatch + l] -= batch.c[(nx - 1) * kLineBatch + l] * delta(0, j, kz) / scale(0, j, kz);
-              }
-            },
-            [&](int i, int l, double x) __attribute__((always_inline)) { delta(i, j0 + l, kz) = x; });
-      }
-  }
-  {
-    const int blocks = (nx + kLineBatch - 1) / kLineBatch;
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int kz = 0; kz < nz; ++kz)
-      for (int blk = 0; blk < blocks; ++blk) {
-        LineBatch L(batch_scratch, omp_get_thread_num(), m);
-        const int i0 = blk * kLineBatch;
-        bool lane[kLineBatch];
-        for (int l = 0; l < kLineBatch; ++l) lane[l] = i0 + l < nx;
-        solve_line_batch(
-            L, ny, lane,
-            [&](int j, int l, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
-              const int i = i0 + l;
-              const double dy = ay.size(j);
-              const double gn = 0.5 * (gamma(i, j, kz) + gamma(i, j + 1, kz)), gs = 0.5 * (gamma(i, j - 1, kz) + gamma(i, j, kz));
-              const double an = dt_ * gn / ((ay.centre(j + 1) - ay.centre(j)) * dy) / scale(i, j, kz);
-              const double as = dt_ * gs / ((ay.centre(j) - ay.centre(j - 1)) * dy) / scale(i, j, kz);
-              lower = -as;
-              upper = -an;
-              diagonal = 1.0 + as + an;
-              right = delta(i, j, kz);
-            },
-            [&](LineBatch& batch) {
-              if (!periodic_y) {
-                line_batch_ghosts(batch, ny, lane, ghost(y_min), ghost(y_max));
-                return;
-              }
-              for (int l = 0; l < kLineBatch; ++l) {
-                if (!lane[l]) continue;
-                const int i = i0 + l;
-                batch.d[l] -= batch.a[l] * delta(i, ny - 1, kz);
-                batch.d[(ny - 1) * kLineBatch + l] -= batch.c[(ny - 1) * kLineBatch + l] * delta(i, 0, kz);
-              }
-            },
-            [&](int j, int l, double x) __attribute__((always_inline)) { delta(i0 + l, j, kz) = x; });
-      }
-  }
-  if (!three_d) return;
-  // z lines, in each row j the cells i side by side: zero-gradient ghosts on slip and wall sides
-  // (the wall cells' values are set by the wall function), the periodic wrap from the right-hand
-  // side as in x.
-  const int blocks = (nx + kLineBatch - 1) / kLineBatch;
-#pragma omp parallel for collapse(2) schedule(static)
-  for (int j = 0; j < ny; ++j)
+  for (int k = 0; k < planes; ++k)
     for (int blk = 0; blk < blocks; ++blk) {
       LineBatch L(batch_scratch, omp_get_thread_num(), m);
-      const int i0 = blk * kLineBatch;
-      bool lane[kLineBatch];
-      for (int l = 0; l < kLineBatch; ++l) lane[l] = i0 + l < nx;
+      const int p0 = blk * W;
+      bool lane[W];
+      for (int l = 0; l < W; ++l) lane[l] = p0 + l < lines;
       solve_line_batch(
-          L, nz, lane,
-          [&](int kz, int l, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
-            const int i = i0 + l;
-            const double dz = az.size(kz);
-            const double gt = 0.5 * (gamma(i, j, kz) + gamma(i, j, kz + 1)), gb = 0.5 * (gamma(i, j, kz - 1) + gamma(i, j, kz));
-            const double at = dt_ * gt / ((az.centre(kz + 1) - az.centre(kz)) * dz) / scale(i, j, kz);
-            const double ab = dt_ * gb / ((az.centre(kz) - az.centre(kz - 1)) * dz) / scale(i, j, kz);
-            lower = -ab;
-            upper = -at;
-            diagonal = 1.0 + ab + at;
-            right = delta(i, j, kz);
+          L, n, lane,
+          [&](int q, int l, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+            row(k, p0 + l, q, lower, diagonal, upper, right);
           },
           [&](LineBatch& batch) {
-            if (!periodic_z) {
-              line_batch_ghosts(batch, nz, lane, 1.0, 1.0);
+            if (!periodic) {
+              line_batch_ghosts(batch, n, lane, lo, hi);
               return;
             }
-            for (int l = 0; l < kLineBatch; ++l) {
-              if (!lane[l]) continue;
-              const int i = i0 + l;
-              batch.d[l] -= batch.a[l] * delta(i, j, nz - 1);
-              batch.d[(nz - 1) * kLineBatch + l] -= batch.c[(nz - 1) * kLineBatch + l] * delta(i, j, 0);
-            }
+            for (int l = 0; l < W; ++l)
+              if (lane[l]) wrap(k, p0 + l, batch.d[l], batch.a[l], batch.d[(n - 1) * W + l], batch.c[(n - 1) * W + l]);
           },
-          [&](int kz, int l, double x) __attribute__((always_inline)) { delta(i0 + l, j, kz) = x; });
+          [&](int q, int l, double x) __attribute__((always_inline)) { store(k, p0 + l, q, x); });
     }
+}
+
+}  // namespace
+
+void FlowSolver::State::scalar_adi(PaddedField& delta, const PaddedField& gamma, const PaddedField& scale, double dt_, bool dirichlet_inflow) {
+  const int m = line_length;
+  // [I - dt Dx / scale] w = rhs / scale, then [I - dt Dy / scale] delta = w (3D: and a z sweep).
+  // Periodic scalar lines (tests of homogeneous turbulence only) are approximate: the wrap
+  // coupling is taken from the right-hand side, which is exact for homogeneous fields. Ghosts: a
+  // Dirichlet inflow mirrors, the other sides copy; z: zero-gradient ghosts on slip and wall sides
+  // (the wall cells' values are set by the wall function).
+  const auto ghost = [&](Side side) { return dirichlet_inflow && bc[side] == BoundaryKind::inflow ? -1.0 : 1.0; };
+  // x lines: in each plane, the rows j side by side.
+  sweep_scalar_lines(
+      batch_scratch, m, nz, ny, nx, periodic_x, ghost(x_min), ghost(x_max),
+      [&](int kz, int j, int i, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+        const double dx = ax.size(i);
+        const double ge = 0.5 * (gamma(i, j, kz) + gamma(i + 1, j, kz)), gw = 0.5 * (gamma(i - 1, j, kz) + gamma(i, j, kz));
+        const double ae = dt_ * ge / ((ax.centre(i + 1) - ax.centre(i)) * dx) / scale(i, j, kz);
+        const double aw = dt_ * gw / ((ax.centre(i) - ax.centre(i - 1)) * dx) / scale(i, j, kz);
+        lower = -aw;
+        upper = -ae;
+        diagonal = 1.0 + aw + ae;
+        right = delta(i, j, kz) / scale(i, j, kz);
+      },
+      [&](int kz, int j, double& d0, double a0, double& d_last, double c_last) {
+        d0 -= a0 * delta(nx - 1, j, kz) / scale(nx - 1, j, kz);
+        d_last -= c_last * delta(0, j, kz) / scale(0, j, kz);
+      },
+      [&](int kz, int j, int i, double x) __attribute__((always_inline)) { delta(i, j, kz) = x; });
+  // y lines: in each plane, the columns i side by side.
+  sweep_scalar_lines(
+      batch_scratch, m, nz, nx, ny, periodic_y, ghost(y_min), ghost(y_max),
+      [&](int kz, int i, int j, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+        const double dy = ay.size(j);
+        const double gn = 0.5 * (gamma(i, j, kz) + gamma(i, j + 1, kz)), gs = 0.5 * (gamma(i, j - 1, kz) + gamma(i, j, kz));
+        const double an = dt_ * gn / ((ay.centre(j + 1) - ay.centre(j)) * dy) / scale(i, j, kz);
+        const double as = dt_ * gs / ((ay.centre(j) - ay.centre(j - 1)) * dy) / scale(i, j, kz);
+        lower = -as;
+        upper = -an;
+        diagonal = 1.0 + as + an;
+        right = delta(i, j, kz);
+      },
+      [&](int kz, int i, double& d0, double a0, double& d_last, double c_last) {
+        d0 -= a0 * delta(i, ny - 1, kz);
+        d_last -= c_last * delta(i, 0, kz);
+      },
+      [&](int kz, int i, int j, double x) __attribute__((always_inline)) { delta(i, j, kz) = x; });
+  if (!three_d) return;
+  // z lines: in each row j, the cells i side by side.
+  sweep_scalar_lines(
+      batch_scratch, m, ny, nx, nz, periodic_z, 1.0, 1.0,
+      [&](int j, int i, int kz, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+        const double dz = az.size(kz);
+        const double gt = 0.5 * (gamma(i, j, kz) + gamma(i, j, kz + 1)), gb = 0.5 * (gamma(i, j, kz - 1) + gamma(i, j, kz));
+        const double at = dt_ * gt / ((az.centre(kz + 1) - az.centre(kz)) * dz) / scale(i, j, kz);
+        const double ab = dt_ * gb / ((az.centre(kz) - az.centre(kz - 1)) * dz) / scale(i, j, kz);
+        lower = -ab;
+        upper = -at;
+        diagonal = 1.0 + ab + at;
+        right = delta(i, j, kz);
+      },
+      [&](int j, int i, double& d0, double a0, double& d_last, double c_last) {
+        d0 -= a0 * delta(i, j, nz - 1);
+        d_last -= c_last * delta(i, j, 0);
+      },
+      [&](int j, int i, int kz, double x) __attribute__((always_inline)) { delta(i, j, kz) = x; });
 }
 
 void FlowSolver::State::fill_scalar_ghosts(PaddedField& f, double inflow_value) const {
