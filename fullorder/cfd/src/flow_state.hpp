@@ -11,7 +11,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <type_traits>
 #include <vector>
 
 #include "overtake/cfd/flow_solver.hpp"
@@ -441,18 +440,6 @@ template <ConvectionScheme S>
                                                  double x_f) {
   const bool forward = velocity >= 0.0;
   return interpolate_face<S>(forward ? a : d, forward ? b : c, forward ? c : b, forward ? xa : xd, forward ? xb : xc, forward ? xc : xb, x_f);
-}
-
-/// Calls body(std::integral_constant<ConvectionScheme, scheme>{}): the scheme as a template
-/// argument of the loops inside body.
-template <class Body>
-[[gnu::always_inline]] inline void with_scheme(ConvectionScheme scheme, Body&& body) {
-  switch (scheme) {
-    case ConvectionScheme::central: body(std::integral_constant<ConvectionScheme, ConvectionScheme::central>{}); return;
-    case ConvectionScheme::upwind: body(std::integral_constant<ConvectionScheme, ConvectionScheme::upwind>{}); return;
-    case ConvectionScheme::limited_linear: body(std::integral_constant<ConvectionScheme, ConvectionScheme::limited_linear>{}); return;
-    case ConvectionScheme::van_leer: body(std::integral_constant<ConvectionScheme, ConvectionScheme::van_leer>{}); return;
-  }
 }
 
 }  // namespace overtake::cfd
