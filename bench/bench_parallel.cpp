@@ -5,6 +5,8 @@
 // inflow at x_max, the side the wind enters, the ground). Not a Google Benchmark: run under
 // mpiexec, it prints one line per preconditioner from rank 0:
 //   mpiexec -n N bench_parallel [--solves K] [--preconditioner NAME]...   (default: all three, 5 solves)
+// and `--preconditioner separable`: the flow solver's direct solver across slabs of x (no
+// iterations; cfd::SeparableSolver), the solver one rank uses today.
 // cells, ranks (per axis), the largest rank's halo values per exchange, CG iterations per solve,
 // seconds per solve (the slowest rank's), cell updates per second (cells x solves / seconds), in
 // total and per rank. The right-hand side: a smooth field plus a hashed pseudo-random part, the
@@ -18,7 +20,9 @@
 #include <string>
 #include <vector>
 
+#include "overtake/cfd/separable_solver.hpp"
 #include "overtake/parallel/distributed_poisson.hpp"
+#include "overtake/parallel/mpi_communicator.hpp"
 
 using namespace overtake;
 
@@ -41,6 +45,48 @@ double hashed(std::uint64_t i) {
   return static_cast<double>(i % 1000003ULL) / 1000003.0 - 0.5;
 }
 
+double rhs_at(const cfd::Grid& g, int i, int j, int k) {
+  const std::uint64_t c = (static_cast<std::uint64_t>(k) * g.ny() + static_cast<std::uint64_t>(j)) * g.nx() + static_cast<std::uint64_t>(i);
+  const double volume = g.x.size(static_cast<std::size_t>(i)) * g.y.size(static_cast<std::size_t>(j)) * g.z.size(static_cast<std::size_t>(k));
+  return volume * (std::sin(0.2 * g.x.centre(static_cast<std::size_t>(i))) * std::cos(0.3 * g.y.centre(static_cast<std::size_t>(j))) + hashed(c));
+}
+
+// The direct solver across slabs of x: seconds per solve of the slowest rank, and the values each
+// rank sends its neighbours per solve (one per mode to the next rank forward, one to the previous back).
+void separable_across_slabs(const cfd::Grid& g, int solves, int rank) {
+  parallel::MpiCommunicator comm(MPI_COMM_WORLD);
+  using B = cfd::BoundaryKind;
+  const double t_setup = MPI_Wtime();
+  cfd::SeparableOperators o = cfd::separable_operators(g, {B::outflow, B::inflow, B::slip, B::slip, B::wall, B::slip});
+  const cfd::Slab slab = cfd::split_cells(static_cast<int>(g.nx()), comm.size(), comm.rank());
+  cfd::SeparableSolver solver;
+  solver.factorize(std::move(o.operators), std::move(o.sizes), o.lines_along_x, slab, &comm);
+  double setup = MPI_Wtime() - t_setup;
+  std::vector<double> rhs;
+  for (int k = 0; k < static_cast<int>(g.nz()); ++k)
+    for (int j = 0; j < static_cast<int>(g.ny()); ++j)
+      for (int i = slab.begin; i < slab.end; ++i) rhs.push_back(rhs_at(g, i, j, k));
+  double seconds = 0.0;
+  for (int s = 0; s < solves; ++s) {
+    std::vector<double> x = rhs;
+    MPI_Barrier(MPI_COMM_WORLD);
+    const double t0 = MPI_Wtime();
+    solver.solve(x);
+    seconds += MPI_Wtime() - t0;
+  }
+  double slowest = 0.0, slowest_setup = 0.0;
+  MPI_Reduce(&seconds, &slowest, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+  MPI_Reduce(&setup, &slowest_setup, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+  if (rank == 0) {
+    const long edge_values = comm.size() > 1 ? static_cast<long>(g.ny() * g.nz()) * (comm.size() > 2 ? 2 : 1) : 0;  // sent
+    const double updates = static_cast<double>(g.cells()) * solves / slowest;
+    std::printf("%-9s cells %zu (%zu x %zu x %zu)  ranks %d (%d x 1 x 1)  %ld values per solve to the neighbours on the largest rank (%ld bytes)  "
+                "setup %.3f s  direct  %.4f s per solve  %.3g cell updates/s (%.3g per rank)\n",
+                "separable", g.cells(), g.nx(), g.ny(), g.nz(), comm.size(), comm.size(), edge_values, 8 * edge_values, slowest_setup, slowest / solves, updates,
+                updates / comm.size());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -57,6 +103,10 @@ int main(int argc, char** argv) {
   using S = parallel::PoissonSide;
   const parallel::PoissonSides sides{S::zero_value, S::zero_gradient, S::zero_gradient, S::zero_gradient, S::zero_gradient, S::zero_gradient};
   for (const std::string& pc : preconditioners) {
+    if (pc == "separable") {
+      separable_across_slabs(g, solves, session.rank());
+      continue;
+    }
     parallel::PoissonOptions o;
     o.preconditioner = pc;
     o.relative_tolerance = 1e-8;

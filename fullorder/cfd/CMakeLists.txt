@@ -2,6 +2,7 @@
 overtake_module(cfd
   SOURCES
     src/boundary_conditions.cpp
+    src/communicator.cpp
     src/checkpoint.cpp
     src/flow_solver.cpp
     src/grid/grid.cpp

@@ -3,6 +3,7 @@ overtake_test(cfd
     test_ambient_wind.cpp
     test_body_motion_3d.cpp
     test_checkpoint.cpp
+    test_communicator.cpp
     test_grid_outline.cpp
     test_taylor_green.cpp
     test_three_d.cpp

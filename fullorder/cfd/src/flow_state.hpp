@@ -15,6 +15,7 @@
 
 #include "overtake/cfd/flow_solver.hpp"
 #include "overtake/cfd/rng_k_epsilon.hpp"
+#include "overtake/cfd/separable_solver.hpp"
 #include "overtake/cfd/surface.hpp"
 
 namespace overtake::cfd {
@@ -203,44 +204,6 @@ class CholeskySolver {
   cholmod_dense* y_ = nullptr;
   cholmod_dense* e_ = nullptr;
   int n_ = 0;
-};
-
-/// The pressure operator of a tensor-product grid, K = sum over the axes a of D_a (x) M_b (x) M_c
-/// (D_a the 1D operator of axis a: area over centre gap, M_b the diagonal of cell sizes), solved
-/// directly by diagonalization: with S_a the M_a-orthonormal eigenvectors of D_a (D_a S_a =
-/// M_a S_a Lambda_a, S_a^T M_a S_a = I), K^-1 = (S_x (x) S_y (x) S_z) diag(1 / (lambda_x +
-/// lambda_y + lambda_z)) (S_x^T (x) S_y^T (x) S_z^T). Each transform is a dense product along one
-/// axis of the cell array (i fastest), done in fixed blocks of lines so that the result does not
-/// depend on the number of threads. Cost per solve: 4 n (n_x + n_y + n_z) flops.
-///
-/// With `lines_along_x` (x not periodic) only y and z are transformed: in their eigenbasis every
-/// mode m is the tridiagonal system (D_x + mu_m M_x) p_m = b_m, mu_m = lambda_y + lambda_z, solved
-/// by elimination along x with factors kept from the set-up (the matrix decomposition method,
-/// Buzbee, Golub & Nielson 1970, SIAM J. Numer. Anal. 7, 627). Cost per solve: 4 n (n_y + n_z)
-/// flops plus 5 n for the lines; on the reference overtaking grid (942 x 296) a quarter of the
-/// full diagonalization's.
-class SeparableSolver {
- public:
-  /// The 1D operators (symmetric, n_a x n_a) and cell sizes of each axis (one or two axes in 2D:
-  /// z absent). Every sum of eigenvalues must be positive (a Dirichlet side somewhere). With
-  /// `lines_along_x`, the x operator must be tridiagonal (not periodic).
-  void factorize(std::vector<Eigen::MatrixXd> operators, std::vector<Eigen::VectorXd> sizes, bool lines_along_x);
-  void solve(std::vector<double>& bx);
-  double factor_seconds = 0.0;
-  double solve_seconds = 0.0;
-
- private:
-  void transform(std::size_t axis, bool forward);  // work_ -> work_
-  void solve_lines();                              // work_ in place: every mode's tridiagonal system along x
-  std::vector<int> n_;
-  std::vector<Eigen::MatrixXd> s_;   // S_a (axis 0's left empty with lines_along_x)
-  std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> s_rows_;  // S_a row-major
-  std::vector<double> inverse_;      // 1 / (sum of eigenvalues), per cell (full diagonalization)
-  bool lines_ = false;
-  std::vector<double> upper_;        // lines: D_x(i, i + 1), shared by every mode
-  std::vector<double> lower_;        // lines: per mode and cell, the elimination multiplier l_i
-  std::vector<double> pivot_;        // lines: per mode and cell, 1 / (the eliminated diagonal)
-  std::vector<double> work_, swap_;
 };
 
 /// The RNG k-epsilon model (overtake/cfd/rng_k_epsilon.hpp): its coefficients, the fields it

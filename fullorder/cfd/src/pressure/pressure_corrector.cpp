@@ -15,6 +15,7 @@
 
 #include "flow_state.hpp"
 #include "overtake/cfd/pressure_operator.hpp"
+#include "overtake/cfd/separable_solver.hpp"
 
 namespace overtake::cfd {
 
@@ -136,29 +137,41 @@ PressureOperator pressure_operator(const Grid& grid, const std::array<BoundaryKi
   return op;
 }
 
+SeparableOperators separable_operators(const Grid& grid, const std::array<BoundaryKind, 6>& bc) {
+  if (std::find(bc.begin(), bc.end(), BoundaryKind::outflow) == bc.end())
+    throw std::invalid_argument("the diagonalization pressure solver needs an outflow side (without one the operator is singular): use cholmod");
+  if (bc[4] == BoundaryKind::outflow || bc[5] == BoundaryKind::outflow)
+    throw std::invalid_argument("the pressure operator's z sides take slip, wall or periodic, not outflow");
+  const bool periodic_x = bc[x_min] == BoundaryKind::periodic, periodic_y = bc[y_min] == BoundaryKind::periodic,
+             periodic_z = bc[4] == BoundaryKind::periodic;
+  SeparableOperators o;
+  auto add = [&](const Axis& axis, bool periodic, bool lo, bool hi) {
+    PaddedAxis a;
+    a.build(axis, periodic);
+    auto [d, h] = axis_operator(a, periodic, lo, hi);
+    o.operators.push_back(std::move(d));
+    o.sizes.push_back(std::move(h));
+  };
+  add(grid.x, periodic_x, bc[x_min] == BoundaryKind::outflow, bc[x_max] == BoundaryKind::outflow);
+  add(grid.y, periodic_y, bc[y_min] == BoundaryKind::outflow, bc[y_max] == BoundaryKind::outflow);
+  if (!grid.is_2d()) add(grid.z, periodic_z, false, false);
+  o.lines_along_x = !periodic_x;
+  return o;
+}
+
 void FlowSolver::State::assemble_pressure_operator() {
   const int n = nx * ny * nz;
   rhs.assign(static_cast<std::size_t>(n), 0.0);
   const bool outflow = std::find(bc.begin(), bc.end(), BoundaryKind::outflow) != bc.end();
   use_separable = options.pressure_solver == PressureSolver::diagonalization ||
                   (options.pressure_solver == PressureSolver::automatic && outflow && (three_d || !periodic_x));
+  const std::array<BoundaryKind, 6> sides{bc[0], bc[1], bc[2], bc[3], bc_z[0], bc_z[1]};
   if (use_separable) {
-    if (!outflow)
-      throw std::invalid_argument("the diagonalization pressure solver needs an outflow side (without one the operator is singular): use cholmod");
-    std::vector<Eigen::MatrixXd> ops;
-    std::vector<Eigen::VectorXd> sizes;
-    auto add = [&](const PaddedAxis& a, bool periodic, bool lo, bool hi) {
-      auto [d, h] = axis_operator(a, periodic, lo, hi);
-      ops.push_back(std::move(d));
-      sizes.push_back(std::move(h));
-    };
-    add(ax, periodic_x, bc[x_min] == BoundaryKind::outflow, bc[x_max] == BoundaryKind::outflow);
-    add(ay, periodic_y, bc[y_min] == BoundaryKind::outflow, bc[y_max] == BoundaryKind::outflow);
-    if (three_d) add(az, periodic_z, false, false);
-    separable.factorize(std::move(ops), std::move(sizes), /*lines_along_x=*/!periodic_x);
+    SeparableOperators o = separable_operators(grid, sides);
+    separable.factorize(std::move(o.operators), std::move(o.sizes), o.lines_along_x);
     return;
   }
-  const PressureOperator op = pressure_operator(grid, {bc[0], bc[1], bc[2], bc[3], bc_z[0], bc_z[1]});
+  const PressureOperator op = pressure_operator(grid, sides);
   pressure.factorize(op.n, op.rows, op.cols, op.values);
 }
 

@@ -9,6 +9,9 @@
 // transforms, a division and three transforms back. With lines along x, x is not transformed:
 // each mode of the y (and z) transforms is a tridiagonal system along x, eliminated with the
 // factors of the set-up.
+// Across ranks (each a slab of x), the transforms are the slab's alone and the elimination along x
+// passes each mode's last value to the next rank (forward) and its first back to the previous one,
+// chunk by chunk (solve_lines_across).
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -23,30 +26,27 @@
 namespace overtake::cfd {
 
 namespace {
-// Lines per block of a transform: blocks, not threads, fix the order of every sum.
+// Lines per block of a transform: blocks, not threads, share out the work.
 constexpr int kBlock = 64;
-
-// How many of a block's `count` rows (times an n x n matrix) multiply_rows takes; Eigen's product
-// takes the rest. Eigen 3.4's SSE2 kernel sums each element in multiply_rows' order except for
-// the pair of rows its one-packet path takes when count % 4 is 2 or 3, blocks of fewer than four
-// rows (a matrix-vector product), depths it splits into panels, and tiny matrices (n <= 8).
-// Leaving exactly those rows to Eigen keeps every dataset bit for bit what the builds before
-// multiply_rows wrote. With wider packets (a -march=native build) there are no such earlier bits
-// to keep, and multiply_rows takes every row.
-int rows_in_fixed_order(int count, int n) {
-  if constexpr (Eigen::internal::packet_traits<double>::size != 2) return count;
-  if (count < 4 || n <= 8) return 0;
-  Eigen::Index kc = n, mc = count, nc = n;
-  Eigen::internal::computeProductBlockingSizes<double, double, Eigen::Index>(kc, mc, nc, 1);
-  if (kc < n) return 0;
-  return count % 4 == 1 ? count : count & ~3;
-}
+// Chunks of modes of the elimination across ranks: a rank works on one chunk while its neighbour
+// works on another.
+constexpr int kChunks = 32;
+constexpr int kForwardTag = 101, kBackwardTag = 102;
 }  // namespace
 
-void SeparableSolver::factorize(std::vector<Eigen::MatrixXd> operators, std::vector<Eigen::VectorXd> sizes, bool lines_along_x) {
+void SeparableSolver::factorize(std::vector<Eigen::MatrixXd> operators, std::vector<Eigen::VectorXd> sizes, bool lines_along_x, Slab x_slab,
+                                Communicator* communicator) {
   const auto t0 = std::chrono::steady_clock::now();
   OVERTAKE_CHECK(operators.size() == sizes.size() && (operators.size() == 2 || operators.size() == 3),
                  "a separable operator has two or three axes");
+  nx_global_ = static_cast<int>(operators[0].rows());
+  communicator_ = communicator != nullptr && communicator->size() > 1 ? communicator : nullptr;
+  slab_ = x_slab.cells() > 0 ? x_slab : Slab{0, nx_global_};
+  OVERTAKE_CHECK(slab_.begin >= 0 && slab_.end <= nx_global_, "the slab of x lies outside the grid");
+  if (slab_.cells() != nx_global_ && communicator_ == nullptr)
+    throw std::invalid_argument("a slab of x needs the communicator of the ranks that hold the others");
+  if (communicator_ != nullptr && !lines_along_x)
+    throw std::invalid_argument("the pressure solve across ranks needs lines along x (x not periodic)");
   n_.clear();
   s_.clear();
   s_rows_.clear();
@@ -70,18 +70,21 @@ void SeparableSolver::factorize(std::vector<Eigen::MatrixXd> operators, std::vec
     s_rows_.emplace_back(s_.back());
     lambda.push_back(eig.eigenvalues());
   }
+  if (lines_) n_[0] = slab_.cells();
   const int nx = n_[0], ny = n_[1], nz = n_.size() == 3 ? n_[2] : 1;
   const auto n = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) * static_cast<std::size_t>(nz);
   if (lines_) {
     // Mode m = j + ny k: (D_x + mu M_x) with mu = lambda_y[j] + lambda_z[k], eliminated from
     // i = 0: l_i = D(i, i-1) / d_(i-1), d_i = D(i, i) + mu h_i - l_i D(i-1, i).
+    // Every rank eliminates the whole of x (a few flops per cell) and keeps its slab's factors.
     const Eigen::MatrixXd& d = operators[0];
     const Eigen::VectorXd& h = sizes[0];
-    for (int i = 0; i < nx; ++i)
-      for (int j = 0; j < nx; ++j)
+    const int nxg = nx_global_, i0 = slab_.begin;
+    for (int i = 0; i < nxg; ++i)
+      for (int j = 0; j < nxg; ++j)
         OVERTAKE_CHECK(std::abs(i - j) <= 1 || d(i, j) == 0.0, "lines along x need a tridiagonal x operator (x not periodic)");
     upper_.assign(static_cast<std::size_t>(nx), 0.0);
-    for (int i = 0; i + 1 < nx; ++i) upper_[static_cast<std::size_t>(i)] = d(i, i + 1);
+    for (int i = i0; i < slab_.end && i + 1 < nxg; ++i) upper_[static_cast<std::size_t>(i - i0)] = d(i, i + 1);
     lower_.assign(n, 0.0);
     pivot_.assign(n, 0.0);
     for (int k = 0; k < nz; ++k)
@@ -89,13 +92,15 @@ void SeparableSolver::factorize(std::vector<Eigen::MatrixXd> operators, std::vec
         const double mu = lambda[1][j] + (nz > 1 ? lambda[2][k] : 0.0);
         const std::size_t m = static_cast<std::size_t>(j + ny * k) * static_cast<std::size_t>(nx);
         double previous = 0.0;
-        for (int i = 0; i < nx; ++i) {
+        for (int i = 0; i < slab_.end; ++i) {
           const double diagonal = d(i, i) + mu * h[i];
           const double l = i == 0 ? 0.0 : d(i, i - 1) / previous;
-          const double eliminated = diagonal - (i == 0 ? 0.0 : l * upper_[static_cast<std::size_t>(i - 1)]);
+          const double eliminated = diagonal - (i == 0 ? 0.0 : l * d(i - 1, i));
           OVERTAKE_CHECK(eliminated > 1e-12 * diagonal, "the separable pressure operator is singular (no Dirichlet side)");
-          lower_[m + static_cast<std::size_t>(i)] = l;
-          pivot_[m + static_cast<std::size_t>(i)] = 1.0 / eliminated;
+          if (i >= i0) {
+            lower_[m + static_cast<std::size_t>(i - i0)] = l;
+            pivot_[m + static_cast<std::size_t>(i - i0)] = 1.0 / eliminated;
+          }
           previous = eliminated;
         }
       }
@@ -120,7 +125,6 @@ void SeparableSolver::factorize(std::vector<Eigen::MatrixXd> operators, std::vec
 
 void SeparableSolver::transform(std::size_t axis, bool forward) {
   using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic>;
-  using Stride = Eigen::OuterStride<>;
   const int nx = n_[0], ny = n_[1], nz = n_.size() == 3 ? n_[2] : 1;
   const Matrix& s = s_[axis];
   if (axis == 0) {
@@ -147,13 +151,7 @@ void SeparableSolver::transform(std::size_t axis, bool forward) {
       const int k = bl / row_blocks, first = (bl % row_blocks) * kBlock, count = std::min(kBlock, rows - first);
       const std::size_t offset = static_cast<std::size_t>(k) * static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) +
                                  static_cast<std::size_t>(first);
-      const int own = rows_in_fixed_order(count, n);
-      multiply_rows(work_.data() + offset, ld, own, n, b, n, swap_.data() + offset, ld);
-      if (own == count) continue;
-      Eigen::Map<const Matrix, 0, Stride> in(work_.data() + offset + own, count - own, n, Stride(ld));
-      Eigen::Map<Matrix, 0, Stride> out(swap_.data() + offset + own, count - own, n, Stride(ld));
-      if (forward) out.noalias() = in * s;
-      else out.noalias() = in * s.transpose();
+      multiply_rows(work_.data() + offset, ld, count, n, b, n, swap_.data() + offset, ld);
     }
   }
   std::swap(work_, swap_);
@@ -173,13 +171,61 @@ void SeparableSolver::solve_lines() {
   }
 }
 
+void SeparableSolver::solve_lines_across() {
+  // Rank r's slab of every mode's line continues rank r - 1's: the forward elimination takes the
+  // last value rank r - 1 eliminated, the back substitution the first value rank r + 1 solved.
+  Communicator& comm = *communicator_;
+  const int rank = comm.rank(), last = comm.size() - 1;
+  const int nx = n_[0], modes = n_[1] * (n_.size() == 3 ? n_[2] : 1);
+  const int chunks = std::min(modes, kChunks);
+  const auto chunk_begin = [&](int c) { return static_cast<int>(static_cast<long>(modes) * c / chunks); };
+  std::vector<double>& edge = edge_;
+  edge.resize(static_cast<std::size_t>(modes / chunks + 1));
+  const auto line = [&](int m) { return static_cast<std::size_t>(m) * static_cast<std::size_t>(nx); };
+  for (int c = 0; c < chunks; ++c) {
+    const int m0 = chunk_begin(c), m1 = chunk_begin(c + 1);
+    const auto count = static_cast<std::size_t>(m1 - m0);
+    if (rank > 0) comm.receive(rank - 1, kForwardTag, edge.data(), count);
+#pragma omp parallel for schedule(static)
+    for (int m = m0; m < m1; ++m) {
+      double* x = work_.data() + line(m);
+      const double* l = lower_.data() + line(m);
+      if (rank > 0) x[0] -= l[0] * edge[static_cast<std::size_t>(m - m0)];
+      for (int i = 1; i < nx; ++i) x[i] -= l[i] * x[i - 1];
+    }
+    if (rank < last) {
+      for (int m = m0; m < m1; ++m) edge[static_cast<std::size_t>(m - m0)] = work_[line(m) + static_cast<std::size_t>(nx - 1)];
+      comm.send(rank + 1, kForwardTag, edge.data(), count);
+    }
+  }
+  for (int c = 0; c < chunks; ++c) {
+    const int m0 = chunk_begin(c), m1 = chunk_begin(c + 1);
+    const auto count = static_cast<std::size_t>(m1 - m0);
+    if (rank < last) comm.receive(rank + 1, kBackwardTag, edge.data(), count);
+#pragma omp parallel for schedule(static)
+    for (int m = m0; m < m1; ++m) {
+      double* x = work_.data() + line(m);
+      const double* p = pivot_.data() + line(m);
+      if (rank < last) x[nx - 1] = (x[nx - 1] - upper_[static_cast<std::size_t>(nx - 1)] * edge[static_cast<std::size_t>(m - m0)]) * p[nx - 1];
+      else x[nx - 1] *= p[nx - 1];
+      for (int i = nx - 2; i >= 0; --i) x[i] = (x[i] - upper_[static_cast<std::size_t>(i)] * x[i + 1]) * p[i];
+    }
+    if (rank > 0) {
+      for (int m = m0; m < m1; ++m) edge[static_cast<std::size_t>(m - m0)] = work_[line(m)];
+      comm.send(rank - 1, kBackwardTag, edge.data(), count);
+    }
+  }
+}
+
 void SeparableSolver::solve(std::vector<double>& bx) {
   const auto t0 = std::chrono::steady_clock::now();
   OVERTAKE_CHECK(bx.size() == work_.size(), "pressure right-hand side has the wrong size");
   std::copy(bx.begin(), bx.end(), work_.begin());
   const std::size_t first = lines_ ? 1 : 0;  // the axes transformed
   for (std::size_t a = first; a < n_.size(); ++a) transform(a, true);
-  if (lines_) {
+  if (communicator_ != nullptr) {
+    solve_lines_across();
+  } else if (lines_) {
     solve_lines();
   } else {
     const auto n = static_cast<std::ptrdiff_t>(work_.size());
