@@ -15,9 +15,11 @@ overtake_benchmark(bench_vehicle SOURCES bench_vehicle.cpp LIBRARIES overtake_ve
 overtake_benchmark(bench_training SOURCES bench_training.cpp LIBRARIES overtake_training)  # train_seconds, svd_peak_gib
 overtake_benchmark(bench_runtime SOURCES bench_runtime.cpp LIBRARIES overtake_runtime overtake_training)  # realtime_factor, scenarios_per_s
 if(OVERTAKE_MPI)
-  # The pressure solve across ranks; a plain executable run under mpiexec (bench_parallel.cpp).
+  # The pressure solve and whole flow steps across ranks; a plain executable run under mpiexec
+  # (bench_parallel.cpp).
   add_executable(bench_parallel bench_parallel.cpp)
-  target_link_libraries(bench_parallel PRIVATE overtake_parallel overtake_cfd)
+  target_link_libraries(bench_parallel PRIVATE overtake_parallel overtake_cfd OpenMP::OpenMP_CXX)
+  target_compile_definitions(bench_parallel PRIVATE OVERTAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   overtake_warnings(bench_parallel)
   set_target_properties(bench_parallel PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()

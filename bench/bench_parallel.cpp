@@ -6,20 +6,27 @@
 // mpiexec, it prints one line per preconditioner from rank 0:
 //   mpiexec -n N bench_parallel [--solves K] [--preconditioner NAME]...   (default: all three, 5 solves)
 // and `--preconditioner separable`: the flow solver's direct solver across slabs of x (no
-// iterations; cfd::SeparableSolver), the solver one rank uses today.
+// iterations; cfd::SeparableSolver), the solver one rank uses today. `--flow STEPS`: whole flow
+// steps across slabs of x on the same grid instead (laminar, the two sedans of data/geometry/sedan.stl
+// side by side 1 m apart at the reference run's start, the crosswind, the moving road), seconds
+// per step of the slowest rank over STEPS steps after two, and cell updates per second.
 // cells, ranks (per axis), the largest rank's halo values per exchange, CG iterations per solve,
 // seconds per solve (the slowest rank's), cell updates per second (cells x solves / seconds), in
 // total and per rank. The right-hand side: a smooth field plus a hashed pseudo-random part, the
 // same on every decomposition.
 #include <mpi.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "overtake/cfd/flow_solver.hpp"
 #include "overtake/cfd/separable_solver.hpp"
 #include "overtake/parallel/distributed_poisson.hpp"
 #include "overtake/parallel/mpi_communicator.hpp"
@@ -87,19 +94,64 @@ void separable_across_slabs(const cfd::Grid& g, int solves, int rank) {
   }
 }
 
+// Whole flow steps across slabs of x in the reference scenario's frame: the grid moves with the
+// cars' mean speed, 25 m/s, so the still air with its 10 m/s crosswind comes at (-25, 10) m/s and
+// the road at -25 m/s; car 1 (20 m/s) drifts back at 5 m/s, car 2 (30 m/s) forward. Laminar
+// (turbulence does not run across ranks yet).
+void flow_across_slabs(const cfd::Grid& g, int steps, int rank) {
+  auto comm = std::make_shared<parallel::MpiCommunicator>(MPI_COMM_WORLD);
+  cfd::FlowOptions o;
+  o.dt = 1e-3;
+  o.freestream = Eigen::Vector2d(-25.0, 10.0);
+  o.z_boundaries = {cfd::BoundaryKind::wall, cfd::BoundaryKind::slip};
+  o.wall_velocity = Eigen::Vector2d(-25.0, 0.0);
+  o.interface_kernel = cfd::InterfaceKernel::smooth;
+  o.interface_width = 2.0;
+  o.communicator = comm;
+  const double t_setup = MPI_Wtime();
+  cfd::FlowSolver solver(g, o);
+  const cfd::Surface sedan = cfd::Surface::load_stl(std::string(OVERTAKE_SOURCE_DIR) + "/data/geometry/sedan.stl");
+  for (int car = 0; car < 2; ++car) {
+    cfd::BodyState s;
+    s.position = Eigen::Vector2d(car == 0 ? -30.0 : -5.0, car == 0 ? 0.0 : 2.85);
+    s.velocity = Eigen::Vector2d(car == 0 ? -5.0 : 5.0, 0.0);
+    solver.add_body(sedan, s);
+  }
+  solver.initialize_uniform(o.freestream);
+  for (int s = 0; s < 2; ++s) solver.step();
+  const double setup = MPI_Wtime() - t_setup;
+  MPI_Barrier(MPI_COMM_WORLD);
+  const double t0 = MPI_Wtime();
+  for (int s = 0; s < steps; ++s) solver.step();
+  double seconds = MPI_Wtime() - t0, slowest = 0.0;
+  MPI_Reduce(&seconds, &slowest, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+  if (rank == 0) {
+    const double updates = static_cast<double>(g.cells()) * steps / slowest;
+    std::printf("flow      cells %zu (%zu x %zu x %zu)  ranks %d  threads per rank %d  set-up and 2 steps %.2f s  %.4f s per step  "
+                "%.3g cell updates/s (%.3g per rank)  car 2 drag %.6g N\n",
+                g.cells(), g.nx(), g.ny(), g.nz(), comm->size(), omp_get_max_threads(), setup, slowest / steps, updates, updates / comm->size(),
+                solver.loads(1).force.x());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   parallel::Session session(argc, argv);
-  int solves = 5;
+  int solves = 5, flow_steps = 0;
   std::vector<std::string> preconditioners;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "--solves" && a + 1 < argc) solves = std::max(1, std::atoi(argv[++a]));
     else if (arg == "--preconditioner" && a + 1 < argc) preconditioners.emplace_back(argv[++a]);
+    else if (arg == "--flow" && a + 1 < argc) flow_steps = std::max(1, std::atoi(argv[++a]));
   }
   if (preconditioners.empty()) preconditioners = {"boomeramg", "gamg", "bjacobi"};
   const cfd::Grid g = reference_coarse_grid();
+  if (flow_steps > 0) {
+    flow_across_slabs(g, flow_steps, session.rank());
+    return 0;
+  }
   using S = parallel::PoissonSide;
   const parallel::PoissonSides sides{S::zero_value, S::zero_gradient, S::zero_gradient, S::zero_gradient, S::zero_gradient, S::zero_gradient};
   for (const std::string& pc : preconditioners) {

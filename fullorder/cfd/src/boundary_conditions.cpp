@@ -66,10 +66,57 @@ void FlowSolver::State::build_boundaries() {
   if (periodic_z != (bc_z[1] == BoundaryKind::periodic)) throw std::invalid_argument("periodic boundaries must come in pairs (z-min with z-max)");
 }
 
-void FlowSolver::State::fill_ghosts(PaddedField& uu, PaddedField& vv) const {
+namespace {
+constexpr int kHaloTag = 1;
+}  // namespace
+
+void FlowSolver::State::exchange_x(PaddedField& f, bool x_faces) const {
+  if (comm == nullptr) return;
   constexpr int G = PaddedField::kGhost;
-  for (int kz = 0; kz < nz; ++kz) {
-    // u: normal to x. Along x first.
+  const int gk = f.nk > 1 ? G : 0;
+  const auto rows = static_cast<std::size_t>((f.nj + 2 * G) * (f.nk + 2 * gk));  // every row, ghost rows included
+  // The west neighbour's last G columns of cells or faces; the east neighbour's first G (cells)
+  // or G + 1 (faces: its first face is this slab's east face).
+  const int west = G, east = x_faces ? G + 1 : G;
+  const int first = f.i_first - G;  // the i of each row's first value
+  auto pack = [&](int i0, int width) {
+    halo_send.resize(rows * static_cast<std::size_t>(width));
+    for (std::size_t r = 0; r < rows; ++r)
+      for (int c = 0; c < width; ++c)
+        halo_send[r * static_cast<std::size_t>(width) + static_cast<std::size_t>(c)] = f.a[r * f.row + static_cast<std::size_t>(i0 - first + c)];
+  };
+  auto unpack = [&](int i0, int width) {
+    for (std::size_t r = 0; r < rows; ++r)
+      for (int c = 0; c < width; ++c)
+        f.a[r * f.row + static_cast<std::size_t>(i0 - first + c)] = halo_receive[r * static_cast<std::size_t>(width) + static_cast<std::size_t>(c)];
+  };
+  const bool has_west = rank > 0, has_east = rank < ranks - 1;
+  if (has_west) {
+    pack(cb, east);  // what the west neighbour takes as its east columns
+    comm->send(rank - 1, kHaloTag, halo_send.data(), halo_send.size());
+  }
+  if (has_east) {
+    pack(ce - G, west);
+    comm->send(rank + 1, kHaloTag, halo_send.data(), halo_send.size());
+  }
+  if (has_east) {
+    halo_receive.resize(rows * static_cast<std::size_t>(east));
+    comm->receive(rank + 1, kHaloTag, halo_receive.data(), halo_receive.size());
+    unpack(ce, east);
+  }
+  if (has_west) {
+    halo_receive.resize(rows * static_cast<std::size_t>(west));
+    comm->receive(rank - 1, kHaloTag, halo_receive.data(), halo_receive.size());
+    unpack(cb - G, west);
+  }
+}
+
+void FlowSolver::State::fill_ghosts(PaddedField& uu, PaddedField& vv) const {
+  // Across ranks the x sides of a slab are the domain's only on the first and last rank; the cut
+  // sides take the neighbours' values, before the y ghosts are filled over every column.
+  constexpr int G = PaddedField::kGhost;
+  // u: normal to x. Along x first.
+  for (int kz = 0; kz < nz; ++kz)
     for (int j = 0; j < ny; ++j) {
       if (periodic_x) {
         uu(nx, j, kz) = uu(0, j, kz);
@@ -79,13 +126,15 @@ void FlowSolver::State::fill_ghosts(PaddedField& uu, PaddedField& vv) const {
         }
       } else {
         for (int k = 1; k <= G; ++k) {
-          uu(-k, j, kz) = uu(0, j, kz);
-          uu(nx + k, j, kz) = uu(nx, j, kz);
+          if (x_min_here) uu(-k, j, kz) = uu(0, j, kz);
+          if (x_max_here) uu(nx + k, j, kz) = uu(nx, j, kz);
         }
       }
     }
-    // u along y (tangential there).
-    for (int i = -G; i <= nx + G; ++i) {
+  exchange_x(uu, true);
+  // u along y (tangential there).
+  for (int kz = 0; kz < nz; ++kz)
+    for (int i = cb - G; i <= ce + G; ++i) {
       for (int k = 1; k <= G; ++k) {
         if (periodic_y) {
           uu(i, -k, kz) = uu(i, ny - k, kz);
@@ -97,8 +146,9 @@ void FlowSolver::State::fill_ghosts(PaddedField& uu, PaddedField& vv) const {
         uu(i, ny - 1 + k, kz) = bc[y_max] == BoundaryKind::inflow ? 2.0 * inflow_u(i) - hi : hi;
       }
     }
-    // v: normal to y. Along y first.
-    for (int i = 0; i < nx; ++i) {
+  // v: normal to y. Along y first.
+  for (int kz = 0; kz < nz; ++kz)
+    for (int i = cb; i < ce; ++i) {
       if (periodic_y) {
         vv(i, ny, kz) = vv(i, 0, kz);
         for (int k = 1; k <= G; ++k) {
@@ -112,7 +162,9 @@ void FlowSolver::State::fill_ghosts(PaddedField& uu, PaddedField& vv) const {
         }
       }
     }
-    // v along x (tangential there).
+  exchange_x(vv, false);
+  // v along x (tangential there).
+  for (int kz = 0; kz < nz; ++kz)
     for (int j = -G; j <= ny + G; ++j) {
       for (int k = 1; k <= G; ++k) {
         if (periodic_x) {
@@ -121,11 +173,10 @@ void FlowSolver::State::fill_ghosts(PaddedField& uu, PaddedField& vv) const {
           continue;
         }
         const double lo = vv(k - 1, j, kz), hi = vv(nx - k, j, kz);
-        vv(-k, j, kz) = bc[x_min] == BoundaryKind::inflow ? 2.0 * inflow_v_face(0) - lo : lo;
-        vv(nx - 1 + k, j, kz) = bc[x_max] == BoundaryKind::inflow ? 2.0 * inflow_v_face(nx) - hi : hi;
+        if (x_min_here) vv(-k, j, kz) = bc[x_min] == BoundaryKind::inflow ? 2.0 * inflow_v_face(0) - lo : lo;
+        if (x_max_here) vv(nx - 1 + k, j, kz) = bc[x_max] == BoundaryKind::inflow ? 2.0 * inflow_v_face(nx) - hi : hi;
       }
     }
-  }
 }
 
 void FlowSolver::State::fill_ghosts_z(PaddedField& uu, PaddedField& vv, PaddedField& ww) const {
@@ -137,7 +188,7 @@ void FlowSolver::State::fill_ghosts_z(PaddedField& uu, PaddedField& vv, PaddedFi
     const double wall = options.wall_velocity[c];
     const bool wall_lo = bc_z[0] == BoundaryKind::wall, wall_hi = bc_z[1] == BoundaryKind::wall;
     for (int j = -G; j < ff.nj + G; ++j)
-      for (int i = -G; i < ff.ni + G; ++i)
+      for (int i = ff.i_first - G; i < ff.i_first + ff.ni + G; ++i)
         for (int k = 1; k <= G; ++k) {
           if (periodic_z) {
             ff(i, j, -k) = ff(i, j, nz - k);
@@ -151,7 +202,7 @@ void FlowSolver::State::fill_ghosts_z(PaddedField& uu, PaddedField& vv, PaddedFi
   }
   // w: normal to z (the boundary faces are w = 0 on slip and wall sides, or wrapped).
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
+    for (int i = cb; i < ce; ++i) {
       if (periodic_z) {
         ww(i, j, nz) = ww(i, j, 0);
         for (int k = 1; k <= G; ++k) {
@@ -167,7 +218,7 @@ void FlowSolver::State::fill_ghosts_z(PaddedField& uu, PaddedField& vv, PaddedFi
     }
   // w along x and y (tangential there): the freestream has no z component, so an inflow side
   // mirrors it about zero.
-  for (int kz = -G; kz <= nz + G; ++kz) {
+  for (int kz = -G; kz <= nz + G; ++kz)
     for (int j = 0; j < ny; ++j)
       for (int k = 1; k <= G; ++k) {
         if (periodic_x) {
@@ -176,10 +227,12 @@ void FlowSolver::State::fill_ghosts_z(PaddedField& uu, PaddedField& vv, PaddedFi
           continue;
         }
         const double lo = ww(k - 1, j, kz), hi = ww(nx - k, j, kz);
-        ww(-k, j, kz) = bc[x_min] == BoundaryKind::inflow ? -lo : lo;
-        ww(nx - 1 + k, j, kz) = bc[x_max] == BoundaryKind::inflow ? -hi : hi;
+        if (x_min_here) ww(-k, j, kz) = bc[x_min] == BoundaryKind::inflow ? -lo : lo;
+        if (x_max_here) ww(nx - 1 + k, j, kz) = bc[x_max] == BoundaryKind::inflow ? -hi : hi;
       }
-    for (int i = -G; i < nx + G; ++i)
+  exchange_x(ww, false);
+  for (int kz = -G; kz <= nz + G; ++kz)
+    for (int i = cb - G; i < ce + G; ++i)
       for (int k = 1; k <= G; ++k) {
         if (periodic_y) {
           ww(i, -k, kz) = ww(i, ny - k, kz);
@@ -190,26 +243,26 @@ void FlowSolver::State::fill_ghosts_z(PaddedField& uu, PaddedField& vv, PaddedFi
         ww(i, -k, kz) = bc[y_min] == BoundaryKind::inflow ? -lo : lo;
         ww(i, ny - 1 + k, kz) = bc[y_max] == BoundaryKind::inflow ? -hi : hi;
       }
-  }
 }
 
 void FlowSolver::State::fill_viscosity_ghosts() {
   constexpr int G = PaddedField::kGhost;
-  for (int kz = 0; kz < nz; ++kz) {
+  for (int kz = 0; kz < nz; ++kz)
     for (int j = 0; j < ny; ++j)
       for (int k = 1; k <= G; ++k) {
-        nu_eff(-k, j, kz) = periodic_x ? nu_eff(nx - k, j, kz) : nu_eff(0, j, kz);
-        nu_eff(nx - 1 + k, j, kz) = periodic_x ? nu_eff(k - 1, j, kz) : nu_eff(nx - 1, j, kz);
+        if (x_min_here) nu_eff(-k, j, kz) = periodic_x ? nu_eff(nx - k, j, kz) : nu_eff(0, j, kz);
+        if (x_max_here) nu_eff(nx - 1 + k, j, kz) = periodic_x ? nu_eff(k - 1, j, kz) : nu_eff(nx - 1, j, kz);
       }
-    for (int i = -G; i < nx + G; ++i)
+  exchange_x(nu_eff, false);
+  for (int kz = 0; kz < nz; ++kz)
+    for (int i = cb - G; i < ce + G; ++i)
       for (int k = 1; k <= G; ++k) {
         nu_eff(i, -k, kz) = periodic_y ? nu_eff(i, ny - k, kz) : nu_eff(i, 0, kz);
         nu_eff(i, ny - 1 + k, kz) = periodic_y ? nu_eff(i, k - 1, kz) : nu_eff(i, ny - 1, kz);
       }
-  }
   if (!three_d) return;
   for (int j = -G; j < ny + G; ++j)
-    for (int i = -G; i < nx + G; ++i)
+    for (int i = cb - G; i < ce + G; ++i)
       for (int k = 1; k <= G; ++k) {
         nu_eff(i, j, -k) = periodic_z ? nu_eff(i, j, nz - k) : nu_eff(i, j, k - 1);
         nu_eff(i, j, nz - 1 + k) = periodic_z ? nu_eff(i, j, k - 1) : nu_eff(i, j, nz - k);

@@ -108,6 +108,7 @@ const std::vector<double>* FlowCheckpoint::find(const std::string& name) const {
 
 FlowCheckpoint FlowSolver::checkpoint() const {
   State& s = *s_;
+  if (s.ranks > 1) throw std::logic_error("flow checkpoints are written on one process (not across ranks yet)");
   FlowCheckpoint c;
   c.time = s.time;
   c.steps = s.steps;
@@ -146,6 +147,7 @@ FlowCheckpoint FlowSolver::checkpoint() const {
 
 void FlowSolver::restore(const FlowCheckpoint& c) {
   State& s = *s_;
+  if (s.ranks > 1) throw std::logic_error("flow checkpoints are restored on one process (not across ranks yet)");
   auto need = [&](const std::string& name, std::size_t size, bool exact_size) -> const std::vector<double>& {
     const std::vector<double>* a = c.find(name);
     if (!a) throw std::invalid_argument("flow checkpoint: no array '" + name + "'");

@@ -40,16 +40,38 @@ FlowSolver::FlowSolver(Grid grid, FlowOptions options) : s_(std::make_unique<Sta
   if (options.marker_passes < 1 || options.marker_passes > 10)
     throw std::invalid_argument("marker passes " + std::to_string(options.marker_passes) + ": expected 1 to 10");
   s.build_boundaries();
+  s.cb = 0;
+  s.ce = s.nx;
+  if (options.communicator && options.communicator->size() > 1) {
+    s.comm = options.communicator.get();
+    s.rank = s.comm->rank();
+    s.ranks = s.comm->size();
+    // Each rank's slab is at least a ghost layer wider than the ghosts it lends its neighbours.
+    const Slab slab = split_cells(s.nx, s.ranks, s.rank, PaddedField::kGhost + 2);
+    s.cb = slab.begin;
+    s.ce = slab.end;
+    if (s.periodic_x) throw std::invalid_argument("across ranks, x cannot be periodic (the ranks are slabs of x)");
+    if (options.turbulence != Turbulence::laminar) throw std::invalid_argument("across ranks, the flow is laminar so far (no turbulence model)");
+    if (options.interface_kernel == InterfaceKernel::markers)
+      throw std::invalid_argument("across ranks, bodies are forced with the solid fraction (not markers) so far");
+    if (options.pressure_solver == PressureSolver::cholmod)
+      throw std::invalid_argument("across ranks, the pressure is solved by diagonalization (not cholmod)");
+  }
+  s.nxl = s.ce - s.cb;
+  s.x_min_here = s.cb == 0;
+  s.x_max_here = s.ce == s.nx;
+  s.fb = s.cb;
+  s.fe = s.x_max_here ? s.nx + 1 : s.ce;
   s.ax.build(s.grid.x, s.periodic_x);
   s.ay.build(s.grid.y, s.periodic_y);
   s.az.build(s.grid.z, s.periodic_z);
   s.build_ambient();
-  for (PaddedField* f : {&s.u, &s.u_old, &s.us, &s.eu, &s.eu_old, &s.eu_pass, &s.du}) f->resize(s.nx + 1, s.ny, s.nz);
-  for (PaddedField* f : {&s.v, &s.v_old, &s.vs, &s.ev, &s.ev_old, &s.ev_pass, &s.dv}) f->resize(s.nx, s.ny + 1, s.nz);
+  for (PaddedField* f : {&s.u, &s.u_old, &s.us, &s.eu, &s.eu_old, &s.eu_pass, &s.du}) f->resize(s.nxl + 1, s.ny, s.nz, s.cb);
+  for (PaddedField* f : {&s.v, &s.v_old, &s.vs, &s.ev, &s.ev_old, &s.ev_pass, &s.dv}) f->resize(s.nxl, s.ny + 1, s.nz, s.cb);
   if (s.three_d)
-    for (PaddedField* f : {&s.w, &s.w_old, &s.ws, &s.ew, &s.ew_old, &s.ew_pass, &s.dw}) f->resize(s.nx, s.ny, s.nz + 1);
-  s.p.resize(s.nx, s.ny, s.nz);
-  s.nu_eff.resize(s.nx, s.ny, s.nz);
+    for (PaddedField* f : {&s.w, &s.w_old, &s.ws, &s.ew, &s.ew_old, &s.ew_pass, &s.dw}) f->resize(s.nxl, s.ny, s.nz + 1, s.cb);
+  s.p.resize(s.nxl, s.ny, s.nz, s.cb);
+  s.nu_eff.resize(s.nxl, s.ny, s.nz, s.cb);
   std::fill(s.nu_eff.a.begin(), s.nu_eff.a.end(), options.viscosity);
   if (options.turbulence == Turbulence::rng_k_epsilon) {
     // Inflow turbulence from intensity and length scale; a body moving through still air uses
@@ -129,6 +151,7 @@ long FlowSolver::steps() const { return s_->steps; }
 const Grid& FlowSolver::grid() const { return s_->grid; }
 const FlowOptions& FlowSolver::options() const { return s_->options; }
 std::array<BoundaryKind, 4> FlowSolver::boundaries() const { return s_->bc; }
+Slab FlowSolver::x_slab() const { return {s_->cb, s_->ce}; }
 double FlowSolver::factorization_seconds() const { return s_->pressure.factor_seconds + s_->separable.factor_seconds; }
 double FlowSolver::pressure_solve_seconds() const { return s_->pressure.solve_seconds + s_->separable.solve_seconds; }
 
@@ -160,16 +183,19 @@ void FlowSolver::set_velocity_from(const std::vector<double>& uf, const std::vec
   OVERTAKE_CHECK(uf.size() == static_cast<std::size_t>((s.nx + 1) * s.ny * s.nz) && vf.size() == static_cast<std::size_t>(s.nx * (s.ny + 1) * s.nz) &&
                      wf.size() == (s.three_d ? static_cast<std::size_t>(s.nx * s.ny * (s.nz + 1)) : 0),
                  "face velocity arrays of the wrong size");
+  // The whole grid's faces given; the slab takes its own and its neighbours' next to it.
+  constexpr int G = PaddedField::kGhost;
+  const int i0 = std::max(0, s.cb - G), i1 = std::min(s.nx, s.ce + G);
   for (int k = 0; k < s.nz; ++k)
     for (int j = 0; j < s.ny; ++j)
-      for (int i = 0; i <= s.nx; ++i) s.u(i, j, k) = uf[static_cast<std::size_t>((k * s.ny + j) * (s.nx + 1) + i)];
+      for (int i = i0; i <= i1; ++i) s.u(i, j, k) = uf[static_cast<std::size_t>((k * s.ny + j) * (s.nx + 1) + i)];
   for (int k = 0; k < s.nz; ++k)
     for (int j = 0; j <= s.ny; ++j)
-      for (int i = 0; i < s.nx; ++i) s.v(i, j, k) = vf[static_cast<std::size_t>((k * (s.ny + 1) + j) * s.nx + i)];
+      for (int i = i0; i < i1; ++i) s.v(i, j, k) = vf[static_cast<std::size_t>((k * (s.ny + 1) + j) * s.nx + i)];
   if (s.three_d)
     for (int k = 0; k <= s.nz; ++k)
       for (int j = 0; j < s.ny; ++j)
-        for (int i = 0; i < s.nx; ++i) s.w(i, j, k) = wf[static_cast<std::size_t>((k * s.ny + j) * s.nx + i)];
+        for (int i = i0; i < i1; ++i) s.w(i, j, k) = wf[static_cast<std::size_t>((k * s.ny + j) * s.nx + i)];
   s.u_old = s.u;
   s.v_old = s.v;
   s.w_old = s.w;
@@ -187,7 +213,7 @@ StepReport FlowSolver::State::check_step() const {
 #pragma omp parallel for collapse(2) schedule(static) reduction(max : courant, divergence) reduction(&& : finite)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
+      for (int i = cb; i < ce; ++i) {
         const double uc = 0.5 * (u(i, j, k) + u(i + 1, j, k)), vc = 0.5 * (v(i, j, k) + v(i, j + 1, k));
         if (!std::isfinite(uc) || !std::isfinite(vc) || !std::isfinite(p(i, j, k))) finite = false;
         double rate = std::fabs(uc) / ax.size(i) + std::fabs(vc) / ay.size(j);
@@ -201,6 +227,13 @@ StepReport FlowSolver::State::check_step() const {
         courant = std::max(courant, rate * dt);
         divergence = std::max(divergence, std::fabs(div));
       }
+  if (comm != nullptr) {  // the maxima over the ranks (and whether any rank's flow is not finite)
+    double m[3] = {courant, divergence, finite ? 0.0 : 1.0};
+    comm->max(m, 3);
+    courant = m[0];
+    divergence = m[1];
+    finite = m[2] == 0.0;
+  }
   r.max_courant = courant;
   r.max_divergence = divergence;
   if (!finite) throw DivergenceError("the flow solution is no longer finite (NaN or infinity) at t = " + std::to_string(time));
@@ -236,6 +269,7 @@ StepReport FlowSolver::step() {
   if (s.options.turbulence == Turbulence::rng_k_epsilon) s.turbulence_step();
   s.time += s.options.dt;
   ++s.steps;
+  s.exchange_x(s.u, true);  // the east face, which the east neighbour corrected
   StepReport r = s.check_step();
   r.step = s.steps;
   r.time = s.time;
@@ -244,6 +278,7 @@ StepReport FlowSolver::step() {
 
 Eigen::Vector2d FlowSolver::velocity_at(const Eigen::Vector2d& x) const {
   const State& s = *s_;
+  OVERTAKE_CHECK(s.ranks == 1, "the flow is sampled at a point on one process (across ranks each holds a slab)");
   OVERTAKE_CHECK(!s.three_d, "velocity_at(x, y) samples a 2D grid");
   // u lives at (face_i, centre_j), v at (centre_i, face_j): bilinear in each lattice.
   auto bilinear = [](const PaddedField& f, const PaddedAxis& axi, bool faces_i, const PaddedAxis& axj, bool faces_j, int ni,
@@ -264,6 +299,7 @@ Eigen::Vector2d FlowSolver::velocity_at(const Eigen::Vector2d& x) const {
 
 double FlowSolver::pressure_at(const Eigen::Vector2d& x) const {
   const State& s = *s_;
+  OVERTAKE_CHECK(s.ranks == 1, "the flow is sampled at a point on one process (across ranks each holds a slab)");
   OVERTAKE_CHECK(!s.three_d, "pressure_at(x, y) samples a 2D grid");
   int i = 0;
   while (i < s.nx - 2 && s.ax.centre(i + 1) < x.x()) ++i;
@@ -278,6 +314,7 @@ double FlowSolver::pressure_at(const Eigen::Vector2d& x) const {
 
 double FlowSolver::pressure_at(const Eigen::Vector3d& x) const {
   const State& s = *s_;
+  OVERTAKE_CHECK(s.ranks == 1, "the flow is sampled at a point on one process (across ranks each holds a slab)");
   OVERTAKE_CHECK(s.three_d, "pressure_at(x, y, z) samples a 3D grid");
   auto cell_below = [](const PaddedAxis& a, int n, double c) {
     int i = 0;
@@ -297,6 +334,7 @@ double FlowSolver::pressure_at(const Eigen::Vector3d& x) const {
 
 Eigen::Vector3d FlowSolver::velocity_at(const Eigen::Vector3d& x) const {
   const State& s = *s_;
+  OVERTAKE_CHECK(s.ranks == 1, "the flow is sampled at a point on one process (across ranks each holds a slab)");
   OVERTAKE_CHECK(s.three_d, "velocity_at(x, y, z) samples a 3D grid");
   // u lives at (face_i, centre_j, centre_k), v at (centre_i, face_j, centre_k), w at (centre_i,
   // centre_j, face_k): trilinear in each lattice.
@@ -343,24 +381,24 @@ bool FlowSolver::inside_body(const Eigen::Vector2d& x) const {
 
 void FlowSolver::cell_w(std::vector<double>& wc) const {
   const State& s = *s_;
-  wc.assign(static_cast<std::size_t>(s.nx * s.ny * s.nz), 0.0);
+  wc.assign(static_cast<std::size_t>(s.nxl * s.ny * s.nz), 0.0);
   if (!s.three_d) return;
   for (int k = 0; k < s.nz; ++k)
     for (int j = 0; j < s.ny; ++j)
-      for (int i = 0; i < s.nx; ++i) wc[static_cast<std::size_t>(s.cell(i, j, k))] = 0.5 * (s.w(i, j, k) + s.w(i, j, k + 1));
+      for (int i = s.cb; i < s.ce; ++i) wc[static_cast<std::size_t>(s.cell(i, j, k))] = 0.5 * (s.w(i, j, k) + s.w(i, j, k + 1));
 }
 
 void FlowSolver::cell_fields(std::vector<double>& uc, std::vector<double>& vc, std::vector<double>& pc,
                              std::vector<double>& solid) const {
   const State& s = *s_;
-  const auto n = static_cast<std::size_t>(s.nx * s.ny * s.nz);
+  const auto n = static_cast<std::size_t>(s.nxl * s.ny * s.nz);
   uc.assign(n, 0.0);
   vc.assign(n, 0.0);
   pc.assign(n, 0.0);
   solid.assign(n, 0.0);
   for (int k = 0; k < s.nz; ++k)
     for (int j = 0; j < s.ny; ++j)
-      for (int i = 0; i < s.nx; ++i) {
+      for (int i = s.cb; i < s.ce; ++i) {
         const auto c = static_cast<std::size_t>(s.cell(i, j, k));
         uc[c] = 0.5 * (s.u(i, j, k) + s.u(i + 1, j, k));
         vc[c] = 0.5 * (s.v(i, j, k) + s.v(i, j + 1, k));
@@ -372,7 +410,7 @@ void FlowSolver::cell_fields(std::vector<double>& uc, std::vector<double>& vc, s
       const RigidMotion m(b.state);
       for (int k = 0; k < s.nz; ++k)
         for (int j = 0; j < s.ny; ++j)
-          for (int i = 0; i < s.nx; ++i) {
+          for (int i = s.cb; i < s.ce; ++i) {
             const Eigen::Vector3d local = m.to_body(Eigen::Vector3d(s.ax.centre(i), s.ay.centre(j), s.az.centre(k)) - m.origin);
             const double delta = std::cbrt(s.ax.size(i) * s.ay.size(j) * s.az.size(k));
             const double alpha = std::clamp(0.5 - b.signed_distance_3d(local, 0.5 * delta) / delta, 0.0, 1.0);
@@ -382,14 +420,14 @@ void FlowSolver::cell_fields(std::vector<double>& uc, std::vector<double>& vc, s
       continue;
     }
     for (int j = 0; j < s.ny; ++j)
-      for (int i = 0; i < s.nx; ++i) {
+      for (int i = s.cb; i < s.ce; ++i) {
         const Eigen::Vector2d r = Eigen::Vector2d(s.ax.centre(i), s.ay.centre(j)) - b.state.position;
         if (r.norm() > b.outline.radius() + 2 * std::max(s.ax.size(i), s.ay.size(j))) continue;
         const Eigen::Vector2d local(c * r.x() + sn * r.y(), -sn * r.x() + c * r.y());
         const double delta = std::sqrt(s.ax.size(i) * s.ay.size(j));
         const double d = b.signed_distance(local, 0.5 * delta);
         const double alpha = std::clamp(0.5 - d / delta, 0.0, 1.0);
-        auto& a = solid[static_cast<std::size_t>(j * s.nx + i)];
+        auto& a = solid[static_cast<std::size_t>(s.cell(i, j, 0))];
         a = std::max(a, alpha);
       }
   }
@@ -397,14 +435,14 @@ void FlowSolver::cell_fields(std::vector<double>& uc, std::vector<double>& vc, s
 
 void FlowSolver::turbulence_fields(std::vector<double>& kf, std::vector<double>& ef, std::vector<double>& nf) const {
   const State& s = *s_;
-  const auto n = static_cast<std::size_t>(s.nx * s.ny * s.nz);  // zeros on laminar runs
+  const auto n = static_cast<std::size_t>(s.nxl * s.ny * s.nz);  // zeros on laminar runs
   kf.assign(n, 0.0);
   ef.assign(n, 0.0);
   nf.assign(n, 0.0);
   if (s.options.turbulence != Turbulence::rng_k_epsilon) return;
   for (int k = 0; k < s.nz; ++k)
     for (int j = 0; j < s.ny; ++j)
-      for (int i = 0; i < s.nx; ++i) {
+      for (int i = s.cb; i < s.ce; ++i) {
         const auto idx = static_cast<std::size_t>(s.cell(i, j, k));
         kf[idx] = s.turbulence.k(i, j, k);
         ef[idx] = s.turbulence.epsilon(i, j, k);
@@ -422,29 +460,29 @@ void FlowSolver::set_turbulence(double kv, double ev) {
 
 const std::vector<double>& FlowSolver::face_u() const {
   State& s = *s_;
-  s.flat_u.resize(static_cast<std::size_t>((s.nx + 1) * s.ny * s.nz));
+  s.flat_u.resize(static_cast<std::size_t>((s.nxl + 1) * s.ny * s.nz));
   for (int k = 0; k < s.nz; ++k)
     for (int j = 0; j < s.ny; ++j)
-      for (int i = 0; i <= s.nx; ++i) s.flat_u[static_cast<std::size_t>((k * s.ny + j) * (s.nx + 1) + i)] = s.u(i, j, k);
+      for (int i = s.cb; i <= s.ce; ++i) s.flat_u[static_cast<std::size_t>((k * s.ny + j) * (s.nxl + 1) + i - s.cb)] = s.u(i, j, k);
   return s.flat_u;
 }
 
 const std::vector<double>& FlowSolver::face_v() const {
   State& s = *s_;
-  s.flat_v.resize(static_cast<std::size_t>(s.nx * (s.ny + 1) * s.nz));
+  s.flat_v.resize(static_cast<std::size_t>(s.nxl * (s.ny + 1) * s.nz));
   for (int k = 0; k < s.nz; ++k)
     for (int j = 0; j <= s.ny; ++j)
-      for (int i = 0; i < s.nx; ++i) s.flat_v[static_cast<std::size_t>((k * (s.ny + 1) + j) * s.nx + i)] = s.v(i, j, k);
+      for (int i = s.cb; i < s.ce; ++i) s.flat_v[static_cast<std::size_t>((k * (s.ny + 1) + j) * s.nxl + i - s.cb)] = s.v(i, j, k);
   return s.flat_v;
 }
 
 const std::vector<double>& FlowSolver::face_w() const {
   State& s = *s_;
-  s.flat_w.resize(s.three_d ? static_cast<std::size_t>(s.nx * s.ny * (s.nz + 1)) : 0);
+  s.flat_w.resize(s.three_d ? static_cast<std::size_t>(s.nxl * s.ny * (s.nz + 1)) : 0);
   if (!s.three_d) return s.flat_w;
   for (int k = 0; k <= s.nz; ++k)
     for (int j = 0; j < s.ny; ++j)
-      for (int i = 0; i < s.nx; ++i) s.flat_w[static_cast<std::size_t>((k * s.ny + j) * s.nx + i)] = s.w(i, j, k);
+      for (int i = s.cb; i < s.ce; ++i) s.flat_w[static_cast<std::size_t>((k * s.ny + j) * s.nxl + i - s.cb)] = s.w(i, j, k);
   return s.flat_w;
 }
 

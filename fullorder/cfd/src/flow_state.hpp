@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -22,27 +23,42 @@ namespace overtake::cfd {
 
 /// Values on an ni x nj (x nk) lattice with kGhost ghost layers on every side; a lattice with one
 /// layer in k (2D) has no ghosts in k, so its layout is that of a plane and (i, j) is (i, j, 0).
+/// On a rank that holds a slab of x, the lattice is the slab's: i runs over [i_first, i_first + ni)
+/// (and its ghosts), indexed as on one process (global i).
 struct PaddedField {
   static constexpr int kGhost = 2;
   int ni = 0, nj = 0, nk = 1;
-  std::size_t row = 0, plane = 0, origin = 0;  ///< strides in j and k, offset of (0, 0, 0)
+  int i_first = 0;  ///< the first i held (0 on one process)
+  std::size_t row = 0, plane = 0;  ///< strides in j and k
+  std::ptrdiff_t origin = 0;       ///< offset of (0, 0, 0)
   std::vector<double> a;
-  void resize(int ni_, int nj_, int nk_ = 1) {
+  void resize(int ni_, int nj_, int nk_ = 1, int i_first_ = 0) {
     ni = ni_;
     nj = nj_;
     nk = nk_;
+    i_first = i_first_;
     const int gk = nk > 1 ? kGhost : 0;
     row = static_cast<std::size_t>(ni + 2 * kGhost);
     plane = row * static_cast<std::size_t>(nj + 2 * kGhost);
-    origin = static_cast<std::size_t>(gk) * plane + static_cast<std::size_t>(kGhost) * row + static_cast<std::size_t>(kGhost);
+    origin = static_cast<std::ptrdiff_t>(static_cast<std::size_t>(gk) * plane + static_cast<std::size_t>(kGhost) * row) + kGhost - i_first;
     a.assign(plane * static_cast<std::size_t>(nk + 2 * gk), 0.0);
   }
   std::size_t index(int i, int j) const {
-    return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(origin) + static_cast<std::ptrdiff_t>(j) * static_cast<std::ptrdiff_t>(row) + i);
+    return static_cast<std::size_t>(origin + static_cast<std::ptrdiff_t>(j) * static_cast<std::ptrdiff_t>(row) + i);
   }
   std::size_t index(int i, int j, int k) const {
-    return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(origin) + static_cast<std::ptrdiff_t>(k) * static_cast<std::ptrdiff_t>(plane) +
+    return static_cast<std::size_t>(origin + static_cast<std::ptrdiff_t>(k) * static_cast<std::ptrdiff_t>(plane) +
                                     static_cast<std::ptrdiff_t>(j) * static_cast<std::ptrdiff_t>(row) + i);
+  }
+  /// The i of a flat index (the row stride is a multiple of everything above it).
+  int column(std::size_t index) const { return static_cast<int>(index % row) - kGhost + i_first; }
+  /// The (i, j, k) of a flat index.
+  std::array<int, 3> position(std::size_t index) const {
+    const int i = column(index);
+    const auto rows = (static_cast<std::ptrdiff_t>(index) - origin - i) / static_cast<std::ptrdiff_t>(row);  // k (nj + 2 G) + j
+    const auto per_plane = static_cast<std::ptrdiff_t>(nj + 2 * kGhost);
+    const auto k = rows >= 0 ? rows / per_plane : -((-rows + per_plane - 1) / per_plane);
+    return {i, static_cast<int>(rows - k * per_plane), static_cast<int>(k)};
   }
   double& operator()(int i, int j) { return a[index(i, j)]; }
   double operator()(int i, int j) const { return a[index(i, j)]; }
@@ -242,6 +258,22 @@ struct FlowSolver::State {
   bool periodic_x = false, periodic_y = false, periodic_z = false;
   int nx = 0, ny = 0, nz = 1;
   bool three_d = false;  ///< nz > 1: the z terms and the w lattice are on
+  // Across ranks (FlowOptions::communicator of more than one rank) this rank holds a slab of x:
+  // every index stays global, the fields hold the slab and its ghosts, and the values beyond the
+  // slab's cut sides come from the neighbours (exchange_x). On one process the slab is all of x.
+  Communicator* comm = nullptr;  ///< null on one process
+  int rank = 0, ranks = 1;
+  int cb = 0, ce = 0;            ///< the cells of x held, [cb, ce)
+  int fb = 0, fe = 0;            ///< the x-faces owned, [fb, fe): the cells' west faces, and face nx on the last rank
+  int nxl = 0;                   ///< ce - cb
+  bool x_min_here = true, x_max_here = true;  ///< the slab holds the x-min (x-max) side of the domain
+  /// Across ranks: the field's values beyond the slab's cut sides from the neighbours (kGhost
+  /// columns of cells, or of x-faces and the east face itself, which the east neighbour owns),
+  /// on every row of the field, ghost rows included. Nothing on one process.
+  void exchange_x(PaddedField& f, bool x_faces) const;
+  mutable std::vector<double> halo_send, halo_receive;
+  std::vector<double> phi_left;    ///< across ranks: the pressure correction of the cells just west of the slab, per (j, k)
+  std::vector<double> line_store;  ///< across ranks: the x lines' eliminated rows between their two passes
   PaddedAxis ax, ay, az;
 
   // Kinematic pressure p/rho at cell centres; face velocities at time n and n-1; explicit terms.
@@ -331,8 +363,8 @@ struct FlowSolver::State {
   bool u_unknown(int i) const { return periodic_x ? (i >= 0 && i < nx) : (i >= 1 && i < nx); }
   bool v_unknown(int j) const { return periodic_y ? (j >= 0 && j < ny) : (j >= 1 && j < ny); }
   bool w_unknown(int k) const { return periodic_z ? (k >= 0 && k < nz) : (k >= 1 && k < nz); }
-  /// Flat index of cell (i, j, k) in the pressure unknowns.
-  int cell(int i, int j, int k) const { return (k * ny + j) * nx + i; }
+  /// Flat index of cell (i, j, k) of the slab in the pressure unknowns.
+  int cell(int i, int j, int k) const { return (k * ny + j) * nxl + i - cb; }
   // The ambient flow the inflow sides take (FlowOptions::ambient_wind), along x at the x-faces
   // and at the cell centres, ghosts included (index f + kGhost, c + kGhost), at the time of the
   // step's new level; and its source in the form the predictor adds (beta dt S). Constant (the

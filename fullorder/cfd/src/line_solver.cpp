@@ -35,4 +35,45 @@ OVERTAKE_CFD_LINE_CLONES void thomas_batch(int m, const double* a, double* b, do
   }
 }
 
+OVERTAKE_CFD_LINE_CLONES void thomas_batch_forward(int m, const double* a, const double* b, double* c, double* d, const double* c_in,
+                                                  const double* d_in) {
+  constexpr int W = kLineBatch;
+  Lanes cp, dp;
+  int k = 0;
+  if (c_in == nullptr) {  // the lines' first rows: thomas()'s first step
+    cp = load(c) / load(b);
+    dp = load(d) / load(b);
+    store(c, cp);
+    store(d, dp);
+    k = 1;
+  } else {
+    cp = load(c_in);
+    dp = load(d_in);
+  }
+  for (; k < m; ++k) {
+    const Lanes ak = load(a + k * W);
+    const Lanes denom = load(b + k * W) - ak * cp;
+    cp = load(c + k * W) / denom;
+    dp = (load(d + k * W) - ak * dp) / denom;
+    store(c + k * W, cp);
+    store(d + k * W, dp);
+  }
+}
+
+OVERTAKE_CFD_LINE_CLONES void thomas_batch_backward(int m, const double* c, double* d, const double* x_in) {
+  constexpr int W = kLineBatch;
+  int k = m - 1;
+  Lanes next;
+  if (x_in == nullptr) {  // the lines' last rows: their eliminated value is their solution
+    next = load(d + k * W);
+    --k;
+  } else {
+    next = load(x_in);
+  }
+  for (; k >= 0; --k) {
+    next = load(d + k * W) - load(c + k * W) * next;
+    store(d + k * W, next);
+  }
+}
+
 }  // namespace overtake::cfd

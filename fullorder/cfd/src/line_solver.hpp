@@ -33,6 +33,16 @@ inline constexpr int kLineBatch = 8;
 /// d must not overlap.
 void thomas_batch(int m, const double* a, double* b, double* c, double* d);
 
+/// thomas_batch's two passes apart, for lines whose rows are shared among ranks in order (each a
+/// slab of the rows): the forward elimination of this rank's m rows from the previous rank's last
+/// eliminated row (c_in, d_in: one value per lane), or from the lines' first row where c_in is
+/// null; then, once the next rank has solved its rows, the back substitution from its first
+/// solution (x_in, per lane), or from this rank's last row where x_in is null (the lines' end).
+/// Each lane goes through thomas()'s operations for its rows in thomas()'s order, so the ranks'
+/// solutions together are the one-rank solution to the bit.
+void thomas_batch_forward(int m, const double* a, const double* b, double* c, double* d, const double* c_in, const double* d_in);
+void thomas_batch_backward(int m, const double* c, double* d, const double* x_in);
+
 /// The four interleaved arrays of one thread's batch (State::batch_scratch, rows of length m).
 struct LineBatch {
   double *a, *b, *c, *d;

@@ -256,13 +256,14 @@ void FlowSolver::State::move_bodies() {
       const Eigen::Vector2d acc = s.acceleration + s.yaw_acceleration * Eigen::Vector2d(-r.y(), r.x()) - s.yaw_rate * s.yaw_rate * r;
       list.push_back(ForcedFace{field.index(i, j), alpha, vel[component], volume, r, acc[component], 0.0});
     };
+    // The slab's faces only (across ranks each forces its own).
     for (int j = j_lo; j <= j_hi; ++j)
-      for (int i = std::max(i_lo, 1); i <= std::min(i_hi + 1, nx - 1); ++i) {
+      for (int i = std::max({i_lo, 1, fb}); i <= std::min({i_hi + 1, nx - 1, fe - 1}); ++i) {
         const double dxu = ax.centre(i) - ax.centre(i - 1), dy = ay.size(j);
         add(b.u_faces, u, i, j, Eigen::Vector2d(ax.face(i), ay.centre(j)), dxu, dy, 0);
       }
     for (int j = std::max(j_lo, 1); j <= std::min(j_hi + 1, ny - 1); ++j)
-      for (int i = i_lo; i <= i_hi; ++i) {
+      for (int i = std::max(i_lo, cb); i <= std::min(i_hi, ce - 1); ++i) {
         const double dyv = ay.centre(j) - ay.centre(j - 1), dx = ax.size(i);
         add(b.v_faces, v, i, j, Eigen::Vector2d(ax.centre(i), ay.face(j)), dx, dyv, 1);
       }
@@ -271,9 +272,39 @@ void FlowSolver::State::move_bodies() {
   }
 }
 
+namespace {
+
+// Across ranks: every rank's forced faces' shares of a body's load, merged into the order in which
+// one process adds them (each lattice's faces by their global k, j, i), so that every rank adds
+// them in that order and holds the one-process load to the bit. Per face: the key, the share and
+// the two lever arms the load takes it with.
+struct LoadShares {
+  std::vector<double> u, v, w;  // (key, share, r1, r2) per face
+  void add(std::vector<double>& list, double key, double share, double r1, double r2) { list.insert(list.end(), {key, share, r1, r2}); }
+};
+
+std::vector<double> merged(Communicator& comm, const std::vector<double>& mine) {
+  std::vector<double> all = comm.gather(mine);
+  const std::size_t faces = all.size() / 4;
+  std::vector<std::size_t> order(faces);
+  for (std::size_t f = 0; f < faces; ++f) order[f] = f;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return all[4 * a] < all[4 * b]; });
+  std::vector<double> sorted(all.size());
+  for (std::size_t f = 0; f < faces; ++f) std::copy_n(all.begin() + static_cast<std::ptrdiff_t>(4 * order[f]), 4, sorted.begin() + static_cast<std::ptrdiff_t>(4 * f));
+  return sorted;
+}
+
+}  // namespace
+
 void FlowSolver::State::direct_forcing(double beta, bool record_loads) {
   const double rho = options.density;
   const double bdt = beta * options.dt;
+  const bool across = comm != nullptr && record_loads;
+  // A face's key: its global (k, j, i) in lexicographic order, on the lattice of `field`.
+  const auto key = [&](const PaddedField& field, std::size_t index) {
+    const auto [i, j, k] = field.position(index);
+    return (static_cast<double>(k) * (ny + 1) + j) * (nx + 1) + i;
+  };
   for (Body& b : bodies) {
     Eigen::Vector2d force = Eigen::Vector2d::Zero();
     double moment = 0.0;
@@ -289,22 +320,42 @@ void FlowSolver::State::direct_forcing(double beta, bool record_loads) {
       u_f += f.alpha * (f.body_velocity - u_f);
       return -rho * forcing * f.volume + rho * f.alpha * f.volume * f.acceleration;
     };
+    // Each face's share, added in the faces' order (across ranks, after the merge below).
+    const auto add_u = [&](double fx, double ry, double rz) {
+      force.x() += fx;
+      moment -= ry * fx;  // r x (Fx, 0) = -r_y Fx
+      moment_xy.y() += rz * fx;
+    };
+    const auto add_v = [&](double fy, double rx, double rz) {
+      force.y() += fy;
+      moment += rx * fy;  // r x (0, Fy) = r_x Fy
+      moment_xy.x() -= rz * fy;
+    };
+    const auto add_w = [&](double fz, double rx, double ry) {
+      force_z += fz;
+      moment_xy += Eigen::Vector2d(ry * fz, -rx * fz);
+    };
+    LoadShares shares;
     for (const ForcedFace& f : b.u_faces) {
       const double fx = relax(us, f);
-      force.x() += fx;
-      moment -= f.r.y() * fx;  // r x (Fx, 0) = -r_y Fx
-      moment_xy.y() += f.rz * fx;
+      if (across) shares.add(shares.u, key(us, f.index), fx, f.r.y(), f.rz);
+      else add_u(fx, f.r.y(), f.rz);
     }
     for (const ForcedFace& f : b.v_faces) {
       const double fy = relax(vs, f);
-      force.y() += fy;
-      moment += f.r.x() * fy;  // r x (0, Fy) = r_x Fy
-      moment_xy.x() -= f.rz * fy;
+      if (across) shares.add(shares.v, key(vs, f.index), fy, f.r.x(), f.rz);
+      else add_v(fy, f.r.x(), f.rz);
     }
     for (const ForcedFace& f : b.w_faces) {
       const double fz = relax(ws, f);
-      force_z += fz;
-      moment_xy += Eigen::Vector2d(f.r.y() * fz, -f.r.x() * fz);
+      if (across) shares.add(shares.w, key(ws, f.index), fz, f.r.x(), f.r.y());
+      else add_w(fz, f.r.x(), f.r.y());
+    }
+    if (across) {
+      const std::vector<double> u_all = merged(*comm, shares.u), v_all = merged(*comm, shares.v), w_all = merged(*comm, shares.w);
+      for (std::size_t q = 0; q < u_all.size(); q += 4) add_u(u_all[q + 1], u_all[q + 2], u_all[q + 3]);
+      for (std::size_t q = 0; q < v_all.size(); q += 4) add_v(v_all[q + 1], v_all[q + 2], v_all[q + 3]);
+      for (std::size_t q = 0; q < w_all.size(); q += 4) add_w(w_all[q + 1], w_all[q + 2], w_all[q + 3]);
     }
     if (options.interface_kernel == InterfaceKernel::markers) {
       marker_forcing(b, bdt, force, moment);

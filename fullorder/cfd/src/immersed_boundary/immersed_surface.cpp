@@ -219,15 +219,15 @@ void FlowSolver::State::place_surface_faces(Body& b) {
   };
   for (int k = k_lo; k <= k_hi; ++k)
     for (int j = j_lo; j <= j_hi; ++j)
-      for (int i = std::max(i_lo, 1); i <= std::min(i_hi + 1, nx - 1); ++i)
+      for (int i = std::max({i_lo, 1, fb}); i <= std::min({i_hi + 1, nx - 1, fe - 1}); ++i)  // the slab's faces only
         add(b.u_faces, u, i, j, k, {ax.face(i), ay.centre(j), az.centre(k)}, (ax.centre(i) - ax.centre(i - 1)) * ay.size(j) * az.size(k), 0);
   for (int k = k_lo; k <= k_hi; ++k)
     for (int j = std::max(j_lo, 1); j <= std::min(j_hi + 1, ny - 1); ++j)
-      for (int i = i_lo; i <= i_hi; ++i)
+      for (int i = std::max(i_lo, cb); i <= std::min(i_hi, ce - 1); ++i)
         add(b.v_faces, v, i, j, k, {ax.centre(i), ay.face(j), az.centre(k)}, ax.size(i) * (ay.centre(j) - ay.centre(j - 1)) * az.size(k), 1);
   for (int k = std::max(k_lo, 1); k <= std::min(k_hi + 1, nz - 1); ++k)
     for (int j = j_lo; j <= j_hi; ++j)
-      for (int i = i_lo; i <= i_hi; ++i)
+      for (int i = std::max(i_lo, cb); i <= std::min(i_hi, ce - 1); ++i)
         add(b.w_faces, w, i, j, k, {ax.centre(i), ay.centre(j), az.face(k)}, ax.size(i) * ay.size(j) * (az.centre(k) - az.centre(k - 1)), 2);
 }
 

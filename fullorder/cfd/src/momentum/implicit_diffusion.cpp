@@ -88,15 +88,15 @@ template <bool ThreeD>
   }
 }
 
-// D v^n on the solved y-face row j of plane k (cells i in [0, nx)) into dv.
+// D v^n on the solved y-face row j of plane k (cells i in [lo, hi)) into dv.
 template <bool ThreeD>
-[[gnu::always_inline]] inline void v_diffusion_row(const FlowSolver::State& s, const PaddedField& vv, PaddedField& dv, int j, int k, int nx) {
+[[gnu::always_inline]] inline void v_diffusion_row(const FlowSolver::State& s, const PaddedField& vv, PaddedField& dv, int j, int k, int lo, int hi) {
   const PaddedAxis &ax = s.ax, &ay = s.ay, &Z = s.az;
   const double dyv = ay.centre(j) - ay.centre(j - 1);
   const double dn = ay.face(j + 1) - ay.face(j), ds = ay.face(j) - ay.face(j - 1);
   const double dt = ThreeD ? Z.centre(k + 1) - Z.centre(k) : 0.0, db = ThreeD ? Z.centre(k) - Z.centre(k - 1) : 0.0, dz = Z.size(k);
 #pragma omp simd
-  for (int i = 0; i < nx; ++i) {
+  for (int i = lo; i < hi; ++i) {
     const double dx = ax.size(i);
     const double fn = s.nu_eff(i, j, k) * (vv(i, j + 1, k) - vv(i, j, k)) / dn;
     const double fs = s.nu_eff(i, j - 1, k) * (vv(i, j, k) - vv(i, j - 1, k)) / ds;
@@ -112,15 +112,15 @@ template <bool ThreeD>
   }
 }
 
-// D w^n on the solved z-face row j of plane k (cells i in [0, nx)) into dw (3D).
-[[gnu::always_inline]] inline void w_diffusion_row(const FlowSolver::State& s, const PaddedField& ww, PaddedField& dw, int j, int k, int nx) {
+// D w^n on the solved z-face row j of plane k (cells i in [lo, hi)) into dw (3D).
+[[gnu::always_inline]] inline void w_diffusion_row(const FlowSolver::State& s, const PaddedField& ww, PaddedField& dw, int j, int k, int lo, int hi) {
   const PaddedAxis &ax = s.ax, &ay = s.ay, &Z = s.az;
   const double dzw = Z.centre(k) - Z.centre(k - 1);
   const double dy = ay.size(j);
   const double dt = Z.face(k + 1) - Z.face(k), db = Z.face(k) - Z.face(k - 1);
   const double dn = ay.centre(j + 1) - ay.centre(j), ds = ay.centre(j) - ay.centre(j - 1);
 #pragma omp simd
-  for (int i = 0; i < nx; ++i) {
+  for (int i = lo; i < hi; ++i) {
     const double dx = ax.size(i);
     const double ft = s.nu_eff(i, j, k) * (ww(i, j, k + 1) - ww(i, j, k)) / dt;
     const double fb = s.nu_eff(i, j, k - 1) * (ww(i, j, k) - ww(i, j, k - 1)) / db;
@@ -136,7 +136,7 @@ template <bool ThreeD>
 
 OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::diffusion_terms(PaddedField& uu, PaddedField& vv, PaddedField& ww) {
   // D u^n on the u, v (and w) lattices, into du / dv / dw (ghosts of the fields and nu_eff are filled).
-  const int u_lo = periodic_x ? 0 : 1, u_hi = nx;  // the solved x-faces (u_unknown)
+  const int u_lo = std::max(periodic_x ? 0 : 1, fb), u_hi = std::min(nx, fe);  // the solved x-faces (u_unknown) of the slab
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j) {
@@ -147,14 +147,14 @@ OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::diffusion_terms(PaddedField& uu
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j <= ny; ++j) {
       if (!v_unknown(j)) continue;
-      if (three_d) v_diffusion_row<true>(*this, vv, dv, j, k, nx);
-      else v_diffusion_row<false>(*this, vv, dv, j, k, nx);
+      if (three_d) v_diffusion_row<true>(*this, vv, dv, j, k, cb, ce);
+      else v_diffusion_row<false>(*this, vv, dv, j, k, cb, ce);
     }
   if (!three_d) return;
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k <= nz; ++k)
     for (int j = 0; j < ny; ++j)
-      if (w_unknown(k)) w_diffusion_row(*this, ww, dw, j, k, nx);
+      if (w_unknown(k)) w_diffusion_row(*this, ww, dw, j, k, cb, ce);
 }
 
 namespace {
@@ -229,15 +229,109 @@ OVERTAKE_CFD_LINE_CLONES void sweep_lines(std::vector<double>& scratch, std::vec
 
 }  // namespace
 
+namespace {
+
+constexpr int kLineForwardTag = 201, kLineBackwardTag = 202;
+
+// One ADI sweep of lines along x whose rows are shared among the ranks in order, this rank's
+// rows [first, first + n) of every line (its slab's): in each of `planes` planes `lines` lines,
+// taken kLineBatch at a time as sweep_lines does. The forward elimination runs rank after rank
+// (each batch starts from the previous rank's last eliminated row), the back substitution from
+// the last rank back, both in chunks of batches so that neighbours work on different chunks at
+// once; each batch's eliminated rows wait in State::line_store between the passes. The ghost rule
+// lo applies on the lines' first row (the first rank), hi on their last (the last rank). Each line
+// goes through thomas()'s operations in thomas()'s order: the one-rank result to the bit.
+template <class Wanted, class Row, class Store>
+OVERTAKE_CFD_LINE_CLONES void sweep_x_lines_across(FlowSolver::State& s, int planes, int lines, int n, int first, double lo, double hi, Wanted wanted,
+                                                   Row row, Store store) {
+  constexpr int W = kLineBatch;
+  Communicator& comm = *s.comm;
+  const bool first_rank = s.rank == 0, last_rank = s.rank == s.ranks - 1;
+  const int blocks = (lines + W - 1) / W, batches = planes * blocks;
+  if (batches == 0 || n <= 0) return;
+  const int chunks = std::min(batches, 32);
+  const auto chunk_begin = [&](int c) { return static_cast<int>(static_cast<long>(batches) * c / chunks); };
+  const std::size_t per_batch = 2 * static_cast<std::size_t>(n) * W;  // the eliminated c and d
+  if (s.line_store.size() < per_batch * static_cast<std::size_t>(batches)) s.line_store.resize(per_batch * static_cast<std::size_t>(batches));
+  const int most = batches / chunks + 1;
+  std::vector<double> in(2 * W * static_cast<std::size_t>(most)), out(2 * W * static_cast<std::size_t>(most));
+  const int m = s.line_length;
+  for (int c = 0; c < chunks; ++c) {
+    const int b0 = chunk_begin(c), b1 = chunk_begin(c + 1);
+    const auto values = 2 * W * static_cast<std::size_t>(b1 - b0);
+    if (!first_rank) comm.receive(s.rank - 1, kLineForwardTag, in.data(), values);
+#pragma omp parallel for schedule(static)
+    for (int bt = b0; bt < b1; ++bt) {
+      const int k = bt / blocks, p0 = (bt % blocks) * W;
+      LineBatch L(s.batch_scratch, omp_get_thread_num(), m);
+      bool lane[W];
+      for (int l = 0; l < W; ++l) lane[l] = p0 + l < lines && wanted(k, p0 + l);
+      for (int q = 0; q < n; ++q)
+        for (int l = 0; l < W; ++l) {
+          const std::size_t at = static_cast<std::size_t>(q * W + l);
+          if (!lane[l]) {
+            L.a[at] = L.c[at] = L.d[at] = 0.0;
+            L.b[at] = 1.0;
+            continue;
+          }
+          row(k, p0 + l, first + q, L.a[at], L.b[at], L.c[at], L.d[at]);
+        }
+      for (int l = 0; l < W; ++l) {
+        if (!lane[l]) continue;
+        if (first_rank) L.b[l] += lo * L.a[l];
+        if (last_rank) L.b[(n - 1) * W + l] += hi * L.c[(n - 1) * W + l];
+      }
+      const double* from = first_rank ? nullptr : in.data() + 2 * W * static_cast<std::size_t>(bt - b0);
+      thomas_batch_forward(n, L.a, L.b, L.c, L.d, from, from == nullptr ? nullptr : from + W);
+      double* kept = s.line_store.data() + per_batch * static_cast<std::size_t>(bt);
+      std::copy(L.c, L.c + n * W, kept);
+      std::copy(L.d, L.d + n * W, kept + n * W);
+      if (!last_rank) {
+        double* to = out.data() + 2 * W * static_cast<std::size_t>(bt - b0);
+        std::copy(L.c + (n - 1) * W, L.c + n * W, to);
+        std::copy(L.d + (n - 1) * W, L.d + n * W, to + W);
+      }
+    }
+    if (!last_rank) comm.send(s.rank + 1, kLineForwardTag, out.data(), values);
+  }
+  for (int c = 0; c < chunks; ++c) {
+    const int b0 = chunk_begin(c), b1 = chunk_begin(c + 1);
+    const auto values = W * static_cast<std::size_t>(b1 - b0);
+    if (!last_rank) comm.receive(s.rank + 1, kLineBackwardTag, in.data(), values);
+#pragma omp parallel for schedule(static)
+    for (int bt = b0; bt < b1; ++bt) {
+      const int k = bt / blocks, p0 = (bt % blocks) * W;
+      double* kept = s.line_store.data() + per_batch * static_cast<std::size_t>(bt);
+      double* d = kept + n * W;
+      thomas_batch_backward(n, kept, d, last_rank ? nullptr : in.data() + W * static_cast<std::size_t>(bt - b0));
+      for (int l = 0; l < W; ++l) {
+        if (!(p0 + l < lines && wanted(k, p0 + l))) continue;
+        for (int q = 0; q < n; ++q) store(k, p0 + l, first + q, d[q * W + l]);
+      }
+      if (!first_rank) std::copy(d, d + W, out.data() + W * static_cast<std::size_t>(bt - b0));
+    }
+    if (!first_rank) comm.send(s.rank - 1, kLineBackwardTag, out.data(), values);
+  }
+}
+
+}  // namespace
+
 void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& delta_v, PaddedField& delta_w, double b) {
   const int m = line_length;
   const PaddedAxis& Z = az;
   // Ghost rule of a tangential line's ends: +1 copy (slip, outflow), -1 mirror (inflow, wall), 0 none.
   auto tangential = [](BoundaryKind kind) { return kind == BoundaryKind::inflow || kind == BoundaryKind::wall ? -1 : 1; };
+  // Lines along x: on one process sweep_lines; across ranks, through the slabs in order.
+  auto sweep_x = [&](int planes, int lines, int n, int first, bool periodic, double lo, double hi, auto wanted, auto row, auto store) {
+    if (comm != nullptr) sweep_x_lines_across(*this, planes, lines, n, first, lo, hi, wanted, row, store);
+    else sweep_lines(scratch, batch_scratch, m, planes, lines, n, first, periodic, lo, hi, wanted, row, store);
+  };
+  // The slab's solved x-faces (non-periodic ends: the boundary faces, whose delta is 0) and cells.
+  const int u_first = periodic_x ? 0 : std::max(1, fb), u_rows = (periodic_x ? nx : std::min(nx, fe)) - u_first;
+  const int faces = fe - fb;  // the u lines of the y and z sweeps: the slab's x-faces, from fb
   // ---- u lattice: x lines (faces i), then y lines (cells j), then z lines (cells k).
-  // x lines: non-periodic ends are the boundary faces, whose delta is 0 (rows 1 .. nx - 1).
-  sweep_lines(
-      scratch, batch_scratch, m, nz, ny, periodic_x ? nx : nx - 1, periodic_x ? 0 : 1, periodic_x, 0.0, 0.0, [](int, int) { return true; },
+  sweep_x(
+      nz, ny, u_rows, u_first, periodic_x, 0.0, 0.0, [](int, int) { return true; },
       [&](int k, int j, int i, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
         const double dxu = ax.centre(i) - ax.centre(i - 1);
         const double ae = b * nu_eff(i, j, k) / ((ax.face(i + 1) - ax.face(i)) * dxu);
@@ -250,8 +344,9 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
       [&](int k, int j, int i, double x) __attribute__((always_inline)) { delta_u(i, j, k) = x; });
   // y lines: ghost rows, inflow mirrors delta (Dirichlet tangential value), the others copy it.
   sweep_lines(
-      scratch, batch_scratch, m, nz, nx + 1, ny, 0, periodic_y, tangential(bc[y_min]), tangential(bc[y_max]), [&](int, int i) { return u_unknown(i); },
-      [&](int k, int i, int j, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+      scratch, batch_scratch, m, nz, faces, ny, 0, periodic_y, tangential(bc[y_min]), tangential(bc[y_max]), [&](int, int line) { return u_unknown(fb + line); },
+      [&](int k, int line, int j, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+        const int i = fb + line;
         const double dy = ay.size(j);
         const double an = b * viscosity_xy(i, j + 1, k) / ((ay.centre(j + 1) - ay.centre(j)) * dy);
         const double as = b * viscosity_xy(i, j, k) / ((ay.centre(j) - ay.centre(j - 1)) * dy);
@@ -260,12 +355,13 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
         diagonal = 1.0 + as + an;
         right = delta_u(i, j, k);
       },
-      [&](int k, int i, int j, double x) __attribute__((always_inline)) { delta_u(i, j, k) = x; });
+      [&](int k, int line, int j, double x) __attribute__((always_inline)) { delta_u(fb + line, j, k) = x; });
   // z lines (3D): in each row j, the x-faces i side by side.
   if (three_d)
     sweep_lines(
-        scratch, batch_scratch, m, ny, nx + 1, nz, 0, periodic_z, tangential(bc_z[0]), tangential(bc_z[1]), [&](int, int i) { return u_unknown(i); },
-        [&](int j, int i, int k, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+        scratch, batch_scratch, m, ny, faces, nz, 0, periodic_z, tangential(bc_z[0]), tangential(bc_z[1]), [&](int, int line) { return u_unknown(fb + line); },
+        [&](int j, int line, int k, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+          const int i = fb + line;
           const double dz = Z.size(k);
           const double at = b * viscosity_xz(i, j, k + 1) / ((Z.centre(k + 1) - Z.centre(k)) * dz);
           const double ab = b * viscosity_xz(i, j, k) / ((Z.centre(k) - Z.centre(k - 1)) * dz);
@@ -274,10 +370,10 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
           diagonal = 1.0 + ab + at;
           right = delta_u(i, j, k);
         },
-        [&](int j, int i, int k, double x) __attribute__((always_inline)) { delta_u(i, j, k) = x; });
+        [&](int j, int line, int k, double x) __attribute__((always_inline)) { delta_u(fb + line, j, k) = x; });
   // ---- v lattice: x lines (cells i), then y lines (faces j), then z lines (cells k).
-  sweep_lines(
-      scratch, batch_scratch, m, nz, ny + 1, nx, 0, periodic_x, tangential(bc[x_min]), tangential(bc[x_max]), [&](int, int j) { return v_unknown(j); },
+  sweep_x(
+      nz, ny + 1, nxl, cb, periodic_x, tangential(bc[x_min]), tangential(bc[x_max]), [&](int, int j) { return v_unknown(j); },
       [&](int k, int j, int i, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
         const double dx = ax.size(i);
         const double ae = b * viscosity_xy(i + 1, j, k) / ((ax.centre(i + 1) - ax.centre(i)) * dx);
@@ -290,8 +386,9 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
       [&](int k, int j, int i, double x) __attribute__((always_inline)) { delta_v(i, j, k) = x; });
   // y lines: non-periodic ends are the boundary faces, whose delta is 0 (rows 1 .. ny - 1).
   sweep_lines(
-      scratch, batch_scratch, m, nz, nx, periodic_y ? ny : ny - 1, periodic_y ? 0 : 1, periodic_y, 0.0, 0.0, [](int, int) { return true; },
-      [&](int k, int i, int j, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+      scratch, batch_scratch, m, nz, nxl, periodic_y ? ny : ny - 1, periodic_y ? 0 : 1, periodic_y, 0.0, 0.0, [](int, int) { return true; },
+      [&](int k, int line, int j, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+        const int i = cb + line;
         const double dyv = ay.centre(j) - ay.centre(j - 1);
         const double an = b * nu_eff(i, j, k) / ((ay.face(j + 1) - ay.face(j)) * dyv);
         const double as = b * nu_eff(i, j - 1, k) / ((ay.face(j) - ay.face(j - 1)) * dyv);
@@ -300,12 +397,13 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
         diagonal = 1.0 + as + an;
         right = delta_v(i, j, k);
       },
-      [&](int k, int i, int j, double x) __attribute__((always_inline)) { delta_v(i, j, k) = x; });
+      [&](int k, int line, int j, double x) __attribute__((always_inline)) { delta_v(cb + line, j, k) = x; });
   if (!three_d) return;
   // z lines: in each y-face row j, the cells i side by side.
   sweep_lines(
-      scratch, batch_scratch, m, ny + 1, nx, nz, 0, periodic_z, tangential(bc_z[0]), tangential(bc_z[1]), [&](int j, int) { return v_unknown(j); },
-      [&](int j, int i, int k, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+      scratch, batch_scratch, m, ny + 1, nxl, nz, 0, periodic_z, tangential(bc_z[0]), tangential(bc_z[1]), [&](int j, int) { return v_unknown(j); },
+      [&](int j, int line, int k, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+        const int i = cb + line;
         const double dz = Z.size(k);
         const double at = b * viscosity_yz(i, j, k + 1) / ((Z.centre(k + 1) - Z.centre(k)) * dz);
         const double ab = b * viscosity_yz(i, j, k) / ((Z.centre(k) - Z.centre(k - 1)) * dz);
@@ -314,10 +412,10 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
         diagonal = 1.0 + ab + at;
         right = delta_v(i, j, k);
       },
-      [&](int j, int i, int k, double x) __attribute__((always_inline)) { delta_v(i, j, k) = x; });
+      [&](int j, int line, int k, double x) __attribute__((always_inline)) { delta_v(cb + line, j, k) = x; });
   // ---- w lattice (3D): x lines (cells i), y lines (cells j), z lines (faces k).
-  sweep_lines(
-      scratch, batch_scratch, m, nz + 1, ny, nx, 0, periodic_x, tangential(bc[x_min]), tangential(bc[x_max]), [&](int k, int) { return w_unknown(k); },
+  sweep_x(
+      nz + 1, ny, nxl, cb, periodic_x, tangential(bc[x_min]), tangential(bc[x_max]), [&](int k, int) { return w_unknown(k); },
       [&](int k, int j, int i, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
         const double dx = ax.size(i);
         const double ae = b * viscosity_xz(i + 1, j, k) / ((ax.centre(i + 1) - ax.centre(i)) * dx);
@@ -329,8 +427,9 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
       },
       [&](int k, int j, int i, double x) __attribute__((always_inline)) { delta_w(i, j, k) = x; });
   sweep_lines(
-      scratch, batch_scratch, m, nz + 1, nx, ny, 0, periodic_y, tangential(bc[y_min]), tangential(bc[y_max]), [&](int k, int) { return w_unknown(k); },
-      [&](int k, int i, int j, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+      scratch, batch_scratch, m, nz + 1, nxl, ny, 0, periodic_y, tangential(bc[y_min]), tangential(bc[y_max]), [&](int k, int) { return w_unknown(k); },
+      [&](int k, int line, int j, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+        const int i = cb + line;
         const double dy = ay.size(j);
         const double an = b * viscosity_yz(i, j + 1, k) / ((ay.centre(j + 1) - ay.centre(j)) * dy);
         const double as = b * viscosity_yz(i, j, k) / ((ay.centre(j) - ay.centre(j - 1)) * dy);
@@ -339,11 +438,12 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
         diagonal = 1.0 + as + an;
         right = delta_w(i, j, k);
       },
-      [&](int k, int i, int j, double x) __attribute__((always_inline)) { delta_w(i, j, k) = x; });
+      [&](int k, int line, int j, double x) __attribute__((always_inline)) { delta_w(cb + line, j, k) = x; });
   // z lines: non-periodic ends are the boundary faces, whose delta is 0 (rows 1 .. nz - 1).
   sweep_lines(
-      scratch, batch_scratch, m, ny, nx, periodic_z ? nz : nz - 1, periodic_z ? 0 : 1, periodic_z, 0.0, 0.0, [](int, int) { return true; },
-      [&](int j, int i, int k, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+      scratch, batch_scratch, m, ny, nxl, periodic_z ? nz : nz - 1, periodic_z ? 0 : 1, periodic_z, 0.0, 0.0, [](int, int) { return true; },
+      [&](int j, int line, int k, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+        const int i = cb + line;
         const double dzw = Z.centre(k) - Z.centre(k - 1);
         const double at = b * nu_eff(i, j, k) / ((Z.face(k + 1) - Z.face(k)) * dzw);
         const double ab = b * nu_eff(i, j, k - 1) / ((Z.face(k) - Z.face(k - 1)) * dzw);
@@ -352,7 +452,7 @@ void FlowSolver::State::implicit_diffusion(PaddedField& delta_u, PaddedField& de
         diagonal = 1.0 + ab + at;
         right = delta_w(i, j, k);
       },
-      [&](int j, int i, int k, double x) __attribute__((always_inline)) { delta_w(i, j, k) = x; });
+      [&](int j, int line, int k, double x) __attribute__((always_inline)) { delta_w(cb + line, j, k) = x; });
 }
 
 }  // namespace overtake::cfd

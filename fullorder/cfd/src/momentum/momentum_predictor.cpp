@@ -86,11 +86,11 @@ template <ConvectionScheme S>
   }
 }
 
-// v-momentum convection of the solved y-face row j in plane k, cells i in [0, nx), into e_v: the
+// v-momentum convection of the solved y-face row j in plane k, cells i in [lo, hi), into e_v: the
 // fluxes through the x faces f of the row's v volumes first (the east face of cell i is the west
-// face of cell i + 1), then the volumes. `flux` holds nx + 1 values.
+// face of cell i + 1), then the volumes. `flux_row` holds hi - lo + 1 values.
 template <ConvectionScheme S>
-[[gnu::always_inline]] inline void v_row(const ConvectionRow& r, PaddedField& e_v, int j, int k, int nx, double* flux) {
+[[gnu::always_inline]] inline void v_row(const ConvectionRow& r, PaddedField& e_v, int j, int k, int lo, int hi, double* flux_row) {
   const PaddedAxis &X = r.X, &Y = r.Y, &Z = r.Z;
   const PaddedField &uu = r.uu, &vv = r.vv, &ww = r.ww;
   const bool three_d = r.three_d;
@@ -100,14 +100,15 @@ template <ConvectionScheme S>
   const double wy = (Y.face(j) - Y.centre(j - 1)) / (Y.centre(j) - Y.centre(j - 1));
   // The row's y faces j - 2 .. j + 2 (and z centres below) in locals: loads the loops would repeat.
   const double y[5] = {Y.face(j - 2), Y.face(j - 1), Y.face(j), Y.face(j + 1), Y.face(j + 2)};
+  double* flux = flux_row - lo;  // flux[f], f in [lo, hi]
 #pragma omp simd
-  for (int f = 0; f <= nx; ++f) {
+  for (int f = lo; f <= hi; ++f) {
     const double ua = (1.0 - wy) * uu(f, j - 1, k) + wy * uu(f, j, k);
     flux[f] = ua * upwind_face<S>(ua, vv(f - 2, j, k), vv(f - 1, j, k), vv(f, j, k), vv(f + 1, j, k), X.centre(f - 2), X.centre(f - 1),
                                   X.centre(f), X.centre(f + 1), X.face(f));
   }
 #pragma omp simd
-  for (int i = 0; i < nx; ++i) {
+  for (int i = lo; i < hi; ++i) {
     const double dx = X.size(i);
     const double va_n = 0.5 * (vv(i, j, k) + vv(i, j + 1, k));
     const double va_s = 0.5 * (vv(i, j - 1, k) + vv(i, j, k));
@@ -120,7 +121,7 @@ template <ConvectionScheme S>
   const double zt = Z.face(k + 1), zb = Z.face(k), dz = Z.size(k);
   const double z[5] = {Z.centre(k - 2), Z.centre(k - 1), Z.centre(k), Z.centre(k + 1), Z.centre(k + 2)};
 #pragma omp simd
-  for (int i = 0; i < nx; ++i) {
+  for (int i = lo; i < hi; ++i) {
     const double wa_t = (1.0 - wy) * ww(i, j - 1, k + 1) + wy * ww(i, j, k + 1);
     const double wa_b = (1.0 - wy) * ww(i, j - 1, k) + wy * ww(i, j, k);
     const double phi_t = upwind_face<S>(wa_t, vv(i, j, k - 1), vv(i, j, k), vv(i, j, k + 1), vv(i, j, k + 2), z[1], z[2], z[3], z[4], zt);
@@ -130,10 +131,10 @@ template <ConvectionScheme S>
   }
 }
 
-// w-momentum convection (3D) of the solved z-face row j in plane k, cells i in [0, nx), into e_w;
+// w-momentum convection (3D) of the solved z-face row j in plane k, cells i in [lo, hi), into e_w;
 // each volume's x fluxes computed on both of its faces, as before, in one vector pass.
 template <ConvectionScheme S>
-[[gnu::always_inline]] inline void w_row(const ConvectionRow& r, PaddedField& e_w, int j, int k, int nx) {
+[[gnu::always_inline]] inline void w_row(const ConvectionRow& r, PaddedField& e_w, int j, int k, int lo, int hi) {
   const PaddedAxis &X = r.X, &Y = r.Y, &Z = r.Z;
   const PaddedField &uu = r.uu, &vv = r.vv, &ww = r.ww;
   const double zb = Z.centre(k - 1), zt = Z.centre(k);
@@ -145,7 +146,7 @@ template <ConvectionScheme S>
   const double z[5] = {Z.face(k - 2), Z.face(k - 1), Z.face(k), Z.face(k + 1), Z.face(k + 2)};
   const double y[5] = {Y.centre(j - 2), Y.centre(j - 1), Y.centre(j), Y.centre(j + 1), Y.centre(j + 2)};
 #pragma omp simd
-  for (int i = 0; i < nx; ++i) {
+  for (int i = lo; i < hi; ++i) {
     const double dx = X.size(i);
     const double xe = X.face(i + 1), xw = X.face(i);
     const double wa_t = 0.5 * (ww(i, j, k) + ww(i, j, k + 1));
@@ -185,7 +186,7 @@ OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::explicit_terms(PaddedField& uu,
   const PaddedAxis& Z = az;
   // u-momentum on x-faces and v-momentum on y-faces, a row at a time (u_row, v_row above).
   const ConvectionRow row{X, Y, Z, uu, vv, ww, three_d};
-  const int u_lo = periodic_x ? 0 : 1, u_hi = nx;  // the solved x-faces (u_unknown)
+  const int u_lo = std::max(periodic_x ? 0 : 1, fb), u_hi = std::min(nx, fe);  // the solved x-faces (u_unknown) of the slab
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j) {
@@ -203,10 +204,10 @@ OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::explicit_terms(PaddedField& uu,
       if (!v_unknown(j)) continue;
       double* flux = row_buffer(0);
       switch (scheme) {
-        case ConvectionScheme::central: v_row<ConvectionScheme::central>(row, e_v, j, k, nx, flux); break;
-        case ConvectionScheme::upwind: v_row<ConvectionScheme::upwind>(row, e_v, j, k, nx, flux); break;
-        case ConvectionScheme::limited_linear: v_row<ConvectionScheme::limited_linear>(row, e_v, j, k, nx, flux); break;
-        case ConvectionScheme::van_leer: v_row<ConvectionScheme::van_leer>(row, e_v, j, k, nx, flux); break;
+        case ConvectionScheme::central: v_row<ConvectionScheme::central>(row, e_v, j, k, cb, ce, flux); break;
+        case ConvectionScheme::upwind: v_row<ConvectionScheme::upwind>(row, e_v, j, k, cb, ce, flux); break;
+        case ConvectionScheme::limited_linear: v_row<ConvectionScheme::limited_linear>(row, e_v, j, k, cb, ce, flux); break;
+        case ConvectionScheme::van_leer: v_row<ConvectionScheme::van_leer>(row, e_v, j, k, cb, ce, flux); break;
       }
     }
   if (options.plan_view_relaxation > 0.0) plan_view_relaxation(uu, vv, e_u, e_v);
@@ -218,10 +219,10 @@ OVERTAKE_CFD_LINE_CLONES void FlowSolver::State::explicit_terms(PaddedField& uu,
     for (int j = 0; j < ny; ++j) {
       if (!w_unknown(k)) continue;
       switch (scheme) {
-        case ConvectionScheme::central: w_row<ConvectionScheme::central>(row, e_w, j, k, nx); break;
-        case ConvectionScheme::upwind: w_row<ConvectionScheme::upwind>(row, e_w, j, k, nx); break;
-        case ConvectionScheme::limited_linear: w_row<ConvectionScheme::limited_linear>(row, e_w, j, k, nx); break;
-        case ConvectionScheme::van_leer: w_row<ConvectionScheme::van_leer>(row, e_w, j, k, nx); break;
+        case ConvectionScheme::central: w_row<ConvectionScheme::central>(row, e_w, j, k, cb, ce); break;
+        case ConvectionScheme::upwind: w_row<ConvectionScheme::upwind>(row, e_w, j, k, cb, ce); break;
+        case ConvectionScheme::limited_linear: w_row<ConvectionScheme::limited_linear>(row, e_w, j, k, cb, ce); break;
+        case ConvectionScheme::van_leer: w_row<ConvectionScheme::van_leer>(row, e_w, j, k, cb, ce); break;
       }
     }
 }
@@ -237,20 +238,16 @@ void FlowSolver::State::plan_view_relaxation(const PaddedField& uu, const Padded
   const double lambda = options.plan_view_relaxation;
 #pragma omp parallel for schedule(static)
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i <= nx; ++i)
+    for (int i = fb; i < fe; ++i)
       if (u_unknown(i)) e_u(i, j, 0) -= lambda * (uu(i, j, 0) - inflow_u(i));
 #pragma omp parallel for schedule(static)
   for (int j = 0; j <= ny; ++j) {
     if (!v_unknown(j)) continue;
-    for (int i = 0; i < nx; ++i) e_v(i, j, 0) -= lambda * (vv(i, j, 0) - inflow_v(i));
+    for (int i = cb; i < ce; ++i) e_v(i, j, 0) -= lambda * (vv(i, j, 0) - inflow_v(i));
   }
-  // A forced face's flat index gives its i (the row stride is a multiple of everything above it).
-  const auto column = [](const PaddedField& f, std::size_t index) {
-    return static_cast<int>(index % f.row) - PaddedField::kGhost;
-  };
   for (const Body& b : bodies) {
-    for (const ForcedFace& f : b.u_faces) e_u.a[f.index] += f.alpha * lambda * (uu.a[f.index] - inflow_u(column(uu, f.index)));
-    for (const ForcedFace& f : b.v_faces) e_v.a[f.index] += f.alpha * lambda * (vv.a[f.index] - inflow_v(column(vv, f.index)));
+    for (const ForcedFace& f : b.u_faces) e_u.a[f.index] += f.alpha * lambda * (uu.a[f.index] - inflow_u(uu.column(f.index)));
+    for (const ForcedFace& f : b.v_faces) e_v.a[f.index] += f.alpha * lambda * (vv.a[f.index] - inflow_v(vv.column(f.index)));
   }
 }
 
@@ -263,6 +260,7 @@ void FlowSolver::State::momentum_predictor(double beta, bool bdf2, bool correcto
     fill_viscosity_ghosts();
     diffusion_terms(u, v, w);
   }
+  exchange_x(p, false);  // across ranks: the pressure west of the slab, for its first faces' gradient
   if (periodic_x || periodic_y || periodic_z) {
     // Pressure ghosts are needed only where a u/v/w face straddles a periodic boundary.
     for (int k = 0; k < nz; ++k) {
@@ -290,7 +288,7 @@ void FlowSolver::State::momentum_predictor(double beta, bool bdf2, bool correcto
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i <= nx; ++i) {
+      for (int i = fb; i < fe; ++i) {
         if (!u_unknown(i)) continue;
         const std::size_t at = u.index(i, j, k);
         const double gradp = (p(i, j, k) - p(i - 1, j, k)) / (ax.centre(i) - ax.centre(i - 1));
@@ -304,7 +302,7 @@ void FlowSolver::State::momentum_predictor(double beta, bool bdf2, bool correcto
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j <= ny; ++j) {
       if (!v_unknown(j)) continue;
-      for (int i = 0; i < nx; ++i) {
+      for (int i = cb; i < ce; ++i) {
         const std::size_t at = v.index(i, j, k);
         const double gradp = (p(i, j, k) - p(i, j - 1, k)) / (ay.centre(j) - ay.centre(j - 1));
         const double base = bdf2 ? (4.0 * v.a[at] - v_old.a[at]) / 3.0 : v.a[at];
@@ -318,7 +316,7 @@ void FlowSolver::State::momentum_predictor(double beta, bool bdf2, bool correcto
     for (int k = 0; k <= nz; ++k)
       for (int j = 0; j < ny; ++j) {
         if (!w_unknown(k)) continue;
-        for (int i = 0; i < nx; ++i) {
+        for (int i = cb; i < ce; ++i) {
           const std::size_t at = w.index(i, j, k);
           const double gradp = (p(i, j, k) - p(i, j, k - 1)) / (az.centre(k) - az.centre(k - 1));
           const double base = bdf2 ? (4.0 * w.a[at] - w_old.a[at]) / 3.0 : w.a[at];
@@ -331,19 +329,19 @@ void FlowSolver::State::momentum_predictor(double beta, bool bdf2, bool correcto
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i <= nx; ++i)
+      for (int i = fb; i < fe; ++i)
         if (u_unknown(i)) us(i, j, k) += u(i, j, k);
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j <= ny; ++j)
       if (v_unknown(j))
-        for (int i = 0; i < nx; ++i) vs(i, j, k) += v(i, j, k);
+        for (int i = cb; i < ce; ++i) vs(i, j, k) += v(i, j, k);
   if (three_d) {
 #pragma omp parallel for collapse(2) schedule(static)
     for (int k = 0; k <= nz; ++k)
       for (int j = 0; j < ny; ++j)
         if (w_unknown(k))
-          for (int i = 0; i < nx; ++i) ws(i, j, k) += w(i, j, k);
+          for (int i = cb; i < ce; ++i) ws(i, j, k) += w(i, j, k);
   }
   const PaddedAxis& X = ax;
   const PaddedAxis& Y = ay;
@@ -354,6 +352,7 @@ void FlowSolver::State::momentum_predictor(double beta, bool bdf2, bool correcto
     for (int k = 0; k < nz; ++k)
       for (int j = 0; j < ny; ++j) {
         for (int side = 0; side < 2; ++side) {
+          if (!(side == 0 ? x_min_here : x_max_here)) continue;  // a cut side of the slab
           const int i = side == 0 ? 0 : nx;
           const int inner = side == 0 ? 1 : nx - 1;
           switch (bc[side == 0 ? x_min : x_max]) {
@@ -374,7 +373,7 @@ void FlowSolver::State::momentum_predictor(double beta, bool bdf2, bool correcto
   if (!periodic_y) {
     const double vn = std::max(std::fabs(options.freestream.y()), 1e-6);
     for (int k = 0; k < nz; ++k)
-      for (int i = 0; i < nx; ++i) {
+      for (int i = cb; i < ce; ++i) {
         for (int side = 0; side < 2; ++side) {
           const int j = side == 0 ? 0 : ny;
           const int inner = side == 0 ? 1 : ny - 1;
@@ -393,7 +392,7 @@ void FlowSolver::State::momentum_predictor(double beta, bool bdf2, bool correcto
   }
   if (three_d && !periodic_z)  // slip or wall top and bottom: no flow through them
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
+      for (int i = cb; i < ce; ++i) {
         ws(i, j, 0) = 0.0;
         ws(i, j, nz) = 0.0;
       }

@@ -160,15 +160,17 @@ SeparableOperators separable_operators(const Grid& grid, const std::array<Bounda
 }
 
 void FlowSolver::State::assemble_pressure_operator() {
-  const int n = nx * ny * nz;
+  const int n = nxl * ny * nz;
   rhs.assign(static_cast<std::size_t>(n), 0.0);
   const bool outflow = std::find(bc.begin(), bc.end(), BoundaryKind::outflow) != bc.end();
   use_separable = options.pressure_solver == PressureSolver::diagonalization ||
                   (options.pressure_solver == PressureSolver::automatic && outflow && (three_d || !periodic_x));
   const std::array<BoundaryKind, 6> sides{bc[0], bc[1], bc[2], bc[3], bc_z[0], bc_z[1]};
+  if (comm != nullptr && !use_separable)
+    throw std::invalid_argument("across ranks, the pressure is solved by diagonalization, which needs an outflow side");
   if (use_separable) {
     SeparableOperators o = separable_operators(grid, sides);
-    separable.factorize(std::move(o.operators), std::move(o.sizes), o.lines_along_x);
+    separable.factorize(std::move(o.operators), std::move(o.sizes), o.lines_along_x, Slab{cb, ce}, comm);
     return;
   }
   const PressureOperator op = pressure_operator(grid, sides);
@@ -176,21 +178,22 @@ void FlowSolver::State::assemble_pressure_operator() {
 }
 
 void FlowSolver::State::solve_projection(double bdt, double rotational_nu) {
+  exchange_x(us, true);  // across ranks: the slab's east face, which the east neighbour predicted
   for (int k = 0; k < nz; ++k) {
     if (periodic_x)
       for (int j = 0; j < ny; ++j) us(nx, j, k) = us(0, j, k);
     if (periodic_y)
-      for (int i = 0; i < nx; ++i) vs(i, ny, k) = vs(i, 0, k);
+      for (int i = cb; i < ce; ++i) vs(i, ny, k) = vs(i, 0, k);
   }
   if (three_d && periodic_z)
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) ws(i, j, nz) = ws(i, j, 0);
+      for (int i = cb; i < ce; ++i) ws(i, j, nz) = ws(i, j, 0);
   // Right-hand side of -L phi = -div u** / (beta dt), volume-weighted like the operator; the
   // rotational form also takes nu div u** off the pressure.
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
+      for (int i = cb; i < ce; ++i) {
         double div = (us(i + 1, j, k) - us(i, j, k)) / ax.size(i) + (vs(i, j + 1, k) - vs(i, j, k)) / ay.size(j);
         if (three_d) div += (ws(i, j, k + 1) - ws(i, j, k)) / az.size(k);
         const double weighted = -div * ax.size(i) * ay.size(j);  // per metre of depth in 2D
@@ -200,17 +203,35 @@ void FlowSolver::State::solve_projection(double bdt, double rotational_nu) {
   if (std::find(bc.begin(), bc.end(), BoundaryKind::outflow) == bc.end()) rhs[0] = 0.0;  // the pinned cell
   if (use_separable) separable.solve(rhs);
   else pressure.solve(rhs);
+  if (comm == nullptr) return;
+  // Across ranks: phi of the cells just west of the slab (the gradient at its first faces), from
+  // the west neighbour's last column.
+  constexpr int kPhiTag = 2;
+  const auto columns = static_cast<std::size_t>(ny * nz);
+  if (rank < ranks - 1) {
+    std::vector<double>& east = halo_send;
+    east.resize(columns);
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j) east[static_cast<std::size_t>(k * ny + j)] = rhs[static_cast<std::size_t>(cell(ce - 1, j, k))];
+    comm->send(rank + 1, kPhiTag, east.data(), columns);
+  }
+  if (rank > 0) {
+    phi_left.resize(columns);
+    comm->receive(rank - 1, kPhiTag, phi_left.data(), columns);
+  }
 }
 
 void FlowSolver::State::subtract_gradient(const PaddedField& from_u, const PaddedField& from_v, const PaddedField& from_w,
                                           PaddedField& to_u, PaddedField& to_v, PaddedField& to_w, double bdt) const {
   // to = from - bdt grad phi on every solved face and on outflow faces (phi = 0 beyond them);
   // prescribed faces keep their value. Reads phi only, so from and to may be the same field.
-  auto phi = [&](int i, int j, int k) { return rhs[static_cast<std::size_t>(cell(i, j, k))]; };
+  auto phi = [&](int i, int j, int k) {
+    return i < cb ? phi_left[static_cast<std::size_t>(k * ny + j)] : rhs[static_cast<std::size_t>(cell(i, j, k))];  // (i < cb: across ranks)
+  };
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i <= nx; ++i) {
+      for (int i = fb; i < fe; ++i) {
         double value = from_u(i, j, k);
         if (u_unknown(i)) {
           const int wi = periodic_x ? (i - 1 + nx) % nx : i - 1;
@@ -225,7 +246,7 @@ void FlowSolver::State::subtract_gradient(const PaddedField& from_u, const Padde
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j <= ny; ++j)
-      for (int i = 0; i < nx; ++i) {
+      for (int i = cb; i < ce; ++i) {
         double value = from_v(i, j, k);
         if (v_unknown(j)) {
           const int sj = periodic_y ? (j - 1 + ny) % ny : j - 1;
@@ -241,13 +262,13 @@ void FlowSolver::State::subtract_gradient(const PaddedField& from_u, const Padde
     if (periodic_x)
       for (int j = 0; j < ny; ++j) to_u(nx, j, k) = to_u(0, j, k);
     if (periodic_y)
-      for (int i = 0; i < nx; ++i) to_v(i, ny, k) = to_v(i, 0, k);
+      for (int i = cb; i < ce; ++i) to_v(i, ny, k) = to_v(i, 0, k);
   }
   if (!three_d) return;
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k <= nz; ++k)
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
+      for (int i = cb; i < ce; ++i) {
         double value = from_w(i, j, k);
         if (w_unknown(k)) {
           const int bk = periodic_z ? (k - 1 + nz) % nz : k - 1;
@@ -257,7 +278,7 @@ void FlowSolver::State::subtract_gradient(const PaddedField& from_u, const Padde
       }
   if (periodic_z)
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) to_w(i, j, nz) = to_w(i, j, 0);
+      for (int i = cb; i < ce; ++i) to_w(i, j, nz) = to_w(i, j, 0);
 }
 
 void FlowSolver::State::project_prediction(double beta) {
@@ -274,7 +295,7 @@ void FlowSolver::State::pressure_corrector(double beta) {
 #pragma omp parallel for collapse(2) schedule(static)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) p(i, j, k) += rhs[static_cast<std::size_t>(cell(i, j, k))];
+      for (int i = cb; i < ce; ++i) p(i, j, k) += rhs[static_cast<std::size_t>(cell(i, j, k))];
   // The corrected face velocities become u^{n+1}; u^n moves to u_old.
   std::swap(u_old.a, u.a);
   std::swap(v_old.a, v.a);

@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "overtake/cfd/communicator.hpp"
 #include "overtake/cfd/grid.hpp"
 #include "overtake/cfd/rng_k_epsilon.hpp"
 #include "overtake/cfd/outline.hpp"
@@ -136,6 +137,12 @@ struct FlowOptions {
   /// still sets which sides are inflow and outflow and the inflow turbulence.
   std::function<Eigen::Vector2d(double x_a, double t)> ambient_wind;
   double ambient_frame_speed = 0.0;  ///< U_f [m/s]
+  /// The ranks that share the grid, each a slab of x (cfd::split_cells, in rank order); null or
+  /// one rank: this process alone. Across ranks every rank builds the solver with the same grid
+  /// and options and steps it together; the results are those of one rank to the bit. Across
+  /// ranks so far: laminar flows (no turbulence model), x not periodic, the diagonalization
+  /// pressure solver (an outflow side), bodies forced with the solid fraction.
+  std::shared_ptr<Communicator> communicator;
 };
 
 /// Rigid-body state of an immersed body in the grid frame (z up; yaw counter-clockwise).
@@ -286,6 +293,11 @@ class FlowSolver {
   /// Seconds spent factorizing the pressure operator (once) and in pressure solves so far.
   double factorization_seconds() const;
   double pressure_solve_seconds() const;
+
+  /// The cells of x this rank holds ([0, nx) on one process). Across ranks the field accessors
+  /// (cell_fields, cell_w, turbulence_fields, face_u, face_v, face_w) give this rank's slab, in
+  /// the same layout with the slab's nx; loads are every body's whole load on every rank.
+  Slab x_slab() const;
 
   struct State;  ///< implementation (src/flow_state.hpp)
 

@@ -1,0 +1,166 @@
+// The flow solver across ranks, each a slab of x (FlowOptions::communicator), against the same
+// flow on one process: after every step each rank's face velocities, pressure and every body's
+// loads equal the one-process values to the bit, in 2D and 3D, with a moving body that crosses
+// the cut between the ranks (ctest runs this binary on 1 and on 2 ranks).
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "overtake/cfd/flow_solver.hpp"
+#include "overtake/parallel/mpi_communicator.hpp"
+
+using namespace overtake;
+
+namespace {
+
+cfd::Grid grid(bool three_d) {
+  const cfd::Axis x = cfd::Axis::stretched({-6.0, 10.0, -1.5, 2.5, 0.25, 1.2, 1.5});
+  const cfd::Axis y = cfd::Axis::stretched({-4.0, 4.0, -1.0, 1.0, 0.25, 1.2, 1.5});
+  if (!three_d) return cfd::make_grid_2d(x, y);
+  return cfd::make_grid_3d(cfd::Axis::stretched({-5.0, 8.0, -1.0, 2.0, 0.3, 1.25, 1.5}), cfd::Axis::stretched({-3.0, 3.0, -0.8, 0.8, 0.3, 1.25, 1.5}),
+                           cfd::Axis::stretched({0.0, 3.0, 0.0, 1.2, 0.3, 1.25, 1.0}));
+}
+
+cfd::FlowOptions options(bool three_d) {
+  cfd::FlowOptions o;
+  o.viscosity = 0.01;
+  o.dt = 0.02;
+  o.freestream = Eigen::Vector2d(1.0, 0.3);  // inflow at x-min and y-min, outflow at x-max and y-max
+  o.interface_kernel = cfd::InterfaceKernel::smooth;
+  o.interface_width = 2.0;
+  if (three_d) {
+    o.z_boundaries = {cfd::BoundaryKind::wall, cfd::BoundaryKind::slip};
+    o.wall_velocity = o.freestream;  // the road under a grid that moves with the body
+  }
+  return o;
+}
+
+// A body moving against the stream and sideways, so that it crosses the ranks' cut.
+cfd::BodyState pose(double t, bool three_d) {
+  cfd::BodyState s;
+  s.position = Eigen::Vector2d(0.8 - 0.6 * t, 0.1 + 0.2 * t);
+  s.velocity = Eigen::Vector2d(-0.6, 0.2);
+  s.yaw = 0.3 * t;
+  s.yaw_rate = 0.3;
+  if (three_d) s.heave = 0.1;
+  return s;
+}
+
+struct Run {
+  std::unique_ptr<cfd::FlowSolver> solver;
+  explicit Run(bool three_d, std::shared_ptr<cfd::Communicator> comm) {
+    cfd::FlowOptions o = options(three_d);
+    o.communicator = std::move(comm);
+    solver = std::make_unique<cfd::FlowSolver>(grid(three_d), o);
+    if (three_d) solver->add_body(cfd::Surface::sphere(1.0, 2, Eigen::Vector3d(0.0, 0.0, 0.6)), pose(0.0, true));
+    else solver->add_body(cfd::Outline::circle(1.0, 64), pose(0.0, false));
+    solver->initialize_uniform(o.freestream);
+  }
+  cfd::StepReport step(bool three_d) {
+    solver->set_body_state(0, pose(solver->time() + solver->options().dt, three_d));
+    return solver->step();
+  }
+};
+
+bool same(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+void compare_across_ranks(bool three_d, int steps) {
+  auto comm = std::make_shared<parallel::MpiCommunicator>(MPI_COMM_WORLD);
+  Run one(three_d, nullptr), part(three_d, comm);
+  const cfd::Grid& g = one.solver->grid();
+  const int nx = static_cast<int>(g.nx()), ny = static_cast<int>(g.ny()), nz = static_cast<int>(g.nz());
+  const cfd::Slab slab = part.solver->x_slab();
+  ASSERT_EQ(slab, cfd::split_cells(nx, comm->size(), comm->rank(), 4));
+  const int nxl = slab.cells();
+  const bool last = slab.end == nx;
+  for (int n = 1; n <= steps; ++n) {
+    const cfd::StepReport r1 = one.step(three_d), r2 = part.step(three_d);
+    EXPECT_TRUE(same(r1.max_courant, r2.max_courant) && same(r1.max_divergence, r2.max_divergence)) << "step " << n;
+    const cfd::BodyLoads &l1 = one.solver->loads(0), &l2 = part.solver->loads(0);
+    EXPECT_TRUE(same(l1.force.x(), l2.force.x()) && same(l1.force.y(), l2.force.y()) && same(l1.moment, l2.moment) && same(l1.force_z, l2.force_z) &&
+                same(l1.moment_xy.x(), l2.moment_xy.x()) && same(l1.moment_xy.y(), l2.moment_xy.y()))
+        << "step " << n << ", rank " << comm->rank() << ": drag " << l1.force.x() << " against " << l2.force.x();
+  }
+  long differ = 0, compared = 0;
+  auto check = [&](double a, double b) {
+    ++compared;
+    if (!same(a, b)) ++differ;
+  };
+  const std::vector<double>&u1 = one.solver->face_u(), &u2 = part.solver->face_u();
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = slab.begin; i < slab.end + (last ? 1 : 0); ++i)
+        check(u1[static_cast<std::size_t>((k * ny + j) * (nx + 1) + i)], u2[static_cast<std::size_t>((k * ny + j) * (nxl + 1) + i - slab.begin)]);
+  const std::vector<double>&v1 = one.solver->face_v(), &v2 = part.solver->face_v();
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = slab.begin; i < slab.end; ++i)
+        check(v1[static_cast<std::size_t>((k * (ny + 1) + j) * nx + i)], v2[static_cast<std::size_t>((k * (ny + 1) + j) * nxl + i - slab.begin)]);
+  if (three_d) {
+    const std::vector<double>&w1 = one.solver->face_w(), &w2 = part.solver->face_w();
+    for (int k = 0; k <= nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = slab.begin; i < slab.end; ++i)
+          check(w1[static_cast<std::size_t>((k * ny + j) * nx + i)], w2[static_cast<std::size_t>((k * ny + j) * nxl + i - slab.begin)]);
+  }
+  std::vector<double> a1, b1, p1, s1, a2, b2, p2, s2;
+  one.solver->cell_fields(a1, b1, p1, s1);
+  part.solver->cell_fields(a2, b2, p2, s2);
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = slab.begin; i < slab.end; ++i) {
+        check(p1[static_cast<std::size_t>((k * ny + j) * nx + i)], p2[static_cast<std::size_t>((k * ny + j) * nxl + i - slab.begin)]);
+        check(s1[static_cast<std::size_t>((k * ny + j) * nx + i)], s2[static_cast<std::size_t>((k * ny + j) * nxl + i - slab.begin)]);
+      }
+  EXPECT_EQ(differ, 0) << "rank " << comm->rank() << " of " << comm->size() << ": " << differ << " of " << compared
+                       << " values differ from the one-process run's";
+  EXPECT_GT(compared, 0);
+  // The flow did something: the body felt a load.
+  EXPECT_GT(std::abs(one.solver->loads(0).force.x()), 1e-3);
+}
+
+}  // namespace
+
+TEST(FlowAcrossRanks, EveryRankHoldsItsSlabOfTheOneProcessFlowBitForBit2D) { compare_across_ranks(false, 25); }
+
+TEST(FlowAcrossRanks, EveryRankHoldsItsSlabOfTheOneProcessFlowBitForBit3D) { compare_across_ranks(true, 6); }
+
+TEST(FlowAcrossRanks, WhatDoesNotRunAcrossRanksYetIsRefusedByName) {
+  auto comm = std::make_shared<parallel::MpiCommunicator>(MPI_COMM_WORLD);
+  if (comm->size() == 1) GTEST_SKIP() << "one rank: nothing is across ranks";
+  auto refused = [&](cfd::FlowOptions o, const cfd::Grid& g, const std::string& words) {
+    o.communicator = comm;
+    try {
+      cfd::FlowSolver s(g, o);
+      ADD_FAILURE() << "expected a refusal naming '" << words << "'";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  cfd::FlowOptions o = options(false);
+  cfd::FlowOptions turbulent = o;
+  turbulent.turbulence = cfd::Turbulence::rng_k_epsilon;
+  refused(turbulent, grid(false), "laminar");
+  cfd::FlowOptions markers = o;
+  markers.interface_kernel = cfd::InterfaceKernel::markers;
+  refused(markers, grid(false), "markers");
+  cfd::FlowOptions periodic = o;
+  periodic.boundaries = std::array<cfd::BoundaryKind, 4>{cfd::BoundaryKind::periodic, cfd::BoundaryKind::periodic, cfd::BoundaryKind::inflow,
+                                                         cfd::BoundaryKind::outflow};
+  refused(periodic, grid(false), "periodic");
+  cfd::FlowOptions cholmod = o;
+  cholmod.pressure_solver = cfd::PressureSolver::cholmod;
+  refused(cholmod, grid(false), "cholmod");
+  // Too few cells of x for the ranks: each needs four.
+  refused(o, cfd::make_grid_2d(cfd::Axis::uniform(0.0, 1.0, 4 * comm->size() - 1), cfd::Axis::uniform(0.0, 1.0, 8)), "ranks");
+  // One process's samplers and checkpoints say so.
+  cfd::FlowOptions fine = o;
+  fine.communicator = comm;
+  cfd::FlowSolver s(grid(false), fine);
+  EXPECT_THROW(s.velocity_at(Eigen::Vector2d(0.0, 0.0)), std::exception);
+  EXPECT_THROW(s.checkpoint(), std::logic_error);
+}
