@@ -7,8 +7,8 @@
 //   mpiexec -n N bench_parallel [--solves K] [--preconditioner NAME]...   (default: all three, 5 solves)
 // and `--preconditioner separable`: the flow solver's direct solver across slabs of x (no
 // iterations; cfd::SeparableSolver), the solver one rank uses today. `--flow STEPS`: whole flow
-// steps across slabs of x on the same grid instead (laminar, the two sedans of data/geometry/sedan.stl
-// side by side 1 m apart at the reference run's start, the crosswind, the moving road), seconds
+// steps across slabs of x on the same grid instead (the two sedans of data/geometry/sedan.stl
+// 1 m apart at the reference run's start, the crosswind, the moving road, RNG k-epsilon), seconds
 // per step of the slowest rank over STEPS steps after two, and cell updates per second.
 // cells, ranks (per axis), the largest rank's halo values per exchange, CG iterations per solve,
 // seconds per solve (the slowest rank's), cell updates per second (cells x solves / seconds), in
@@ -96,12 +96,13 @@ void separable_across_slabs(const cfd::Grid& g, int solves, int rank) {
 
 // Whole flow steps across slabs of x in the reference scenario's frame: the grid moves with the
 // cars' mean speed, 25 m/s, so the still air with its 10 m/s crosswind comes at (-25, 10) m/s and
-// the road at -25 m/s; car 1 (20 m/s) drifts back at 5 m/s, car 2 (30 m/s) forward. Laminar
-// (turbulence does not run across ranks yet).
+// the road at -25 m/s; car 1 (20 m/s) drifts back at 5 m/s, car 2 (30 m/s) forward; RNG
+// k-epsilon with its wall functions on both cars and the road, as the coupled 3D runs.
 void flow_across_slabs(const cfd::Grid& g, int steps, int rank) {
   auto comm = std::make_shared<parallel::MpiCommunicator>(MPI_COMM_WORLD);
   cfd::FlowOptions o;
   o.dt = 1e-3;
+  o.turbulence = cfd::Turbulence::rng_k_epsilon;
   o.freestream = Eigen::Vector2d(-25.0, 10.0);
   o.z_boundaries = {cfd::BoundaryKind::wall, cfd::BoundaryKind::slip};
   o.wall_velocity = Eigen::Vector2d(-25.0, 0.0);

@@ -1,7 +1,8 @@
 // The flow solver across ranks, each a slab of x (FlowOptions::communicator), against the same
-// flow on one process: after every step each rank's face velocities, pressure and every body's
-// loads equal the one-process values to the bit, in 2D and 3D, with a moving body that crosses
-// the cut between the ranks (ctest runs this binary on 1 and on 2 ranks).
+// flow on one process: after every step each rank's face velocities, pressure (and k, epsilon,
+// nu_t) and every body's loads equal the one-process values to the bit, in 2D and 3D, laminar and
+// with RNG k-epsilon, with a moving body that crosses the cut between the ranks (ctest runs this
+// binary on 1 and on 2 ranks).
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -25,9 +26,15 @@ cfd::Grid grid(bool three_d) {
                            cfd::Axis::stretched({0.0, 3.0, 0.0, 1.2, 0.3, 1.25, 1.0}));
 }
 
-cfd::FlowOptions options(bool three_d) {
+cfd::FlowOptions options(bool three_d, bool turbulent = false) {
   cfd::FlowOptions o;
   o.viscosity = 0.01;
+  if (turbulent) {  // RNG k-epsilon with its wall functions (the body's and, in 3D, the road's)
+    o.turbulence = cfd::Turbulence::rng_k_epsilon;
+    o.viscosity = 1e-4;
+    o.inflow_turbulence_intensity = 0.05;
+    o.inflow_length_scale = 0.3;
+  }
   o.dt = 0.02;
   o.freestream = Eigen::Vector2d(1.0, 0.3);  // inflow at x-min and y-min, outflow at x-max and y-max
   o.interface_kernel = cfd::InterfaceKernel::smooth;
@@ -52,8 +59,8 @@ cfd::BodyState pose(double t, bool three_d) {
 
 struct Run {
   std::unique_ptr<cfd::FlowSolver> solver;
-  explicit Run(bool three_d, std::shared_ptr<cfd::Communicator> comm) {
-    cfd::FlowOptions o = options(three_d);
+  Run(bool three_d, bool turbulent, std::shared_ptr<cfd::Communicator> comm) {
+    cfd::FlowOptions o = options(three_d, turbulent);
     o.communicator = std::move(comm);
     solver = std::make_unique<cfd::FlowSolver>(grid(three_d), o);
     if (three_d) solver->add_body(cfd::Surface::sphere(1.0, 2, Eigen::Vector3d(0.0, 0.0, 0.6)), pose(0.0, true));
@@ -68,9 +75,9 @@ struct Run {
 
 bool same(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
 
-void compare_across_ranks(bool three_d, int steps) {
+void compare_across_ranks(bool three_d, bool turbulent, int steps) {
   auto comm = std::make_shared<parallel::MpiCommunicator>(MPI_COMM_WORLD);
-  Run one(three_d, nullptr), part(three_d, comm);
+  Run one(three_d, turbulent, nullptr), part(three_d, turbulent, comm);
   const cfd::Grid& g = one.solver->grid();
   const int nx = static_cast<int>(g.nx()), ny = static_cast<int>(g.ny()), nz = static_cast<int>(g.nz());
   const cfd::Slab slab = part.solver->x_slab();
@@ -116,6 +123,19 @@ void compare_across_ranks(bool three_d, int steps) {
         check(p1[static_cast<std::size_t>((k * ny + j) * nx + i)], p2[static_cast<std::size_t>((k * ny + j) * nxl + i - slab.begin)]);
         check(s1[static_cast<std::size_t>((k * ny + j) * nx + i)], s2[static_cast<std::size_t>((k * ny + j) * nxl + i - slab.begin)]);
       }
+  if (turbulent) {
+    std::vector<double> k1, e1, n1, k2, e2, n2;
+    one.solver->turbulence_fields(k1, e1, n1);
+    part.solver->turbulence_fields(k2, e2, n2);
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = slab.begin; i < slab.end; ++i) {
+          const auto a = static_cast<std::size_t>((k * ny + j) * nx + i), b = static_cast<std::size_t>((k * ny + j) * nxl + i - slab.begin);
+          check(k1[a], k2[b]);
+          check(e1[a], e2[b]);
+          check(n1[a], n2[b]);
+        }
+  }
   EXPECT_EQ(differ, 0) << "rank " << comm->rank() << " of " << comm->size() << ": " << differ << " of " << compared
                        << " values differ from the one-process run's";
   EXPECT_GT(compared, 0);
@@ -125,9 +145,13 @@ void compare_across_ranks(bool three_d, int steps) {
 
 }  // namespace
 
-TEST(FlowAcrossRanks, EveryRankHoldsItsSlabOfTheOneProcessFlowBitForBit2D) { compare_across_ranks(false, 25); }
+TEST(FlowAcrossRanks, EveryRankHoldsItsSlabOfTheOneProcessFlowBitForBit2D) { compare_across_ranks(false, false, 25); }
 
-TEST(FlowAcrossRanks, EveryRankHoldsItsSlabOfTheOneProcessFlowBitForBit3D) { compare_across_ranks(true, 6); }
+TEST(FlowAcrossRanks, EveryRankHoldsItsSlabOfTheOneProcessFlowBitForBit3D) { compare_across_ranks(true, false, 6); }
+
+TEST(FlowAcrossRanks, KEpsilonAcrossRanksIsTheOneProcessFlowBitForBit2D) { compare_across_ranks(false, true, 25); }
+
+TEST(FlowAcrossRanks, KEpsilonAcrossRanksIsTheOneProcessFlowBitForBit3D) { compare_across_ranks(true, true, 6); }
 
 TEST(FlowAcrossRanks, WhatDoesNotRunAcrossRanksYetIsRefusedByName) {
   auto comm = std::make_shared<parallel::MpiCommunicator>(MPI_COMM_WORLD);
@@ -142,9 +166,6 @@ TEST(FlowAcrossRanks, WhatDoesNotRunAcrossRanksYetIsRefusedByName) {
     }
   };
   cfd::FlowOptions o = options(false);
-  cfd::FlowOptions turbulent = o;
-  turbulent.turbulence = cfd::Turbulence::rng_k_epsilon;
-  refused(turbulent, grid(false), "laminar");
   cfd::FlowOptions markers = o;
   markers.interface_kernel = cfd::InterfaceKernel::markers;
   refused(markers, grid(false), "markers");

@@ -51,7 +51,6 @@ FlowSolver::FlowSolver(Grid grid, FlowOptions options) : s_(std::make_unique<Sta
     s.cb = slab.begin;
     s.ce = slab.end;
     if (s.periodic_x) throw std::invalid_argument("across ranks, x cannot be periodic (the ranks are slabs of x)");
-    if (options.turbulence != Turbulence::laminar) throw std::invalid_argument("across ranks, the flow is laminar so far (no turbulence model)");
     if (options.interface_kernel == InterfaceKernel::markers)
       throw std::invalid_argument("across ranks, bodies are forced with the solid fraction (not markers) so far");
     if (options.pressure_solver == PressureSolver::cholmod)
@@ -78,8 +77,8 @@ FlowSolver::FlowSolver(Grid grid, FlowOptions options) : s_(std::make_unique<Sta
     // its own speed as the reference.
     s.turbulence.coefficients = options.k_epsilon;
     const double U = std::max(options.freestream.norm(), 1e-3);
-    s.turbulence.initialize(s.nx, s.ny, s.nz, U, options.inflow_turbulence_intensity, options.inflow_length_scale);
-    const double nut = s.turbulence.nu_t()(0, 0, 0);
+    s.turbulence.initialize(s.nxl, s.ny, s.nz, U, options.inflow_turbulence_intensity, options.inflow_length_scale, s.cb);
+    const double nut = s.turbulence.nu_t()(s.cb, 0, 0);
     std::fill(s.nu_eff.a.begin(), s.nu_eff.a.end(), options.viscosity + nut);
   }
   s.assemble_pressure_operator();
@@ -454,7 +453,7 @@ void FlowSolver::set_turbulence(double kv, double ev) {
   State& s = *s_;
   OVERTAKE_CHECK(s.options.turbulence == Turbulence::rng_k_epsilon, "set_turbulence needs the k-epsilon model");
   s.turbulence.set_uniform(kv, ev);
-  const double nut = s.turbulence.nu_t()(0, 0, 0);
+  const double nut = s.turbulence.nu_t()(s.cb, 0, 0);
   std::fill(s.nu_eff.a.begin(), s.nu_eff.a.end(), s.options.viscosity + nut);
 }
 

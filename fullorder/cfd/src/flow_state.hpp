@@ -231,10 +231,10 @@ class RngKEpsilon {
   PaddedField k, epsilon;  ///< [m^2/s^2], [m^2/s^3]
   double k_inflow = 0.0, eps_inflow = 0.0, k_floor = 0.0, eps_floor = 0.0;
 
-  /// Sizes the fields for nx x ny x nz cells and fills them with the inflow values from the
+  /// Sizes the fields for nx x ny x nz cells (a slab of x from i_first) and fills them with the inflow values from the
   /// inflow speed U [m/s], the turbulence intensity I and the length scale l [m]:
   /// k_in = 1.5 (I U)^2, eps_in = C_mu^(3/4) k_in^(3/2) / l, nu_t = C_mu k_in^2 / eps_in.
-  void initialize(int nx, int ny, int nz, double U, double intensity, double length_scale);
+  void initialize(int nx, int ny, int nz, double U, double intensity, double length_scale, int i_first = 0);
   /// k and eps uniform (FlowSolver::set_turbulence), nu_t their equilibrium value.
   void set_uniform(double k_value, double eps_value);
   /// One flow step of k and epsilon (backward Euler, implicit sinks, ADI diffusion), then nu_t.

@@ -28,6 +28,7 @@
 
 #include "flow_state.hpp"
 #include "line_solver.hpp"
+#include "lines_across.hpp"
 
 namespace overtake::cfd {
 
@@ -36,7 +37,7 @@ namespace {
 }  // namespace
 
 void FlowSolver::State::update_wall_cells() {
-  const auto n = static_cast<std::size_t>(nx * ny * nz);
+  const auto n = static_cast<std::size_t>(nxl * ny * nz);  // the slab's cells
   wall_distance.assign(n, std::numeric_limits<double>::infinity());
   wall_velocity.assign(n, Eigen::Vector2d::Zero());
   wall_normal.assign(n, Eigen::Vector2d::Zero());
@@ -58,7 +59,7 @@ void FlowSolver::State::update_wall_cells() {
       const auto k_lo = static_cast<int>(grid.z.locate(reach.z_low - margin)), k_hi = static_cast<int>(grid.z.locate(reach.z_high + margin));
       for (int k = k_lo; k <= k_hi; ++k)
         for (int j = j_lo; j <= j_hi; ++j)
-          for (int i = i_lo; i <= i_hi; ++i) {
+          for (int i = std::max(i_lo, cb); i <= std::min(i_hi, ce - 1); ++i) {
             const Eigen::Vector3d r = Eigen::Vector3d(ax.centre(i), ay.centre(j), az.centre(k)) - m.origin;
             const Eigen::Vector3d local = m.to_body(r);
             const double layer = std::cbrt(ax.size(i) * ay.size(j) * az.size(k));
@@ -84,14 +85,14 @@ void FlowSolver::State::update_wall_cells() {
     const auto i_lo = static_cast<int>(grid.x.locate(s.position.x() - reach)), i_hi = static_cast<int>(grid.x.locate(s.position.x() + reach));
     const auto j_lo = static_cast<int>(grid.y.locate(s.position.y() - reach)), j_hi = static_cast<int>(grid.y.locate(s.position.y() + reach));
     for (int j = j_lo; j <= j_hi; ++j)
-      for (int i = i_lo; i <= i_hi; ++i) {
+      for (int i = std::max(i_lo, cb); i <= std::min(i_hi, ce - 1); ++i) {
         const Eigen::Vector2d r = Eigen::Vector2d(ax.centre(i), ay.centre(j)) - s.position;
         const Eigen::Vector2d local(c * r.x() + sn * r.y(), -sn * r.x() + c * r.y());
         // The distance is used only below the cell size (the wall-function layer, and d <= 0 inside):
         // farther away any value beyond it will do, and the normal is not needed (left zero).
         const double layer = std::sqrt(ax.size(i) * ay.size(j));
         const double d = b.signed_distance(local, layer);
-        const auto idx = static_cast<std::size_t>(j * nx + i);
+        const auto idx = static_cast<std::size_t>(cell(i, j, 0));
         if (d >= wall_distance[idx]) continue;
         wall_distance[idx] = d;
         wall_velocity[idx] = s.velocity + s.yaw_rate * Eigen::Vector2d(-r.y(), r.x());
@@ -116,7 +117,7 @@ void FlowSolver::State::update_wall_cells() {
     for (int k = 0; k < nz; ++k) {
       if (az.centre(k) - az.face(0) >= std::cbrt(widest * deepest * az.size(k))) continue;
       for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) {
+        for (int i = cb; i < ce; ++i) {
           const double d = az.centre(k) - az.face(0);
           const auto idx = static_cast<std::size_t>(cell(i, j, k));
           if (d >= std::cbrt(ax.size(i) * ay.size(j) * az.size(k)) || d >= wall_distance[idx]) continue;
@@ -176,28 +177,34 @@ void FlowSolver::State::scalar_adi(PaddedField& delta, const PaddedField& gamma,
   // Dirichlet inflow mirrors, the other sides copy; z: zero-gradient ghosts on slip and wall sides
   // (the wall cells' values are set by the wall function).
   const auto ghost = [&](Side side) { return dirichlet_inflow && bc[side] == BoundaryKind::inflow ? -1.0 : 1.0; };
-  // x lines: in each plane, the rows j side by side.
+  // x lines: in each plane, the rows j side by side (across ranks through the slabs in order).
+  const auto x_row = [&](int kz, int j, int i, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+    const double dx = ax.size(i);
+    const double ge = 0.5 * (gamma(i, j, kz) + gamma(i + 1, j, kz)), gw = 0.5 * (gamma(i - 1, j, kz) + gamma(i, j, kz));
+    const double ae = dt_ * ge / ((ax.centre(i + 1) - ax.centre(i)) * dx) / scale(i, j, kz);
+    const double aw = dt_ * gw / ((ax.centre(i) - ax.centre(i - 1)) * dx) / scale(i, j, kz);
+    lower = -aw;
+    upper = -ae;
+    diagonal = 1.0 + aw + ae;
+    right = delta(i, j, kz) / scale(i, j, kz);
+  };
+  const auto x_store = [&](int kz, int j, int i, double x) __attribute__((always_inline)) { delta(i, j, kz) = x; };
+  if (comm != nullptr) {
+    sweep_x_lines_across(*this, nz, ny, nxl, cb, ghost(x_min), ghost(x_max), [](int, int) { return true; }, x_row, x_store);
+  } else {
+    sweep_scalar_lines(
+        batch_scratch, m, nz, ny, nx, periodic_x, ghost(x_min), ghost(x_max), x_row,
+        [&](int kz, int j, double& d0, double a0, double& d_last, double c_last) {
+          d0 -= a0 * delta(nx - 1, j, kz) / scale(nx - 1, j, kz);
+          d_last -= c_last * delta(0, j, kz) / scale(0, j, kz);
+        },
+        x_store);
+  }
+  // y lines: in each plane, the columns i of the slab side by side.
   sweep_scalar_lines(
-      batch_scratch, m, nz, ny, nx, periodic_x, ghost(x_min), ghost(x_max),
-      [&](int kz, int j, int i, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
-        const double dx = ax.size(i);
-        const double ge = 0.5 * (gamma(i, j, kz) + gamma(i + 1, j, kz)), gw = 0.5 * (gamma(i - 1, j, kz) + gamma(i, j, kz));
-        const double ae = dt_ * ge / ((ax.centre(i + 1) - ax.centre(i)) * dx) / scale(i, j, kz);
-        const double aw = dt_ * gw / ((ax.centre(i) - ax.centre(i - 1)) * dx) / scale(i, j, kz);
-        lower = -aw;
-        upper = -ae;
-        diagonal = 1.0 + aw + ae;
-        right = delta(i, j, kz) / scale(i, j, kz);
-      },
-      [&](int kz, int j, double& d0, double a0, double& d_last, double c_last) {
-        d0 -= a0 * delta(nx - 1, j, kz) / scale(nx - 1, j, kz);
-        d_last -= c_last * delta(0, j, kz) / scale(0, j, kz);
-      },
-      [&](int kz, int j, int i, double x) __attribute__((always_inline)) { delta(i, j, kz) = x; });
-  // y lines: in each plane, the columns i side by side.
-  sweep_scalar_lines(
-      batch_scratch, m, nz, nx, ny, periodic_y, ghost(y_min), ghost(y_max),
-      [&](int kz, int i, int j, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+      batch_scratch, m, nz, nxl, ny, periodic_y, ghost(y_min), ghost(y_max),
+      [&](int kz, int line, int j, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+        const int i = cb + line;
         const double dy = ay.size(j);
         const double gn = 0.5 * (gamma(i, j, kz) + gamma(i, j + 1, kz)), gs = 0.5 * (gamma(i, j - 1, kz) + gamma(i, j, kz));
         const double an = dt_ * gn / ((ay.centre(j + 1) - ay.centre(j)) * dy) / scale(i, j, kz);
@@ -207,16 +214,17 @@ void FlowSolver::State::scalar_adi(PaddedField& delta, const PaddedField& gamma,
         diagonal = 1.0 + as + an;
         right = delta(i, j, kz);
       },
-      [&](int kz, int i, double& d0, double a0, double& d_last, double c_last) {
-        d0 -= a0 * delta(i, ny - 1, kz);
-        d_last -= c_last * delta(i, 0, kz);
+      [&](int kz, int line, double& d0, double a0, double& d_last, double c_last) {
+        d0 -= a0 * delta(cb + line, ny - 1, kz);
+        d_last -= c_last * delta(cb + line, 0, kz);
       },
-      [&](int kz, int i, int j, double x) __attribute__((always_inline)) { delta(i, j, kz) = x; });
+      [&](int kz, int line, int j, double x) __attribute__((always_inline)) { delta(cb + line, j, kz) = x; });
   if (!three_d) return;
-  // z lines: in each row j, the cells i side by side.
+  // z lines: in each row j, the cells i of the slab side by side.
   sweep_scalar_lines(
-      batch_scratch, m, ny, nx, nz, periodic_z, 1.0, 1.0,
-      [&](int j, int i, int kz, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+      batch_scratch, m, ny, nxl, nz, periodic_z, 1.0, 1.0,
+      [&](int j, int line, int kz, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+        const int i = cb + line;
         const double dz = az.size(kz);
         const double gt = 0.5 * (gamma(i, j, kz) + gamma(i, j, kz + 1)), gb = 0.5 * (gamma(i, j, kz - 1) + gamma(i, j, kz));
         const double at = dt_ * gt / ((az.centre(kz + 1) - az.centre(kz)) * dz) / scale(i, j, kz);
@@ -226,27 +234,29 @@ void FlowSolver::State::scalar_adi(PaddedField& delta, const PaddedField& gamma,
         diagonal = 1.0 + ab + at;
         right = delta(i, j, kz);
       },
-      [&](int j, int i, double& d0, double a0, double& d_last, double c_last) {
-        d0 -= a0 * delta(i, j, nz - 1);
-        d_last -= c_last * delta(i, j, 0);
+      [&](int j, int line, double& d0, double a0, double& d_last, double c_last) {
+        d0 -= a0 * delta(cb + line, j, nz - 1);
+        d_last -= c_last * delta(cb + line, j, 0);
       },
-      [&](int j, int i, int kz, double x) __attribute__((always_inline)) { delta(i, j, kz) = x; });
+      [&](int j, int line, int kz, double x) __attribute__((always_inline)) { delta(cb + line, j, kz) = x; });
 }
 
 void FlowSolver::State::fill_scalar_ghosts(PaddedField& f, double inflow_value) const {
   constexpr int G = PaddedField::kGhost;
-  for (int kz = 0; kz < nz; ++kz) {
+  for (int kz = 0; kz < nz; ++kz)
     for (int j = 0; j < ny; ++j)
       for (int k = 1; k <= G; ++k) {
         if (periodic_x) {
           f(-k, j, kz) = f(nx - k, j, kz);
           f(nx - 1 + k, j, kz) = f(k - 1, j, kz);
         } else {
-          f(-k, j, kz) = bc[x_min] == BoundaryKind::inflow ? 2.0 * inflow_value - f(k - 1, j, kz) : f(k - 1, j, kz);
-          f(nx - 1 + k, j, kz) = bc[x_max] == BoundaryKind::inflow ? 2.0 * inflow_value - f(nx - k, j, kz) : f(nx - k, j, kz);
+          if (x_min_here) f(-k, j, kz) = bc[x_min] == BoundaryKind::inflow ? 2.0 * inflow_value - f(k - 1, j, kz) : f(k - 1, j, kz);
+          if (x_max_here) f(nx - 1 + k, j, kz) = bc[x_max] == BoundaryKind::inflow ? 2.0 * inflow_value - f(nx - k, j, kz) : f(nx - k, j, kz);
         }
       }
-    for (int i = -G; i < nx + G; ++i)
+  exchange_x(f, false);
+  for (int kz = 0; kz < nz; ++kz) {
+    for (int i = cb - G; i < ce + G; ++i)
       for (int k = 1; k <= G; ++k) {
         if (periodic_y) {
           f(i, -k, kz) = f(i, ny - k, kz);
@@ -259,7 +269,7 @@ void FlowSolver::State::fill_scalar_ghosts(PaddedField& f, double inflow_value) 
   }
   if (!three_d) return;
   for (int j = -G; j < ny + G; ++j)
-    for (int i = -G; i < nx + G; ++i)
+    for (int i = cb - G; i < ce + G; ++i)
       for (int k = 1; k <= G; ++k) {
         f(i, j, -k) = periodic_z ? f(i, j, nz - k) : f(i, j, k - 1);
         f(i, j, nz - 1 + k) = periodic_z ? f(i, j, k - 1) : f(i, j, nz - k);
@@ -275,8 +285,8 @@ std::string RngKEpsilonCoefficients::describe() const {
   return line;
 }
 
-void RngKEpsilon::initialize(int nx, int ny, int nz, double U, double intensity, double length_scale) {
-  for (PaddedField* f : {&k, &epsilon, &nu_t_, &k_new_, &eps_new_, &scale_k_, &scale_eps_, &diff_k_, &diff_e_}) f->resize(nx, ny, nz);
+void RngKEpsilon::initialize(int nx, int ny, int nz, double U, double intensity, double length_scale, int i_first) {
+  for (PaddedField* f : {&k, &epsilon, &nu_t_, &k_new_, &eps_new_, &scale_k_, &scale_eps_, &diff_k_, &diff_e_}) f->resize(nx, ny, nz, i_first);
   k_inflow = 1.5 * std::pow(intensity * U, 2);
   eps_inflow = length_scale_epsilon(coefficients, k_inflow, length_scale);
   k_floor = 1e-10 * U * U;
@@ -317,11 +327,12 @@ template <ConvectionScheme S, bool ThreeD, bool WallCell>
   const FlowSolver::State& s = r.s;
   const PaddedAxis &ax = r.ax, &ay = r.ay, &Z = r.Z;
   const PaddedField &u = r.u, &v = r.v, &w = r.w, &tke = r.tke, &dissipation = r.dissipation;
-  const int nx = s.nx;
-  const double* conv_k = x_faces;
-  const double* conv_e = x_faces + (nx + 1);
-  const double* diff_k = x_faces + 2 * (nx + 1);
-  const double* diff_e = x_faces + 3 * (nx + 1);
+  // The row's x-face values of the slab's faces [cb, ce], indexed by the global face.
+  const int nf = s.nxl + 1;
+  const double* conv_k = x_faces - s.cb;
+  const double* conv_e = x_faces + nf - s.cb;
+  const double* diff_k = x_faces + 2 * nf - s.cb;
+  const double* diff_e = x_faces + 3 * nf - s.cb;
   const auto idx = static_cast<std::size_t>(s.cell(i, j, kz));
   const double dx = ax.size(i), dy = ay.size(j), dz = Z.size(kz);
   const double kk = std::max(tke(i, j, kz), r.k_floor), ee = std::max(dissipation(i, j, kz), r.eps_floor);
@@ -413,13 +424,13 @@ template <ConvectionScheme S, bool ThreeD>
   const FlowSolver::State& s = r.s;
   const PaddedAxis& ax = r.ax;
   const PaddedField &u = r.u, &tke = r.tke, &dissipation = r.dissipation, &gamma_k = r.gamma_k, &gamma_e = r.gamma_e;
-  const int nx = s.nx;
-  double* conv_k = x_faces;
-  double* conv_e = x_faces + (nx + 1);
-  double* diff_k = x_faces + 2 * (nx + 1);
-  double* diff_e = x_faces + 3 * (nx + 1);
+  const int cb = s.cb, ce = s.ce, nf = s.nxl + 1;  // the slab's cells and x-faces
+  double* conv_k = x_faces - cb;
+  double* conv_e = x_faces + nf - cb;
+  double* diff_k = x_faces + 2 * nf - cb;
+  double* diff_e = x_faces + 3 * nf - cb;
 #pragma omp simd
-  for (int face = 0; face <= nx; ++face) {  // the face between cells face - 1 and face
+  for (int face = cb; face <= ce; ++face) {  // the face between cells face - 1 and face
     const double uf = u(face, j, kz);
     auto convective = [&](const PaddedField& f) __attribute__((always_inline)) {
       return uf * upwind_face<S>(uf, f(face - 2, j, kz), f(face - 1, j, kz), f(face, j, kz), f(face + 1, j, kz), ax.centre(face - 2),
@@ -434,8 +445,8 @@ template <ConvectionScheme S, bool ThreeD>
     diff_e[face] = diffusive(dissipation, gamma_e);
   }
 #pragma omp simd
-  for (int i = 0; i < nx; ++i) k_epsilon_cell<S, ThreeD, false>(r, x_faces, i, j, kz);
-  for (int i = 0; i < nx; ++i) {
+  for (int i = cb; i < ce; ++i) k_epsilon_cell<S, ThreeD, false>(r, x_faces, i, j, kz);
+  for (int i = cb; i < ce; ++i) {
     const double d = s.wall_distance[static_cast<std::size_t>(s.cell(i, j, kz))];
     const double layer = ThreeD ? std::cbrt(ax.size(i) * r.ay.size(j) * r.Z.size(kz)) : std::sqrt(ax.size(i) * r.ay.size(j));
     if (d > 0.0 && d < layer) k_epsilon_cell<S, ThreeD, true>(r, x_faces, i, j, kz);
@@ -471,17 +482,19 @@ OVERTAKE_CFD_LINE_CLONES void RngKEpsilon::correct(FlowSolver::State& s) {
   PaddedField& scale_k = scale_k_;
   PaddedField& gamma = nu_t_;  // holds nu_t of the previous step; the diffusivities are formed from it
   std::vector<double>& wall_nu = wall_nu_;
-  wall_nu.assign(static_cast<std::size_t>(nx * ny * nz), 0.0);
+  wall_nu.assign(static_cast<std::size_t>(s.nxl * ny * nz), 0.0);
   std::vector<double>& strain = strain_;
-  strain.resize(static_cast<std::size_t>(nx * ny * nz));
+  strain.resize(static_cast<std::size_t>(s.nxl * ny * nz));
   PaddedField& scale_e = scale_eps_;
   PaddedField& gamma_k = diff_k_;
   PaddedField& gamma_e = diff_e_;
   const int kg = three_d ? 1 : 0;  // ghost layers of the diffusivities in z
+  s.exchange_x(gamma, false);        // across ranks: nu_t beside the slab
+  const int cb = s.cb, ce = s.ce;
 #pragma omp parallel for collapse(2) schedule(static)
   for (int kz = -kg; kz < nz + kg; ++kz)
     for (int j = -1; j <= ny; ++j)
-      for (int i = -1; i <= nx; ++i) {
+      for (int i = cb - 1; i <= ce; ++i) {
         const int ci = std::clamp(i, 0, nx - 1), cj = std::clamp(j, 0, ny - 1), ck = std::clamp(kz, 0, nz - 1);
         const double nt = gamma(ci, cj, ck);
         gamma_k(i, j, kz) = nu + nt / co.sigma_k;
@@ -513,7 +526,7 @@ OVERTAKE_CFD_LINE_CLONES void RngKEpsilon::correct(FlowSolver::State& s) {
 #pragma omp parallel for collapse(2) schedule(static)
   for (int kz = 0; kz < nz; ++kz)
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
+      for (int i = cb; i < ce; ++i) {
         const auto idx = static_cast<std::size_t>(s.cell(i, j, kz));
         const double d = s.wall_distance[idx];
         const double layer = three_d ? std::cbrt(ax.size(i) * ay.size(j) * az.size(kz)) : std::sqrt(ax.size(i) * ay.size(j));
