@@ -57,9 +57,9 @@ cfd::BodyState pose(double t, bool three_d) {
   return s;
 }
 
-struct Run {
+struct FlowRun {
   std::unique_ptr<cfd::FlowSolver> solver;
-  Run(bool three_d, bool turbulent, std::shared_ptr<cfd::Communicator> comm) {
+  FlowRun(bool three_d, bool turbulent, std::shared_ptr<cfd::Communicator> comm) {
     cfd::FlowOptions o = options(three_d, turbulent);
     o.communicator = std::move(comm);
     solver = std::make_unique<cfd::FlowSolver>(grid(three_d), o);
@@ -77,7 +77,7 @@ bool same(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0;
 
 void compare_across_ranks(bool three_d, bool turbulent, int steps) {
   auto comm = std::make_shared<parallel::MpiCommunicator>(MPI_COMM_WORLD);
-  Run one(three_d, turbulent, nullptr), part(three_d, turbulent, comm);
+  FlowRun one(three_d, turbulent, nullptr), part(three_d, turbulent, comm);
   const cfd::Grid& g = one.solver->grid();
   const int nx = static_cast<int>(g.nx()), ny = static_cast<int>(g.ny()), nz = static_cast<int>(g.nz());
   const cfd::Slab slab = part.solver->x_slab();
@@ -153,6 +153,50 @@ TEST(FlowAcrossRanks, KEpsilonAcrossRanksIsTheOneProcessFlowBitForBit2D) { compa
 
 TEST(FlowAcrossRanks, KEpsilonAcrossRanksIsTheOneProcessFlowBitForBit3D) { compare_across_ranks(true, true, 6); }
 
+// Across ranks a checkpoint is the one-process checkpoint, array for array and bit for bit; one
+// written on either restores on the other, and the runs go on as the uninterrupted one.
+TEST(FlowAcrossRanks, ACheckpointIsTheOneProcessCheckpointAndRestoresOnAnyRankCount) {
+  auto comm = std::make_shared<parallel::MpiCommunicator>(MPI_COMM_WORLD);
+  for (bool three_d : {false, true}) {
+    FlowRun one(three_d, true, nullptr), part(three_d, true, comm);
+    for (int n = 0; n < 4; ++n) {
+      one.step(three_d);
+      part.step(three_d);
+    }
+    const cfd::FlowCheckpoint c1 = one.solver->checkpoint(), c2 = part.solver->checkpoint();
+    ASSERT_EQ(c1.arrays.size(), c2.arrays.size());
+    long differ = 0;
+    for (std::size_t a = 0; a < c1.arrays.size(); ++a) {
+      const auto &[n1, v1] = c1.arrays[a];
+      const auto &[n2, v2] = c2.arrays[a];
+      ASSERT_EQ(n1, n2);
+      ASSERT_EQ(v1.size(), v2.size()) << n1;
+      for (std::size_t q = 0; q < v1.size(); ++q)
+        if (!same(v1[q], v2[q])) ++differ;
+      EXPECT_EQ(differ, 0) << "rank " << comm->rank() << ", " << (three_d ? "3D" : "2D") << ": array " << n1;
+    }
+    EXPECT_TRUE(c1.time == c2.time && c1.steps == c2.steps);
+    // Written on the ranks, resumed on one process; written on one process, resumed on the ranks.
+    FlowRun one_again(three_d, true, nullptr), part_again(three_d, true, comm);
+    one_again.solver->restore(c2);
+    part_again.solver->restore(c1);
+    for (int n = 0; n < 3; ++n) {
+      one.step(three_d);
+      one_again.step(three_d);
+      part_again.step(three_d);
+    }
+    const cfd::FlowCheckpoint a = one.solver->checkpoint(), b = one_again.solver->checkpoint(), c = part_again.solver->checkpoint();
+    for (std::size_t q = 0; q < a.arrays.size(); ++q) {
+      ASSERT_EQ(a.arrays[q].second.size(), b.arrays[q].second.size());
+      ASSERT_EQ(a.arrays[q].second.size(), c.arrays[q].second.size());
+      long off = 0;
+      for (std::size_t v = 0; v < a.arrays[q].second.size(); ++v)
+        if (!same(a.arrays[q].second[v], b.arrays[q].second[v]) || !same(a.arrays[q].second[v], c.arrays[q].second[v])) ++off;
+      EXPECT_EQ(off, 0) << (three_d ? "3D" : "2D") << ": after the restores, array " << a.arrays[q].first;
+    }
+  }
+}
+
 TEST(FlowAcrossRanks, WhatDoesNotRunAcrossRanksYetIsRefusedByName) {
   auto comm = std::make_shared<parallel::MpiCommunicator>(MPI_COMM_WORLD);
   if (comm->size() == 1) GTEST_SKIP() << "one rank: nothing is across ranks";
@@ -178,10 +222,9 @@ TEST(FlowAcrossRanks, WhatDoesNotRunAcrossRanksYetIsRefusedByName) {
   refused(cholmod, grid(false), "cholmod");
   // Too few cells of x for the ranks: each needs four.
   refused(o, cfd::make_grid_2d(cfd::Axis::uniform(0.0, 1.0, 4 * comm->size() - 1), cfd::Axis::uniform(0.0, 1.0, 8)), "ranks");
-  // One process's samplers and checkpoints say so.
+  // One process's samplers say so.
   cfd::FlowOptions fine = o;
   fine.communicator = comm;
   cfd::FlowSolver s(grid(false), fine);
   EXPECT_THROW(s.velocity_at(Eigen::Vector2d(0.0, 0.0)), std::exception);
-  EXPECT_THROW(s.checkpoint(), std::logic_error);
 }
