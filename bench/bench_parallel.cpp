@@ -122,16 +122,22 @@ void flow_across_slabs(const cfd::Grid& g, int steps, int rank) {
   for (int s = 0; s < 2; ++s) solver.step();
   const double setup = MPI_Wtime() - t_setup;
   MPI_Barrier(MPI_COMM_WORLD);
+  const long values0 = comm->sent_values(), messages0 = comm->sent_messages(), collective0 = comm->collective_values(), calls0 = comm->collective_calls();
   const double t0 = MPI_Wtime();
   for (int s = 0; s < steps; ++s) solver.step();
   double seconds = MPI_Wtime() - t0, slowest = 0.0;
   MPI_Reduce(&seconds, &slowest, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+  // Per step, the largest rank's: values and messages to its neighbours, values and calls into collectives.
+  long counts[4] = {comm->sent_values() - values0, comm->sent_messages() - messages0, comm->collective_values() - collective0, comm->collective_calls() - calls0};
+  long largest[4] = {0, 0, 0, 0};
+  MPI_Reduce(counts, largest, 4, MPI_LONG, MPI_MAX, 0, MPI_COMM_WORLD);
   if (rank == 0) {
     const double updates = static_cast<double>(g.cells()) * steps / slowest;
     std::printf("flow      cells %zu (%zu x %zu x %zu)  ranks %d  threads per rank %d  set-up and 2 steps %.2f s  %.4f s per step  "
-                "%.3g cell updates/s (%.3g per rank)  car 2 drag %.6g N\n",
+                "%.3g cell updates/s (%.3g per rank)  car 2 drag %.6g N  per step, largest rank: %ld values (%ld kB) in %ld messages "
+                "to its neighbours, %ld values in %ld collectives\n",
                 g.cells(), g.nx(), g.ny(), g.nz(), comm->size(), omp_get_max_threads(), setup, slowest / steps, updates, updates / comm->size(),
-                solver.loads(1).force.x());
+                solver.loads(1).force.x(), largest[0] / steps, 8 * largest[0] / steps / 1000, largest[1] / steps, largest[2] / steps, largest[3] / steps);
   }
 }
 

@@ -50,6 +50,8 @@ void MpiCommunicator::complete_sends(bool wait) {
 
 void MpiCommunicator::send(int to, int tag, const double* data, std::size_t n) {
   complete_sends(false);
+  sent_values_ += static_cast<long>(n);
+  ++sent_messages_;
   Pending& p = pending_.emplace_back();
   p.data.assign(data, data + n);
   OVERTAKE_MPI_CALL(MPI_Isend(p.data.data(), count_of(n), MPI_DOUBLE, to, tag, comm_, &p.request));
@@ -66,10 +68,14 @@ void MpiCommunicator::receive(int from, int tag, double* data, std::size_t n) {
 }
 
 void MpiCommunicator::max(double* values, std::size_t n) {
+  collective_values_ += static_cast<long>(n);
+  ++collective_calls_;
   OVERTAKE_MPI_CALL(MPI_Allreduce(MPI_IN_PLACE, values, count_of(n), MPI_DOUBLE, MPI_MAX, comm_));
 }
 
 void MpiCommunicator::sum(double* values, std::size_t n) {
+  collective_values_ += static_cast<long>(n);
+  ++collective_calls_;
   std::vector<double> all(n * static_cast<std::size_t>(size_));
   OVERTAKE_MPI_CALL(MPI_Allgather(values, count_of(n), MPI_DOUBLE, all.data(), count_of(n), MPI_DOUBLE, comm_));
   for (std::size_t k = 0; k < n; ++k) {
@@ -81,6 +87,8 @@ void MpiCommunicator::sum(double* values, std::size_t n) {
 
 std::vector<double> MpiCommunicator::gather(const std::vector<double>& mine) {
   const int n = count_of(mine.size());
+  collective_values_ += n;
+  ++collective_calls_;
   std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
   OVERTAKE_MPI_CALL(MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_));
   long total = 0;
@@ -94,6 +102,8 @@ std::vector<double> MpiCommunicator::gather(const std::vector<double>& mine) {
 }
 
 void MpiCommunicator::broadcast(double* values, std::size_t n, int root) {
+  collective_values_ += rank_ == root ? static_cast<long>(n) : 0;
+  ++collective_calls_;
   OVERTAKE_MPI_CALL(MPI_Bcast(values, count_of(n), MPI_DOUBLE, root, comm_));
 }
 

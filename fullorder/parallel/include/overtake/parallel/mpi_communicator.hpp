@@ -29,6 +29,12 @@ class MpiCommunicator final : public cfd::Communicator {
   std::vector<double> gather(const std::vector<double>& mine) override;
   void broadcast(double* values, std::size_t n, int root) override;
   MPI_Comm handle() const { return comm_; }
+  /// What this rank has sent its neighbours so far (send), and what it has put into the
+  /// collectives (max, sum, gather, broadcast): values and messages or calls.
+  long sent_values() const { return sent_values_; }
+  long sent_messages() const { return sent_messages_; }
+  long collective_values() const { return collective_values_; }
+  long collective_calls() const { return collective_calls_; }
 
  private:
   struct Pending {
@@ -38,6 +44,7 @@ class MpiCommunicator final : public cfd::Communicator {
   void complete_sends(bool wait);
   MPI_Comm comm_ = MPI_COMM_NULL;
   int rank_ = 0, size_ = 1;
+  long sent_values_ = 0, sent_messages_ = 0, collective_values_ = 0, collective_calls_ = 0;
   std::deque<Pending> pending_;
 };
 
