@@ -9,13 +9,14 @@
 
 using namespace overtake;
 
-TEST(SplitCells, TheSlabsCoverTheAxisInRankOrderWithinOneCellOfEachOther) {
+TEST(SplitCells, TheSlabsCoverTheAxisInRankOrderWithinOneCellOfEachOtherAndOwnerOfFindsThem) {
   for (int n : {7, 64, 942})
     for (int ranks : {1, 2, 3, 5}) {
       int next = 0, smallest = n, largest = 0;
       for (int r = 0; r < ranks; ++r) {
         const cfd::Slab s = cfd::split_cells(n, ranks, r);
         EXPECT_EQ(s.begin, next);
+        for (int i = s.begin; i < s.end; ++i) EXPECT_EQ(cfd::owner_of(i, n, ranks), r) << "cell " << i << " of " << n;
         next = s.end;
         smallest = std::min(smallest, s.cells());
         largest = std::max(largest, s.cells());

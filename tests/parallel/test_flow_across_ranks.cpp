@@ -197,6 +197,52 @@ TEST(FlowAcrossRanks, ACheckpointIsTheOneProcessCheckpointAndRestoresOnAnyRankCo
   }
 }
 
+// Points anywhere in the grid (and beyond it: clamped), sampled together across the ranks: the
+// one-process velocity_at and pressure_at to the bit.
+TEST(FlowAcrossRanks, SamplingAtPointsGivesTheOneProcessValues) {
+  auto comm = std::make_shared<parallel::MpiCommunicator>(MPI_COMM_WORLD);
+  for (bool three_d : {false, true}) {
+    FlowRun one(three_d, true, nullptr), part(three_d, true, comm);
+    for (int n = 0; n < 3; ++n) {
+      one.step(three_d);
+      part.step(three_d);
+    }
+    const cfd::Grid& g = one.solver->grid();
+    long differ = 0, count = 0;
+    auto check = [&](double a, double b) {
+      ++count;
+      if (!same(a, b)) ++differ;
+    };
+    const int n = 400;
+    auto coordinate = [](const cfd::Axis& a, int q, int m) { return a.min() - 0.5 + (a.max() - a.min() + 1.0) * ((q * 37 + m * 11) % 101) / 100.0; };
+    if (three_d) {
+      std::vector<Eigen::Vector3d> points;
+      for (int q = 0; q < n; ++q) points.emplace_back(coordinate(g.x, q, 0), coordinate(g.y, q, 1), coordinate(g.z, q, 2));
+      std::vector<Eigen::Vector3d> velocity;
+      std::vector<double> pressure;
+      part.solver->sample(points, velocity, pressure);
+      for (int q = 0; q < n; ++q) {
+        const Eigen::Vector3d v = one.solver->velocity_at(points[static_cast<std::size_t>(q)]);
+        for (int c = 0; c < 3; ++c) check(v[c], velocity[static_cast<std::size_t>(q)][c]);
+        check(one.solver->pressure_at(points[static_cast<std::size_t>(q)]), pressure[static_cast<std::size_t>(q)]);
+      }
+    } else {
+      std::vector<Eigen::Vector2d> points;
+      for (int q = 0; q < n; ++q) points.emplace_back(coordinate(g.x, q, 0), coordinate(g.y, q, 1));
+      std::vector<Eigen::Vector2d> velocity;
+      std::vector<double> pressure;
+      part.solver->sample(points, velocity, pressure);
+      for (int q = 0; q < n; ++q) {
+        const Eigen::Vector2d v = one.solver->velocity_at(points[static_cast<std::size_t>(q)]);
+        check(v.x(), velocity[static_cast<std::size_t>(q)].x());
+        check(v.y(), velocity[static_cast<std::size_t>(q)].y());
+        check(one.solver->pressure_at(points[static_cast<std::size_t>(q)]), pressure[static_cast<std::size_t>(q)]);
+      }
+    }
+    EXPECT_EQ(differ, 0) << (three_d ? "3D" : "2D") << ", rank " << comm->rank() << ": " << differ << " of " << count << " sampled values differ";
+  }
+}
+
 TEST(FlowAcrossRanks, WhatDoesNotRunAcrossRanksYetIsRefusedByName) {
   auto comm = std::make_shared<parallel::MpiCommunicator>(MPI_COMM_WORLD);
   if (comm->size() == 1) GTEST_SKIP() << "one rank: nothing is across ranks";

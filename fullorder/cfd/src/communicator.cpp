@@ -25,4 +25,10 @@ Slab split_cells(int n, int ranks, int rank, int minimum) {
   return {begin, begin + base + (rank < extra ? 1 : 0)};
 }
 
+int owner_of(int i, int n, int ranks) {
+  const int base = n / ranks, extra = n % ranks;
+  const int wide = extra * (base + 1);  // the first `extra` ranks hold base + 1 cells
+  return i < wide ? i / (base + 1) : extra + (i - wide) / base;
+}
+
 }  // namespace overtake::cfd

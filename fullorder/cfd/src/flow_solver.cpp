@@ -268,17 +268,125 @@ StepReport FlowSolver::step() {
   if (s.options.turbulence == Turbulence::rng_k_epsilon) s.turbulence_step();
   s.time += s.options.dt;
   ++s.steps;
-  s.exchange_x(s.u, true);  // the east face, which the east neighbour corrected
+  // Across ranks: the slab's ghosts as they are now (the east face, which the east neighbour
+  // corrected; v, w and p beside the slab), for what is read of the step's result.
+  s.exchange_x(s.u, true);
+  s.exchange_x(s.v, false);
+  if (s.three_d) s.exchange_x(s.w, false);
+  s.exchange_x(s.p, false);
   StepReport r = s.check_step();
   r.step = s.steps;
   r.time = s.time;
   return r;
 }
 
+namespace {
+
+// The samplers' interpolation at a point (the rank must hold the point's cell and its neighbours).
+Eigen::Vector2d velocity_2d(const FlowSolver::State& s, const Eigen::Vector2d& x);
+double pressure_2d(const FlowSolver::State& s, const Eigen::Vector2d& x);
+double pressure_3d(const FlowSolver::State& s, const Eigen::Vector3d& x);
+Eigen::Vector3d velocity_3d(const FlowSolver::State& s, const Eigen::Vector3d& x);
+
+// The cell of x along x (clamped to the grid) as the samplers find it: the rank whose slab holds it answers.
+int sampled_cell(const FlowSolver::State& s, double x) {
+  int i = 0;
+  while (i < s.nx - 1 && s.ax.face(i + 1) < x) ++i;
+  return i;
+}
+
+}  // namespace
+
 Eigen::Vector2d FlowSolver::velocity_at(const Eigen::Vector2d& x) const {
   const State& s = *s_;
-  OVERTAKE_CHECK(s.ranks == 1, "the flow is sampled at a point on one process (across ranks each holds a slab)");
+  OVERTAKE_CHECK(s.ranks == 1, "the flow is sampled at a point on one process (across ranks: sample)");
   OVERTAKE_CHECK(!s.three_d, "velocity_at(x, y) samples a 2D grid");
+  return velocity_2d(s, x);
+}
+
+double FlowSolver::pressure_at(const Eigen::Vector2d& x) const {
+  const State& s = *s_;
+  OVERTAKE_CHECK(s.ranks == 1, "the flow is sampled at a point on one process (across ranks: sample)");
+  OVERTAKE_CHECK(!s.three_d, "pressure_at(x, y) samples a 2D grid");
+  return pressure_2d(s, x);
+}
+
+double FlowSolver::pressure_at(const Eigen::Vector3d& x) const {
+  const State& s = *s_;
+  OVERTAKE_CHECK(s.ranks == 1, "the flow is sampled at a point on one process (across ranks: sample)");
+  OVERTAKE_CHECK(s.three_d, "pressure_at(x, y, z) samples a 3D grid");
+  return pressure_3d(s, x);
+}
+
+Eigen::Vector3d FlowSolver::velocity_at(const Eigen::Vector3d& x) const {
+  const State& s = *s_;
+  OVERTAKE_CHECK(s.ranks == 1, "the flow is sampled at a point on one process (across ranks: sample)");
+  OVERTAKE_CHECK(s.three_d, "velocity_at(x, y, z) samples a 3D grid");
+  return velocity_3d(s, x);
+}
+
+namespace {
+
+// Each rank's answers to the points in its slab, gathered; every rank takes each point's value
+// from the rank that holds it (`per` values a point, in point order within each rank).
+template <class Point, class Answer>
+std::vector<double> answered(const FlowSolver::State& s, const std::vector<Point>& points, int per, Answer answer) {
+  std::vector<double> mine;
+  std::vector<int> owner(points.size());
+  for (std::size_t q = 0; q < points.size(); ++q) {
+    const int i = sampled_cell(s, points[q].x());
+    owner[q] = s.comm == nullptr ? 0 : owner_of(i, s.nx, s.ranks);
+    if (owner[q] == s.rank) answer(points[q], mine);
+  }
+  if (s.comm == nullptr) return mine;
+  const std::vector<double> all = s.comm->gather(mine);
+  // Where each rank's answers start in `all`.
+  std::vector<std::size_t> start(static_cast<std::size_t>(s.ranks) + 1, 0);
+  for (int o : owner) start[static_cast<std::size_t>(o) + 1] += static_cast<std::size_t>(per);
+  for (int r = 0; r < s.ranks; ++r) start[static_cast<std::size_t>(r) + 1] += start[static_cast<std::size_t>(r)];
+  std::vector<double> out(points.size() * static_cast<std::size_t>(per));
+  for (std::size_t q = 0; q < points.size(); ++q) {
+    std::size_t& from = start[static_cast<std::size_t>(owner[q])];
+    for (int c = 0; c < per; ++c) out[q * static_cast<std::size_t>(per) + static_cast<std::size_t>(c)] = all[from++];
+  }
+  return out;
+}
+
+}  // namespace
+
+void FlowSolver::sample(const std::vector<Eigen::Vector2d>& points, std::vector<Eigen::Vector2d>& velocity, std::vector<double>& pressure) const {
+  const State& s = *s_;
+  OVERTAKE_CHECK(!s.three_d, "sample(2D points) samples a 2D grid");
+  const std::vector<double> v = answered(s, points, 3, [&](const Eigen::Vector2d& x, std::vector<double>& out) {
+    const Eigen::Vector2d u = velocity_2d(s, x);
+    out.insert(out.end(), {u.x(), u.y(), pressure_2d(s, x)});
+  });
+  velocity.resize(points.size());
+  pressure.resize(points.size());
+  for (std::size_t q = 0; q < points.size(); ++q) {
+    velocity[q] = Eigen::Vector2d(v[3 * q], v[3 * q + 1]);
+    pressure[q] = v[3 * q + 2];
+  }
+}
+
+void FlowSolver::sample(const std::vector<Eigen::Vector3d>& points, std::vector<Eigen::Vector3d>& velocity, std::vector<double>& pressure) const {
+  const State& s = *s_;
+  OVERTAKE_CHECK(s.three_d, "sample(3D points) samples a 3D grid");
+  const std::vector<double> v = answered(s, points, 4, [&](const Eigen::Vector3d& x, std::vector<double>& out) {
+    const Eigen::Vector3d u = velocity_3d(s, x);
+    out.insert(out.end(), {u.x(), u.y(), u.z(), pressure_3d(s, x)});
+  });
+  velocity.resize(points.size());
+  pressure.resize(points.size());
+  for (std::size_t q = 0; q < points.size(); ++q) {
+    velocity[q] = Eigen::Vector3d(v[4 * q], v[4 * q + 1], v[4 * q + 2]);
+    pressure[q] = v[4 * q + 3];
+  }
+}
+
+namespace {
+
+Eigen::Vector2d velocity_2d(const FlowSolver::State& s, const Eigen::Vector2d& x) {
   // u lives at (face_i, centre_j), v at (centre_i, face_j): bilinear in each lattice.
   auto bilinear = [](const PaddedField& f, const PaddedAxis& axi, bool faces_i, const PaddedAxis& axj, bool faces_j, int ni,
                      int nj, double px, double py) {
@@ -296,10 +404,7 @@ Eigen::Vector2d FlowSolver::velocity_at(const Eigen::Vector2d& x) const {
                          bilinear(s.v, s.ax, false, s.ay, true, s.nx, s.ny + 1, x.x(), x.y()));
 }
 
-double FlowSolver::pressure_at(const Eigen::Vector2d& x) const {
-  const State& s = *s_;
-  OVERTAKE_CHECK(s.ranks == 1, "the flow is sampled at a point on one process (across ranks each holds a slab)");
-  OVERTAKE_CHECK(!s.three_d, "pressure_at(x, y) samples a 2D grid");
+double pressure_2d(const FlowSolver::State& s, const Eigen::Vector2d& x) {
   int i = 0;
   while (i < s.nx - 2 && s.ax.centre(i + 1) < x.x()) ++i;
   int j = 0;
@@ -311,10 +416,7 @@ double FlowSolver::pressure_at(const Eigen::Vector2d& x) const {
   return s.options.density * kin;
 }
 
-double FlowSolver::pressure_at(const Eigen::Vector3d& x) const {
-  const State& s = *s_;
-  OVERTAKE_CHECK(s.ranks == 1, "the flow is sampled at a point on one process (across ranks each holds a slab)");
-  OVERTAKE_CHECK(s.three_d, "pressure_at(x, y, z) samples a 3D grid");
+double pressure_3d(const FlowSolver::State& s, const Eigen::Vector3d& x) {
   auto cell_below = [](const PaddedAxis& a, int n, double c) {
     int i = 0;
     while (i < n - 2 && a.centre(i + 1) < c) ++i;
@@ -331,10 +433,7 @@ double FlowSolver::pressure_at(const Eigen::Vector3d& x) const {
   return s.options.density * kin;
 }
 
-Eigen::Vector3d FlowSolver::velocity_at(const Eigen::Vector3d& x) const {
-  const State& s = *s_;
-  OVERTAKE_CHECK(s.ranks == 1, "the flow is sampled at a point on one process (across ranks each holds a slab)");
-  OVERTAKE_CHECK(s.three_d, "velocity_at(x, y, z) samples a 3D grid");
+Eigen::Vector3d velocity_3d(const FlowSolver::State& s, const Eigen::Vector3d& x) {
   // u lives at (face_i, centre_j, centre_k), v at (centre_i, face_j, centre_k), w at (centre_i,
   // centre_j, face_k): trilinear in each lattice.
   auto below = [](const PaddedAxis& a, bool faces, int n, double c) {
@@ -356,6 +455,8 @@ Eigen::Vector3d FlowSolver::velocity_at(const Eigen::Vector3d& x) const {
   };
   return Eigen::Vector3d(trilinear(s.u, true, false, false), trilinear(s.v, false, true, false), trilinear(s.w, false, false, true));
 }
+
+}  // namespace
 
 bool FlowSolver::inside_body(const Eigen::Vector3d& x) const {
   for (const Body& b : s_->bodies) {

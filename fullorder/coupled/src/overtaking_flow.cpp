@@ -333,6 +333,8 @@ void OvertakingFlow::sample(std::size_t car, double t1, const io::SnapshotBox& b
     const Eigen::Vector2d tangent = (p1 - p0).normalized();
     return Eigen::Vector2d(p0 + 1.5 * h_ * Eigen::Vector2d(tangent.y(), -tangent.x()));  // outward: counter-clockwise outline
   };
+  // The box's points, then the stations, sampled together (across ranks each point is answered
+  // by the rank that holds it: FlowSolver::sample).
   if (three_d_) {
     // The car-fixed plane at sampling_height above the ground, body axes; velocities relative to
     // the car's own motion at each point.
@@ -342,47 +344,57 @@ void OvertakingFlow::sample(std::size_t car, double t1, const io::SnapshotBox& b
     const Eigen::Vector3d v0(b.velocity.x(), b.velocity.y(), b.heave_rate);
     const Eigen::Vector3d omega(b.angular_velocity_xy.x(), b.angular_velocity_xy.y(), b.yaw_rate);
     s.w.resize(nx * ny);
+    std::vector<Eigen::Vector3d> points;
+    points.reserve(nx * ny + kStations);
     for (std::size_t j = 0; j < ny; ++j)
       for (std::size_t k = 0; k < nx; ++k) {
         const Eigen::Vector2d l = local_at(k, j);
-        const Eigen::Vector3d r = R * Eigen::Vector3d(l.x(), l.y(), c.sampling_height);
-        const Eigen::Vector3d x = origin + r;
-        const std::size_t idx = j * nx + k;
-        const bool solid = flow_.inside_body(x);
-        const Eigen::Vector3d rel = R.transpose() * (flow_.velocity_at(x) - v0 - omega.cross(r));
-        s.mask[idx] = solid ? 0 : 1;
-        s.u[idx] = solid ? 0.0f : static_cast<float>(rel.x());
-        s.v[idx] = solid ? 0.0f : static_cast<float>(rel.y());
-        s.w[idx] = solid ? 0.0f : static_cast<float>(rel.z());
-        s.p[idx] = solid ? 0.0f : static_cast<float>(flow_.pressure_at(x));
+        points.push_back(origin + R * Eigen::Vector3d(l.x(), l.y(), c.sampling_height));
       }
     for (int m = 0; m < kStations; ++m) {
       const Eigen::Vector2d l = station_at(m);
-      s.surface_pressure[static_cast<std::size_t>(m)] =
-          static_cast<float>(flow_.pressure_at(Eigen::Vector3d(origin + R * Eigen::Vector3d(l.x(), l.y(), c.sampling_height))));
+      points.push_back(origin + R * Eigen::Vector3d(l.x(), l.y(), c.sampling_height));
     }
+    std::vector<Eigen::Vector3d> velocity;
+    std::vector<double> pressure;
+    flow_.sample(points, velocity, pressure);
+    for (std::size_t idx = 0; idx < nx * ny; ++idx) {
+      const Eigen::Vector3d& x = points[idx];
+      const Eigen::Vector3d r = x - origin;
+      const bool solid = flow_.inside_body(x);
+      const Eigen::Vector3d rel = R.transpose() * (velocity[idx] - v0 - omega.cross(r));
+      s.mask[idx] = solid ? 0 : 1;
+      s.u[idx] = solid ? 0.0f : static_cast<float>(rel.x());
+      s.v[idx] = solid ? 0.0f : static_cast<float>(rel.y());
+      s.w[idx] = solid ? 0.0f : static_cast<float>(rel.z());
+      s.p[idx] = solid ? 0.0f : static_cast<float>(pressure[idx]);
+    }
+    for (int m = 0; m < kStations; ++m) s.surface_pressure[static_cast<std::size_t>(m)] = static_cast<float>(pressure[nx * ny + static_cast<std::size_t>(m)]);
     return;
   }
   const double cy = std::cos(c.pose.yaw), sy = std::sin(c.pose.yaw);
   const Eigen::Vector2d origin(c.pose.position.x() - frame_speed_ * t1, c.pose.position.y());
   const Eigen::Vector2d car_velocity(c.pose.velocity.x() - frame_speed_, c.pose.velocity.y());
+  const auto to_grid = [&](const Eigen::Vector2d& local) {
+    return Eigen::Vector2d(origin + Eigen::Vector2d(cy * local.x() - sy * local.y(), sy * local.x() + cy * local.y()));
+  };
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(nx * ny + kStations);
   for (std::size_t j = 0; j < ny; ++j)
-    for (std::size_t k = 0; k < nx; ++k) {
-      const Eigen::Vector2d local = local_at(k, j);
-      const Eigen::Vector2d x = origin + Eigen::Vector2d(cy * local.x() - sy * local.y(), sy * local.x() + cy * local.y());
-      const std::size_t idx = j * nx + k;
-      const bool solid = flow_.inside_body(x);
-      const Eigen::Vector2d rel = flow_.velocity_at(x) - car_velocity;
-      s.mask[idx] = solid ? 0 : 1;
-      s.u[idx] = solid ? 0.0f : static_cast<float>(cy * rel.x() + sy * rel.y());
-      s.v[idx] = solid ? 0.0f : static_cast<float>(-sy * rel.x() + cy * rel.y());
-      s.p[idx] = solid ? 0.0f : static_cast<float>(flow_.pressure_at(x));
-    }
-  for (int m = 0; m < kStations; ++m) {
-    const Eigen::Vector2d local = station_at(m);
-    const Eigen::Vector2d x = origin + Eigen::Vector2d(cy * local.x() - sy * local.y(), sy * local.x() + cy * local.y());
-    s.surface_pressure[static_cast<std::size_t>(m)] = static_cast<float>(flow_.pressure_at(x));
+    for (std::size_t k = 0; k < nx; ++k) points.push_back(to_grid(local_at(k, j)));
+  for (int m = 0; m < kStations; ++m) points.push_back(to_grid(station_at(m)));
+  std::vector<Eigen::Vector2d> velocity;
+  std::vector<double> pressure;
+  flow_.sample(points, velocity, pressure);
+  for (std::size_t idx = 0; idx < nx * ny; ++idx) {
+    const bool solid = flow_.inside_body(points[idx]);
+    const Eigen::Vector2d rel = velocity[idx] - car_velocity;
+    s.mask[idx] = solid ? 0 : 1;
+    s.u[idx] = solid ? 0.0f : static_cast<float>(cy * rel.x() + sy * rel.y());
+    s.v[idx] = solid ? 0.0f : static_cast<float>(-sy * rel.x() + cy * rel.y());
+    s.p[idx] = solid ? 0.0f : static_cast<float>(pressure[idx]);
   }
+  for (int m = 0; m < kStations; ++m) s.surface_pressure[static_cast<std::size_t>(m)] = static_cast<float>(pressure[nx * ny + static_cast<std::size_t>(m)]);
 }
 
 std::vector<double> OvertakingFlow::previous_rates(std::size_t car) const {

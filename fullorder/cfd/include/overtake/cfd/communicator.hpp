@@ -58,4 +58,7 @@ struct Slab {
 /// own fewer than `minimum` cells, naming n and the rank count.
 Slab split_cells(int n, int ranks, int rank, int minimum = 1);
 
+/// The rank whose split_cells slab of n cells among `ranks` holds cell i (0 <= i < n).
+int owner_of(int i, int n, int ranks);
+
 }  // namespace overtake::cfd

@@ -272,6 +272,11 @@ class FlowSolver {
   double pressure_at(const Eigen::Vector3d& x) const;
   /// The same on a 3D grid: u, v, w trilinear in their own lattices (clamped at the outer ones).
   Eigen::Vector3d velocity_at(const Eigen::Vector3d& x) const;
+  /// velocity_at and pressure_at at many points, collective across ranks: every rank passes the
+  /// same points and gets every value, each point answered by the rank whose slab holds it; the
+  /// values are those one process gives, bit for bit. Pressure [Pa], velocity grid frame [m/s].
+  void sample(const std::vector<Eigen::Vector2d>& points, std::vector<Eigen::Vector2d>& velocity, std::vector<double>& pressure) const;
+  void sample(const std::vector<Eigen::Vector3d>& points, std::vector<Eigen::Vector3d>& velocity, std::vector<double>& pressure) const;
   /// Whether a point lies inside one of the body outlines.
   bool inside_body(const Eigen::Vector2d& x) const;
   /// Whether a point lies inside one of the 3D bodies' surfaces (their signed-distance rasters).
