@@ -15,6 +15,9 @@ inline Lanes load(const double* p) { return *reinterpret_cast<const Lanes*>(p); 
 inline void store(double* p, Lanes v) { *reinterpret_cast<Lanes*>(p) = v; }
 }  // namespace
 
+// The one-process sweep, both passes in one (the last row's solution stays in a register): the
+// hot path of every ADI sweep. thomas_batch_forward and thomas_batch_backward below are its two
+// passes apart, for lines across ranks.
 OVERTAKE_CFD_LINE_CLONES void thomas_batch(int m, const double* a, double* b, double* c, double* d) {
   constexpr int W = kLineBatch;
   Lanes cp = load(c) / load(b), dp = load(d) / load(b);

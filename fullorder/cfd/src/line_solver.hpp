@@ -66,14 +66,12 @@ struct LineBatch {
 #define OVERTAKE_CFD_LINE_CLONES
 #endif
 
-/// Solves up to kLineBatch lines of n rows together: `row(q, l, a, b, c, d)` sets row q of lane l
-/// (for the lanes `lane` marks; the others are identity rows), `ends(L)` adjusts the end rows
-/// (ghosts, a periodic wrap) of the assembled batch, and `store(q, l, x)` takes each marked
-/// lane's solution. The arithmetic of each line is thomas()'s. With every lane marked, each row's
-/// lanes are assembled and stored in one pass over l, which the compiler turns into vector
-/// operations (row and store must then have no side effects between lanes).
-template <class Row, class Ends, class Store>
-[[gnu::always_inline]] inline void solve_line_batch(LineBatch& L, int n, const bool* lane, Row&& row, Ends&& ends, Store&& store) {
+/// Assembles up to kLineBatch lines of n rows into L: `row(q, l, a, b, c, d)` sets row q of lane l
+/// for the lanes `lane` marks; the others are identity rows. With every lane marked, each row's
+/// lanes are assembled in one pass over l, which the compiler turns into vector operations (row
+/// must then have no side effects between lanes). Returns whether every lane is marked.
+template <class Row>
+[[gnu::always_inline]] inline bool assemble_line_batch(LineBatch& L, int n, const bool* lane, Row&& row) {
   constexpr int W = kLineBatch;
   bool full = true;
   for (int l = 0; l < W; ++l) full = full && lane[l];
@@ -102,6 +100,16 @@ template <class Row, class Ends, class Store>
       row(q, l, a[l], b[l], c[l], d[l]);
     }
   }
+  return full;
+}
+
+/// Solves up to kLineBatch lines of n rows together: assemble_line_batch, then `ends(L)` adjusts
+/// the end rows (ghosts, a periodic wrap) of the assembled batch, and `store(q, l, x)` takes each
+/// marked lane's solution. The arithmetic of each line is thomas()'s.
+template <class Row, class Ends, class Store>
+[[gnu::always_inline]] inline void solve_line_batch(LineBatch& L, int n, const bool* lane, Row&& row, Ends&& ends, Store&& store) {
+  constexpr int W = kLineBatch;
+  const bool full = assemble_line_batch(L, n, lane, row);
   ends(L);
   thomas_batch(n, L.a, L.b, L.c, L.d);
   if (full) {

@@ -46,36 +46,10 @@ OVERTAKE_CFD_LINE_CLONES void sweep_x_lines_across(FlowSolver::State& s, int pla
       const int k = bt / blocks, p0 = (bt % blocks) * W;
       LineBatch L(s.batch_scratch, omp_get_thread_num(), m);
       bool lane[W];
-      bool full = true;
-      for (int l = 0; l < W; ++l) {
-        lane[l] = p0 + l < lines && wanted(k, p0 + l);
-        full = full && lane[l];
-      }
-      for (int q = 0; q < n; ++q) {
-        double* a = L.a + q * W;
-        double* b = L.b + q * W;
-        double* cc = L.c + q * W;
-        double* d = L.d + q * W;
-        if (full) {  // every lane: one pass over l per row, as solve_line_batch assembles it (vector operations)
-          double ra[W], rb[W], rc[W], rd[W];
-          for (int l = 0; l < W; ++l) row(k, p0 + l, first + q, ra[l], rb[l], rc[l], rd[l]);
-          for (int l = 0; l < W; ++l) {
-            a[l] = ra[l];
-            b[l] = rb[l];
-            cc[l] = rc[l];
-            d[l] = rd[l];
-          }
-          continue;
-        }
-        for (int l = 0; l < W; ++l) {
-          if (!lane[l]) {
-            a[l] = cc[l] = d[l] = 0.0;
-            b[l] = 1.0;
-            continue;
-          }
-          row(k, p0 + l, first + q, a[l], b[l], cc[l], d[l]);
-        }
-      }
+      for (int l = 0; l < W; ++l) lane[l] = p0 + l < lines && wanted(k, p0 + l);
+      assemble_line_batch(L, n, lane, [&](int q, int l, double& lower, double& diagonal, double& upper, double& right) __attribute__((always_inline)) {
+        row(k, p0 + l, first + q, lower, diagonal, upper, right);
+      });
       for (int l = 0; l < W; ++l) {
         if (!lane[l]) continue;
         if (first_rank) L.b[l] += lo * L.a[l];
