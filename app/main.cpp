@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <vector>
 
@@ -19,6 +20,26 @@
 #include "overtake/training/command.hpp"
 #include "overtake/vehicle_io/command.hpp"
 #include "overtake/verify/command.hpp"
+
+namespace {
+
+// An MPI launcher (mpirun, mpiexec, srun) starts every rank with its size in the environment. The
+// commands run on one process (its threads: --threads), so N copies would run the same command
+// into the same outputs: refused, naming the variable that says so.
+void refuse_mpi_launch() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
+    const char* value = std::getenv(name);
+    if (value == nullptr) continue;
+    char* end = nullptr;
+    const long ranks = std::strtol(value, &end, 10);
+    if (end == value || ranks <= 1) continue;
+    throw overtake::base::NotAvailable(std::string("started as ") + value + " MPI ranks (" + name + "=" + value +
+                                       "): the commands run on one process, whose threads share the work (--threads N); the flow "
+                                       "solver library runs across ranks (docs/scaling.md), the commands do not. Run it without the MPI launcher");
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using overtake::base::ExitCode;
@@ -65,6 +86,7 @@ int main(int argc, char** argv) {
   for (const auto& c : commands) {
     if (!c.app->parsed()) continue;
     try {
+      refuse_mpi_launch();
       return c.run();
     } catch (const overtake::base::InputError& e) {
       std::cerr << "overtake " << c.app->get_name() << ": error: " << e.what() << "\n";

@@ -15,7 +15,7 @@ namespace {
 
 using Result = overtake::testing::CliResult;
 
-Result run(const std::string& args) { return overtake::testing::run_overtake(args); }
+Result run(const std::string& args, const std::string& prefix = "") { return overtake::testing::run_overtake(args, prefix); }
 
 }  // namespace
 
@@ -87,4 +87,21 @@ TEST(Cli, WhatIsNotAvailableYetExitsWithThreeAndSaysWhatRunsInstead) {
   EXPECT_EQ(r.output.find("issue #"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(out + "/paper_overtaking.h5"));
   std::filesystem::remove_all(out);
+}
+
+// Started by an MPI launcher as several ranks (its size in the environment, as mpirun and srun set
+// it), every command is refused before it runs: N copies would write the same outputs.
+TEST(Cli, SeveralMpiRanksAreRefusedBeforeAnythingRuns) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "overtake_cli_mpi_ranks";
+  std::filesystem::remove_all(out);
+  for (const char* variable : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
+    const Result r = run("fom data/scenarios/paper_overtaking.yaml --out " + out.string(), std::string("export ") + variable + "=2;");
+    EXPECT_EQ(r.status, 3) << r.output;
+    EXPECT_NE(r.output.find(std::string(variable) + "=2"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("one process"), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << "nothing is written";
+  }
+  // One rank (mpirun -np 1) runs as it would alone.
+  const Result one = run("check data/scenarios/paper_overtaking.yaml", "export OMPI_COMM_WORLD_SIZE=1;");
+  EXPECT_EQ(one.status, 0) << one.output;
 }
