@@ -18,7 +18,7 @@ if(OVERTAKE_MPI)
   # The pressure solve and whole flow steps across ranks; a plain executable run under mpiexec
   # (bench_parallel.cpp).
   add_executable(bench_parallel bench_parallel.cpp)
-  target_link_libraries(bench_parallel PRIVATE overtake_parallel overtake_cfd OpenMP::OpenMP_CXX)
+  target_link_libraries(bench_parallel PRIVATE overtake_parallel overtake_mpi overtake_cfd OpenMP::OpenMP_CXX)
   target_compile_definitions(bench_parallel PRIVATE OVERTAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   overtake_warnings(bench_parallel)
   set_target_properties(bench_parallel PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -29,7 +29,7 @@
 #include "overtake/cfd/flow_solver.hpp"
 #include "overtake/cfd/separable_solver.hpp"
 #include "overtake/parallel/distributed_poisson.hpp"
-#include "overtake/parallel/mpi_communicator.hpp"
+#include "overtake/mpi/communicator.hpp"
 
 using namespace overtake;
 
@@ -61,7 +61,7 @@ double rhs_at(const cfd::Grid& g, int i, int j, int k) {
 // The direct solver across slabs of x: seconds per solve of the slowest rank, and the values each
 // rank sends its neighbours per solve (one per mode to the next rank forward, one to the previous back).
 void separable_across_slabs(const cfd::Grid& g, int solves, int rank) {
-  parallel::MpiCommunicator comm(MPI_COMM_WORLD);
+  mpi::MpiCommunicator comm(MPI_COMM_WORLD);
   using B = cfd::BoundaryKind;
   const double t_setup = MPI_Wtime();
   cfd::SeparableOperators o = cfd::separable_operators(g, {B::outflow, B::inflow, B::slip, B::slip, B::wall, B::slip});
@@ -99,7 +99,7 @@ void separable_across_slabs(const cfd::Grid& g, int solves, int rank) {
 // the road at -25 m/s; car 1 (20 m/s) drifts back at 5 m/s, car 2 (30 m/s) forward; RNG
 // k-epsilon with its wall functions on both cars and the road, as the coupled 3D runs.
 void flow_across_slabs(const cfd::Grid& g, int steps, int rank) {
-  auto comm = std::make_shared<parallel::MpiCommunicator>(MPI_COMM_WORLD);
+  auto comm = std::make_shared<mpi::MpiCommunicator>(MPI_COMM_WORLD);
   cfd::FlowOptions o;
   o.dt = 1e-3;
   o.turbulence = cfd::Turbulence::rng_k_epsilon;

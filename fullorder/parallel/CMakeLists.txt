@@ -5,7 +5,6 @@
 overtake_module(parallel
   SOURCES
     src/distributed_poisson.cpp
-    src/mpi_communicator.cpp
   DEPENDS base cfd
   LIBRARIES
     MPI::MPI_CXX

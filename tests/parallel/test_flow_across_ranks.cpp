@@ -12,7 +12,7 @@
 #include <string>
 
 #include "overtake/cfd/flow_solver.hpp"
-#include "overtake/parallel/mpi_communicator.hpp"
+#include "overtake/mpi/communicator.hpp"
 
 using namespace overtake;
 
@@ -76,7 +76,7 @@ struct FlowRun {
 bool same(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
 
 void compare_across_ranks(bool three_d, bool turbulent, int steps) {
-  auto comm = std::make_shared<parallel::MpiCommunicator>(MPI_COMM_WORLD);
+  auto comm = std::make_shared<mpi::MpiCommunicator>(MPI_COMM_WORLD);
   FlowRun one(three_d, turbulent, nullptr), part(three_d, turbulent, comm);
   const cfd::Grid& g = one.solver->grid();
   const int nx = static_cast<int>(g.nx()), ny = static_cast<int>(g.ny()), nz = static_cast<int>(g.nz());
@@ -156,7 +156,7 @@ TEST(FlowAcrossRanks, KEpsilonAcrossRanksIsTheOneProcessFlowBitForBit3D) { compa
 // Across ranks a checkpoint is the one-process checkpoint, array for array and bit for bit; one
 // written on either restores on the other, and the runs go on as the uninterrupted one.
 TEST(FlowAcrossRanks, ACheckpointIsTheOneProcessCheckpointAndRestoresOnAnyRankCount) {
-  auto comm = std::make_shared<parallel::MpiCommunicator>(MPI_COMM_WORLD);
+  auto comm = std::make_shared<mpi::MpiCommunicator>(MPI_COMM_WORLD);
   for (bool three_d : {false, true}) {
     FlowRun one(three_d, true, nullptr), part(three_d, true, comm);
     for (int n = 0; n < 4; ++n) {
@@ -200,7 +200,7 @@ TEST(FlowAcrossRanks, ACheckpointIsTheOneProcessCheckpointAndRestoresOnAnyRankCo
 // Points anywhere in the grid (and beyond it: clamped), sampled together across the ranks: the
 // one-process velocity_at and pressure_at to the bit.
 TEST(FlowAcrossRanks, SamplingAtPointsGivesTheOneProcessValues) {
-  auto comm = std::make_shared<parallel::MpiCommunicator>(MPI_COMM_WORLD);
+  auto comm = std::make_shared<mpi::MpiCommunicator>(MPI_COMM_WORLD);
   for (bool three_d : {false, true}) {
     FlowRun one(three_d, true, nullptr), part(three_d, true, comm);
     for (int n = 0; n < 3; ++n) {
@@ -244,7 +244,7 @@ TEST(FlowAcrossRanks, SamplingAtPointsGivesTheOneProcessValues) {
 }
 
 TEST(FlowAcrossRanks, WhatDoesNotRunAcrossRanksYetIsRefusedByName) {
-  auto comm = std::make_shared<parallel::MpiCommunicator>(MPI_COMM_WORLD);
+  auto comm = std::make_shared<mpi::MpiCommunicator>(MPI_COMM_WORLD);
   if (comm->size() == 1) GTEST_SKIP() << "one rank: nothing is across ranks";
   auto refused = [&](cfd::FlowOptions o, const cfd::Grid& g, const std::string& words) {
     o.communicator = comm;

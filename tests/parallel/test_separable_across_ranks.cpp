@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "overtake/cfd/separable_solver.hpp"
-#include "overtake/parallel/mpi_communicator.hpp"
+#include "overtake/mpi/communicator.hpp"
 
 using namespace overtake;
 
@@ -48,7 +48,7 @@ double rhs_at(std::size_t c) {
 }
 
 void solve_both_ways(int nx, int ny, int nz) {
-  parallel::MpiCommunicator comm(MPI_COMM_WORLD);
+  mpi::MpiCommunicator comm(MPI_COMM_WORLD);
   const bool three_d = nz > 1;
   std::vector<Eigen::MatrixXd> ops;
   std::vector<Eigen::VectorXd> sizes;
@@ -111,7 +111,7 @@ TEST(SeparableAcrossRanks, EachRankHoldsItsSlabOfTheOneRankSolutionBitForBit2D) 
 TEST(SeparableAcrossRanks, EachRankHoldsItsSlabOfTheOneRankSolutionBitForBit3D) { solve_both_ways(29, 17, 11); }
 
 TEST(SeparableAcrossRanks, ASlabWithoutItsRanksOrAPeriodicXIsRefused) {
-  parallel::MpiCommunicator comm(MPI_COMM_WORLD);
+  mpi::MpiCommunicator comm(MPI_COMM_WORLD);
   const Axis1d x = axis_1d(12, 1.1, true), y = axis_1d(8, 1.1, false);
   cfd::SeparableSolver s;
   EXPECT_THROW(s.factorize({x.d, y.d}, {x.h, y.h}, true, cfd::Slab{0, 6}, nullptr), std::invalid_argument);

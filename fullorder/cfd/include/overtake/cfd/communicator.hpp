@@ -2,7 +2,7 @@
 // order's grid is cut into slabs along x (each process, a rank, owns a range of cells), and the
 // parts of a step that cross a cut (the ghost layers, the tridiagonal lines along x, the loads and
 // the step's checks) exchange values through this interface. The MPI module implements it on an
-// MPI communicator (overtake/parallel/mpi_communicator.hpp); one process alone is `SingleProcess`.
+// MPI communicator (overtake/mpi/communicator.hpp); one process alone is `SingleProcess`.
 //
 // Every call is made by every rank in the same order (point-to-point calls by the pair). Values
 // are doubles; tags tell apart the messages of one pair that may be in flight together.

@@ -1,10 +1,10 @@
-#include "overtake/parallel/mpi_communicator.hpp"
+#include "overtake/mpi/communicator.hpp"
 
 #include <limits>
 #include <stdexcept>
 #include <string>
 
-namespace overtake::parallel {
+namespace overtake::mpi {
 
 namespace {
 void check(int code, const char* call) {
@@ -107,4 +107,4 @@ void MpiCommunicator::broadcast(double* values, std::size_t n, int root) {
   OVERTAKE_MPI_CALL(MPI_Bcast(values, count_of(n), MPI_DOUBLE, root, comm_));
 }
 
-}  // namespace overtake::parallel
+}  // namespace overtake::mpi

@@ -1,4 +1,6 @@
-// The flow solver's communicator (overtake/cfd/communicator.hpp) on MPI.
+// The flow solver's communicator (overtake/cfd/communicator.hpp) on MPI. Its own module (mpi:
+// base, cfd and MPI alone), so that a program links MPI without PETSc: Debian's PETSc links the
+// OpenMPI build of HDF5, which cannot share a process with the serial HDF5 the product writes with.
 #pragma once
 
 #include <mpi.h>
@@ -8,7 +10,7 @@
 
 #include "overtake/cfd/communicator.hpp"
 
-namespace overtake::parallel {
+namespace overtake::mpi {
 
 /// The ranks of an MPI communicator (duplicated, so that the solver's messages never meet the
 /// caller's). Sends are buffered (MPI_Isend of a copy, completed later), so a rank never waits
@@ -48,4 +50,4 @@ class MpiCommunicator final : public cfd::Communicator {
   std::deque<Pending> pending_;
 };
 
-}  // namespace overtake::parallel
+}  // namespace overtake::mpi
