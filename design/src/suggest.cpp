@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <numbers>
 #include <sstream>
@@ -51,6 +52,15 @@ std::vector<Suggestion> suggest_points(const rom::Model& model, int runs, std::u
     if (space.range[k] > 0.0) varied.push_back(k);
   if (varied.empty()) throw std::invalid_argument("the training runs all have the same scenario inputs: there is no space to fill");
   const Points cloud = maximin_latin_hypercube(candidates, static_cast<int>(varied.size()), seed, 1);
+  // Car 2 overtakes: the candidates keep to the closing speeds (car 2's minus car 1's) of the
+  // training runs, which each speed's own range alone does not (a designed campaign draws car 1's
+  // speed and the closing speed; the corners of the two speeds' box need not overtake at all).
+  double closing_lo = std::numeric_limits<double>::infinity(), closing_hi = -closing_lo;
+  for (const auto& r : space.runs)
+    if (std::isfinite(r[2]) && std::isfinite(r[3])) {
+      closing_lo = std::min(closing_lo, r[3] - r[2]);
+      closing_hi = std::max(closing_hi, r[3] - r[2]);
+    }
   std::vector<base::ScenarioInputs> cand;
   for (const auto& u : cloud) {
     base::ScenarioInputs x{};
@@ -60,8 +70,11 @@ std::vector<Suggestion> suggest_points(const rom::Model& model, int runs, std::u
       x[k] = any ? space.lo[k] : std::numeric_limits<double>::quiet_NaN();
     }
     for (std::size_t j = 0; j < varied.size(); ++j) x[varied[j]] = space.lo[varied[j]] + u[j] * space.range[varied[j]];
+    const double closing = x[3] - x[2];
+    if (closing_lo <= closing_hi && (closing < closing_lo - 1e-9 || closing > closing_hi + 1e-9)) continue;
     cand.push_back(x);
   }
+  if (cand.empty()) throw std::invalid_argument("no candidate keeps to the training runs' closing speeds: raise the candidates");
   std::vector<Suggestion> out;
   std::vector<bool> used(cand.size(), false);
   for (int pick = 0; pick < runs; ++pick) {

@@ -71,6 +71,26 @@ TEST(Suggest, TheNextRunsGoWhereTheModelsErrorIsPlanted) {
   }
 }
 
+// A designed campaign draws car 1's speed (20-35 m/s) and the closing speed (5-15 m/s): the two
+// speeds' box has corners where car 2 is no faster than car 1. Every suggestion keeps to the
+// training runs' closing speeds, so each one overtakes.
+TEST(Suggest, SuggestionsKeepToTheTrainingRunsClosingSpeeds) {
+  std::vector<base::ScenarioInputs> runs;
+  std::vector<double> errors;
+  for (int i = 0; i < 12; ++i) {
+    const double v1 = 20.0 + 15.0 * ((i * 7) % 12) / 11.0, closing = 5.0 + 10.0 * ((i * 5) % 12) / 11.0;
+    runs.push_back({(i % 2 ? 1.0 : -1.0) * (4.0 + i), 0.0, v1, v1 + closing, 0.75 + 0.08 * i, 0.0, kNaN});
+    errors.push_back(i == 0 ? 0.3 : 0.05);  // the run at car 1's 20 m/s and the slowest closing speed
+  }
+  const std::vector<design::Suggestion> s = design::suggest_points(synthetic(runs, errors), 20, 3);
+  ASSERT_EQ(s.size(), 20u);
+  for (const auto& p : s) {
+    const double closing = p.inputs[3] - p.inputs[2];
+    EXPECT_GE(closing, 5.0 - 1e-9);
+    EXPECT_LE(closing, 15.0 + 1e-9);
+  }
+}
+
 TEST(Coverage, AScenarioBetweenTwoFarApartTrainingRunsIsFlagged) {
   // Two clusters of runs, crosswind 4-6 and 14-16 m/s at one gap: the middle, 10 m/s, is inside
   // the crosswind's range but far from every run.
